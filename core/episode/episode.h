@@ -1,0 +1,76 @@
+// One episode: a controller servoing from one initial pose to the goal, and its result.
+#pragma once
+
+#include <cstdint>
+#include <string>
+
+#include "camera/sensor.h"
+#include "control/controller.h"
+#include "control/depth_estimate.h"
+#include "episode/halt_rules.h"
+#include "episode/outcome.h"
+#include "plant/plant.h"
+#include "scene/target.h"
+
+namespace vs {
+
+// What to run. Identification fields (controller name, task, magnitude, ...) are carried for
+// observers and results; the loop itself uses the pose, depth mode and seed.
+struct Episode {
+  std::int64_t id = 0;        // index in the sweep
+  std::string controller;     // registry name
+  std::string task;           // task kind name
+  double magnitude = 0;       // degrees or metres (see TaskKind)
+  DepthMode depth = DepthMode::kTrue;
+  double sigma_px = 0;        // pixel noise standard deviation
+  int trial = 0;
+  std::uint64_t seed = 0;     // noise seed (independent of the controller)
+  Pose T_goal_cam_initial;    // initial camera pose in the goal frame
+  bool record = false;        // observers may keep this episode's trajectory
+};
+
+// The scene and rules an episode runs in, shared by the episodes of a sweep.
+struct EpisodeSetup {
+  Target target;
+  HaltRules halt;
+};
+
+// What observers see at each iteration (after measuring, before commanding).
+struct IterationState {
+  const Episode* episode;
+  int iteration;              // 0 = initial pose
+  Features measured_px;       // what the controller saw
+  Features true_px;           // exact projection
+  Features goal_px;
+  double mean_error_px;       // of measured features
+  Twist twist;                // commanded this iteration (zero on the final iteration)
+  Pose T_goal_cam;            // true camera pose in the goal frame
+  int num_joints;
+  JointVector joints_rad;
+};
+
+struct EpisodeResult {
+  Outcome outcome = Outcome::kNumerical;
+  int iterations = 0;                 // commands issued before halting
+  double final_error_px = 0;          // mean point error of the measured features at the halt
+  double final_true_error_px = 0;     // same, of the exact (noise-free) features
+  double max_feature_radius_px = 0;   // max over iterations and points of |s_i - pp|
+  double max_camera_distance_m = 0;   // max over iterations of |t_goal_cam|
+  double max_camera_rotation_deg = 0; // max over iterations of the axis-angle magnitude
+  std::int64_t wall_us = 0;
+};
+
+class EpisodeObserver {
+ public:
+  virtual ~EpisodeObserver() = default;
+  virtual void on_start(const Episode&) {}
+  virtual void on_iteration(const IterationState&) {}
+  virtual void on_end(const Episode&, const EpisodeResult&) {}
+};
+
+// Runs the servo loop of section 3: measure, check the halting rules, command, move.
+// Never throws for numerical trouble: that is the outcome kNumerical.
+EpisodeResult run_episode(const Episode& ep, const EpisodeSetup& setup, Controller& controller,
+                          Plant& plant, FeatureSensor& sensor, EpisodeObserver* observer);
+
+}  // namespace vs

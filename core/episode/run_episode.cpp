@@ -1,0 +1,146 @@
+#include <chrono>
+#include <cmath>
+
+#include "episode/episode.h"
+#include "episode/halting.h"
+
+namespace vs {
+
+namespace {
+
+Goal make_goal(const Target& target, FeatureSensor& sensor) {
+  Goal g;
+  const Points3 P = target.points_goal();
+  Features truth;
+  for (int i = 0; i < kNumPoints; ++i) truth.col(i) = sensor.intrinsics().project(P.col(i));
+  g.px = truth;
+  g.z_m = P.row(2).transpose();
+  g.normal_goal = target.normal_goal();
+  g.distance_m = target.distance_goal_m();
+  return g;
+}
+
+// Distance from the camera centre to the target plane (metres), camera at T_goal_cam.
+double plane_distance(const Target& target, const Pose& T_goal_cam) {
+  return target.distance_goal_m() - target.normal_goal().dot(T_goal_cam.t);
+}
+
+}  // namespace
+
+EpisodeResult run_episode(const Episode& ep, const EpisodeSetup& setup, Controller& controller,
+                          Plant& plant, FeatureSensor& sensor, EpisodeObserver* observer) {
+  const auto t0 = std::chrono::steady_clock::now();
+  EpisodeResult res;
+  HaltMonitor monitor(setup.halt);
+  const Points3 P_goal = setup.target.points_goal();
+
+  // The goal image is what the camera sees at the goal; the controller gets it noise-free,
+  // as a stored reference image would be (after averaging).
+  const Goal goal = make_goal(setup.target, sensor);
+  controller.reset(goal);
+  sensor.reset(ep.seed);
+  if (observer) observer->on_start(ep);
+
+  auto finish = [&](Outcome o) {
+    res.outcome = o;
+    res.wall_us = std::chrono::duration_cast<std::chrono::microseconds>(
+                      std::chrono::steady_clock::now() - t0).count();
+    if (observer) observer->on_end(ep, res);
+    return res;
+  };
+
+  const StepStatus placed = plant.reset(ep.T_goal_cam_initial);
+  if (placed == StepStatus::kUnreachable) return finish(Outcome::kUnreachable);
+  if (placed != StepStatus::kOk) return finish(Outcome::kNumerical);
+
+  const Pose T_initial = plant.camera();
+  const Depths z_initial = points_in_camera(P_goal, T_initial).row(2).transpose();
+  const double d_initial = plane_distance(setup.target, T_initial);
+
+  IterationState st;
+  st.episode = &ep;
+  st.goal_px = goal.px;
+  st.num_joints = plant.num_joints();
+
+  Observation obs;
+  for (int k = 0;; ++k) {
+    const Pose T = plant.camera();
+    const Points3 P_cam = points_in_camera(P_goal, T);
+    Features truth, measured;
+    const SenseStatus sensed = sensor.measure(P_cam, &truth, &measured);
+
+    st.iteration = k;
+    st.T_goal_cam = T;
+    st.true_px = truth;
+    st.measured_px = measured;
+    st.joints_rad = plant.joints();
+    st.twist = Twist{};
+    const double err = mean_error_px(measured, goal.px);
+    st.mean_error_px = err;
+
+    // Metrics include the initial pose (section 3.2: "at each iteration").
+    const bool finite = T.R.allFinite() && T.t.allFinite() && truth.allFinite() &&
+                        (sensed != SenseStatus::kOk || measured.allFinite());
+    if (finite) {
+      if (sensed == SenseStatus::kOk) {
+        res.max_feature_radius_px = std::max(
+            res.max_feature_radius_px,
+            (measured.colwise() - Eigen::Vector2d(sensor.intrinsics().u0_px,
+                                                  sensor.intrinsics().v0_px)).colwise().norm().maxCoeff());
+      }
+      res.max_camera_distance_m = std::max(res.max_camera_distance_m, T.t.norm());
+      res.max_camera_rotation_deg =
+          std::max(res.max_camera_rotation_deg, rotation_angle(T.R) * 180.0 / M_PI);
+    }
+    res.iterations = k;
+    res.final_error_px = err;
+    res.final_true_error_px = mean_error_px(truth, goal.px);
+
+    auto halt = [&](Outcome o) {
+      if (observer) observer->on_iteration(st);
+      return finish(o);
+    };
+    if (!finite) return halt(Outcome::kNumerical);
+    if (sensed == SenseStatus::kFeatureLost) return halt(Outcome::kFeatureLost);
+
+    if (auto o = monitor.check(k, measured, goal.px, P_cam.row(2).transpose(), T.t.norm(),
+                               sensor.intrinsics()))
+      return halt(*o);
+
+    // Depth estimates (section 3.3).
+    obs.px = measured;
+    obs.iteration = k;
+    switch (ep.depth) {
+      case DepthMode::kTrue:
+        obs.z_hat_m = P_cam.row(2).transpose();
+        obs.d_hat_m = plane_distance(setup.target, T);
+        break;
+      case DepthMode::kGoal:
+        obs.z_hat_m = goal.z_m;
+        obs.d_hat_m = goal.distance_m;
+        break;
+      case DepthMode::kInitial:
+        obs.z_hat_m = z_initial;
+        obs.d_hat_m = d_initial;
+        break;
+    }
+
+    Twist tw;
+    if (controller.command(obs, goal, &tw) != CommandStatus::kOk || !tw.finite())
+      return halt(Outcome::kNumerical);
+    st.twist = tw;
+    if (observer) observer->on_iteration(st);
+
+    const StepStatus moved = plant.apply(tw);
+    if (moved == StepStatus::kJointLimit) {
+      res.iterations = k + 1;
+      return finish(Outcome::kJointLimit);
+    }
+    if (moved != StepStatus::kOk) {
+      res.iterations = k + 1;
+      return finish(Outcome::kNumerical);
+    }
+  }
+}
+
+}  // namespace vs

@@ -1,0 +1,35 @@
+// The plant: what carries the camera and moves it by the commanded twist.
+#pragma once
+
+#include <Eigen/Core>
+
+#include "control/twist.h"
+#include "geometry/pose.h"
+
+namespace vs {
+
+enum class StepStatus {
+  kOk,
+  kJointLimit,   // the arm reached a joint limit (ends the episode: joint_limit)
+  kUnreachable,  // reset(): the initial pose is outside the arm's workspace or joint limits
+  kNumerical,    // non-finite state
+};
+
+constexpr int kMaxJoints = 6;
+using JointVector = Eigen::Matrix<double, kMaxJoints, 1>;  // radians
+
+class Plant {
+ public:
+  virtual ~Plant() = default;
+  // Places the camera at T_goal_cam (camera pose in the goal frame). kUnreachable if it cannot.
+  virtual StepStatus reset(const Pose& T_goal_cam) = 0;
+  // The true camera pose in the goal frame (read from the simulation, not the command).
+  virtual Pose camera() const = 0;
+  // Moves by one servo iteration of `twist` (camera frame, per iteration).
+  virtual StepStatus apply(const Twist& twist) = 0;
+  // Joint angles, for arms; 0 joints for the kinematic camera.
+  virtual int num_joints() const { return 0; }
+  virtual JointVector joints() const { return JointVector::Zero(); }
+};
+
+}  // namespace vs
