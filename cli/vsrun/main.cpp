@@ -1,1 +1,66 @@
-int main(){return 0;}
+// vsrun: runs the sweeps of visual-servo benchmark specs and writes the results contract.
+//   vsrun SPEC... [--out DIR] [--threads N] [--force] [--quiet] [--set key.path=value]...
+//   vsrun validate SPEC...
+// Exit codes: 0 done; 1 the run failed; 2 usage or spec error (nothing written);
+// 3 done, but an expectation failed; 130 interrupted (nothing written).
+#include <unistd.h>
+
+#include <CLI/CLI.hpp>
+#include <csignal>
+#include <cstdio>
+#include <iostream>
+#include <string>
+#include <thread>
+#include <vector>
+
+#include "run.h"
+
+namespace {
+std::atomic<bool> g_stop{false};
+extern "C" void on_signal(int) { g_stop.store(true); }
+}  // namespace
+
+int main(int argc, char** argv) {
+  CLI::App app{"vsbench: performance tests for visual servo control systems "
+               "(Gans, Hutchinson & Corke, IJRR 2003)",
+               "vsrun"};
+  app.set_version_flag("--version", std::string("vsrun ") + VS_VERSION);
+  app.require_subcommand(0, 1);
+
+  vs::cli::RunArgs args;
+  args.threads = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
+  std::vector<std::string> specs;
+  app.add_option("specs", specs, "spec files (YAML) to run")->check(CLI::ExistingFile);
+  app.add_option("--out", args.out_root, "results root folder (results/<name>/ is written)")
+      ->capture_default_str();
+  app.add_option("--threads,-j", args.threads, "worker threads (default: all cores)")
+      ->check(CLI::PositiveNumber);
+  app.add_flag("--force", args.force, "replace an existing results folder");
+  app.add_flag("--quiet,-q", args.quiet, "no progress bar");
+  app.add_flag("--no-plots", args.no_plots, "do not draw figures with vsplot");
+  app.add_option("--set", args.overrides, "override a spec field: key.path=value (repeatable)");
+
+  auto* validate = app.add_subcommand("validate", "check specs without running them");
+  std::vector<std::string> validate_specs;
+  validate->add_option("specs", validate_specs, "spec files")->required()->check(CLI::ExistingFile);
+  validate->add_option("--set", args.overrides, "override a spec field: key.path=value");
+
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::ParseError& e) {
+    const int rc = app.exit(e);
+    return rc == 0 ? 0 : 2;
+  }
+
+  if (validate->parsed()) return vs::cli::validate_specs(validate_specs, args);
+  if (specs.empty()) {
+    std::cerr << "vsrun: no spec given (try vsrun --help)\n";
+    return 2;
+  }
+
+  std::signal(SIGINT, on_signal);
+  std::signal(SIGTERM, on_signal);
+  args.stop = &g_stop;
+  args.progress = !args.quiet && ::isatty(STDERR_FILENO);
+  return vs::cli::run_specs(specs, args);
+}

@@ -66,6 +66,14 @@ EpisodeResult run_episode(const Episode& ep, const EpisodeSetup& setup, Controll
   for (int k = 0;; ++k) {
     const Pose T = plant.camera();
     const Points3 P_cam = points_in_camera(P_goal, T);
+    // A point at or behind the camera has no image: end before projecting it.
+    if ((k > 0 || setup.halt.check_initial) && (P_cam.row(2).array() <= 0.0).any()) {
+      res.iterations = k;
+      res.max_camera_distance_m = std::max(res.max_camera_distance_m, T.t.norm());
+      res.max_camera_rotation_deg =
+          std::max(res.max_camera_rotation_deg, rotation_angle(T.R) * 180.0 / M_PI);
+      return finish(Outcome::kDepth);
+    }
     Features truth, measured;
     const SenseStatus sensed = sensor.measure(P_cam, &truth, &measured);
 

@@ -24,7 +24,7 @@ class SweepObserver {
   // observer stream per-iteration state for selected episodes only.
   virtual EpisodeObserver* episode_observer(const Episode&) { return nullptr; }
   // After each episode, with the number done so far (any thread).
-  virtual void on_episode_done(const Episode&, const EpisodeResult&, std::int64_t done) {}
+  virtual void on_episode_done(const Episode&, const EpisodeResult&, std::int64_t /*done*/) {}
   virtual void on_sweep_end(std::int64_t done, double wall_s, bool interrupted) {
     (void)done; (void)wall_s; (void)interrupted;
   }

@@ -1,0 +1,195 @@
+#include "run.h"
+
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <cstdlib>
+#include <filesystem>
+#include <iostream>
+#include <nlohmann/json.hpp>
+#include <sstream>
+
+#include "progress.h"
+#include "results/results_dir.h"
+#include "results/tables.h"
+#include "spec/spec_yaml.h"
+#include "sweep/gain_tuning.h"
+#include "sweep/sweep.h"
+#ifdef VS_HAVE_TELEMETRY
+#include "telemetry/lcm_telemetry.h"
+#endif
+
+namespace fs = std::filesystem;
+
+namespace vs::cli {
+
+namespace {
+
+bool parse_all(const std::vector<std::string>& paths, const RunArgs& args,
+               std::vector<spec::Spec>* out) {
+  bool ok = true;
+  for (const std::string& p : paths) {
+    spec::ParseResult r = spec::parse_spec_file(p, args.overrides);
+    for (const auto& e : r.errors) std::cerr << e.str() << '\n';
+    if (!r.spec || !r.errors.empty()) {
+      ok = false;
+      continue;
+    }
+    out->push_back(*r.spec);
+  }
+  return ok;
+}
+
+// Gains per controller: explicit ones from the spec, or tuned by simulation (section 3.4).
+nlohmann::json resolve_gains(const spec::Spec& s, SweepPlan* plan) {
+  nlohmann::json j = nlohmann::json::object();
+  for (const std::string& c : s.controllers) {
+    ControllerOptions& o = plan->setup.controller_options.at(c);
+    nlohmann::json g;
+    if (s.gains.explicit_gains.count(c) || !s.gains.automatic) {
+      g["source"] = "explicit";
+    } else {
+      GainTuning t;
+      t.iterations = s.gains.auto_iterations;
+      t.translation_m = s.gains.auto_translation_m;
+      t.rotation_deg = s.gains.auto_rotation_deg;
+      EpisodeSetup setup = plan->setup.episode;
+      const auto tuned = tune_gains(c, o, setup, t);
+      std::vector<int> iters;
+      for (int k = 0; k < 6; ++k) {
+        o.gains(k) = tuned[k].gain;
+        iters.push_back(tuned[k].iterations);
+      }
+      g["source"] = "auto";
+      g["tuning_iterations"] = iters;
+    }
+    g["gains"] = std::vector<double>(o.gains.data(), o.gains.data() + 6);
+    j[c] = g;
+  }
+  return j;
+}
+
+void draw_plots(const std::string& folder, const RunArgs& args) {
+  if (args.no_plots) return;
+  const char* env = std::getenv("VSPLOT");
+  std::string vsplot = env ? env : std::string(VS_SOURCE_DIR) + "/cli/vsplot";
+  std::string python = std::string(VS_SOURCE_DIR) + "/.venv/bin/python";
+  if (!fs::exists(vsplot) || !fs::exists(python)) {
+    std::cerr << "vsrun: warning: figures skipped (vsplot or its Python environment not found; "
+                 "run ./vs setup, or pass --no-plots)\n";
+    return;
+  }
+  const std::string cmd = "'" + python + "' '" + vsplot + "' '" + folder + "'";
+  const int rc = std::system(cmd.c_str());
+  if (rc != 0)
+    std::cerr << "vsrun: warning: vsplot failed (exit " << WEXITSTATUS(rc)
+              << "); the results are complete without figures\n";
+}
+
+int run_one(const spec::Spec& s, const RunArgs& args) {
+  SweepPlan plan = make_plan(s);
+  const std::string resolved = spec::to_yaml_string(s);
+  const std::string sha = sha256_hex(resolved);
+
+  ResultsDir dir(args.out_root, s.name, args.force);
+  if (!dir.ok()) {
+    std::cerr << "vsrun: " << dir.error() << '\n';
+    return 2;
+  }
+
+  const auto t0 = std::chrono::steady_clock::now();
+  nlohmann::json gains = resolve_gains(s, &plan);
+  const double tuning_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+
+  FanOut fan;
+  ProgressBar bar;
+  if (args.progress) fan.add(&bar);
+  std::unique_ptr<SweepObserver> telemetry;
+#ifdef VS_HAVE_TELEMETRY
+  if (s.telemetry.enabled) {
+    std::string warning;
+    telemetry = telemetry::make_lcm_telemetry(telemetry::config_from_spec(s.telemetry), &warning);
+    if (!warning.empty()) std::cerr << "vsrun: warning: " << warning << '\n';
+    fan.add(telemetry.get());
+  }
+#endif
+
+  SweepRunOptions ro;
+  ro.threads = args.threads;
+  ro.stop = args.stop;
+  ro.observer = &fan;
+  ro.name = s.name;
+  ro.sha256 = sha;
+  SweepOutput out = run_sweep(plan, ro);
+  telemetry.reset();  // flush
+  if (out.interrupted) {
+    std::cerr << "vsrun: interrupted after " << out.done << " of " << plan.episodes.size()
+              << " episodes; nothing written\n";
+    return 130;
+  }
+
+  std::ostringstream eps, sum;
+  write_episodes_csv(eps, plan.episodes, out.results, nullptr);
+  write_summary_csv(sum, plan.episodes, out.results, nullptr);
+  bool ok = dir.write("episodes.csv", eps.str()) && dir.write("summary.csv", sum.str());
+  for (const auto& [id, traj] : out.trajectories) {
+    std::ostringstream t;
+    write_trajectory_csv(t, traj);
+    ok = ok && dir.write("trajectories/" + trajectory_filename(plan.episodes[id]), t.str());
+  }
+
+  nlohmann::json m;
+  m["name"] = s.name;
+  m["version"] = VS_VERSION;
+  m["spec"] = spec::to_json(s);
+  m["spec_sha256"] = sha;
+  m["gains"] = gains;
+  m["threads"] = std::min<int>(args.threads, std::max<std::size_t>(1, plan.episodes.size()));
+  m["episodes"] = plan.episodes.size();
+  m["iterations"] = out.iterations;
+  m["wall_s"] = out.wall_s;
+  m["timings"] = {{"gain_tuning_s", tuning_s},
+                  {"sweep_s", out.wall_s},
+                  {"episodes_per_s", out.wall_s > 0 ? out.done / out.wall_s : 0.0},
+                  {"us_per_iteration_per_thread",
+                   out.iterations > 0 ? 1e6 * out.wall_s * m["threads"].get<int>() / out.iterations : 0.0}};
+  ok = ok && dir.write("manifest.json", m.dump(2) + "\n");
+  ok = ok && dir.write("resolved_spec.yaml", resolved);
+  if (!ok || !dir.commit()) {
+    std::cerr << "vsrun: " << dir.error() << '\n';
+    return 1;
+  }
+
+  int successes = 0;
+  for (const auto& r : out.results) successes += is_success(r.outcome);
+  std::cout << s.name << ": " << plan.episodes.size() << " episodes, " << successes
+            << " successful, in " << out.wall_s << " s -> " << dir.destination() << "\n";
+  draw_plots(dir.destination(), args);
+  return 0;
+}
+
+}  // namespace
+
+int validate_specs(const std::vector<std::string>& paths, const RunArgs& args) {
+  std::vector<spec::Spec> specs;
+  if (!parse_all(paths, args, &specs)) return 2;
+  for (std::size_t i = 0; i < specs.size(); ++i) {
+    const SweepPlan plan = make_plan(specs[i]);
+    std::cout << paths[i] << ": ok (" << plan.episodes.size() << " episodes)\n";
+  }
+  return 0;
+}
+
+int run_specs(const std::vector<std::string>& paths, const RunArgs& args) {
+  std::vector<spec::Spec> specs;
+  if (!parse_all(paths, args, &specs)) return 2;  // every spec is checked before any runs
+  int worst = 0;
+  for (const spec::Spec& s : specs) {
+    const int rc = run_one(s, args);
+    if (rc == 130 || rc == 2) return rc;
+    worst = std::max(worst, rc);
+  }
+  return worst;
+}
+
+}  // namespace vs::cli

@@ -1,0 +1,24 @@
+// What vsrun does with specs: the edge between files and the core.
+#pragma once
+
+#include <atomic>
+#include <string>
+#include <vector>
+
+namespace vs::cli {
+
+struct RunArgs {
+  std::string out_root = "results";
+  int threads = 1;
+  bool force = false;
+  bool quiet = false;
+  bool progress = false;
+  bool no_plots = false;
+  std::vector<std::string> overrides;
+  const std::atomic<bool>* stop = nullptr;
+};
+
+int validate_specs(const std::vector<std::string>& paths, const RunArgs& args);
+int run_specs(const std::vector<std::string>& paths, const RunArgs& args);
+
+}  // namespace vs::cli

@@ -1,0 +1,86 @@
+#include "sweep/gain_tuning.h"
+
+#include <cmath>
+
+#include "camera/sensor.h"
+#include "plant/kinematic_plant.h"
+
+namespace vs {
+
+namespace {
+
+// Iterations to converge with gain `g` on DOF `j` alone, or -1.
+int iterations_for(const std::string& name, const ControllerOptions& base, const EpisodeSetup& setup,
+                   int j, double g, const Pose& start, int limit) {
+  ControllerOptions o = base;
+  o.gains.setZero();
+  o.gains(j) = g;
+  auto ctrl = make_controller(name, o);
+  if (!ctrl) return -1;
+  EpisodeSetup s = setup;
+  s.halt.max_iterations = limit;
+  s.halt.steady_window = 0;  // only success or the limit
+  s.halt.converged_on = HaltRules::ErrorNorm::kMean;
+  KinematicPlant plant;
+  IdealCamera camera(o.intrinsics, 0.0);
+  Episode ep;
+  ep.controller = name;
+  ep.T_goal_cam_initial = start;
+  ep.depth = DepthMode::kTrue;
+  const EpisodeResult r = run_episode(ep, s, *ctrl, plant, camera, nullptr);
+  return r.outcome == Outcome::kConverged ? r.iterations : -1;
+}
+
+}  // namespace
+
+std::array<TunedDof, 6> tune_gains(const std::string& controller, const ControllerOptions& base,
+                                   const EpisodeSetup& setup, const GainTuning& tuning) {
+  std::array<TunedDof, 6> out{};
+  const int target = tuning.iterations;
+  const int limit = 20 * target;
+  for (int j = 0; j < 6; ++j) {
+    Eigen::Vector3d v = Eigen::Vector3d::Zero(), w = Eigen::Vector3d::Zero();
+    if (j < 3) v(j) = tuning.translation_m;
+    else w(j - 3) = tuning.rotation_deg * M_PI / 180.0;
+    const Pose start{w.norm() > 0 ? rotation(w, w.norm()) : Eigen::Matrix3d::Identity(), v};
+
+    // Scan gains geometrically for the first that converges within `target` iterations, then
+    // bisect between it and the previous one. Iterations fall as the gain grows until the loop
+    // overshoots; the scan stops at the first success, before that regime.
+    double lo = 0, hi = 0;
+    int hi_iters = -1;
+    double best_any = 0;
+    int best_any_iters = -1;
+    for (double g = 1e-3; g <= 2.0; g *= 1.25) {
+      const int it = iterations_for(controller, base, setup, j, g, start, limit);
+      if (it >= 0 && (best_any_iters < 0 || std::abs(it - target) < std::abs(best_any_iters - target))) {
+        best_any = g;
+        best_any_iters = it;
+      }
+      if (it >= 0 && it <= target) {
+        hi = g;
+        hi_iters = it;
+        break;
+      }
+      lo = g;
+    }
+    if (hi_iters < 0) {  // never fast enough: keep the gain closest to the target
+      out[j] = {best_any, best_any_iters};
+      continue;
+    }
+    for (int b = 0; b < 30 && hi - lo > 1e-6 * hi; ++b) {
+      const double mid = 0.5 * (lo + hi);
+      const int it = iterations_for(controller, base, setup, j, mid, start, limit);
+      if (it >= 0 && it <= target) {
+        hi = mid;
+        hi_iters = it;
+      } else {
+        lo = mid;
+      }
+    }
+    out[j] = {hi, hi_iters};
+  }
+  return out;
+}
+
+}  // namespace vs

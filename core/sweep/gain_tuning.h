@@ -1,0 +1,36 @@
+// `gains: auto` (section 3.4): "The gains were selected in order to zero an error for the
+// corresponding degree of freedom in approximately 30 iterations, while motion in the remaining
+// degrees of freedom was held at zero."
+//
+// vsbench reads this as: for DOF j, start from a pure displacement in that DOF alone
+// (translation_m along an axis, or rotation_deg about it, from the goal), give the controller
+// a gain only on DOF j (the other five are zero, so the camera moves in DOF j only), and pick
+// the gain for which the episode meets the success rule (mean error < halt.converged_px)
+// after `iterations` iterations: the smallest gain that converges within that many. This is
+// done by simulation on the ideal camera with true depth and no noise, per controller.
+#pragma once
+
+#include <string>
+
+#include "control/controller.h"
+#include "episode/episode.h"
+
+namespace vs {
+
+struct GainTuning {
+  int iterations = 30;
+  double translation_m = 0.1;
+  double rotation_deg = 10.0;
+};
+
+struct TunedDof {
+  double gain = 0;
+  int iterations = -1;  // iterations to converge at that gain, -1 if it never converged
+};
+
+// Tunes all six DOFs of `controller` (base options: intrinsics, homography, ...).
+// Returns per-DOF results; a DOF that converges for no gain gets the largest stable gain tried.
+std::array<TunedDof, 6> tune_gains(const std::string& controller, const ControllerOptions& base,
+                                   const EpisodeSetup& setup, const GainTuning& tuning);
+
+}  // namespace vs

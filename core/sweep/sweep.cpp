@@ -1,0 +1,217 @@
+#include "sweep/sweep.h"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <mutex>
+#include <thread>
+
+#include "plant/kinematic_plant.h"
+#include "sweep/seeding.h"
+
+namespace vs {
+
+Intrinsics intrinsics_of(const spec::Spec& s) {
+  Intrinsics K;
+  K.focal_px = s.camera.focal_px();
+  K.u0_px = s.camera.principal_point_px[0];
+  K.v0_px = s.camera.principal_point_px[1];
+  K.width_px = s.camera.image_size_px[0];
+  K.height_px = s.camera.image_size_px[1];
+  return K;
+}
+
+Target target_of(const spec::Spec& s) {
+  Target t;
+  t.half_size_m = s.target.half_size_m;
+  t.depth_m = s.target.depth_m;
+  return t;
+}
+
+namespace {
+
+bool near_any(const std::vector<double>& vals, double x) {
+  return std::any_of(vals.begin(), vals.end(), [&](double v) { return std::abs(v - x) < 1e-9; });
+}
+
+bool selected(const spec::EpisodeSelector& sel, const Episode& ep) {
+  if (!sel.controller.empty() &&
+      std::find(sel.controller.begin(), sel.controller.end(), ep.controller) == sel.controller.end())
+    return false;
+  if (!sel.magnitude.empty() && !near_any(sel.magnitude, ep.magnitude)) return false;
+  if (!sel.depth.empty() &&
+      std::find(sel.depth.begin(), sel.depth.end(), ep.depth) == sel.depth.end())
+    return false;
+  if (!sel.sigma_px.empty() && !near_any(sel.sigma_px, ep.sigma_px)) return false;
+  if (!sel.trial.empty() &&
+      std::find(sel.trial.begin(), sel.trial.end(), ep.trial) == sel.trial.end())
+    return false;
+  return true;
+}
+
+Task task_of(const spec::Spec& s) {
+  Task t;
+  t.kind = s.task.kind;
+  t.feature_axis = s.task.feature_axis;
+  constexpr double kDeg = M_PI / 180.0;
+  for (int i = 0; i < 3; ++i) {
+    t.pose_translation_m(i) = s.task.pose_translation_m[i];
+    t.pose_theta_u_rad(i) = s.task.pose_theta_u_deg[i] * kDeg;
+  }
+  return t;
+}
+
+}  // namespace
+
+SweepPlan make_plan(const spec::Spec& s) {
+  SweepPlan plan;
+  const Target target = target_of(s);
+  const Task task = task_of(s);
+  const Intrinsics K = intrinsics_of(s);
+
+  plan.setup.episode.target = target;
+  plan.setup.episode.halt = s.halt;
+  for (const std::string& c : s.controllers) {
+    ControllerOptions o;
+    o.intrinsics = K;
+    o.interaction = s.options.interaction;
+    o.homography = s.options.homography;
+    o.first_normal = s.options.first_normal;
+    o.reference_point = s.options.reference_point;
+    o.angle_points[0] = s.options.angle_points[0];
+    o.angle_points[1] = s.options.angle_points[1];
+    auto it = s.gains.explicit_gains.find(c);
+    if (it != s.gains.explicit_gains.end())
+      for (int i = 0; i < 6; ++i) o.gains(i) = it->second[i];
+    plan.setup.controller_options[c] = o;
+  }
+  plan.setup.make_plant = [] { return std::make_unique<KinematicPlant>(); };
+  plan.setup.make_sensor = [K](double sigma) { return std::make_unique<IdealCamera>(K, sigma); };
+
+  const std::vector<double>& mags = s.task.magnitudes.values;
+  const std::vector<double>& sigmas = s.noise.sigma_px.values;
+  std::int64_t id = 0;
+  for (const std::string& c : s.controllers)
+    for (double m : mags)
+      for (DepthMode d : s.depth)
+        for (double sigma : sigmas)
+          for (int trial = 0; trial < s.noise.trials; ++trial) {
+            Episode ep;
+            ep.id = id++;
+            ep.controller = c;
+            ep.task = task_name(s.task.kind);
+            ep.magnitude = m;
+            ep.depth = d;
+            ep.sigma_px = sigma;
+            ep.trial = trial;
+            ep.seed = episode_seed(s.seed, m, d, sigma, trial);
+            ep.T_goal_cam_initial = initial_camera_pose(task, m, target);
+            ep.record = std::any_of(s.record.begin(), s.record.end(),
+                                    [&](const spec::EpisodeSelector& sel) { return selected(sel, ep); });
+            plan.episodes.push_back(std::move(ep));
+          }
+  return plan;
+}
+
+namespace {
+
+// Keeps the trajectory of a recorded episode and forwards to a telemetry observer.
+class ThreadObserver final : public EpisodeObserver {
+ public:
+  Trajectory* sink = nullptr;
+  EpisodeObserver* forward = nullptr;
+  std::int64_t iterations = 0;
+
+  void on_start(const Episode& ep) override {
+    if (forward) forward->on_start(ep);
+  }
+  void on_iteration(const IterationState& st) override {
+    ++iterations;
+    if (sink) {
+      TrajectoryRow r;
+      r.iteration = st.iteration;
+      r.mean_error_px = st.mean_error_px;
+      r.measured_px = st.measured_px;
+      r.goal_px = st.goal_px;
+      r.twist = st.twist;
+      r.position_m = st.T_goal_cam.t;
+      r.theta_u_rad = theta_u(st.T_goal_cam.R);
+      r.num_joints = st.num_joints;
+      r.joints_rad = st.joints_rad;
+      sink->push_back(r);
+    }
+    if (forward) forward->on_iteration(st);
+  }
+  void on_end(const Episode& ep, const EpisodeResult& r) override {
+    if (forward) forward->on_end(ep, r);
+  }
+};
+
+}  // namespace
+
+SweepOutput run_sweep(const SweepPlan& plan, const SweepRunOptions& opts) {
+  const auto t0 = std::chrono::steady_clock::now();
+  SweepOutput out;
+  const std::int64_t n = static_cast<std::int64_t>(plan.episodes.size());
+  out.results.resize(n);
+
+  std::vector<std::int64_t> todo;
+  todo.reserve(n);
+  for (std::int64_t i = 0; i < n; ++i)
+    if (!opts.select || opts.select(i)) todo.push_back(i);
+
+  const int threads = std::max(1, std::min<int>(opts.threads, std::max<std::int64_t>(1, todo.size())));
+  if (opts.observer) {
+    SweepInfo info{opts.name, opts.sha256, static_cast<std::int64_t>(todo.size()), threads};
+    opts.observer->on_sweep_start(info);
+  }
+
+  std::atomic<std::int64_t> next{0}, done{0}, iterations{0};
+  std::mutex traj_mutex;
+  auto worker = [&] {
+    // Each thread owns its controllers, plant and sensors: no shared mutable state in the loop.
+    std::map<std::string, std::unique_ptr<Controller>> controllers;
+    std::unique_ptr<Plant> plant = plan.setup.make_plant();
+    std::map<double, std::unique_ptr<FeatureSensor>> sensors;
+    ThreadObserver tobs;
+    for (;;) {
+      if (opts.stop && opts.stop->load(std::memory_order_relaxed)) return;
+      const std::int64_t k = next.fetch_add(1);
+      if (k >= static_cast<std::int64_t>(todo.size())) return;
+      const Episode& ep = plan.episodes[todo[k]];
+      auto& ctrl = controllers[ep.controller];
+      if (!ctrl) ctrl = make_controller(ep.controller, plan.setup.controller_options.at(ep.controller));
+      auto& sensor = sensors[ep.sigma_px];
+      if (!sensor) sensor = plan.setup.make_sensor(ep.sigma_px);
+
+      Trajectory traj;
+      tobs.sink = ep.record ? &traj : nullptr;
+      tobs.forward = opts.observer ? opts.observer->episode_observer(ep) : nullptr;
+      tobs.iterations = 0;
+      EpisodeResult r = run_episode(ep, plan.setup.episode, *ctrl, *plant, *sensor, &tobs);
+      out.results[ep.id] = r;
+      iterations.fetch_add(tobs.iterations, std::memory_order_relaxed);
+      if (ep.record) {
+        std::lock_guard<std::mutex> lock(traj_mutex);
+        out.trajectories[ep.id] = std::move(traj);
+      }
+      const std::int64_t d = done.fetch_add(1) + 1;
+      if (opts.observer) opts.observer->on_episode_done(ep, r, d);
+    }
+  };
+  if (threads == 1) {
+    worker();
+  } else {
+    std::vector<std::thread> pool;
+    for (int t = 0; t < threads; ++t) pool.emplace_back(worker);
+    for (auto& th : pool) th.join();
+  }
+  out.done = done.load();
+  out.iterations = iterations.load();
+  out.interrupted = out.done < static_cast<std::int64_t>(todo.size());
+  out.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  if (opts.observer) opts.observer->on_sweep_end(out.done, out.wall_s, out.interrupted);
+  return out;
+}
+
+}  // namespace vs

@@ -1,0 +1,80 @@
+// A sweep: the grid of episodes a spec asks for (controllers x magnitudes x depth modes x
+// sigma x trials), run on a pool of threads. Results come back in grid order whatever the
+// thread count, so the same spec gives the same numbers on 1 or N threads.
+#pragma once
+
+#include <atomic>
+#include <cstdint>
+#include <functional>
+#include <map>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "camera/sensor.h"
+#include "control/controller.h"
+#include "episode/episode.h"
+#include "plant/plant.h"
+#include "spec/spec.h"
+#include "sweep/sweep_observer.h"
+
+namespace vs {
+
+// One row of a recorded trajectory (see results/ for the file format).
+struct TrajectoryRow {
+  int iteration;
+  double mean_error_px;
+  Features measured_px;
+  Features goal_px;
+  Twist twist;
+  Eigen::Vector3d position_m;   // camera position in the goal frame
+  Eigen::Vector3d theta_u_rad;  // camera orientation in the goal frame
+  int num_joints;
+  JointVector joints_rad;
+};
+using Trajectory = std::vector<TrajectoryRow>;
+
+// What the sweep needs besides the episodes: how to build the pieces each thread owns.
+struct SweepSetup {
+  EpisodeSetup episode;
+  std::map<std::string, ControllerOptions> controller_options;  // per controller name
+  std::function<std::unique_ptr<Plant>()> make_plant;
+  std::function<std::unique_ptr<FeatureSensor>(double sigma_px)> make_sensor;
+};
+
+// The runtime view of a spec: episodes in grid order plus the setup.
+struct SweepPlan {
+  std::vector<Episode> episodes;
+  SweepSetup setup;
+};
+
+// Expands the spec's grid. Gains in setup.controller_options are the spec's explicit gains or
+// the defaults; tune_gains() fills in `gains: auto`.
+SweepPlan make_plan(const spec::Spec& s);
+
+// Intrinsics and target of a spec (true values).
+Intrinsics intrinsics_of(const spec::Spec& s);
+Target target_of(const spec::Spec& s);
+
+struct SweepOutput {
+  std::vector<EpisodeResult> results;        // indexed like plan.episodes
+  std::map<std::int64_t, Trajectory> trajectories;  // recorded episodes, by episode id
+  std::int64_t done = 0;
+  bool interrupted = false;
+  double wall_s = 0;
+  std::int64_t iterations = 0;               // servo iterations over all episodes
+};
+
+struct SweepRunOptions {
+  int threads = 1;
+  const std::atomic<bool>* stop = nullptr;   // set (e.g. by SIGINT) to stop taking episodes
+  SweepObserver* observer = nullptr;
+  std::string name;
+  std::string sha256;
+  // Only run the episodes for which this returns true (shards, resume); null = all.
+  std::function<bool(std::int64_t index)> select;
+};
+
+SweepOutput run_sweep(const SweepPlan& plan, const SweepRunOptions& opts);
+
+}  // namespace vs
