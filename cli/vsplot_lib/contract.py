@@ -1,0 +1,218 @@
+"""Reading a results folder through the results contract (docs/DESIGN.md, "Results") only.
+
+Extra columns and keys are tolerated; a missing file, a missing required column, or values
+outside the contract raise ContractError, which the command line turns into exit code 2.
+"""
+
+import json
+import os
+import re
+from dataclasses import dataclass, field
+
+import numpy as np
+import pandas as pd
+
+from . import style
+
+EPISODE_COLUMNS = ["controller", "task", "magnitude", "depth", "sigma_px", "trial", "seed",
+                   "outcome", "iterations", "final_error_px", "max_feature_radius_px",
+                   "max_camera_distance_m", "max_camera_rotation_deg", "wall_us"]
+SUMMARY_KEYS = ["controller", "task", "magnitude", "depth", "sigma_px", "n", "success_rate"]
+MANIFEST_KEYS = ["name", "spec", "spec_sha256", "version", "gains", "threads", "episodes",
+                 "wall_s"]
+TRAJECTORY_COLUMNS = (["iteration", "mean_error_px"]
+                      + [f"{a}{i}" for i in range(4) for a in ("u", "v")]
+                      + [f"g{a}{i}" for i in range(4) for a in ("u", "v")]
+                      + ["vx", "vy", "vz", "wx", "wy", "wz", "tx", "ty", "tz", "rx", "ry", "rz"])
+JOINT_COLUMNS = [f"q{i}" for i in range(1, 7)]
+
+# Grid coordinates are read from text and compared as numbers: round so that 0.1 written as
+# "0.1" and "0.10000000000000001" fall into the same cell.
+KEY_DECIMALS = 9
+
+
+class ContractError(Exception):
+    """The folder is not a results folder, or breaks the contract."""
+
+
+@dataclass
+class TrajectoryRef:
+    path: str
+    controller: str
+    task: str
+    magnitude: float
+    depth: str
+    sigma_px: float
+    trial: int
+
+    @property
+    def stem(self):
+        return os.path.splitext(os.path.basename(self.path))[0]
+
+    def key(self):
+        """The episode without the controller (Fig. 1 compares controllers on one episode)."""
+        return (self.task, self.magnitude, self.depth, self.sigma_px, self.trial)
+
+
+@dataclass
+class Results:
+    folder: str
+    manifest: dict
+    episodes: pd.DataFrame
+    summary: pd.DataFrame = None
+    trajectories: list = field(default_factory=list)
+
+    @property
+    def name(self):
+        return str(self.manifest.get("name") or os.path.basename(os.path.normpath(self.folder)))
+
+
+def _read_csv(path, what):
+    try:
+        df = pd.read_csv(path, dtype={"controller": str, "task": str, "depth": str,
+                                      "outcome": str})
+    except pd.errors.EmptyDataError:
+        raise ContractError(f"{path}: empty file (expected a header and one row per {what})")
+    except (pd.errors.ParserError, UnicodeDecodeError) as e:
+        raise ContractError(f"{path}: not a CSV file ({e})")
+    df.columns = [str(c).strip() for c in df.columns]
+    return df
+
+
+def _require_columns(df, columns, path):
+    missing = [c for c in columns if c not in df.columns]
+    if missing:
+        raise ContractError(f"{path}: missing required column(s): {', '.join(missing)} "
+                            f"(the results contract requires: {', '.join(columns)})")
+
+
+def _require_numeric(df, columns, path):
+    for c in columns:
+        try:
+            df[c] = pd.to_numeric(df[c], errors="raise")
+        except (ValueError, TypeError):
+            bad = df[c][pd.to_numeric(df[c], errors="coerce").isna() & df[c].notna()]
+            first = bad.iloc[0] if len(bad) else "?"
+            raise ContractError(f"{path}: column '{c}' must be numeric (found {first!r})")
+
+
+def load_manifest(folder):
+    path = os.path.join(folder, "manifest.json")
+    if not os.path.isfile(path):
+        raise ContractError(f"{folder}: not a results folder (no manifest.json)")
+    try:
+        with open(path, encoding="utf-8") as f:
+            manifest = json.load(f)
+    except (json.JSONDecodeError, UnicodeDecodeError) as e:
+        raise ContractError(f"{path}: not valid JSON ({e})")
+    if not isinstance(manifest, dict):
+        raise ContractError(f"{path}: expected a JSON object")
+    missing = [k for k in MANIFEST_KEYS if k not in manifest]
+    if missing:
+        raise ContractError(f"{path}: missing required key(s): {', '.join(missing)}")
+    if isinstance(manifest.get("spec"), str):
+        # Tolerate the spec embedded as a JSON string.
+        try:
+            manifest["spec"] = json.loads(manifest["spec"])
+        except json.JSONDecodeError:
+            pass
+    return manifest
+
+
+def load_episodes(folder):
+    path = os.path.join(folder, "episodes.csv")
+    if not os.path.isfile(path):
+        raise ContractError(f"{folder}: not a results folder (no episodes.csv)")
+    df = _read_csv(path, "episode")
+    _require_columns(df, EPISODE_COLUMNS, path)
+    if df.empty:
+        raise ContractError(f"{path}: no episodes")
+    _require_numeric(df, ["magnitude", "sigma_px", "trial", "iterations"]
+                     + [m for m in style.METRIC_NAMES if m != "iterations"], path)
+    bad = sorted(set(df["outcome"].astype(str)) - set(style.OUTCOMES))
+    if bad:
+        raise ContractError(f"{path}: unknown outcome(s) {', '.join(bad)} "
+                            f"(expected one of {', '.join(style.OUTCOMES)})")
+    for c in ("controller", "task", "depth", "outcome"):
+        df[c] = df[c].astype(str).str.strip()
+    df["magnitude"] = df["magnitude"].astype(float).round(KEY_DECIMALS)
+    df["sigma_px"] = df["sigma_px"].astype(float).round(KEY_DECIMALS)
+    df["success"] = df["outcome"].isin(style.SUCCESS_OUTCOMES)
+    return df
+
+
+def load_summary(folder):
+    """summary.csv, validated when present (figures aggregate episodes.csv themselves)."""
+    path = os.path.join(folder, "summary.csv")
+    if not os.path.isfile(path):
+        return None
+    df = _read_csv(path, "grid cell")
+    cols = SUMMARY_KEYS + [f"n_{o}" for o in style.OUTCOMES]
+    for m in style.METRIC_NAMES:
+        cols += [f"mean_{m}", f"std_{m}"]
+    _require_columns(df, cols, path)
+    return df
+
+
+_TRAJ_NAME = re.compile(r"^(?P<head>.+)_(?P<mag>[^_]+)_(?P<depth>[^_]+)_(?P<sigma>[^_]+)"
+                        r"_(?P<trial>[0-9]+)$")
+
+
+def parse_trajectory_name(path, controllers, tasks):
+    """<controller>_<task>_<magnitude>_<depth>_<sigma>_<trial>.csv; the controller and task are
+    told apart with the names that occur in episodes.csv (task names contain underscores)."""
+    stem = os.path.splitext(os.path.basename(path))[0]
+    m = _TRAJ_NAME.match(stem)
+    if not m:
+        raise ContractError(f"{path}: trajectory file name is not "
+                            "<controller>_<task>_<magnitude>_<depth>_<sigma>_<trial>.csv")
+    head = m.group("head")
+    controller = task = None
+    for c in sorted(controllers, key=len, reverse=True):
+        if head.startswith(c + "_") and head[len(c) + 1:] in tasks:
+            controller, task = c, head[len(c) + 1:]
+            break
+    if controller is None:
+        controller, _, task = head.partition("_")
+    try:
+        mag = round(float(m.group("mag")), KEY_DECIMALS)
+        sigma = round(float(m.group("sigma")), KEY_DECIMALS)
+    except ValueError:
+        raise ContractError(f"{path}: magnitude and sigma in the file name must be numbers")
+    return TrajectoryRef(path, controller, task, mag, m.group("depth"), sigma,
+                         int(m.group("trial")))
+
+
+def load_trajectory(ref):
+    df = _read_csv(ref.path, "iteration")
+    _require_columns(df, TRAJECTORY_COLUMNS, ref.path)
+    cols = TRAJECTORY_COLUMNS + [q for q in JOINT_COLUMNS if q in df.columns]
+    _require_numeric(df, cols, ref.path)
+    return df
+
+
+def load_results(folder):
+    if not os.path.isdir(folder):
+        raise ContractError(f"{folder}: no such folder")
+    manifest = load_manifest(folder)
+    episodes = load_episodes(folder)
+    summary = load_summary(folder)
+    trajs = []
+    tdir = os.path.join(folder, "trajectories")
+    if os.path.isdir(tdir):
+        controllers = set(episodes["controller"])
+        tasks = set(episodes["task"])
+        for fn in sorted(os.listdir(tdir)):
+            if fn.endswith(".csv"):
+                trajs.append(parse_trajectory_name(os.path.join(tdir, fn), controllers, tasks))
+    return Results(folder=folder, manifest=manifest, episodes=episodes, summary=summary,
+                   trajectories=trajs)
+
+
+def episode_row(results, ref):
+    """The episodes.csv row of a recorded trajectory, or None."""
+    e = results.episodes
+    sel = e[(e["controller"] == ref.controller) & (e["task"] == ref.task)
+            & np.isclose(e["magnitude"], ref.magnitude) & (e["depth"] == ref.depth)
+            & np.isclose(e["sigma_px"], ref.sigma_px) & (e["trial"] == ref.trial)]
+    return None if sel.empty else sel.iloc[0]

@@ -1,0 +1,434 @@
+"""Figure builders. Each returns a matplotlib Figure (the caller saves and closes it); the axes
+that are panels carry the label "panel:<name>" so tests can count them (colour bars and legends
+are not panels): see panel_axes().
+
+Kinds (paper, section 4): noise maps over magnitude x sigma, one panel per controller (Figs.
+6-18); lines per depth mode vs magnitude, one panel per controller (Figs. 19-40); success-rate
+companions of both; Fig.-1-style episode figures (image-plane feature trajectories, feature
+error and camera twist vs iteration).
+"""
+
+import math
+import textwrap
+
+import matplotlib
+from matplotlib.collections import PatchCollection
+from matplotlib.colors import LogNorm, Normalize
+from matplotlib.figure import Figure
+from matplotlib.lines import Line2D
+from matplotlib.patches import Patch, Rectangle
+import numpy as np
+
+from . import grids, style
+
+PANEL_W, PANEL_H = 3.3, 2.6   # inches per panel
+
+
+def panel_axes(fig):
+    return [a for a in fig.axes if str(a.get_label()).startswith("panel:")]
+
+
+def _grid_shape(n, max_cols=3):
+    cols = min(n, max_cols)
+    return int(math.ceil(n / cols)), cols
+
+
+def _panel_grid(n, extra_h=0.0, panel_w=PANEL_W, panel_h=PANEL_H, max_cols=3):
+    rows, cols = _grid_shape(n, max_cols)
+    fig = Figure(figsize=(panel_w * cols, panel_h * rows + extra_h), layout="constrained")
+    axes = fig.subplots(rows, cols, squeeze=False).ravel()
+    for a in axes[n:]:
+        a.remove()
+    return fig, list(axes[:n])
+
+
+def _edges(centres):
+    """Cell edges for pcolormesh from (possibly non-uniform) sorted cell centres."""
+    c = np.asarray(centres, float)
+    if len(c) == 1:
+        h = 0.5 if c[0] == 0 else abs(c[0]) * 0.05
+        return np.array([c[0] - h, c[0] + h])
+    mid = (c[:-1] + c[1:]) / 2
+    return np.concatenate([[c[0] - (mid[0] - c[0])], mid, [c[-1] + (c[-1] - mid[-1])]])
+
+
+def _norm(values):
+    """Linear colour scale, or logarithmic when positive values span more than two decades
+    (failed runs reach thousands of pixels while converged ones stay below one)."""
+    v = values[np.isfinite(values)]
+    if v.size == 0:
+        return Normalize(0, 1)
+    lo, hi = float(v.min()), float(v.max())
+    if lo > 0 and hi / lo > 1e2:
+        return LogNorm(lo, hi)
+    # A colour range narrower than 10 % of the values would paint trial-to-trial scatter as
+    # structure: widen it about its centre (never below zero for these non-negative metrics).
+    span = max(hi - lo, 0.1 * max(abs(hi), abs(lo)), 1e-9)
+    if span > hi - lo:
+        mid = (hi + lo) / 2
+        lo2 = mid - span / 2
+        if lo >= 0 > lo2:
+            lo2 = 0.0
+        return Normalize(lo2, lo2 + span)
+    return Normalize(lo, hi)
+
+
+def _suptitle(fig, text, **kw):
+    """Figure title wrapped to the figure's width (about 12.5 characters per inch at 10 pt)."""
+    width = max(int(fig.get_figwidth() * 12.5), 30)
+    fig.suptitle("\n".join(textwrap.wrap(text, width)), **kw)
+
+
+def _title(ax, controller):
+    ax.set_title(style.controller_name(controller), color=style.controller_color(controller),
+                 fontweight="bold")
+    ax.set_label(f"panel:{controller}")
+
+
+def _grid_values(results_cells, controller, task, value, depth, mags, sigmas):
+    c = grids.cell_table(results_cells, controller, task, depth=depth)
+    p = c.pivot_table(values=value, index="sigma_px", columns="magnitude", aggfunc="first",
+                      dropna=False)
+    p = p.reindex(index=sigmas, columns=mags)
+    return p.to_numpy(float)
+
+
+def _failure_overlay(ax, xe, ye, sr):
+    """Hatch every cell with success rate < 1: '////' when some episodes failed, 'xxxx' over a
+    white veil when all failed, so failures read as failures and not just as large values."""
+    partial, failed = [], []
+    for i in range(sr.shape[0]):
+        for j in range(sr.shape[1]):
+            r = sr[i, j]
+            if not np.isfinite(r) or r >= 1.0:
+                continue
+            rect = Rectangle((xe[j], ye[i]), xe[j + 1] - xe[j], ye[i + 1] - ye[i])
+            (failed if r <= 0.0 else partial).append(rect)
+    if partial:
+        # A light veil keeps the black hatch visible on dark colours.
+        ax.add_collection(PatchCollection(partial, facecolor=(1, 1, 1, 0.2), edgecolor="#000000",
+                                          hatch=style.PARTIAL_HATCH, linewidth=0))
+    if failed:
+        ax.add_collection(PatchCollection(failed, facecolor=(1, 1, 1, 0.45),
+                                          edgecolor="#000000", hatch=style.FAILED_HATCH,
+                                          linewidth=0.0))
+
+
+def _failure_legend_handles():
+    return [Patch(facecolor=(1, 1, 1, 0.2), edgecolor="#000000", hatch=style.PARTIAL_HATCH,
+                  label="some episodes failed"),
+            Patch(facecolor=(1, 1, 1, 0.45), edgecolor="#000000", hatch=style.FAILED_HATCH,
+                  label="all episodes failed"),
+            Patch(facecolor="#D9D9D9", edgecolor="#808080", label="no successful episode")]
+
+
+def noise_map(cells, task, metric, depth, mean="all", controllers=None):
+    """Metric over magnitude x sigma, one panel per controller (Figs. 6-18)."""
+    c = cells[(cells["task"] == task) & (cells["depth"] == depth)]
+    controllers = controllers or style.order_controllers(set(c["controller"]))
+    mags = sorted(set(c["magnitude"]))
+    sigmas = sorted(set(c["sigma_px"]))
+    xe, ye = _edges(mags), _edges(sigmas)
+    fig, axes = _panel_grid(len(controllers), extra_h=0.5)
+    value = f"mean_{mean}_{metric}"
+    any_fail = False
+    for ax, ctrl in zip(axes, controllers):
+        z = _grid_values(cells, ctrl, task, value, depth, mags, sigmas)
+        sr = _grid_values(cells, ctrl, task, "success_rate", depth, mags, sigmas)
+        any_fail |= bool(np.any(np.nan_to_num(sr, nan=1.0) < 1.0))
+        ax.set_facecolor("#D9D9D9")   # cells without a value (mean over successes, none)
+        mesh = ax.pcolormesh(xe, ye, np.ma.masked_invalid(z), cmap=style.METRIC_CMAP,
+                             norm=_norm(z), shading="flat", rasterized=True)
+        _failure_overlay(ax, xe, ye, sr)
+        cb = fig.colorbar(mesh, ax=ax, pad=0.02, fraction=0.06)
+        cb.set_label(style.METRIC_LABEL[metric])
+        cb.ax.tick_params(labelsize=7)
+        ax.set_xlim(xe[0], xe[-1])
+        ax.set_ylim(ye[0], ye[-1])
+        ax.set_xlabel(style.task_axis(task))
+        ax.set_ylabel(style.SIGMA_LABEL)
+        _title(ax, ctrl)
+    which = "mean over all episodes" if mean == "all" else "mean over successful episodes"
+    _suptitle(fig, f"{style.METRIC_TEXT[metric].capitalize()}: {style.task_title(task)} "
+                 f"\u00d7 noise, {style.depth_name(depth)} ({which})")
+    if any_fail:
+        fig.legend(handles=_failure_legend_handles(), loc="outside lower center",
+                   ncols=3, frameon=False)
+    return fig
+
+
+def success_map(cells, task, depth, controllers=None):
+    """Success rate over magnitude x sigma, one panel per controller."""
+    c = cells[(cells["task"] == task) & (cells["depth"] == depth)]
+    controllers = controllers or style.order_controllers(set(c["controller"]))
+    mags = sorted(set(c["magnitude"]))
+    sigmas = sorted(set(c["sigma_px"]))
+    xe, ye = _edges(mags), _edges(sigmas)
+    fig, axes = _panel_grid(len(controllers), extra_h=0.2)
+    mesh = None
+    for ax, ctrl in zip(axes, controllers):
+        sr = _grid_values(cells, ctrl, task, "success_rate", depth, mags, sigmas)
+        ax.set_facecolor("#D9D9D9")
+        mesh = ax.pcolormesh(xe, ye, np.ma.masked_invalid(sr), cmap=style.SUCCESS_CMAP,
+                             vmin=0.0, vmax=1.0, shading="flat", rasterized=True)
+        ax.set_xlim(xe[0], xe[-1])
+        ax.set_ylim(ye[0], ye[-1])
+        ax.set_xlabel(style.task_axis(task))
+        ax.set_ylabel(style.SIGMA_LABEL)
+        _title(ax, ctrl)
+    cb = fig.colorbar(mesh, ax=axes, pad=0.02, fraction=0.04)
+    cb.set_label(style.SUCCESS_LABEL + " (converged or steady)")
+    _suptitle(fig, f"Success rate: {style.task_title(task)} \u00d7 noise, "
+                 f"{style.depth_name(depth)}")
+    return fig
+
+
+def _log_if_wide(ax, values):
+    """Log axis when positive values span more than two decades; otherwise linear from zero
+    (the metrics are non-negative, and a zoomed axis would magnify scatter)."""
+    v = np.asarray(values, float)
+    v = v[np.isfinite(v)]
+    if v.size and v.min() > 0 and v.max() / v.min() > 1e2:
+        ax.set_yscale("log")
+    elif v.size and v.min() >= 0:
+        ax.set_ylim(bottom=0, top=max(v.max() * 1.05, 1e-9))
+
+
+def _line_markers(ax, x, y, sr, st):
+    """Markers by cell state: filled = all episodes succeeded, open = some failed, red cross =
+    all failed."""
+    x, y, sr = np.asarray(x, float), np.asarray(y, float), np.asarray(sr, float)
+    ok, part, fail = sr >= 1.0, (sr > 0.0) & (sr < 1.0), sr <= 0.0
+    ax.plot(x[ok], y[ok], linestyle="none", marker=st["marker"], color=st["color"],
+            markersize=4)
+    ax.plot(x[part], y[part], linestyle="none", marker=st["marker"], markerfacecolor="white",
+            markeredgecolor=st["color"], markersize=5, markeredgewidth=1.0)
+    ax.plot(x[fail], y[fail], linestyle="none", marker="X", markerfacecolor=style.FAILED_MARKER_COLOR,
+            markeredgecolor="white", markeredgewidth=0.5, markersize=7, zorder=5)
+    return bool(part.any()), bool(fail.any())
+
+
+def _line_legend(fig, depths, any_part, any_fail, single=False):
+    handles = []
+    if not single:
+        for d in depths:
+            st = style.depth_style(d)
+            handles.append(Line2D([], [], color=st["color"], linestyle=st["linestyle"],
+                                  marker=st["marker"], label=style.depth_name(d)))
+    if any_part:
+        handles.append(Line2D([], [], linestyle="none", marker="o", markerfacecolor="white",
+                              markeredgecolor="#404040", label="some episodes failed"))
+    if any_fail:
+        handles.append(Line2D([], [], linestyle="none", marker="X",
+                              markerfacecolor=style.FAILED_MARKER_COLOR, markeredgecolor="white",
+                              markersize=7, label="all episodes failed"))
+    if handles:
+        fig.legend(handles=handles, loc="outside lower center", ncols=min(len(handles), 5),
+                   frameon=False)
+
+
+def depth_lines(cells, task, metric, sigma, mean="all", controllers=None, xaxis="magnitude",
+                magnitude=None):
+    """Metric vs magnitude, one line per depth mode, one panel per controller (Figs. 19-40).
+    With xaxis="sigma": metric vs noise at one magnitude."""
+    c = cells[cells["task"] == task]
+    if xaxis == "magnitude":
+        c = c[np.isclose(c["sigma_px"], sigma)]
+    else:
+        c = c[np.isclose(c["magnitude"], magnitude)]
+    controllers = controllers or style.order_controllers(set(c["controller"]))
+    depths = style.order_depths(set(c["depth"]))
+    fig, axes = _panel_grid(len(controllers), extra_h=0.45)
+    value = f"mean_{mean}_{metric}" if metric != "success_rate" else "success_rate"
+    any_part = any_fail = False
+    xcol = "magnitude" if xaxis == "magnitude" else "sigma_px"
+    for ax, ctrl in zip(axes, controllers):
+        allv = []
+        for d in depths:
+            t = c[(c["controller"] == ctrl) & (c["depth"] == d)].sort_values(xcol)
+            if t.empty:
+                continue
+            st = style.depth_style(d)
+            ax.plot(t[xcol], t[value], color=st["color"], linestyle=st["linestyle"],
+                    linewidth=1.2)
+            p, f = _line_markers(ax, t[xcol], t[value], t["success_rate"], st)
+            any_part |= p
+            any_fail |= f
+            allv.extend(t[value].tolist())
+        if metric == "success_rate":
+            ax.set_ylim(-0.05, 1.05)
+        else:
+            _log_if_wide(ax, allv)
+        ax.grid(True)
+        ax.set_xlabel(style.task_axis(task) if xaxis == "magnitude" else style.SIGMA_LABEL)
+        ax.set_ylabel(style.METRIC_LABEL.get(metric, style.SUCCESS_LABEL))
+        _title(ax, ctrl)
+    what = (style.METRIC_TEXT[metric] if metric != "success_rate" else "success rate")
+    if xaxis == "magnitude":
+        cond = f"\u03c3 = {grids.fmt_num(sigma)} px"
+        vs = style.task_title(task)
+    else:
+        cond = f"magnitude {grids.fmt_num(magnitude)}"
+        vs = "pixel noise"
+    which = "" if metric == "success_rate" else (
+        ", mean over all episodes" if mean == "all" else ", mean over successful episodes")
+    _suptitle(fig, f"{what.capitalize()} vs. {vs} with differing depth estimation "
+                 f"({cond}{which})")
+    _line_legend(fig, depths, any_part, any_fail)
+    return fig
+
+
+def success_overview(cells, task, controllers=None):
+    """Success rate vs magnitude, one line per controller (controller colours), one panel per
+    depth mode; averaged over the noise levels of the run."""
+    c = cells[cells["task"] == task].copy()
+    controllers = controllers or style.order_controllers(set(c["controller"]))
+    depths = style.order_depths(set(c["depth"]))
+    fig, axes = _panel_grid(len(depths), extra_h=0.45)
+    c["succ"] = c["success_rate"] * c["n"]
+    for ax, d in zip(axes, depths):
+        for ctrl in controllers:
+            t = c[(c["controller"] == ctrl) & (c["depth"] == d)]
+            if t.empty:
+                continue
+            g = t.groupby("magnitude")[["succ", "n"]].sum()
+            ax.plot(g.index, g["succ"] / g["n"], color=style.controller_color(ctrl),
+                    marker="o", markersize=3, label=style.controller_name(ctrl))
+        ax.set_ylim(-0.05, 1.05)
+        ax.grid(True)
+        ax.set_xlabel(style.task_axis(task))
+        ax.set_ylabel(style.SUCCESS_LABEL)
+        ax.set_title(style.depth_name(d).capitalize())
+        ax.set_label(f"panel:{d}")
+    handles = [Line2D([], [], color=style.controller_color(k), marker="o", markersize=3,
+                      label=style.controller_name(k)) for k in controllers]
+    fig.legend(handles=handles, loc="outside lower center", ncols=min(len(handles), 6),
+               frameon=False)
+    nsig = len(set(c["sigma_px"]))
+    _suptitle(fig, f"Success rate per controller: {style.task_title(task)}"
+                 + (f" (all {nsig} noise levels pooled)" if nsig > 1 else ""))
+    return fig
+
+
+# --- Fig. 1: one recorded episode -------------------------------------------------------
+
+POINT_COLORS = ["#1b9e77", "#d95f02", "#7570b3", "#e7298a"]
+TWIST_COLORS = {"x": "#0072B2", "y": "#D55E00", "z": "#009E73"}
+
+
+def _image_plane(ax, traj):
+    for i in range(4):
+        u, v = traj[f"u{i}"].to_numpy(), traj[f"v{i}"].to_numpy()
+        ax.plot(u, v, color=POINT_COLORS[i], linewidth=1.0)
+        ax.plot(u[0], v[0], marker="o", markerfacecolor="white", markeredgecolor=POINT_COLORS[i],
+                linestyle="none", markersize=5)
+        ax.plot(traj[f"gu{i}"].iloc[-1], traj[f"gv{i}"].iloc[-1], marker="*",
+                color="#000000", linestyle="none", markersize=7)
+    # The initial and goal squares (point order 0-1-2-3 is the square's corner order).
+    for prefix, row, st in (("", 0, ":"), ("g", -1, "-")):
+        us = [traj[f"{prefix}u{i}"].iloc[row] for i in (0, 1, 2, 3, 0)]
+        vs = [traj[f"{prefix}v{i}"].iloc[row] for i in (0, 1, 2, 3, 0)]
+        ax.plot(us, vs, color="#808080", linestyle=st, linewidth=0.7)
+    ax.legend(handles=[Line2D([], [], marker="o", linestyle="none", markerfacecolor="white",
+                              markeredgecolor="#404040", label="start"),
+                       Line2D([], [], marker="*", linestyle="none", color="#000000",
+                              markersize=7, label="goal")],
+              loc="upper right", fontsize=7, frameon=True, framealpha=0.8, handletextpad=0.2,
+              borderpad=0.3)
+    ax.set_aspect("equal", adjustable="datalim")
+    ax.invert_yaxis()   # image convention: v grows downward
+    ax.set_xlabel("u (px)")
+    ax.set_ylabel("v (px)")
+    ax.grid(True)
+
+
+def _error(ax, traj, threshold=1.0):
+    e = traj["mean_error_px"].to_numpy(float)
+    ax.plot(traj["iteration"], e, color="#000000")
+    ax.axhline(threshold, color="#808080", linestyle="--", linewidth=0.8)
+    if np.all(e > 0) and e.max() / max(e.min(), 1e-12) > 1e3:
+        ax.set_yscale("log")
+    ax.set_xlabel("Iteration")
+    ax.set_ylabel("Mean feature error (px)")
+    ax.grid(True)
+
+
+def _twist(ax, traj, kind):
+    cols = ["vx", "vy", "vz"] if kind == "v" else ["wx", "wy", "wz"]
+    for c in cols:
+        ax.plot(traj["iteration"], traj[c], color=TWIST_COLORS[c[1]], label=c)
+    ax.axhline(0, color="#808080", linewidth=0.5)
+    ax.set_xlabel("Iteration")
+    ax.set_ylabel("Translational velocity (m/iter)" if kind == "v"
+                  else "Angular velocity (rad/iter)")
+    ax.legend(loc="best", ncols=3, frameon=False)
+    ax.grid(True)
+
+
+def _joints(ax, traj, qcols):
+    cmap = matplotlib.colormaps["tab10"]
+    for k, q in enumerate(qcols):
+        ax.plot(traj["iteration"], traj[q], color=cmap(k), label=q)
+    ax.set_xlabel("Iteration")
+    ax.set_ylabel("Joint angle (rad)")
+    ax.legend(loc="best", ncols=3, frameon=False, fontsize=7)
+    ax.grid(True)
+
+
+def _episode_caption(ref, row):
+    s = (f"{style.task_title(ref.task)} {style.magnitude_text(ref.task, ref.magnitude)}, "
+         f"{style.depth_name(ref.depth)}, \u03c3 = {grids.fmt_num(ref.sigma_px)} px, "
+         f"trial {ref.trial}")
+    return s
+
+
+def trajectory_figure(traj, ref, row=None):
+    """Fig. 1 for one recorded episode: image-plane trajectories (start o, goal *), mean error,
+    translational and angular twist vs iteration; joint angles too on the arm."""
+    qcols = [q for q in [f"q{i}" for i in range(1, 7)] if q in traj.columns]
+    n = 5 if qcols else 4
+    fig = Figure(figsize=(3.0 * n, 3.0), layout="constrained")
+    axes = fig.subplots(1, n)
+    labels = ["image", "error", "v", "w", "q"]
+    _image_plane(axes[0], traj)
+    _error(axes[1], traj)
+    _twist(axes[2], traj, "v")
+    _twist(axes[3], traj, "w")
+    if qcols:
+        _joints(axes[4], traj, qcols)
+    titles = ["Feature trajectories", "Feature error", "Camera translational velocity",
+              "Camera angular velocity", "Joint angles"]
+    for a, lab, t in zip(axes, labels, titles):
+        a.set_title(t)
+        a.set_label(f"panel:{lab}")
+    outcome = ""
+    if row is not None:
+        outcome = (f" \u2014 {row['outcome']} after {int(row['iterations'])} iterations, "
+                   f"final error {float(row['final_error_px']):.3g} px")
+    name = style.controller_name(ref.controller)
+    _suptitle(fig, f"{name}: {_episode_caption(ref, row)}{outcome}",
+                 color=style.controller_color(ref.controller))
+    return fig
+
+
+def comparison_figure(items):
+    """Fig. 1 proper: the same episode under several controllers, one column per controller,
+    rows: image plane, feature error, translational, angular velocity. items: [(ref, traj,
+    row)] sorted in controller order."""
+    n = len(items)
+    fig = Figure(figsize=(3.2 * n, 10.0), layout="constrained")
+    axes = fig.subplots(4, n, squeeze=False)
+    for j, (ref, traj, row) in enumerate(items):
+        _image_plane(axes[0, j], traj)
+        _error(axes[1, j], traj)
+        _twist(axes[2, j], traj, "v")
+        _twist(axes[3, j], traj, "w")
+        head = style.controller_name(ref.controller)
+        if row is not None:
+            head += f"\n{row['outcome']}, {int(row['iterations'])} it."
+        axes[0, j].set_title(head, color=style.controller_color(ref.controller),
+                             fontweight="bold")
+        for i, lab in enumerate(["image", "error", "v", "w"]):
+            axes[i, j].set_label(f"panel:{ref.controller}:{lab}")
+    _suptitle(fig, f"Contrasting performance: {_episode_caption(items[0][0], None)}")
+    return fig

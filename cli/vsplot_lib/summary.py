@@ -1,0 +1,138 @@
+"""results/<name>/README.md: a one-page summary of a run, written with its figures.
+
+What was run (from manifest.json), success rate and mean metrics per controller, the outcome
+counts, and the figures inline (relative links into figures/).
+"""
+
+import os
+
+from . import grids, style
+
+
+def _spec_get(spec, *path, default=None):
+    cur = spec
+    for p in path:
+        if not isinstance(cur, dict) or p not in cur:
+            return default
+        cur = cur[p]
+    return cur
+
+
+def _axis_text(values, unit=""):
+    v = sorted(values)
+    if len(v) == 1:
+        return f"{grids.fmt_num(v[0])}{unit}"
+    if len(v) > 4:
+        steps = {round(b - a, 9) for a, b in zip(v, v[1:])}
+        if len(steps) == 1:
+            return (f"{grids.fmt_num(v[0])} to {grids.fmt_num(v[-1])}{unit} "
+                    f"in steps of {grids.fmt_num(steps.pop())} ({len(v)} values)")
+        return f"{grids.fmt_num(v[0])} to {grids.fmt_num(v[-1])}{unit} ({len(v)} values)"
+    return ", ".join(grids.fmt_num(x) for x in v) + unit
+
+
+def _fmt(x, digits=3):
+    if x != x:   # NaN
+        return "\u2014"
+    if abs(x) >= 1000:
+        return f"{x:.0f}"
+    return f"{x:.{digits}g}"
+
+
+def _unit(task):
+    return " m" if task == "optical_axis_translation" else " deg"
+
+
+def write_readme(results, figures, path, mean="all"):
+    """figures: list of (section title, [(file relative to the README, caption)])."""
+    m, e = results.manifest, results.episodes
+    spec = m.get("spec") if isinstance(m.get("spec"), dict) else {}
+    lines = [f"# {results.name}", ""]
+    desc = _spec_get(spec, "description")
+    if desc:
+        lines += [str(desc).strip(), ""]
+    paper = _spec_get(spec, "paper")
+    if paper:
+        lines += [f"Reproduces section {paper} of Gans, Hutchinson & Corke (IJRR 2003).", ""]
+
+    lines += ["## What was run", "", "| | |", "|---|---|"]
+    tasks = sorted(set(e["task"]))
+    for t in tasks:
+        mags = set(e[e["task"] == t]["magnitude"])
+        lines.append(f"| task | {style.task_title(t)}: {_axis_text(mags, _unit(t))} |")
+    ctrls = style.order_controllers(set(e["controller"]))
+    lines.append("| controllers | " + ", ".join(style.controller_name(c) for c in ctrls) + " |")
+    lines.append("| depth estimation | " + ", ".join(
+        style.depth_name(d) for d in style.order_depths(set(e["depth"]))) + " |")
+    lines.append(f"| pixel noise \u03c3 | {_axis_text(set(e['sigma_px']), ' px')} |")
+    trials = int(e["trial"].max()) + 1 if len(e) else 0
+    lines.append(f"| trials per cell | {trials} |")
+    plant = _spec_get(spec, "plant")
+    if isinstance(plant, dict):
+        plant = plant.get("kind", plant)
+    if plant:
+        lines.append(f"| plant | {plant} |")
+    seed = _spec_get(spec, "seed")
+    if seed is not None:
+        lines.append(f"| seed | {seed} |")
+    lines.append(f"| episodes | {m.get('episodes')} |")
+    wall = m.get("wall_s")
+    lines.append(f"| threads, wall time | {m.get('threads')}, "
+                 f"{_fmt(float(wall)) if isinstance(wall, (int, float)) else wall} s |")
+    lines.append(f"| vsbench version | {m.get('version')} |")
+    sha = str(m.get("spec_sha256", ""))
+    lines.append(f"| spec sha256 | `{sha[:16]}\u2026` (full value in manifest.json) |")
+    lines.append("")
+
+    gains = m.get("gains")
+    if isinstance(gains, dict) and gains:
+        lines += ["Gains (diagonal of the 6x6 gain matrix: Tx, Ty, Tz, \u03c9x, \u03c9y, \u03c9z):",
+                  "", "| controller | gains |", "|---|---|"]
+        for c in style.order_controllers(set(gains)):
+            g = gains[c]
+            gtxt = ", ".join(_fmt(float(x), 4) for x in g) if isinstance(g, list) else str(g)
+            lines.append(f"| {style.controller_name(c)} | {gtxt} |")
+        lines.append("")
+
+    lines += ["## Results per controller", "",
+              "Success = converged or steady (section 3.4). Means over all episodes, failures "
+              "included, as in the paper.", ""]
+    head = ["controller", "episodes", "success rate"] + [style.METRIC_LABEL[k]
+                                                         for k in style.METRIC_NAMES]
+    lines += ["| " + " | ".join(head) + " |", "|" + "---|" * len(head)]
+    for c in ctrls:
+        t = e[e["controller"] == c]
+        row = [style.controller_name(c), str(len(t)), f"{t['success'].mean():.1%}"]
+        row += [_fmt(float(t[k].mean())) for k in style.METRIC_NAMES]
+        lines.append("| " + " | ".join(row) + " |")
+    lines.append("")
+
+    present = [o for o in style.OUTCOMES if (e["outcome"] == o).any()]
+    lines += ["Outcome counts:", "",
+              "| controller | " + " | ".join(present) + " |", "|---|" + "---|" * len(present)]
+    for c in ctrls:
+        t = e[e["controller"] == c]
+        lines.append(f"| {style.controller_name(c)} | "
+                     + " | ".join(str(int((t["outcome"] == o).sum())) for o in present) + " |")
+    lines.append("")
+
+    if figures:
+        lines += ["## Figures", "",
+                  "Hatched cells (////) and open markers: some episodes of the cell failed; "
+                  "cross-hatched cells (xxxx) and red crosses: all failed. See "
+                  "docs/FIGURES.md.", ""]
+        for section, items in figures:
+            if not items:
+                continue
+            lines += [f"### {section}", ""]
+            for rel, caption in items:
+                if rel.endswith(".pdf"):
+                    lines += [f"[{caption}]({rel})", ""]
+                else:
+                    lines += [f"![{caption}]({rel})", "", f"*{caption}*", ""]
+    text = "\n".join(lines).rstrip() + "\n"
+    tmp = path + ".tmp"
+    with open(tmp, "w", encoding="utf-8") as f:
+        f.write(text)
+    os.replace(tmp, path)
+    return text
