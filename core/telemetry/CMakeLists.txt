@@ -1,0 +1,70 @@
+# vstelemetry: the LCM publisher, and the LCM types generated at build time (never committed).
+file(GLOB VS_LCMTYPES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/lcmtypes/*.lcm)
+set(VS_LCM_CPP_DIR ${CMAKE_CURRENT_BINARY_DIR}/lcmgen/cpp)
+set(VS_LCM_JAVA_DIR ${CMAKE_CURRENT_BINARY_DIR}/lcmgen/java)
+set(VS_LCM_HEADERS)
+set(VS_LCM_JAVA)
+foreach(lcm_file ${VS_LCMTYPES})
+  get_filename_component(type ${lcm_file} NAME_WE)
+  add_custom_command(
+    OUTPUT ${VS_LCM_CPP_DIR}/vsbench/${type}.hpp
+    COMMAND ${LCM_GEN} -x --cpp-hpath ${VS_LCM_CPP_DIR} ${lcm_file}
+    DEPENDS ${lcm_file}
+    COMMENT "lcm-gen C++ ${type}")
+  list(APPEND VS_LCM_HEADERS ${VS_LCM_CPP_DIR}/vsbench/${type}.hpp)
+  add_custom_command(
+    OUTPUT ${VS_LCM_JAVA_DIR}/vsbench/${type}.java
+    COMMAND ${LCM_GEN} -j --jpath ${VS_LCM_JAVA_DIR} ${lcm_file}
+    DEPENDS ${lcm_file}
+    COMMENT "lcm-gen Java ${type}")
+  list(APPEND VS_LCM_JAVA ${VS_LCM_JAVA_DIR}/vsbench/${type}.java)
+endforeach()
+add_custom_target(vs_lcmtypes_cpp DEPENDS ${VS_LCM_HEADERS})
+
+# Header-only target for the generated C++ types (vsspy and the tests decode with them).
+add_library(vs_lcmtypes INTERFACE)
+add_dependencies(vs_lcmtypes vs_lcmtypes_cpp)
+target_include_directories(vs_lcmtypes INTERFACE ${VS_LCM_CPP_DIR})
+target_link_libraries(vs_lcmtypes INTERFACE PkgConfig::LCM)
+
+add_library(vstelemetry STATIC lcm_telemetry.cpp)
+add_dependencies(vstelemetry vs_lcmtypes_cpp)
+target_link_libraries(vstelemetry PUBLIC vscore vs_lcmtypes PkgConfig::LCM Threads::Threads)
+
+# The Java jar lets the stock lcm-spy decode our messages (cli/vs-lcm-spy puts it on the
+# classpath). Built with `all` where javac exists.
+find_package(Java QUIET COMPONENTS Development)
+if(Java_JAVAC_EXECUTABLE AND EXISTS /usr/share/java/lcm.jar)
+  include(UseJava)
+  set(CMAKE_JAVA_COMPILE_FLAGS -nowarn)
+  add_jar(vsbench_lcmtypes_jar SOURCES ${VS_LCM_JAVA} INCLUDE_JARS /usr/share/java/lcm.jar
+          OUTPUT_NAME vsbench_lcmtypes)
+else()
+  message(STATUS "javac or /usr/share/java/lcm.jar not found: no Java types for lcm-spy")
+endif()
+
+# Telemetry tests link vstelemetry, so they are not part of vs_unit_tests (which links only
+# vscore): tests/telemetry/*.cpp -> vs_telemetry_tests.
+set(VS_TELEMETRY_TEST_DIR ${PROJECT_SOURCE_DIR}/tests/telemetry)
+file(GLOB VS_TELEMETRY_TEST_SOURCES CONFIGURE_DEPENDS ${VS_TELEMETRY_TEST_DIR}/*_test.cpp)
+if(VS_TELEMETRY_TEST_SOURCES AND TARGET GTest::gtest_main)
+  include(GoogleTest)
+  add_executable(vs_telemetry_tests ${VS_TELEMETRY_TEST_SOURCES})
+  target_link_libraries(vs_telemetry_tests PRIVATE vstelemetry GTest::gtest_main)
+  find_program(VS_LCM_LOGGER lcm-logger)
+  target_compile_definitions(vs_telemetry_tests PRIVATE
+    VS_LCM_LOGGER="${VS_LCM_LOGGER}"
+    VS_VSSPY="$<TARGET_FILE:vsspy>")
+  add_dependencies(vs_telemetry_tests vsspy)
+  # In-process tests (file:// and memq-free): run anywhere.
+  add_test(NAME telemetry.local COMMAND vs_telemetry_tests --gtest_filter=TelemetryLocal.*)
+  # Cross-process tests over UDP multicast, in their own network namespace with a loopback
+  # multicast route (needs root or unprivileged user namespaces; skipped otherwise).
+  add_test(NAME telemetry.multicast
+    COMMAND sh ${VS_TELEMETRY_TEST_DIR}/in_netns.sh route $<TARGET_FILE:vs_telemetry_tests>
+            --gtest_filter=TelemetryMulticast.*)
+  add_test(NAME telemetry.no_route
+    COMMAND sh ${VS_TELEMETRY_TEST_DIR}/in_netns.sh noroute $<TARGET_FILE:vs_telemetry_tests>
+            --gtest_filter=TelemetryNoRoute.*)
+  set_tests_properties(telemetry.multicast telemetry.no_route PROPERTIES SKIP_RETURN_CODE 77)
+endif()

@@ -1,0 +1,66 @@
+// Live telemetry of a sweep over LCM (docs/TELEMETRY.md). The sweep and the episode loop know
+// nothing of LCM: this is a SweepObserver that hands out EpisodeObservers for the episodes that
+// stream per-iteration state. Worker threads only copy fixed-size records into bounded queues
+// (dropped when full); one publisher thread encodes and sends them, so the network never blocks
+// or fails a sweep.
+//
+// Channels (each prefixed with channel_prefix):
+//   VS_SWEEP     vsbench.sweep_t     at the start and at the end of the sweep
+//   VS_EPISODE   vsbench.episode_t   after every episode (the episodes.csv row)
+//   VS_PROGRESS  vsbench.progress_t  at most ~10 Hz while episodes finish, and once at the end
+//   VS_STATE     vsbench.state_t     every iteration of the streamed episodes
+#pragma once
+
+#include <memory>
+#include <string>
+
+#include "spec/spec.h"
+#include "sweep/sweep_observer.h"
+
+namespace vs {
+
+struct TelemetryConfig {
+  bool enabled = true;
+  std::string url = "udpm://239.255.76.67:7667?ttl=0";  // ttl=0: nothing leaves the host
+  std::string channel_prefix;                            // channels are <prefix>VS_STATE, ...
+  // Which episodes stream VS_STATE: those the spec records, every Nth episode (id % every_n
+  // == 0), or none.
+  enum class StateMode { recorded, every_n, none } state = StateMode::recorded;
+  int every_n = 1000;
+  // Average cap on VS_STATE messages per second. Episodes are streamed whole or not at all:
+  // a selected episode starts streaming only while the budget is positive (it may then run it
+  // into debt by its own length), otherwise it is skipped and counted (progress_t). The burst
+  // is two seconds of budget. <= 0: no limit.
+  double max_state_rate_hz = 200.0;
+};
+
+// The spec's telemetry: section. `state` strings other than recorded | every_n | none (which
+// the spec validation refuses) map to `recorded`.
+inline TelemetryConfig telemetry_config(const spec::TelemetrySpec& s) {
+  TelemetryConfig c;
+  c.enabled = s.enabled;
+  c.url = s.url;
+  c.channel_prefix = s.channel_prefix;
+  c.state = s.state == "every_n" ? TelemetryConfig::StateMode::every_n
+            : s.state == "none"  ? TelemetryConfig::StateMode::none
+                                 : TelemetryConfig::StateMode::recorded;
+  c.every_n = s.every_n;
+  c.max_state_rate_hz = s.max_state_rate_hz;
+  return c;
+}
+
+// Channel names for a prefix.
+struct TelemetryChannels {
+  std::string state, episode, progress, sweep;
+  explicit TelemetryChannels(const std::string& prefix)
+      : state(prefix + "VS_STATE"), episode(prefix + "VS_EPISODE"),
+        progress(prefix + "VS_PROGRESS"), sweep(prefix + "VS_SWEEP") {}
+};
+
+// A working LCM publisher, or (telemetry disabled, or LCM cannot start) an observer that does
+// nothing. When LCM cannot start, *warning (if given) is set to one line saying why and how to
+// fix it (e.g. the multicast route); otherwise it is cleared. Never throws for network trouble.
+std::unique_ptr<SweepObserver> make_lcm_telemetry(const TelemetryConfig& config,
+                                                  std::string* warning);
+
+}  // namespace vs
