@@ -104,13 +104,13 @@ int run_one(const spec::Spec& s, const RunArgs& args) {
   FanOut fan;
   ProgressBar bar;
   if (args.progress) fan.add(&bar);
-  std::unique_ptr<SweepObserver> telemetry;
+  std::unique_ptr<SweepObserver> lcm;
 #ifdef VS_HAVE_TELEMETRY
   if (s.telemetry.enabled) {
     std::string warning;
-    telemetry = telemetry::make_lcm_telemetry(telemetry::config_from_spec(s.telemetry), &warning);
+    lcm = telemetry::make_lcm_telemetry(telemetry::config_from_spec(s.telemetry), &warning);
     if (!warning.empty()) std::cerr << "vsrun: warning: " << warning << '\n';
-    fan.add(telemetry.get());
+    fan.add(lcm.get());
   }
 #endif
 
@@ -121,7 +121,7 @@ int run_one(const spec::Spec& s, const RunArgs& args) {
   ro.name = s.name;
   ro.sha256 = sha;
   SweepOutput out = run_sweep(plan, ro);
-  telemetry.reset();  // flush
+  lcm.reset();  // flush
   if (out.interrupted) {
     std::cerr << "vsrun: interrupted after " << out.done << " of " << plan.episodes.size()
               << " episodes; nothing written\n";

@@ -1,0 +1,28 @@
+# Spec-driven regression tests: every tests/specs/*.yaml runs through the real vsrun binary.
+# A spec's `expect:` failing makes vsrun exit 3, which fails the test. When
+# <spec>.expected.csv exists, the run's summary.csv is compared with it within the tolerances
+# written in that file.
+add_executable(vs_compare_table compare_table.cpp)
+
+file(GLOB VS_TEST_SPECS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.yaml)
+set(VS_SPEC_OUT ${CMAKE_BINARY_DIR}/spec-test-results)
+foreach(spec ${VS_TEST_SPECS})
+  get_filename_component(stem ${spec} NAME_WE)
+  add_test(NAME spec_${stem}
+    COMMAND $<TARGET_FILE:vsrun> ${spec} --out ${VS_SPEC_OUT} --force --no-plots --quiet --threads 2)
+  set_tests_properties(spec_${stem} PROPERTIES FIXTURES_SETUP spec_${stem}_ran TIMEOUT 600)
+  if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${stem}.expected.csv)
+    add_test(NAME spec_${stem}_table
+      COMMAND vs_compare_table ${CMAKE_CURRENT_SOURCE_DIR}/${stem}.expected.csv
+              ${VS_SPEC_OUT}/${stem}/summary.csv)
+    set_tests_properties(spec_${stem}_table PROPERTIES FIXTURES_REQUIRED spec_${stem}_ran)
+  endif()
+endforeach()
+
+# CLI behaviour: exit codes and error messages of vsrun itself.
+file(GLOB VS_CLI_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/cli/*.sh)
+foreach(t ${VS_CLI_TESTS})
+  get_filename_component(stem ${t} NAME_WE)
+  add_test(NAME cli_${stem} COMMAND bash ${t} $<TARGET_FILE:vsrun> ${CMAKE_CURRENT_SOURCE_DIR}
+           ${CMAKE_BINARY_DIR}/cli-test-${stem})
+endforeach()

@@ -1,0 +1,88 @@
+#!/usr/bin/env bash
+# vsbench set-up and entry points. On a fresh Debian (bookworm) machine:
+#   ./vs run     install what is missing, build (Release), run specs/examples/quickstart.yaml
+#   ./vs test    install what is missing, build, run every test (ctest)
+#   ./vs setup   install and build only
+# Everything the project needs is installed from here; nothing by hand.
+set -euo pipefail
+cd "$(dirname "$0")"
+ROOT=$(pwd)
+BUILD=${VS_BUILD_DIR:-$ROOT/build}
+JOBS=${VS_JOBS:-$(nproc)}
+
+APT_PACKAGES=(
+  build-essential cmake pkg-config git ca-certificates
+  libglib2.0-dev libeigen3-dev libopencv-dev libceres-dev libyaml-cpp-dev nlohmann-json3-dev
+  libssl-dev liblcm-dev liblcm-bin liblcm-java libode-dev libgtest-dev libbenchmark-dev
+  libcli11-dev default-jdk-headless iproute2 python3 python3-venv python3-pip
+)
+
+log() { printf '\033[1m[vs]\033[0m %s\n' "$*" >&2; }
+
+as_root() {
+  if [ "$(id -u)" = 0 ]; then "$@"; elif command -v sudo >/dev/null; then sudo "$@"; else
+    log "need root to run: $*"; return 1; fi
+}
+
+install_packages() {
+  local missing=()
+  for p in "${APT_PACKAGES[@]}"; do
+    dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
+  done
+  if [ ${#missing[@]} -gt 0 ]; then
+    log "installing ${#missing[@]} Debian packages: ${missing[*]}"
+    as_root apt-get update -qq
+    DEBIAN_FRONTEND=noninteractive as_root apt-get install -y -qq --no-install-recommends "${missing[@]}" >/dev/null
+  fi
+}
+
+python_env() {
+  # vsplot (figures) runs in a project-local virtual environment.
+  if [ ! -x "$ROOT/.venv/bin/python" ]; then
+    log "creating .venv for vsplot"
+    /usr/bin/python3 -m venv "$ROOT/.venv"
+  fi
+  local stamp="$ROOT/.venv/.requirements.sha"
+  local want
+  want=$(cat "$ROOT"/cli/requirements-plot.txt 2>/dev/null | sha256sum | cut -d' ' -f1)
+  if [ ! -f "$stamp" ] || [ "$(cat "$stamp")" != "$want" ]; then
+    log "installing vsplot's Python packages"
+    "$ROOT/.venv/bin/pip" install -q --disable-pip-version-check -r "$ROOT/cli/requirements-plot.txt" pytest
+    echo "$want" > "$stamp"
+  fi
+}
+
+multicast_route() {
+  # LCM telemetry uses UDP multicast with ttl=0; loopback has no multicast route by default.
+  as_root ip route replace 224.0.0.0/4 dev lo 2>/dev/null || log "warning: could not add the multicast route on lo (telemetry will warn)"
+}
+
+build() {
+  log "configuring and building in $BUILD"
+  cmake -S "$ROOT" -B "$BUILD" -DCMAKE_BUILD_TYPE=Release >/dev/null
+  cmake --build "$BUILD" -j"$JOBS"
+}
+
+setup() {
+  install_packages
+  python_env
+  multicast_route
+  build
+}
+
+cmd=${1:-run}
+shift || true
+case "$cmd" in
+  setup) setup ;;
+  run)
+    setup
+    "$BUILD/cli/vsrun" specs/examples/quickstart.yaml --out "$ROOT/results" --force "$@"
+    log "results: $ROOT/results/quickstart/ (episodes.csv, summary.csv, manifest.json, figures/, README.md)"
+    ;;
+  test)
+    setup
+    cd "$BUILD"
+    ctest --output-on-failure -j"$JOBS" "$@"
+    ;;
+  *) echo "usage: ./vs [run|test|setup]" >&2; exit 2 ;;
+esac
