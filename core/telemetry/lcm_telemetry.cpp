@@ -29,7 +29,7 @@
 #include "vsbench/state_t.hpp"
 #include "vsbench/sweep_t.hpp"
 
-namespace vs {
+namespace vs::telemetry {
 namespace {
 
 using Clock = std::chrono::steady_clock;
@@ -103,7 +103,7 @@ class NoTelemetry final : public SweepObserver {};
 // that the final one can be marked `last` when the episode ends.
 class StreamObserver final : public EpisodeObserver {
  public:
-  explicit StreamObserver(telemetry::BoundedQueue<StateRecord>* queue) : queue_(queue) {}
+  explicit StreamObserver(BoundedQueue<StateRecord>* queue) : queue_(queue) {}
   void on_start(const Episode& ep) override {
     id_.set(ep);
     have_pending_ = false;
@@ -133,7 +133,7 @@ class StreamObserver final : public EpisodeObserver {
   }
 
  private:
-  telemetry::BoundedQueue<StateRecord>* queue_;
+  BoundedQueue<StateRecord>* queue_;
   EpisodeId id_;
   StateRecord pending_;
   bool have_pending_ = false;
@@ -163,7 +163,7 @@ class LcmTelemetry final : public SweepObserver {
   }
 
   EpisodeObserver* episode_observer(const Episode& ep) override {
-    if (!telemetry::selected_for_state(config_, ep)) return nullptr;
+    if (!selected_for_state(config_, ep)) return nullptr;
     if (!budget_.admit(seconds(Clock::now()))) {
       not_streamed_.fetch_add(1, std::memory_order_relaxed);
       return nullptr;
@@ -356,7 +356,7 @@ class LcmTelemetry final : public SweepObserver {
     }
     m.total = total;
     m.elapsed_s = elapsed;
-    m.eta_s = telemetry::eta_s(m.done, total, elapsed);
+    m.eta_s = eta_s(m.done, total, elapsed);
     m.episodes_per_s = elapsed > 0 ? static_cast<double>(m.done) / elapsed : 0.0;
     m.num_outcomes = kNumOutcomes;
     m.outcomes = outcome_names_;
@@ -391,9 +391,9 @@ class LcmTelemetry final : public SweepObserver {
   std::int64_t sweep_id_ = 0;
   std::vector<std::string> outcome_names_;
 
-  telemetry::BoundedQueue<StateRecord> states_;
-  telemetry::BoundedQueue<EpisodeRecord> episodes_;
-  telemetry::StateBudget budget_;
+  BoundedQueue<StateRecord> states_;
+  BoundedQueue<EpisodeRecord> episodes_;
+  StateBudget budget_;
   std::atomic<std::int64_t> not_streamed_{0};
 
   std::mutex observers_mu_;
@@ -444,8 +444,8 @@ bool multicast_route_ok(const std::string& url, std::string* why) {
   close(fd);
   if (rc == 0) return true;
   *why = "no route to the multicast group " + host + " (" + std::strerror(err) +
-         "); as root, `ip route replace 224.0.0.0/4 dev lo` fixes it (or run in a network "
-         "namespace with that route, or set telemetry.url / --lcm-url to a file:// log)";
+         "); as root, `ip route replace 224.0.0.0/4 dev lo` fixes it (or log to a file: "
+         "--set telemetry.url=file:///tmp/sweep.lcmlog?mode=w)";
   return false;
 }
 
@@ -499,4 +499,4 @@ std::unique_ptr<SweepObserver> make_lcm_telemetry(const TelemetryConfig& config,
   return std::make_unique<LcmTelemetry>(config, std::move(lcm));
 }
 
-}  // namespace vs
+}  // namespace vs::telemetry

@@ -17,7 +17,7 @@
 #include "spec/spec.h"
 #include "sweep/sweep_observer.h"
 
-namespace vs {
+namespace vs::telemetry {
 
 struct TelemetryConfig {
   bool enabled = true;
@@ -36,7 +36,7 @@ struct TelemetryConfig {
 
 // The spec's telemetry: section. `state` strings other than recorded | every_n | none (which
 // the spec validation refuses) map to `recorded`.
-inline TelemetryConfig telemetry_config(const spec::TelemetrySpec& s) {
+inline TelemetryConfig config_from_spec(const spec::TelemetrySpec& s) {
   TelemetryConfig c;
   c.enabled = s.enabled;
   c.url = s.url;
@@ -63,4 +63,9 @@ struct TelemetryChannels {
 std::unique_ptr<SweepObserver> make_lcm_telemetry(const TelemetryConfig& config,
                                                   std::string* warning);
 
+}  // namespace vs::telemetry
+
+namespace vs {
+using telemetry::TelemetryConfig;
+using telemetry::make_lcm_telemetry;
 }  // namespace vs
