@@ -39,6 +39,12 @@ int main(int argc, char** argv) {
   app.add_flag("--quiet,-q", args.quiet, "no progress bar");
   app.add_flag("--no-plots", args.no_plots, "do not draw figures with vsplot");
   app.add_option("--set", args.overrides, "override a spec field: key.path=value (repeatable)");
+  app.add_flag("--no-telemetry", args.no_telemetry, "do not publish LCM telemetry");
+  app.add_flag("--resume", args.resume,
+               "finish an interrupted run of the same spec (episodes already journaled are kept)");
+  std::string shard_text;
+  app.add_option("--shard", shard_text,
+                 "run slice K of N of the grid (K/N, or 'slurm' for the job array's task)");
 
   auto* validate = app.add_subcommand("validate", "check specs without running them");
   std::vector<std::string> validate_specs;
@@ -52,6 +58,13 @@ int main(int argc, char** argv) {
     return rc == 0 ? 0 : 2;
   }
 
+  if (!shard_text.empty()) {
+    std::string err;
+    if (!vs::parse_shard(shard_text, &args.shard, &err)) {
+      std::cerr << "vsrun: " << err << '\n';
+      return 2;
+    }
+  }
   if (validate->parsed()) return vs::cli::validate_specs(validate_specs, args);
   if (specs.empty()) {
     std::cerr << "vsrun: no spec given (try vsrun --help)\n";

@@ -10,6 +10,7 @@
 #include <sstream>
 
 #include "progress.h"
+#include "results/journal.h"
 #include "results/results_dir.h"
 #include "results/tables.h"
 #include "spec/spec_yaml.h"
@@ -24,6 +25,18 @@ namespace fs = std::filesystem;
 namespace vs::cli {
 
 namespace {
+
+// Journals every finished episode (for --resume).
+class JournalObserver final : public SweepObserver {
+ public:
+  explicit JournalObserver(Journal* j) : j_(j) {}
+  void on_episode_done(const Episode& ep, const EpisodeResult& r, std::int64_t) override {
+    if (!ep.record) j_->append(ep.id, r);
+  }
+
+ private:
+  Journal* j_;
+};
 
 bool parse_all(const std::vector<std::string>& paths, const RunArgs& args,
                std::vector<spec::Spec>* out) {
@@ -90,11 +103,47 @@ int run_one(const spec::Spec& s, const RunArgs& args) {
   SweepPlan plan = make_plan(s);
   const std::string resolved = spec::to_yaml_string(s);
   const std::string sha = sha256_hex(resolved);
+  const Shard& shard = args.shard;
+  const std::int64_t n_all = static_cast<std::int64_t>(plan.episodes.size());
+  auto owned = [&](std::int64_t i) { return shard.owns(i); };
+  std::int64_t n_owned = 0;
+  for (std::int64_t i = 0; i < n_all; ++i) n_owned += owned(i);
 
-  ResultsDir dir(args.out_root, s.name, args.force);
+  // Sharded runs land in results/<name>/shards/K-of-N/; `vsrun merge` assembles them.
+  const std::string root =
+      shard.whole() ? args.out_root : (fs::path(args.out_root) / s.name / "shards").string();
+  const std::string folder = shard.whole() ? s.name : shard.folder();
+  const std::string journal_path =
+      (fs::path(args.out_root) / ("." + s.name + (shard.whole() ? "" : "." + shard.folder()) +
+                                  ".journal")).string();
+
+  // Resume: episodes already in the journal are not run again. Recorded episodes are always
+  // rerun (their trajectories are not journaled; they are deterministic).
+  std::map<std::int64_t, EpisodeResult> journaled;
+  std::string err;
+  std::unique_ptr<Journal> journal;
+  if (args.resume && fs::exists(journal_path)) {
+    if (!Journal::load(journal_path, sha, n_all, &journaled, &err)) {
+      std::cerr << "vsrun: " << err << '\n';
+      return 2;
+    }
+    for (auto it = journaled.begin(); it != journaled.end();)
+      it = (!owned(it->first) || plan.episodes[it->first].record) ? journaled.erase(it) : std::next(it);
+    journal = Journal::append_to(journal_path, &err);
+    if (!args.quiet)
+      std::cerr << "vsrun: resuming " << s.name << ": " << journaled.size() << " of " << n_owned
+                << " episodes already done\n";
+  }
+
+  ResultsDir dir(root, folder, args.force || args.resume);
   if (!dir.ok()) {
     std::cerr << "vsrun: " << dir.error() << '\n';
     return 2;
+  }
+  if (!journal) journal = Journal::create(journal_path, sha, n_all, &err);
+  if (!journal) {
+    std::cerr << "vsrun: " << err << '\n';
+    return 1;
   }
 
   const auto t0 = std::chrono::steady_clock::now();
@@ -104,9 +153,11 @@ int run_one(const spec::Spec& s, const RunArgs& args) {
   FanOut fan;
   ProgressBar bar;
   if (args.progress) fan.add(&bar);
+  JournalObserver journal_obs(journal.get());
+  fan.add(&journal_obs);
   std::unique_ptr<SweepObserver> lcm;
 #ifdef VS_HAVE_TELEMETRY
-  if (s.telemetry.enabled) {
+  if (s.telemetry.enabled && !args.no_telemetry) {
     std::string warning;
     lcm = telemetry::make_lcm_telemetry(telemetry::config_from_spec(s.telemetry), &warning);
     if (!warning.empty()) std::cerr << "vsrun: warning: " << warning << '\n';
@@ -120,51 +171,66 @@ int run_one(const spec::Spec& s, const RunArgs& args) {
   ro.observer = &fan;
   ro.name = s.name;
   ro.sha256 = sha;
+  ro.select = [&](std::int64_t i) { return owned(i) && !journaled.count(i); };
   SweepOutput out = run_sweep(plan, ro);
-  lcm.reset();  // flush
+  lcm.reset();  // flush telemetry
+  journal->sync();
   if (out.interrupted) {
-    std::cerr << "vsrun: interrupted after " << out.done << " of " << plan.episodes.size()
-              << " episodes; nothing written\n";
+    std::cerr << "vsrun: interrupted after " << out.done + static_cast<std::int64_t>(journaled.size())
+              << " of " << n_owned << " episodes; no results written. Finish with: vsrun "
+              << "--resume (same spec and options)\n";
     return 130;
   }
+  for (const auto& [id, r] : journaled) out.results[id] = r;
 
-  std::ostringstream eps, sum;
-  write_episodes_csv(eps, plan.episodes, out.results, nullptr);
-  write_summary_csv(sum, plan.episodes, out.results, nullptr);
-  bool ok = dir.write("episodes.csv", eps.str()) && dir.write("summary.csv", sum.str());
+  std::ostringstream eps;
+  write_episodes_csv(eps, plan.episodes, out.results, owned);
+  bool ok = dir.write("episodes.csv", eps.str());
+  if (shard.whole()) {
+    std::ostringstream sum;
+    write_summary_csv(sum, plan.episodes, out.results, nullptr);
+    ok = ok && dir.write("summary.csv", sum.str());
+  }
   for (const auto& [id, traj] : out.trajectories) {
     std::ostringstream t;
     write_trajectory_csv(t, traj);
     ok = ok && dir.write("trajectories/" + trajectory_filename(plan.episodes[id]), t.str());
   }
 
+  const int threads = std::min<int>(args.threads, std::max<std::int64_t>(1, n_owned));
   nlohmann::json m;
   m["name"] = s.name;
   m["version"] = VS_VERSION;
   m["spec"] = spec::to_json(s);
   m["spec_sha256"] = sha;
   m["gains"] = gains;
-  m["threads"] = std::min<int>(args.threads, std::max<std::size_t>(1, plan.episodes.size()));
-  m["episodes"] = plan.episodes.size();
+  m["threads"] = threads;
+  m["episodes"] = n_owned;
   m["iterations"] = out.iterations;
+  m["resumed_episodes"] = journaled.size();
   m["wall_s"] = out.wall_s;
+  if (!shard.whole()) m["shard"] = {{"index", shard.index}, {"count", shard.count}, {"grid_episodes", n_all}};
   m["timings"] = {{"gain_tuning_s", tuning_s},
                   {"sweep_s", out.wall_s},
                   {"episodes_per_s", out.wall_s > 0 ? out.done / out.wall_s : 0.0},
                   {"us_per_iteration_per_thread",
-                   out.iterations > 0 ? 1e6 * out.wall_s * m["threads"].get<int>() / out.iterations : 0.0}};
+                   out.iterations > 0 ? 1e6 * out.wall_s * threads / out.iterations : 0.0}};
   ok = ok && dir.write("manifest.json", m.dump(2) + "\n");
   ok = ok && dir.write("resolved_spec.yaml", resolved);
   if (!ok || !dir.commit()) {
     std::cerr << "vsrun: " << dir.error() << '\n';
     return 1;
   }
+  journal.reset();
+  std::error_code ec;
+  fs::remove(journal_path, ec);
 
   int successes = 0;
-  for (const auto& r : out.results) successes += is_success(r.outcome);
-  std::cout << s.name << ": " << plan.episodes.size() << " episodes, " << successes
-            << " successful, in " << out.wall_s << " s -> " << dir.destination() << "\n";
-  draw_plots(dir.destination(), args);
+  for (std::int64_t i = 0; i < n_all; ++i) successes += owned(i) && is_success(out.results[i].outcome);
+  std::cout << s.name << (shard.whole() ? "" : " shard " + shard.folder()) << ": " << n_owned
+              << " episodes, " << successes << " successful, in " << out.wall_s << " s -> "
+              << dir.destination() << "\n";
+  if (shard.whole()) draw_plots(dir.destination(), args);
   return 0;
 }
 

@@ -5,6 +5,8 @@
 #include <string>
 #include <vector>
 
+#include "sweep/shard.h"
+
 namespace vs::cli {
 
 struct RunArgs {
@@ -14,6 +16,9 @@ struct RunArgs {
   bool quiet = false;
   bool progress = false;
   bool no_plots = false;
+  bool no_telemetry = false;
+  bool resume = false;
+  Shard shard;  // 1/1 = the whole grid
   std::vector<std::string> overrides;
   const std::atomic<bool>* stop = nullptr;
 };

@@ -1,7 +1,11 @@
 #include "results/results_dir.h"
 
 #include <openssl/evp.h>
+#include <signal.h>
 #include <unistd.h>
+
+#include <cerrno>
+#include <cstdlib>
 
 #include <filesystem>
 #include <fstream>
@@ -25,7 +29,18 @@ ResultsDir::ResultsDir(const std::string& root, const std::string& name, bool fo
     error_ = "cannot create " + root + ": " + ec.message();
     return;
   }
-  staging_ = (fs::path(root) / ("." + name + ".tmp-" + std::to_string(::getpid()))).string();
+  // Staging folders of runs that were killed (SIGKILL, power loss) are removed here.
+  const std::string prefix = "." + name + ".tmp-";
+  for (const auto& entry : fs::directory_iterator(root, ec)) {
+    const std::string f = entry.path().filename().string();
+    if (f.rfind(prefix, 0) != 0) continue;
+    const long pid = std::atol(f.c_str() + prefix.size());
+    if (pid > 0 && ::kill(static_cast<pid_t>(pid), 0) != 0 && errno == ESRCH) {
+      std::error_code ec2;
+      fs::remove_all(entry.path(), ec2);
+    }
+  }
+  staging_ = (fs::path(root) / (prefix + std::to_string(::getpid()))).string();
   fs::remove_all(staging_, ec);
   fs::create_directories(staging_, ec);
   if (ec) error_ = "cannot create " + staging_ + ": " + ec.message();

@@ -1,0 +1,133 @@
+#include "results/journal.h"
+
+#include <fcntl.h>
+#include <unistd.h>
+
+#include <chrono>
+#include <cstdio>
+#include <cstdlib>
+#include <cstring>
+#include <fstream>
+#include <sstream>
+
+namespace vs {
+
+namespace {
+double now_s() {
+  return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch()).count();
+}
+bool write_all(int fd, const std::string& s) {
+  const char* p = s.data();
+  std::size_t left = s.size();
+  while (left > 0) {
+    const ssize_t n = ::write(fd, p, left);
+    if (n <= 0) return false;
+    p += n;
+    left -= static_cast<std::size_t>(n);
+  }
+  return true;
+}
+}  // namespace
+
+std::unique_ptr<Journal> Journal::create(const std::string& path, const std::string& sha256,
+                                         std::int64_t episodes, std::string* error) {
+  const int fd = ::open(path.c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_APPEND | O_CLOEXEC, 0644);
+  if (fd < 0) {
+    *error = "cannot create the journal " + path + ": " + std::strerror(errno);
+    return nullptr;
+  }
+  std::unique_ptr<Journal> j(new Journal(fd));
+  if (!write_all(fd, "vsbench-journal 1 " + sha256 + " " + std::to_string(episodes) + "\n")) {
+    *error = "cannot write the journal " + path + ": " + std::strerror(errno);
+    return nullptr;
+  }
+  ::fdatasync(fd);
+  return j;
+}
+
+std::unique_ptr<Journal> Journal::append_to(const std::string& path, std::string* error) {
+  const int fd = ::open(path.c_str(), O_WRONLY | O_APPEND | O_CLOEXEC);
+  if (fd < 0) {
+    *error = "cannot open the journal " + path + ": " + std::strerror(errno);
+    return nullptr;
+  }
+  return std::unique_ptr<Journal>(new Journal(fd));
+}
+
+Journal::~Journal() {
+  if (fd_ >= 0) {
+    ::fdatasync(fd_);
+    ::close(fd_);
+  }
+}
+
+void Journal::append(std::int64_t id, const EpisodeResult& r) {
+  char buf[512];
+  const int n = std::snprintf(buf, sizeof buf, "%lld %d %d %a %a %a %a %a %a %lld\n",
+                              static_cast<long long>(id), static_cast<int>(r.outcome), r.iterations,
+                              r.final_error_px, r.final_true_error_px, r.max_feature_radius_px,
+                              r.max_camera_distance_m, r.max_camera_rotation_deg, 0.0,
+                              static_cast<long long>(r.wall_us));
+  std::lock_guard<std::mutex> lock(mu_);
+  write_all(fd_, std::string(buf, static_cast<std::size_t>(n)));
+  const double t = now_s();
+  if (t - last_sync_ > sync_interval_s) {
+    ::fdatasync(fd_);
+    last_sync_ = t;
+  }
+}
+
+void Journal::sync() {
+  std::lock_guard<std::mutex> lock(mu_);
+  ::fdatasync(fd_);
+}
+
+bool Journal::load(const std::string& path, const std::string& sha256, std::int64_t episodes,
+                   std::map<std::int64_t, EpisodeResult>* done, std::string* error) {
+  std::ifstream f(path);
+  if (!f) {
+    *error = "no journal at " + path;
+    return false;
+  }
+  std::string header;
+  std::getline(f, header);
+  std::istringstream hs(header);
+  std::string magic, sha;
+  int version = 0;
+  long long n = -1;
+  hs >> magic >> version >> sha >> n;
+  if (magic != "vsbench-journal" || version != 1) {
+    *error = path + " is not a vsbench journal";
+    return false;
+  }
+  if (sha != sha256 || n != episodes) {
+    *error = "the spec changed since the interrupted run (journal " + path + " is for spec sha256 " +
+             sha.substr(0, 12) + "..., this spec is " + sha256.substr(0, 12) +
+             "...): rerun without --resume (and with --force) to start over";
+    return false;
+  }
+  std::string line;
+  while (std::getline(f, line)) {
+    if (f.eof()) break;  // a last line without '\n' was torn by a crash: ignore it
+    long long id, wall;
+    int outcome, iterations;
+    double a, b, c, d, e, unused;
+    if (std::sscanf(line.c_str(), "%lld %d %d %la %la %la %la %la %la %lld", &id, &outcome,
+                    &iterations, &a, &b, &c, &d, &e, &unused, &wall) != 10)
+      continue;
+    if (id < 0 || id >= episodes || outcome < 0 || outcome >= kNumOutcomes) continue;
+    EpisodeResult r;
+    r.outcome = static_cast<Outcome>(outcome);
+    r.iterations = iterations;
+    r.final_error_px = a;
+    r.final_true_error_px = b;
+    r.max_feature_radius_px = c;
+    r.max_camera_distance_m = d;
+    r.max_camera_rotation_deg = e;
+    r.wall_us = wall;
+    (*done)[id] = r;
+  }
+  return true;
+}
+
+}  // namespace vs
