@@ -230,6 +230,7 @@ int run_one(const spec::Spec& s, const RunArgs& args) {
   std::cout << s.name << (shard.whole() ? "" : " shard " + shard.folder()) << ": " << n_owned
               << " episodes, " << successes << " successful, in " << out.wall_s << " s -> "
               << dir.destination() << "\n";
+  std::cout.flush();
   if (shard.whole()) draw_plots(dir.destination(), args);
   return 0;
 }
