@@ -5,7 +5,11 @@
 namespace vs {
 
 #define VS_CONTROLLERS(X) \
-  X("ibvs", make_ibvs)
+  X("ibvs", make_ibvs) \
+  X("hvs", make_hvs) \
+  X("2.5d", make_two_half_d) \
+  X("kd", make_kd) \
+  X("pcsh", make_pcsh)
 
 #define VS_DECLARE(name, fn) std::unique_ptr<Controller> fn(const ControllerOptions&);
 VS_CONTROLLERS(VS_DECLARE)

@@ -1,0 +1,86 @@
+// 2 1/2 D visual servoing (Malis, Chaumette & Boudet 1999), section 2.4, eqs. (8)-(11).
+//
+// Error (eq. 8), for the reference image point m = (x, y) (ControllerOptions::reference_point):
+//   e_v = (x - x*, y - y*, log rho),   e_w = theta u of R_goal_cur = R^T,
+// with R = R_cur_goal from the homography decomposition (homography/decompose.h) and
+//   rho = Z / Z* = det(H) (n^T m*) / (n_c^T m),  n_c = R n            (eq. 9)
+// (H the Euclidean homography: det H = d_cur / d*, Z* = d* / (n^T m*), Z = d_cur / (n_c^T m)).
+//
+// Interaction, standard sign convention (d/dt e = L [v; w]):
+//   d/dt e_v = (1/Z) A v + L_vw w,  A = [-1 0 x; 0 -1 y; 0 0 -1],
+//   L_vw = [xy  -(1+x^2)  y;  1+y^2  -xy  -x;  -y  x  0],
+//   d/dt e_w = L_w w with L_w e_w = e_w (Malis), hence the identity block of eq. (11).
+// Control (eqs. 10-11), the gain on each Cartesian DOF and the coupling term compensated with
+// the rotation actually commanded:
+//   w = -Gamma_w e_w
+//   v = -Gamma_v (Z^ A^-1 e_v) - Z^ A^-1 L_vw w,      Z^ = d^* rho / (n^T m*).
+// For equal gains this is exactly -Gamma J~^-1 e of eq. (10). Z^ is eq. (11)'s d^* rho, the
+// depth of the reference point (the extra 1/(n^T m*) is 1 for the paper's fronto-parallel goal
+// and makes Z^ exact for any goal normal). d^* = Observation::d_hat_m, the estimate of the goal
+// distance d*: with depth mode "goal" (d^ = d*) Z^ is the true depth -- the "embedded depth
+// estimation" of section 2.4; "initial" scales it by d_initial/d*, and "true" (d^ = the current
+// plane distance, DepthMode) by d_cur/d*. See docs/CONTROLLERS.md.
+#include <cmath>
+#include <memory>
+
+#include "control/controller.h"
+#include "control/homography_features.h"
+#include "geometry/pose.h"
+
+namespace vs {
+namespace {
+
+class TwoHalfD final : public Controller {
+ public:
+  TwoHalfD(const ControllerOptions& o, const HomographyTracker& tracker)
+      : gains_(o.gains), K_(o.intrinsics), tracker_(tracker), ref_(o.reference_point) {}
+
+  void reset(const Goal& goal) override {
+    xy_goal_ = normalize_points(K_, goal.px);
+    tracker_.reset(goal.normal_goal);
+  }
+
+  CommandStatus command(const Observation& obs, const Goal&, Twist* out) override {
+    const NormalizedPoints xy = normalize_points(K_, obs.px);
+    Eigen::Matrix3d H;
+    PlanarMotion mo;
+    if (!(obs.d_hat_m > 0) || tracker_.update(xy_goal_, xy, &H, &mo) != HomographyStatus::kOk)
+      return CommandStatus::kNumerical;
+
+    const Eigen::Vector3d m = xy.col(ref_).homogeneous(), ms = xy_goal_.col(ref_).homogeneous();
+    const double nms = mo.n.dot(ms), nm = (mo.R * mo.n).dot(m);
+    const double rho = H.determinant() * nms / nm;  // eq. (9)
+    if (!(rho > 0) || !(nms > 0) || !std::isfinite(rho)) return CommandStatus::kNumerical;
+
+    const double x = m.x(), y = m.y();
+    const Eigen::Vector3d e_v(x - ms.x(), y - ms.y(), std::log(rho));  // eq. (8)
+    const Eigen::Vector3d e_w = theta_u(mo.R.transpose());
+    const double Z = obs.d_hat_m * rho / nms;  // d^* rho of eq. (11)
+
+    Eigen::Matrix3d Ainv, Lvw;
+    Ainv << -1, 0, -x, 0, -1, -y, 0, 0, -1;
+    Lvw << x * y, -(1 + x * x), y, 1 + y * y, -x * y, -x, -y, x, 0;
+
+    out->w = -gains_.tail<3>().cwiseProduct(e_w);
+    out->v = -gains_.head<3>().cwiseProduct(Z * (Ainv * e_v)) - Z * (Ainv * (Lvw * out->w));
+    return out->finite() ? CommandStatus::kOk : CommandStatus::kNumerical;
+  }
+
+ private:
+  Gains gains_;
+  Intrinsics K_;
+  HomographyTracker tracker_;
+  int ref_;
+  NormalizedPoints xy_goal_;
+};
+
+}  // namespace
+
+std::unique_ptr<Controller> make_two_half_d(const ControllerOptions& o) {
+  HomographyTracker t;
+  if (!make_homography_tracker(o, &t) || o.reference_point < 0 || o.reference_point >= kNumPoints)
+    return nullptr;
+  return std::make_unique<TwoHalfD>(o, t);
+}
+
+}  // namespace vs

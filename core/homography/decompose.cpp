@@ -1,0 +1,119 @@
+#include "homography/decompose.h"
+
+#include <Eigen/Geometry>
+#include <Eigen/SVD>
+#include <algorithm>
+#include <cmath>
+
+namespace vs {
+
+namespace {
+// sigma_1^2 - sigma_3^2 below this: H is a rotation to round-off, t/d = 0, n unobservable.
+constexpr double kPureRotation = 1e-10;
+}  // namespace
+
+bool decompose_homography(const Eigen::Matrix3d& H_in, const Eigen::Vector3d& fallback_normal,
+                          HomographyDecomposition* out) {
+  out->count = 0;
+  out->pure_rotation = false;
+  if (!H_in.allFinite()) return false;
+  const Eigen::JacobiSVD<Eigen::Matrix3d> svd(H_in, Eigen::ComputeFullU | Eigen::ComputeFullV);
+  const Eigen::Vector3d sv = svd.singularValues();
+  if (!(sv(1) > 0)) return false;
+  const Eigen::Matrix3d H = H_in / sv(1);  // idempotent for a Euclidean homography
+  const double s1 = (sv(0) / sv(1)) * (sv(0) / sv(1)), s3 = (sv(2) / sv(1)) * (sv(2) / sv(1));
+
+  // Ma et al. work with H = R + T N^T (frame 1 = goal, X = R X* + T, N^T X* = d, T := T/d).
+  // In the paper's form (eq. 2), T = -R t, so t/d = -R^T T.
+  auto store = [&](int k, const Eigen::Matrix3d& R, const Eigen::Vector3d& T,
+                   const Eigen::Vector3d& N) {
+    PlanarMotion& m = out->solutions[k];
+    m.R = R;
+    m.t_over_d = -R.transpose() * T;
+    m.n = N;
+  };
+
+  if (s1 - s3 < kPureRotation) {
+    // H = R: project onto SO(3) (U V^T of its SVD; det is +1 for a Euclidean H near R).
+    Eigen::Matrix3d R = svd.matrixU() * svd.matrixV().transpose();
+    if (R.determinant() < 0) return false;
+    out->pure_rotation = true;
+    out->count = 1;
+    store(0, R, Eigen::Vector3d::Zero(), fallback_normal.normalized());
+    return true;
+  }
+
+  // H^T H = V diag(s1, 1, s3) V^T. The vectors u1, u2 in span(v1, v3) whose lengths H
+  // preserves, together with v2 (also preserved), give two orthonormal frames U_k that H maps
+  // to orthonormal frames W_k; R_k = W_k U_k^T and N_k is normal to the preserved plane.
+  const Eigen::Matrix3d& V = svd.matrixV();
+  const Eigen::Vector3d v1 = V.col(0), v2 = V.col(1), v3 = V.col(2);
+  const double a = std::sqrt(std::max(0.0, 1.0 - s3)), b = std::sqrt(std::max(0.0, s1 - 1.0));
+  const double c = std::sqrt(s1 - s3);
+  const Eigen::Vector3d u[2] = {(a * v1 + b * v3) / c, (a * v1 - b * v3) / c};
+  for (int k = 0; k < 2; ++k) {
+    Eigen::Matrix3d U, W;
+    U << v2, u[k], v2.cross(u[k]);
+    const Eigen::Vector3d Hv2 = H * v2, Hu = H * u[k];
+    W << Hv2, Hu, Hv2.cross(Hu);
+    const Eigen::Matrix3d R = W * U.transpose();
+    const Eigen::Vector3d N = v2.cross(u[k]).normalized();
+    const Eigen::Vector3d T = (H - R) * N;
+    store(2 * k, R, T, N);
+    store(2 * k + 1, R, -T, -N);
+  }
+  out->count = 4;
+  for (int k = 0; k < 4; ++k)
+    if (!out->solutions[k].R.allFinite() || !out->solutions[k].t_over_d.allFinite() ||
+        !out->solutions[k].n.allFinite())
+      return false;
+  return true;
+}
+
+int select_solution(const HomographyDecomposition& dec,
+                    const Eigen::Ref<const Eigen::Matrix2Xd>& goal,
+                    const Eigen::Ref<const Eigen::Matrix2Xd>& current,
+                    const Eigen::Vector3d& n_ref) {
+  int best_both = -1, best_goal = -1;
+  double score_both = -2, score_goal = -2;
+  for (int k = 0; k < dec.count; ++k) {
+    const PlanarMotion& m = dec.solutions[k];
+    bool in_goal = true, in_current = true;
+    const Eigen::Vector3d nc = m.R * m.n;
+    const double dcur_over_d = 1.0 - m.n.dot(m.t_over_d);
+    for (int i = 0; i < goal.cols(); ++i) {
+      in_goal = in_goal && m.n.dot(goal.col(i).homogeneous()) > 0;
+      in_current = in_current && dcur_over_d * nc.dot(current.col(i).homogeneous()) > 0;
+    }
+    if (!in_goal) continue;
+    const double score = m.n.dot(n_ref);
+    if (score > score_goal) {
+      score_goal = score;
+      best_goal = k;
+    }
+    if (in_current && score > score_both) {
+      score_both = score;
+      best_both = k;
+    }
+  }
+  return best_both >= 0 ? best_both : best_goal;
+}
+
+const char* first_normal_name(FirstNormal f) {
+  switch (f) {
+    case FirstNormal::kGoalAxis: return "goal_axis";
+    case FirstNormal::kGoalNormal: return "goal_normal";
+  }
+  return "?";
+}
+
+bool parse_first_normal(const std::string& s, FirstNormal* out) {
+  for (FirstNormal f : {FirstNormal::kGoalAxis, FirstNormal::kGoalNormal})
+    if (s == first_normal_name(f)) {
+      *out = f;
+      return true;
+    }
+  return false;
+}
+
+}  // namespace vs

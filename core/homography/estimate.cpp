@@ -1,0 +1,245 @@
+#include "homography/estimate.h"
+
+#include <ceres/tiny_solver.h>
+#include <ceres/tiny_solver_autodiff_function.h>
+
+#include <Eigen/Eigenvalues>
+#include <Eigen/SVD>
+#include <cmath>
+#include <limits>
+#include <opencv2/calib3d.hpp>
+#include <opencv2/core.hpp>
+
+namespace vs {
+
+const char* homography_method_name(HomographyMethod m) {
+  switch (m) {
+    case HomographyMethod::kLinear: return "linear";
+    case HomographyMethod::kRefined: return "refined";
+    case HomographyMethod::kOpenCV: return "opencv";
+  }
+  return "?";
+}
+
+bool parse_homography_method(const std::string& s, HomographyMethod* out) {
+  for (HomographyMethod m :
+       {HomographyMethod::kLinear, HomographyMethod::kRefined, HomographyMethod::kOpenCV})
+    if (s == homography_method_name(m)) {
+      *out = m;
+      return true;
+    }
+  return false;
+}
+
+namespace {
+
+// Thresholds for degeneracy, in Hartley-normalized coordinates (centroid 0, mean distance
+// sqrt(2), so a healthy triangle of the target has area ~1).
+constexpr double kMinTriangleArea = 1e-9;  // 3 of 4 points collinear (or 2 coincident)
+constexpr double kMinEigenGap = 1e-13;     // second-smallest / largest eigenvalue of A^T A
+constexpr double kMinSingularRatio = 1e-10;
+
+// Hartley normalization (Hartley & Zisserman, alg. 4.2): the similarity T that moves the
+// centroid to 0 and scales the mean distance to sqrt(2). False if all points coincide.
+bool hartley(const Eigen::Ref<const Eigen::Matrix2Xd>& p, Eigen::Matrix3d* T) {
+  const Eigen::Vector2d c = p.rowwise().mean();
+  const double mean_dist = (p.colwise() - c).colwise().norm().mean();
+  if (!(mean_dist > 1e-12)) return false;
+  const double s = std::sqrt(2.0) / mean_dist;
+  *T << s, 0, -s * c.x(), 0, s, -s * c.y(), 0, 0, 1;
+  return true;
+}
+
+// With exactly 4 points, any 3 collinear points (or 2 coincident) leave H undetermined.
+bool has_collinear_triple(const Eigen::Ref<const Eigen::Matrix2Xd>& p, const Eigen::Matrix3d& T) {
+  const int n = static_cast<int>(p.cols());
+  Eigen::Matrix<double, 2, 4> q;
+  for (int i = 0; i < n; ++i) q.col(i) = T.topLeftCorner<2, 2>() * p.col(i) + T.topRightCorner<2, 1>();
+  for (int a = 0; a < n; ++a)
+    for (int b = a + 1; b < n; ++b)
+      for (int c = b + 1; c < n; ++c) {
+        const Eigen::Vector2d u = q.col(b) - q.col(a), v = q.col(c) - q.col(a);
+        if (std::abs(u.x() * v.y() - u.y() * v.x()) * 0.5 < kMinTriangleArea) return true;
+      }
+  return false;
+}
+
+HomographyStatus dlt(const Eigen::Ref<const Eigen::Matrix2Xd>& goal,
+                     const Eigen::Ref<const Eigen::Matrix2Xd>& current, Eigen::Matrix3d* H) {
+  Eigen::Matrix3d Tg, Tc;
+  if (!hartley(goal, &Tg) || !hartley(current, &Tc)) return HomographyStatus::kDegenerate;
+  if (goal.cols() == 4 && (has_collinear_triple(goal, Tg) || has_collinear_triple(current, Tc)))
+    return HomographyStatus::kDegenerate;
+
+  // Each correspondence gives two rows of A h = 0 (from f x (H f*) = 0, h = H row-major);
+  // accumulate A^T A directly so nothing depends on N at run time.
+  Eigen::Matrix<double, 9, 9> AtA = Eigen::Matrix<double, 9, 9>::Zero();
+  Eigen::Matrix<double, 9, 1> r1, r2;
+  for (int i = 0; i < goal.cols(); ++i) {
+    const Eigen::Vector3d g = Tg * goal.col(i).homogeneous();
+    const Eigen::Vector3d c = Tc * current.col(i).homogeneous();
+    r1 << 0, 0, 0, -g, c.y() * g;
+    r2 << g, 0, 0, 0, -c.x() * g;
+    AtA.selfadjointView<Eigen::Lower>().rankUpdate(r1);
+    AtA.selfadjointView<Eigen::Lower>().rankUpdate(r2);
+  }
+  Eigen::SelfAdjointEigenSolver<Eigen::Matrix<double, 9, 9>> es;
+  es.compute(AtA.selfadjointView<Eigen::Lower>());
+  if (es.info() != Eigen::Success) return HomographyStatus::kDegenerate;
+  const auto& ev = es.eigenvalues();  // ascending
+  // A one-dimensional null space is what makes H unique; a second tiny eigenvalue means the
+  // configuration (near-collinear points) does not determine H.
+  if (!(ev(8) > 0) || !(ev(1) > kMinEigenGap * ev(8))) return HomographyStatus::kDegenerate;
+  const Eigen::Matrix<double, 9, 1> h = es.eigenvectors().col(0);
+  const Eigen::Matrix3d Hn = Eigen::Map<const Eigen::Matrix<double, 3, 3, Eigen::RowMajor>>(h.data());
+  // Undo the normalization: f ~ Tc^-1 Hn Tg f*.
+  *H = Tc.inverse() * Hn * Tg;
+  return H->allFinite() ? HomographyStatus::kOk : HomographyStatus::kDegenerate;
+}
+
+// Symmetric transfer residuals (forward f - pi(H f*), backward f* - pi(adj(H) f)), with 8 of
+// the 9 entries of H free: the entry of largest magnitude in the initial estimate is held
+// fixed, which removes the scale gauge without ever dividing by a near-zero entry.
+template <int kResiduals>
+struct SymmetricTransferCost {
+  const double* goal;     // column i at goal + gs * i
+  const double* current;
+  long gs, cs;            // outer strides
+  int n;
+  int fixed;
+  double fixed_value;
+
+  int NumResiduals() const { return 4 * n; }
+
+  template <typename T>
+  bool operator()(const T* p, T* r) const {
+    T m[9];
+    for (int i = 0, k = 0; i < 9; ++i) m[i] = (i == fixed) ? T(fixed_value) : p[k++];
+    // adj(H) = det(H) H^-1: the perspective division removes the factor.
+    const T a[9] = {m[4] * m[8] - m[5] * m[7], m[2] * m[7] - m[1] * m[8], m[1] * m[5] - m[2] * m[4],
+                    m[5] * m[6] - m[3] * m[8], m[0] * m[8] - m[2] * m[6], m[2] * m[3] - m[0] * m[5],
+                    m[3] * m[7] - m[4] * m[6], m[1] * m[6] - m[0] * m[7], m[0] * m[4] - m[1] * m[3]};
+    for (int i = 0; i < n; ++i) {
+      const T gx(goal[gs * i]), gy(goal[gs * i + 1]), cx(current[cs * i]), cy(current[cs * i + 1]);
+      const T fw = m[6] * gx + m[7] * gy + m[8];
+      r[4 * i + 0] = (m[0] * gx + m[1] * gy + m[2]) / fw - cx;
+      r[4 * i + 1] = (m[3] * gx + m[4] * gy + m[5]) / fw - cy;
+      const T bw = a[6] * cx + a[7] * cy + a[8];
+      r[4 * i + 2] = (a[0] * cx + a[1] * cy + a[2]) / bw - gx;
+      r[4 * i + 3] = (a[3] * cx + a[4] * cy + a[5]) / bw - gy;
+    }
+    return true;
+  }
+};
+
+template <int kResiduals>
+void refine(const Eigen::Ref<const Eigen::Matrix2Xd>& goal,
+            const Eigen::Ref<const Eigen::Matrix2Xd>& current, Eigen::Matrix3d* H) {
+  using Cost = SymmetricTransferCost<kResiduals>;
+  Eigen::Matrix<double, 9, 1> h = Eigen::Map<const Eigen::Matrix<double, 9, 1>>(
+      Eigen::Matrix<double, 3, 3, Eigen::RowMajor>(*H).data());
+  int fixed = 0;
+  h.cwiseAbs().maxCoeff(&fixed);
+  Cost cost{goal.data(), current.data(), static_cast<long>(goal.outerStride()),
+            static_cast<long>(current.outerStride()), static_cast<int>(goal.cols()), fixed,
+            h(fixed)};
+  Eigen::Matrix<double, 8, 1> x;
+  for (int i = 0, k = 0; i < 9; ++i)
+    if (i != fixed) x(k++) = h(i);
+
+  using AutoDiff = ceres::TinySolverAutoDiffFunction<Cost, kResiduals, 8>;
+  AutoDiff f(cost);
+  ceres::TinySolver<AutoDiff> solver;
+  solver.options.max_num_iterations = 20;
+  // Normalized coordinates are ~0.1 and a pixel is ~1e-3 of them: absolute tolerances small
+  // enough not to stop before the pixel-level optimum.
+  solver.options.gradient_tolerance = 1e-18;
+  solver.options.parameter_tolerance = 1e-12;
+  solver.options.function_tolerance = 1e-12;
+  solver.options.cost_threshold = 1e-30;
+  solver.Solve(f, &x);
+  if (!x.allFinite()) return;  // keep the DLT result
+  Eigen::Matrix<double, 9, 1> hr;
+  for (int i = 0, k = 0; i < 9; ++i) hr(i) = (i == fixed) ? h(fixed) : x(k++);
+  const Eigen::Matrix3d Hr = Eigen::Map<const Eigen::Matrix<double, 3, 3, Eigen::RowMajor>>(hr.data());
+  // Accept the refinement only if it did not make the error worse (LM never should).
+  if (symmetric_transfer_error(Hr, goal, current) <= symmetric_transfer_error(*H, goal, current))
+    *H = Hr;
+}
+
+HomographyStatus opencv(const Eigen::Ref<const Eigen::Matrix2Xd>& goal,
+                        const Eigen::Ref<const Eigen::Matrix2Xd>& current, Eigen::Matrix3d* H) {
+  const int n = static_cast<int>(goal.cols());
+  Eigen::Matrix3d Tg;
+  if (!hartley(goal, &Tg)) return HomographyStatus::kDegenerate;
+  Eigen::Matrix3d Tc;
+  if (!hartley(current, &Tc)) return HomographyStatus::kDegenerate;
+  if (n == 4 && (has_collinear_triple(goal, Tg) || has_collinear_triple(current, Tc)))
+    return HomographyStatus::kDegenerate;
+  try {
+    cv::Mat src(n, 1, CV_64FC2), dst(n, 1, CV_64FC2);
+    for (int i = 0; i < n; ++i) {
+      src.at<cv::Vec2d>(i) = cv::Vec2d(goal(0, i), goal(1, i));
+      dst.at<cv::Vec2d>(i) = cv::Vec2d(current(0, i), current(1, i));
+    }
+    const cv::Mat Hcv = cv::findHomography(src, dst, 0);
+    if (Hcv.empty() || Hcv.rows != 3 || Hcv.cols != 3) return HomographyStatus::kDegenerate;
+    for (int r = 0; r < 3; ++r)
+      for (int c = 0; c < 3; ++c) (*H)(r, c) = Hcv.at<double>(r, c);
+  } catch (const cv::Exception&) {
+    return HomographyStatus::kDegenerate;
+  }
+  return H->allFinite() ? HomographyStatus::kOk : HomographyStatus::kDegenerate;
+}
+
+}  // namespace
+
+bool normalize_euclidean(const Eigen::Ref<const Eigen::Matrix2Xd>& goal, Eigen::Matrix3d* H) {
+  if (!H->allFinite()) return false;
+  const Eigen::Vector3d sv = Eigen::JacobiSVD<Eigen::Matrix3d>(*H).singularValues();
+  if (!(sv(0) > 0) || !(sv(2) > kMinSingularRatio * sv(0))) return false;
+  // eq. (2): sigma_2(R (I - t n^T/d)) = 1, because (I - t n^T/d) leaves the vector
+  // orthogonal to t and n unchanged and R is orthogonal.
+  *H /= sv(1);
+  // rho_i = Z_i / Z*_i = (H f*_i)_z must be positive for points in front of both cameras.
+  double s = 0;
+  for (int i = 0; i < goal.cols(); ++i) s += H->row(2).dot(goal.col(i).homogeneous());
+  if (s < 0) *H = -*H;
+  return true;
+}
+
+double symmetric_transfer_error(const Eigen::Matrix3d& H,
+                                const Eigen::Ref<const Eigen::Matrix2Xd>& goal,
+                                const Eigen::Ref<const Eigen::Matrix2Xd>& current) {
+  const Eigen::Matrix3d A = H.inverse();
+  double sum = 0;
+  for (int i = 0; i < goal.cols(); ++i) {
+    const Eigen::Vector3d f = H * goal.col(i).homogeneous();
+    const Eigen::Vector3d b = A * current.col(i).homogeneous();
+    if (f.z() == 0 || b.z() == 0) return std::numeric_limits<double>::infinity();
+    sum += 0.5 * ((f.hnormalized() - current.col(i)).norm() + (b.hnormalized() - goal.col(i)).norm());
+  }
+  return sum / static_cast<double>(goal.cols());
+}
+
+HomographyStatus estimate_homography(const Eigen::Ref<const Eigen::Matrix2Xd>& goal,
+                                     const Eigen::Ref<const Eigen::Matrix2Xd>& current,
+                                     HomographyMethod method, Eigen::Matrix3d* H) {
+  if (goal.cols() < 4 || goal.cols() != current.cols() || !goal.allFinite() ||
+      !current.allFinite())
+    return HomographyStatus::kDegenerate;
+  HomographyStatus st = method == HomographyMethod::kOpenCV ? opencv(goal, current, H)
+                                                            : dlt(goal, current, H);
+  if (st != HomographyStatus::kOk) return st;
+  if (!normalize_euclidean(goal, H)) return HomographyStatus::kDegenerate;
+  if (method == HomographyMethod::kRefined) {
+    if (goal.cols() == 4)
+      refine<16>(goal, current, H);
+    else
+      refine<Eigen::Dynamic>(goal, current, H);
+    if (!normalize_euclidean(goal, H)) return HomographyStatus::kDegenerate;
+  }
+  return HomographyStatus::kOk;
+}
+
+}  // namespace vs

@@ -1,0 +1,58 @@
+// Estimation of the planar homography H of eq. (1), f = H f*, from point correspondences.
+//
+// Coordinates: normalized image coordinates (x, y) = (X/Z, Y/Z) of the controller's intrinsics,
+// one column per point. `goal` holds f* (goal image), `current` holds f (current image), and H
+// maps goal points to current points: [x y 1]^T ~ H [x* y* 1]^T.
+//
+// Scale: H is returned as the *Euclidean* homography of eq. (2), H = R (I - t n^T / d): scaled
+// so that its middle singular value is 1 (the middle singular value of R (I - t n^T/d) is 1 for
+// any R, t, n, d) and signed so that the depth ratios rho_i = Z_i / Z*_i = (H f*_i)_z are
+// positive (points in front of both cameras). decompose_homography() relies on both.
+//
+// Methods:
+//  - kLinear: normalized DLT (Hartley normalization of each point set, the null vector of the
+//    9x9 normal matrix A^T A from Eigen's self-adjoint eigensolver). With 4 points in general
+//    position the system has an exact solution, so the DLT already interpolates the (noisy)
+//    points: its transfer error is zero up to round-off.
+//  - kRefined: the DLT result refined by Levenberg-Marquardt (ceres::TinySolver, auto-diff) on
+//    the symmetric transfer error sum_i |pi(H f*_i) - f_i|^2 + |pi(H^-1 f_i) - f*_i|^2. With
+//    4 points the DLT is already its minimum (zero), so refinement changes nothing beyond
+//    round-off; it matters for N > 4 points, where the DLT minimizes an algebraic error.
+//  - kOpenCV: cv::findHomography(goal, current, 0) (plain least squares; OpenCV runs its own
+//    LM refinement only for N > 4).
+#pragma once
+
+#include <Eigen/Core>
+#include <string>
+
+namespace vs {
+
+enum class HomographyMethod { kLinear, kRefined, kOpenCV };
+
+const char* homography_method_name(HomographyMethod m);  // "linear", "refined", "opencv"
+bool parse_homography_method(const std::string& s, HomographyMethod* out);
+
+enum class HomographyStatus {
+  kOk,
+  kDegenerate,  // fewer than 4 points, NaN/inf, coincident or collinear points, singular H
+};
+
+// Estimates H (see above). On kDegenerate, *H is left unspecified. Never throws.
+// Accepts any N >= 4 points; the 4-point case (the paper's target) does not allocate for the
+// linear and refined methods.
+HomographyStatus estimate_homography(const Eigen::Ref<const Eigen::Matrix2Xd>& goal,
+                                     const Eigen::Ref<const Eigen::Matrix2Xd>& current,
+                                     HomographyMethod method, Eigen::Matrix3d* H);
+
+// Scales H to the Euclidean homography (middle singular value 1, sum of (H f*_i)_z > 0).
+// Returns false when H is singular (smallest/largest singular value < 1e-10) or not finite.
+bool normalize_euclidean(const Eigen::Ref<const Eigen::Matrix2Xd>& goal, Eigen::Matrix3d* H);
+
+// Symmetric transfer error, in the units of the coordinates (multiply by the focal length in
+// pixels for pixels): the mean over points of 0.5 (|pi(H f*_i) - f_i| + |pi(H^-1 f_i) - f*_i|),
+// pi the perspective division. +inf if a point maps to infinity.
+double symmetric_transfer_error(const Eigen::Matrix3d& H,
+                                const Eigen::Ref<const Eigen::Matrix2Xd>& goal,
+                                const Eigen::Ref<const Eigen::Matrix2Xd>& current);
+
+}  // namespace vs

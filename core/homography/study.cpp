@@ -1,0 +1,105 @@
+#include "homography/study.h"
+
+#include <chrono>
+#include <cmath>
+#include <limits>
+
+#include "camera/features.h"
+#include "camera/pixel_noise.h"
+
+namespace vs {
+
+namespace {
+
+std::uint64_t splitmix64(std::uint64_t x) {
+  x += 0x9e3779b97f4a7c15ULL;
+  x = (x ^ (x >> 30)) * 0xbf58476d1ce4e5b9ULL;
+  x = (x ^ (x >> 27)) * 0x94d049bb133111ebULL;
+  return x ^ (x >> 31);
+}
+
+double angle_deg(const Eigen::Vector3d& a, const Eigen::Vector3d& b) {
+  // atan2 form: accurate for small and large angles alike.
+  return std::atan2(a.cross(b).norm(), a.dot(b)) * 180.0 / M_PI;
+}
+
+}  // namespace
+
+std::vector<HomographyStudyRow> run_homography_study(const HomographyStudyConfig& cfg) {
+  std::vector<HomographyStudyRow> rows;
+  rows.reserve(cfg.poses.size() * cfg.sigmas_px.size() * static_cast<size_t>(cfg.trials) *
+               cfg.methods.size());
+  const Intrinsics& K = cfg.intrinsics;
+  const Points3 P_goal = cfg.target.points_goal();
+  const double nan = std::numeric_limits<double>::quiet_NaN();
+  const Eigen::Vector3d n_true = cfg.target.normal_goal();
+  const double d_true = cfg.target.distance_goal_m();
+  const Eigen::Vector3d n_first =
+      cfg.first_normal == FirstNormal::kGoalNormal ? n_true : Eigen::Vector3d::UnitZ();
+
+  Features goal_px;
+  for (int i = 0; i < kNumPoints; ++i) goal_px.col(i) = K.project(P_goal.col(i));
+  Eigen::Matrix<double, 2, kNumPoints> goal_xy;
+  for (int i = 0; i < kNumPoints; ++i) goal_xy.col(i) = K.normalize(goal_px.col(i));
+
+  for (size_t p = 0; p < cfg.poses.size(); ++p) {
+    const Pose& T = cfg.poses[p].T_goal_cam;
+    const Eigen::Matrix3d R_true = T.R.transpose();       // R_cur_goal (decompose.h)
+    const Eigen::Vector3d t_true = T.t / d_true;          // camera centre / d*
+    const Points3 P_cam = points_in_camera(P_goal, T);
+    Features true_px;
+    for (int i = 0; i < kNumPoints; ++i) true_px.col(i) = K.project(P_cam.col(i));
+    Eigen::Matrix<double, 2, kNumPoints> true_xy;
+    for (int i = 0; i < kNumPoints; ++i) true_xy.col(i) = K.normalize(true_px.col(i));
+
+    for (size_t s = 0; s < cfg.sigmas_px.size(); ++s) {
+      for (int trial = 0; trial < cfg.trials; ++trial) {
+        const std::uint64_t seed = splitmix64(
+            splitmix64(splitmix64(splitmix64(cfg.seed) ^ p) ^ s) ^ static_cast<std::uint64_t>(trial));
+        PixelNoise noise(cfg.sigmas_px[s], seed);
+        Features meas_px = true_px;
+        noise.apply(meas_px);
+        Eigen::Matrix<double, 2, kNumPoints> meas_xy;
+        for (int i = 0; i < kNumPoints; ++i) meas_xy.col(i) = K.normalize(meas_px.col(i));
+
+        for (HomographyMethod method : cfg.methods) {
+          HomographyStudyRow row;
+          row.method = method;
+          row.task = cfg.poses[p].task;
+          row.magnitude = cfg.poses[p].magnitude;
+          row.sigma_px = cfg.sigmas_px[s];
+          row.trial = trial;
+
+          const auto t0 = std::chrono::steady_clock::now();
+          Eigen::Matrix3d H;
+          HomographyDecomposition dec;
+          int k = -1;
+          const bool ok = estimate_homography(goal_xy, meas_xy, method, &H) == HomographyStatus::kOk &&
+                          decompose_homography(H, n_first, &dec) &&
+                          (k = select_solution(dec, goal_xy, meas_xy, n_first)) >= 0;
+          const auto t1 = std::chrono::steady_clock::now();
+          row.time_us = std::chrono::duration<double, std::micro>(t1 - t0).count();
+
+          if (!ok) {
+            row.failed = true;
+            row.rotation_error_deg = row.translation_direction_error_deg = row.translation_error =
+                row.normal_error_deg = row.transfer_error_px = row.true_transfer_error_px = nan;
+          } else {
+            const PlanarMotion& m = dec.solutions[k];
+            row.rotation_error_deg = rotation_angle(m.R * R_true.transpose()) * 180.0 / M_PI;
+            row.translation_direction_error_deg =
+                t_true.norm() > 0 ? angle_deg(m.t_over_d, t_true) : nan;
+            row.translation_error = (m.t_over_d - t_true).norm();
+            row.normal_error_deg = angle_deg(m.n, n_true);
+            row.transfer_error_px = K.focal_px * symmetric_transfer_error(H, goal_xy, meas_xy);
+            row.true_transfer_error_px = K.focal_px * symmetric_transfer_error(H, goal_xy, true_xy);
+          }
+          rows.push_back(std::move(row));
+        }
+      }
+    }
+  }
+  return rows;
+}
+
+}  // namespace vs
