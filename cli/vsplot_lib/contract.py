@@ -44,6 +44,7 @@ class TrajectoryRef:
     depth: str
     sigma_px: float
     trial: int
+    data: pd.DataFrame = None   # the trajectory, once read (load_results reads every one)
 
     @property
     def stem(self):
@@ -184,6 +185,8 @@ def parse_trajectory_name(path, controllers, tasks):
 
 
 def load_trajectory(ref):
+    if ref.data is not None:
+        return ref.data
     df = _read_csv(ref.path, "iteration")
     _require_columns(df, TRAJECTORY_COLUMNS, ref.path)
     cols = TRAJECTORY_COLUMNS + [q for q in JOINT_COLUMNS if q in df.columns]
@@ -204,7 +207,10 @@ def load_results(folder):
         tasks = set(episodes["task"])
         for fn in sorted(os.listdir(tdir)):
             if fn.endswith(".csv"):
-                trajs.append(parse_trajectory_name(os.path.join(tdir, fn), controllers, tasks))
+                ref = parse_trajectory_name(os.path.join(tdir, fn), controllers, tasks)
+                # Read now, so that a broken file is refused before any figure is written.
+                ref.data = load_trajectory(ref)
+                trajs.append(ref)
     return Results(folder=folder, manifest=manifest, episodes=episodes, summary=summary,
                    trajectories=trajs)
 

@@ -87,11 +87,15 @@ def write_readme(results, figures, path, mean="all"):
     gains = m.get("gains")
     if isinstance(gains, dict) and gains:
         lines += ["Gains (diagonal of the 6x6 gain matrix: Tx, Ty, Tz, \u03c9x, \u03c9y, \u03c9z):",
-                  "", "| controller | gains |", "|---|---|"]
+                  "", "| controller | gains | source |", "|---|---|---|"]
         for c in style.order_controllers(set(gains)):
-            g = gains[c]
-            gtxt = ", ".join(_fmt(float(x), 4) for x in g) if isinstance(g, list) else str(g)
-            lines.append(f"| {style.controller_name(c)} | {gtxt} |")
+            g, source = gains[c], ""
+            if isinstance(g, dict):   # {"source": "auto"|"explicit", "gains": [6 values], ...}
+                source = str(g.get("source", ""))
+                g = g.get("gains", g)
+            gtxt = (", ".join(_fmt(float(x), 4) for x in g) if isinstance(g, list)
+                    else str(g))
+            lines.append(f"| {style.controller_name(c)} | {gtxt} | {source} |")
         lines.append("")
 
     lines += ["## Results per controller", "",

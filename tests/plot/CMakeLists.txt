@@ -1,0 +1,17 @@
+# vsplot tests (pytest) run with the project's virtual environment; the C++ tests never need
+# Python. VS_PYTHON is the venv's python (defined by the top level; default below). The real
+# vsrun of this build is passed in, so the test that makes a results folder with it runs.
+if(NOT DEFINED VS_PYTHON)
+  set(VS_PYTHON ${PROJECT_SOURCE_DIR}/.venv/bin/python)
+endif()
+if(NOT EXISTS ${VS_PYTHON})
+  message(STATUS "vsplot tests not registered: ${VS_PYTHON} not found (create the venv: "
+                 "python3 -m venv .venv && .venv/bin/pip install -r cli/requirements-plot.txt pytest)")
+  return()
+endif()
+add_test(NAME vsplot_tests COMMAND ${VS_PYTHON} -m pytest -q -p no:cacheprovider ${CMAKE_CURRENT_SOURCE_DIR})
+set(_vsplot_env "MPLBACKEND=Agg")
+if(TARGET vsrun)
+  list(APPEND _vsplot_env "VSRUN=$<TARGET_FILE:vsrun>")
+endif()
+set_tests_properties(vsplot_tests PROPERTIES ENVIRONMENT "${_vsplot_env}" TIMEOUT 900 LABELS python)

@@ -1,0 +1,478 @@
+"""vsplot on synthetic results (deterministic failures) and on a real vsrun run.
+
+Figures are checked through matplotlib's objects (panel counts, hatched cells, failure
+markers), never by image comparison; files are checked to be valid, non-empty images.
+"""
+
+import os
+import shutil
+import struct
+
+import numpy as np
+import pandas as pd
+import pytest
+
+from conftest import run_vsplot
+import synthetic
+from vsplot_lib import contract, figures, grids, style
+from vsplot_lib.main import main
+
+PNG_SIG = b"\x89PNG\r\n\x1a\n"
+
+
+def png_size(path):
+    """(width, height) of a PNG from its IHDR chunk; asserts the file is a PNG."""
+    with open(path, "rb") as f:
+        head = f.read(33)
+    assert head[:8] == PNG_SIG, f"{path}: not a PNG"
+    assert head[12:16] == b"IHDR", f"{path}: no IHDR chunk"
+    return struct.unpack(">II", head[16:24])
+
+
+def assert_valid_png(path, min_bytes=5000):
+    assert os.path.isfile(path), path
+    assert os.path.getsize(path) >= min_bytes, f"{path}: only {os.path.getsize(path)} bytes"
+    w, h = png_size(path)
+    assert w >= 300 and h >= 200, (path, w, h)
+
+
+def close(fig):
+    fig.clf()
+
+
+# ---- the whole command on the synthetic folder ---------------------------------------------
+
+def expected_synthetic_files():
+    """What the grid of synthetic.write_results() calls for: noise maps per depth mode (both
+    sigma and magnitude vary), depth lines at the lowest and highest sigma (two depth modes),
+    success companions, the overview, one episode figure per recorded trajectory and one
+    side-by-side comparison (two controllers recorded the same episode)."""
+    names = ["success_overview"]
+    for d in ("true", "goal"):
+        names += [f"{m}_noise_{d}" for m in style.METRIC_NAMES] + [f"success_noise_{d}"]
+    for s in ("0", "0.8"):
+        names += [f"{m}_depth_sigma{s}" for m in style.METRIC_NAMES] + [f"success_depth_sigma{s}"]
+    names += ["episode_ibvs_optical_axis_rotation_60_true_0_0",
+              "episode_2.5d_optical_axis_rotation_60_true_0_0",
+              "fig1_optical_axis_rotation_60_true_0_0"]
+    return sorted(n + ".png" for n in names)
+
+
+@pytest.fixture(scope="module")
+def drawn_synthetic(synthetic_dir, tmp_path_factory):
+    """The synthetic folder after `vsplot FOLDER` (run once: drawing takes seconds)."""
+    dst = str(tmp_path_factory.mktemp("drawn") / "synthetic")
+    shutil.copytree(synthetic_dir, dst)
+    r = run_vsplot(dst, "--quiet")
+    assert r.returncode == 0, r.stderr
+    assert r.stdout == ""
+    return dst
+
+
+def test_synthetic_writes_expected_pngs_and_readme(drawn_synthetic):
+    figdir = os.path.join(drawn_synthetic, "figures")
+    assert sorted(os.listdir(figdir)) == expected_synthetic_files()
+    for fn in os.listdir(figdir):
+        assert_valid_png(os.path.join(figdir, fn))
+    readme = open(os.path.join(drawn_synthetic, "README.md"), encoding="utf-8").read()
+    links = [l.split("](", 1)[1].rstrip(")") for l in readme.splitlines() if l.startswith("![")]
+    # Every figure appears inline once, by a relative link that resolves.
+    assert sorted(os.path.basename(l) for l in links) == expected_synthetic_files()
+    for l in links:
+        assert not os.path.isabs(l)
+        assert os.path.isfile(os.path.join(drawn_synthetic, l))
+    # What was run, the per-controller table and the outcome counts.
+    assert "| controllers | IBVS, 2\u00bdD |" in readme
+    assert "| episodes | 420 |" in readme
+    assert "Outcome counts" in readme
+
+
+def test_readme_numbers_match_episodes(drawn_synthetic):
+    readme = open(os.path.join(drawn_synthetic, "README.md"), encoding="utf-8").read()
+    e = pd.read_csv(os.path.join(drawn_synthetic, "episodes.csv"))
+    ib = e[e["controller"] == "ibvs"]
+    # ibvs fails every episode at 180 and 210 deg (2 mags x 2 depths x 5 sigma x 3 trials = 60
+    # retreats) and trial 0 at 150 deg for sigma >= 0.4 (2 depths x 3 sigma = 6 timeouts).
+    assert (ib["outcome"] == "retreat").sum() == 60
+    assert (ib["outcome"] == "timeout").sum() == 6
+    rate = 1 - 66 / len(ib)
+    row = [l for l in readme.splitlines() if l.startswith("| IBVS | 210 |")]
+    assert row, readme
+    assert f"{rate:.1%}" in row[0]
+    counts = [l for l in readme.splitlines() if l.startswith("| IBVS |") and "| 60 |" in l]
+    assert counts, "outcome-count row with 60 retreats"
+
+
+@pytest.mark.parametrize("fmt", ["svg", "pdf"])
+def test_other_formats(tmp_path, fmt):
+    folder = synthetic.write_results(str(tmp_path / "small"), magnitudes=(30, 60),
+                                     sigmas=(0.0, 0.4), depths=("true",), trials=1,
+                                     record=((30, "true", 0.0, 0),))
+    out = str(tmp_path / "figs")
+    assert main([folder, "--quiet", "--format", fmt, "--out", out]) == 0
+    files = sorted(os.listdir(out))
+    stems = (["success_overview", "success_noise_true",
+              "episode_ibvs_optical_axis_rotation_30_true_0_0",
+              "episode_2.5d_optical_axis_rotation_30_true_0_0",
+              "fig1_optical_axis_rotation_30_true_0_0"]
+             + [f"{m}_noise_true" for m in style.METRIC_NAMES])
+    assert files == sorted(f"{s}.{fmt}" for s in stems)
+    readme = open(os.path.join(folder, "README.md"), encoding="utf-8").read()
+    # A README next to --out links the figures relative to itself.
+    assert f"(../figs/success_overview.{fmt})" in readme
+    magic = {"svg": b"<?xml", "pdf": b"%PDF-"}[fmt]
+    for fn in files:
+        with open(os.path.join(out, fn), "rb") as f:
+            assert f.read(5) == magic, fn
+
+
+# ---- figure objects -----------------------------------------------------------------------
+
+@pytest.fixture(scope="module")
+def syn(synthetic_dir):
+    res = contract.load_results(synthetic_dir)
+    return res, grids.aggregate(res.episodes)
+
+
+def hatched(ax, hatch):
+    return [c for c in ax.collections if c.get_hatch() == hatch]
+
+
+def centre(path, axis):
+    """Centre of a rectangle path along an axis (its vertices repeat the first corner)."""
+    v = path.vertices[:, axis]
+    return round(float(v.min() + v.max()) / 2, 6)
+
+
+def test_noise_map_panels_and_failure_hatching(syn):
+    _, cells = syn
+    fig = figures.noise_map(cells, "optical_axis_rotation", "final_error_px", "true")
+    panels = figures.panel_axes(fig)
+    assert [a.get_label() for a in panels] == ["panel:ibvs", "panel:2.5d"]
+    assert [a.get_title() for a in panels] == ["IBVS", "2\u00bdD"]
+    ib, d25 = panels
+    # All failed: magnitudes 180 and 210 at every one of 5 sigma -> 10 cells.
+    (failed,) = hatched(ib, style.FAILED_HATCH)
+    assert len(failed.get_paths()) == 10
+    # Some failed: magnitude 150 at sigma 0.4, 0.6, 0.8 (trial 0 of 3 times out).
+    (partial,) = hatched(ib, style.PARTIAL_HATCH)
+    assert len(partial.get_paths()) == 3
+    xs = sorted({centre(p, 0) for p in partial.get_paths()})
+    assert xs == [150.0]
+    ys = sorted(centre(p, 1) for p in partial.get_paths())
+    assert ys == [0.4, 0.6, 0.8]
+    assert not hatched(d25, style.FAILED_HATCH) and not hatched(d25, style.PARTIAL_HATCH)
+    assert ib.get_xlabel() == "Rotation about the optical axis (deg)"
+    assert ib.get_ylabel() == "Pixel noise \u03c3 (px)"
+    close(fig)
+
+
+def test_noise_map_cell_values_are_means_over_episodes(syn):
+    res, cells = syn
+    fig = figures.noise_map(cells, "optical_axis_rotation", "iterations", "goal")
+    ib = figures.panel_axes(fig)[0]
+    mesh = ib.collections[0]
+    z = np.asarray(mesh.get_array()).reshape(5, 7)   # sigma rows x magnitude columns
+    e = res.episodes
+    sel = e[(e.controller == "ibvs") & (e.depth == "goal") & np.isclose(e.sigma_px, 0.6)
+            & np.isclose(e.magnitude, 150)]
+    assert z[3, 4] == pytest.approx(sel["iterations"].mean())
+    close(fig)
+    # Over successful episodes only: a cell where all failed has no value (drawn grey).
+    fig = figures.noise_map(cells, "optical_axis_rotation", "iterations", "goal", mean="success")
+    z = figures.panel_axes(fig)[0].collections[0].get_array().reshape(5, 7)
+    assert np.ma.is_masked(z[0, 5]) and np.ma.is_masked(z[4, 6])
+    succ = sel[sel["outcome"].isin(["converged", "steady"])]["iterations"].mean()
+    assert z[3, 4] == pytest.approx(succ)
+    close(fig)
+
+
+def test_aggregation_matches_summary_csv(syn):
+    res, cells = syn
+    assert_cells_match_summary(cells, res.summary)
+
+
+def assert_cells_match_summary(cells, summary):
+    s = summary.copy()
+    s["magnitude"] = s["magnitude"].astype(float).round(9)
+    s["sigma_px"] = s["sigma_px"].astype(float).round(9)
+    s["depth"] = s["depth"].astype(str)
+    m = cells.merge(s, on=grids.CELL, suffixes=("", "_sum"))
+    assert len(m) == len(cells) == len(s)
+    assert (m["n"] == m["n_sum"]).all()
+    assert np.allclose(m["success_rate"], m["success_rate_sum"])
+    for k in style.METRIC_NAMES:
+        assert np.allclose(m[f"mean_all_{k}"], m[f"mean_{k}"], rtol=1e-6, atol=1e-9), k
+    # The outcome counts add up to n, and successes to success_rate * n.
+    assert (s[[f"n_{o}" for o in style.OUTCOMES]].sum(axis=1) == s["n"]).all()
+    assert np.allclose(s["n_converged"] + s["n_steady"], s["success_rate"] * s["n"])
+
+
+def marker_lines(ax, marker, open_face=None):
+    out = []
+    for l in ax.get_lines():
+        if l.get_marker() != marker or len(l.get_xdata()) == 0:
+            continue
+        if open_face is not None and (l.get_markerfacecolor() == "white") != open_face:
+            continue
+        out.append(l)
+    return out
+
+
+def test_depth_lines_panels_and_failure_markers(syn):
+    _, cells = syn
+    fig = figures.depth_lines(cells, "optical_axis_rotation", "final_error_px", sigma=0.8)
+    panels = figures.panel_axes(fig)
+    assert [a.get_title() for a in panels] == ["IBVS", "2\u00bdD"]
+    ib, d25 = panels
+    # One line per depth mode, in the depth mode's fixed colour.
+    lines = [l for l in ib.get_lines() if l.get_marker() in ("None", None, "")]
+    assert sorted(l.get_color() for l in lines) == sorted(
+        [style.depth_style("true")["color"], style.depth_style("goal")["color"]])
+    # All failed at 180 and 210 deg, for both depth modes: red crosses.
+    crosses = marker_lines(ib, "X")
+    assert sorted(x for l in crosses for x in l.get_xdata()) == [180, 180, 210, 210]
+    # Some failed at 150 deg (sigma 0.8): open markers, one per depth mode.
+    opened = [l for l in ib.get_lines() if l.get_markerfacecolor() == "white"
+              and len(l.get_xdata())]
+    assert sorted(x for l in opened for x in l.get_xdata()) == [150, 150]
+    assert not marker_lines(d25, "X")
+    close(fig)
+    # At sigma 0 nothing at 150 deg fails (trial 0 times out only when sigma >= 0.4).
+    fig = figures.depth_lines(cells, "optical_axis_rotation", "final_error_px", sigma=0.0)
+    ib = figures.panel_axes(fig)[0]
+    assert not [l for l in ib.get_lines() if l.get_markerfacecolor() == "white"
+                and len(l.get_xdata())]
+    close(fig)
+
+
+def test_success_figures_and_overview(syn):
+    _, cells = syn
+    fig = figures.success_map(cells, "optical_axis_rotation", "true")
+    assert len(figures.panel_axes(fig)) == 2
+    z = figures.panel_axes(fig)[0].collections[0].get_array().reshape(5, 7)
+    assert z[4, 4] == pytest.approx(2 / 3) and z[0, 4] == 1.0 and z[2, 6] == 0.0
+    close(fig)
+    fig = figures.success_overview(cells, "optical_axis_rotation")
+    panels = figures.panel_axes(fig)
+    assert [a.get_label() for a in panels] == ["panel:true", "panel:goal"]
+    # Controller colours are the fixed ones.
+    cols = sorted(l.get_color() for l in panels[0].get_lines())
+    assert cols == sorted([style.controller_color("ibvs"), style.controller_color("2.5d")])
+    # Pooled over sigma: at 150 deg 3 of 15 ibvs episodes failed.
+    ib = [l for l in panels[0].get_lines() if l.get_color() == style.controller_color("ibvs")][0]
+    y = dict(zip(ib.get_xdata(), ib.get_ydata()))
+    assert y[150] == pytest.approx(12 / 15) and y[180] == 0.0 and y[30] == 1.0
+    close(fig)
+
+
+def test_panel_count_scales_with_controllers(tmp_path):
+    folder = synthetic.write_results(str(tmp_path / "five"),
+                                     controllers=("ibvs", "hvs", "2.5d", "kd", "pcsh"),
+                                     magnitudes=(30, 90, 150), sigmas=(0.0, 0.5), depths=("true",),
+                                     trials=1, record=())
+    res = contract.load_results(folder)
+    cells = grids.aggregate(res.episodes)
+    for fig in (figures.noise_map(cells, "optical_axis_rotation", "iterations", "true"),
+                figures.success_map(cells, "optical_axis_rotation", "true")):
+        panels = figures.panel_axes(fig)
+        assert [a.get_title() for a in panels] == ["IBVS", "HVS", "2\u00bdD", "KD", "PC&SH"]
+        assert [a.title.get_color() for a in panels] == [
+            style.controller_color(c) for c in ("ibvs", "hvs", "2.5d", "kd", "pcsh")]
+        close(fig)
+
+
+def test_trajectory_figures(syn, tmp_path):
+    res, _ = syn
+    refs = {r.controller: r for r in res.trajectories}
+    assert set(refs) == {"ibvs", "2.5d"}
+    ref = refs["ibvs"]
+    traj = contract.load_trajectory(ref)
+    fig = figures.trajectory_figure(traj, ref, contract.episode_row(res, ref))
+    panels = figures.panel_axes(fig)
+    assert [a.get_label() for a in panels] == ["panel:image", "panel:error", "panel:v", "panel:w"]
+    img = panels[0]
+    assert img.yaxis_inverted()   # image convention, v down
+    # Start markers at the first measured features, goal stars at the goal features.
+    starts = [l for l in img.get_lines() if l.get_marker() == "o" and len(l.get_xdata()) == 1]
+    assert sorted((float(l.get_xdata()[0]), float(l.get_ydata()[0])) for l in starts) == sorted(
+        (traj[f"u{i}"].iloc[0], traj[f"v{i}"].iloc[0]) for i in range(4))
+    goals = [l for l in img.get_lines() if l.get_marker() == "*" and len(l.get_xdata()) == 1]
+    assert len(goals) == 4
+    assert "converged" in fig._suptitle.get_text()
+    close(fig)
+    items = [(refs[c], contract.load_trajectory(refs[c]), None) for c in ("ibvs", "2.5d")]
+    fig = figures.comparison_figure(items)
+    assert len(figures.panel_axes(fig)) == 8
+    close(fig)
+
+
+def test_arm_trajectory_has_joint_panel(tmp_path):
+    folder = synthetic.write_results(str(tmp_path / "arm"), controllers=("ibvs",),
+                                     magnitudes=(30, 60), sigmas=(0.0,), depths=("true",),
+                                     trials=1, record=((30, "true", 0.0, 0),), joints=True)
+    res = contract.load_results(folder)
+    (ref,) = res.trajectories
+    fig = figures.trajectory_figure(contract.load_trajectory(ref), ref)
+    assert [a.get_label() for a in figures.panel_axes(fig)][-1] == "panel:q"
+    assert len(figures.panel_axes(fig)) == 5
+    close(fig)
+
+
+# ---- which figures for which grid ---------------------------------------------------------
+
+@pytest.mark.parametrize("mags,sigmas,depths,kinds", [
+    ((30, 60), (0.0, 0.4), ("true",), ["noise"]),                     # noise grid only
+    ((30, 60), (0.0,), ("true", "goal", "initial"), ["depth"]),      # depth grid only
+    ((30, 60), (0.0, 0.4), ("true", "goal"), ["noise", "noise", "depth", "depth"]),   # both
+    ((30, 60), (0.0,), ("true",), ["depth"]),                          # magnitude only
+    ((90,), (0.0, 0.4, 0.8), ("true", "goal"), ["sigma"]),             # noise at one magnitude
+    ((90,), (0.0,), ("true",), ["depth"]),                             # a single cell
+])
+def test_plan_by_grid(tmp_path, mags, sigmas, depths, kinds):
+    folder = synthetic.write_results(str(tmp_path / "g"), controllers=("ibvs",), magnitudes=mags,
+                                     sigmas=sigmas, depths=depths, trials=1, record=())
+    plans = grids.plan(contract.load_results(folder).episodes)
+    assert [p.kind for p in plans] == kinds
+    assert main([folder, "--quiet"]) == 0
+
+
+def test_depth_modes_and_controllers_have_fixed_distinct_styles():
+    cols = [style.controller_color(c) for c in ("ibvs", "hvs", "2.5d", "kd", "pcsh")]
+    assert len(set(cols)) == 5
+    ds = [style.depth_style(d) for d in ("true", "goal", "initial")]
+    assert len({d["color"] for d in ds}) == 3 and len({d["marker"] for d in ds}) == 3
+    # Unknown names: stable, independent of what else a run contains.
+    assert style.controller_color("my_ctrl") == style.controller_color("my_ctrl")
+    assert style.order_controllers({"pcsh", "zz", "ibvs", "aa"}) == ["ibvs", "pcsh", "aa", "zz"]
+
+
+def test_trajectory_name_parsing():
+    p = contract.parse_trajectory_name(
+        "x/2.5d_optical_axis_translation_-0.5_initial_0.2_3.csv",
+        {"2.5d", "ibvs"}, {"optical_axis_translation"})
+    assert (p.controller, p.task, p.magnitude, p.depth, p.sigma_px, p.trial) == (
+        "2.5d", "optical_axis_translation", -0.5, "initial", 0.2, 3)
+    with pytest.raises(contract.ContractError):
+        contract.parse_trajectory_name("x/garbage.csv", {"ibvs"}, {"pose"})
+
+
+# ---- bad input: exit code 2, one clear message --------------------------------------------
+
+def test_not_a_results_folder(tmp_path):
+    r = run_vsplot(str(tmp_path))
+    assert r.returncode == 2
+    assert "not a results folder (no manifest.json)" in r.stderr
+    r = run_vsplot(str(tmp_path / "missing"))
+    assert r.returncode == 2 and "no such folder" in r.stderr
+    (tmp_path / "manifest.json").write_text("{}")
+    r = run_vsplot(str(tmp_path))
+    assert r.returncode == 2 and "missing required key(s): name" in r.stderr
+    assert "Traceback" not in r.stderr
+
+
+def test_missing_episodes_csv(fresh_synthetic):
+    os.remove(os.path.join(fresh_synthetic, "episodes.csv"))
+    r = run_vsplot(fresh_synthetic)
+    assert r.returncode == 2 and "no episodes.csv" in r.stderr
+
+
+def test_missing_column(fresh_synthetic):
+    path = os.path.join(fresh_synthetic, "episodes.csv")
+    pd.read_csv(path).drop(columns=["max_camera_rotation_deg"]).to_csv(path, index=False)
+    r = run_vsplot(fresh_synthetic)
+    assert r.returncode == 2
+    assert "episodes.csv: missing required column(s): max_camera_rotation_deg" in r.stderr
+    assert "Traceback" not in r.stderr
+    assert not os.path.exists(os.path.join(fresh_synthetic, "figures"))
+
+
+def test_bad_values(fresh_synthetic):
+    path = os.path.join(fresh_synthetic, "episodes.csv")
+    e = pd.read_csv(path)
+    e.loc[3, "outcome"] = "exploded"
+    e.to_csv(path, index=False)
+    r = run_vsplot(fresh_synthetic)
+    assert r.returncode == 2 and "unknown outcome(s) exploded" in r.stderr
+    e.loc[3, "outcome"] = "converged"
+    e["iterations"] = e["iterations"].astype(object)
+    e.loc[5, "iterations"] = "many"
+    e.to_csv(path, index=False)
+    r = run_vsplot(fresh_synthetic)
+    assert r.returncode == 2 and "column 'iterations' must be numeric" in r.stderr
+
+
+def test_bad_trajectory_and_summary(fresh_synthetic):
+    tdir = os.path.join(fresh_synthetic, "trajectories")
+    fn = sorted(os.listdir(tdir))[0]
+    pd.read_csv(os.path.join(tdir, fn)).drop(columns=["wz"]).to_csv(os.path.join(tdir, fn),
+                                                                    index=False)
+    r = run_vsplot(fresh_synthetic)
+    assert r.returncode == 2 and f"{fn}: missing required column(s): wz" in r.stderr
+    assert not os.path.exists(os.path.join(fresh_synthetic, "figures"))   # refused up front
+    os.remove(os.path.join(tdir, fn))
+    spath = os.path.join(fresh_synthetic, "summary.csv")
+    pd.read_csv(spath).drop(columns=["n_numerical"]).to_csv(spath, index=False)
+    r = run_vsplot(fresh_synthetic)
+    assert r.returncode == 2 and "summary.csv: missing required column(s): n_numerical" in r.stderr
+
+
+def test_usage_error_is_exit_2():
+    r = run_vsplot()
+    assert r.returncode == 2 and "usage" in r.stderr
+    r = run_vsplot("x", "--format", "jpg")
+    assert r.returncode == 2
+
+
+# ---- a real run ---------------------------------------------------------------------------
+
+def test_vsrun_results(vsrun_dir, tmp_path):
+    res = contract.load_results(vsrun_dir)
+    e = res.episodes
+    ctrls = style.order_controllers(set(e["controller"]))
+    # The grid of the test spec: 3 magnitudes x 2 depth modes x 2 sigma x 2 trials.
+    assert len(e) == len(ctrls) * 3 * 2 * 2 * 2 == res.manifest["episodes"]
+    assert_cells_match_summary(grids.aggregate(e), res.summary)
+    plans = grids.plan(e)
+    assert [p.kind for p in plans] == ["noise", "noise", "depth", "depth"]
+
+    r = run_vsplot(vsrun_dir, "--quiet")
+    assert r.returncode == 0, r.stderr
+    figdir = os.path.join(vsrun_dir, "figures")
+    names = sorted(os.listdir(figdir))
+    expected = ["success_overview.png"]
+    for d in ("true", "goal"):
+        expected += [f"{m}_noise_{d}.png" for m in style.METRIC_NAMES] + [f"success_noise_{d}.png"]
+    for s in ("0", "0.5"):
+        expected += ([f"{m}_depth_sigma{s}.png" for m in style.METRIC_NAMES]
+                     + [f"success_depth_sigma{s}.png"])
+    expected += [f"episode_{t.stem}.png" for t in res.trajectories]
+    if len(ctrls) > 1:
+        expected.append("fig1_optical_axis_rotation_90_true_0_0.png")
+    assert names == sorted(expected)
+    assert len(res.trajectories) == len(ctrls)   # the record entry matches every controller
+    for fn in names:
+        assert_valid_png(os.path.join(figdir, fn))
+    cells = grids.aggregate(e)
+    for m in style.METRIC_NAMES:
+        fig = figures.noise_map(cells, "optical_axis_rotation", m, "true")
+        assert len(figures.panel_axes(fig)) == len(ctrls)
+        close(fig)
+        fig = figures.depth_lines(cells, "optical_axis_rotation", m, sigma=0.0)
+        assert len(figures.panel_axes(fig)) == len(ctrls)
+        close(fig)
+    for ref in res.trajectories:
+        traj = contract.load_trajectory(ref)
+        row = contract.episode_row(res, ref)
+        assert row is not None
+        assert len(traj) >= 1
+        # The trajectory ends where the episode row says it does (same episode).
+        assert traj["mean_error_px"].iloc[-1] == pytest.approx(row["final_error_px"], rel=1e-6,
+                                                                abs=1e-9) or \
+            len(traj) in (int(row["iterations"]), int(row["iterations"]) + 1)
+        fig = figures.trajectory_figure(traj, ref, row)
+        assert len(figures.panel_axes(fig)) == 4
+        close(fig)
+    readme = open(os.path.join(vsrun_dir, "README.md"), encoding="utf-8").read()
+    assert f"| episodes | {len(e)} |" in readme
+    assert "| controllers | " + ", ".join(style.controller_name(c) for c in ctrls) in readme
