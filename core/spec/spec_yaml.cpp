@@ -1,0 +1,1381 @@
+// The one place that maps each struct of spec.h to and from YAML.
+//
+// Each struct has one `visit(Archive&, Struct&)` below that lists its fields: YAML key, member
+// (whose initializer in spec.h is the default) and check. Two archives walk the same visitors:
+//   Reader  YAML map -> struct. Keys absent from the YAML keep their defaults; keys the visitor
+//           never asked for are "unknown key" errors (with a did-you-mean); every value is
+//           type-checked and range-checked; all errors are collected, none is thrown.
+//   Writer  struct -> ordered JSON with every field (the resolved spec), emitted as YAML or
+//           JSON. What the writer emits, the reader reads back to an equal struct.
+// Checks that involve more than one field (record selectors vs. the grid, kind-specific keys)
+// run after reading, in validate(), with the positions the reader remembered for each path.
+#include "spec/spec_yaml.h"
+
+#include <algorithm>
+#include <array>
+#include <cctype>
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <fstream>
+#include <functional>
+#include <limits>
+#include <map>
+#include <set>
+#include <sstream>
+
+#include "control/controller.h"
+#include "spec/did_you_mean.h"
+
+namespace vs::spec {
+
+std::string SpecError::str() const {
+  std::string s = file;
+  if (line > 0) s += ":" + std::to_string(line) + ":" + std::to_string(column);
+  s += ": ";
+  if (!key_path.empty()) s += key_path + ": ";
+  s += message;
+  if (!expected.empty()) s += " (expected " + expected + ")";
+  return s;
+}
+
+std::string format_number(double v) {
+  if (std::isnan(v)) return ".nan";
+  if (std::isinf(v)) return v > 0 ? ".inf" : "-.inf";
+  char buf[48];
+  // Plain decimals where they are short ("30", "0.1", "1234.5"); exponents for the very small
+  // and very large ("1e-05", "1e+20"). Either way the fewest digits that read back exactly.
+  const double a = std::abs(v);
+  if (a == 0 || (a >= 1e-4 && a < 1e15)) {
+    for (int decimals = 0; decimals <= 20; ++decimals) {
+      std::snprintf(buf, sizeof buf, "%.*f", decimals, v);
+      if (std::strtod(buf, nullptr) == v) return buf;
+    }
+  }
+  for (int prec = 1; prec <= 17; ++prec) {
+    std::snprintf(buf, sizeof buf, "%.*g", prec, v);
+    if (std::strtod(buf, nullptr) == v) break;
+  }
+  return buf;
+}
+
+namespace {
+
+using Json = nlohmann::ordered_json;
+
+constexpr int kMaxGridValues = 1000000;
+
+// ------------------------------------------------------------------------------------------
+// Where errors go, and where each path was in the YAML.
+
+struct Override {
+  std::string path;  // canonical key path, e.g. "noise.trials" or "record[0].trial"
+  int offset;        // characters before the value in "key.path=value"
+};
+
+bool path_within(const std::string& path, const std::string& prefix) {
+  if (path.compare(0, prefix.size(), prefix) != 0) return false;
+  return path.size() == prefix.size() || path[prefix.size()] == '.' || path[prefix.size()] == '[';
+}
+
+std::string parent_path(const std::string& path) {
+  const size_t dot = path.find_last_of(".[");
+  return dot == std::string::npos ? std::string() : path.substr(0, dot);
+}
+
+std::string join(const std::string& path, const std::string& key) {
+  return path.empty() ? key : path + "." + key;
+}
+
+std::string index(const std::string& path, size_t i) {
+  return path + "[" + std::to_string(i) + "]";
+}
+
+class Context {
+ public:
+  std::string file;
+  std::vector<SpecError> errors;
+  std::vector<Override> overrides;
+  std::map<std::string, YAML::Mark> marks;  // path -> mark of the node the path names
+
+  void error(const std::string& path, const YAML::Mark& m, std::string message,
+             std::string expected = "") {
+    SpecError e;
+    e.key_path = path;
+    e.message = std::move(message);
+    e.expected = std::move(expected);
+    const bool has_mark = !m.is_null() && m.line >= 0;
+    const Override* ov = nullptr;
+    for (const Override& o : overrides)
+      if (path_within(path, o.path)) ov = &o;  // the last --set of a path wins, as applied
+    if (ov) {
+      e.file = "--set";
+      e.line = has_mark ? m.line + 1 : 1;
+      e.column = has_mark ? ov->offset + m.column + 1 : 1;
+    } else {
+      e.file = file;
+      e.line = has_mark ? m.line + 1 : 1;
+      e.column = has_mark ? m.column + 1 : 1;
+    }
+    errors.push_back(std::move(e));
+  }
+
+  // An error at a path read earlier: positioned at that path's node, or its closest parent's.
+  void error_at(const std::string& path, std::string message, std::string expected = "") {
+    std::string p = path;
+    for (;;) {
+      auto it = marks.find(p);
+      if (it != marks.end()) return error(path, it->second, std::move(message), std::move(expected));
+      if (p.empty()) break;
+      p = parent_path(p);
+    }
+    error(path, YAML::Mark::null_mark(), std::move(message), std::move(expected));
+  }
+
+  bool present(const std::string& path) const { return marks.count(path) != 0; }
+};
+
+// ------------------------------------------------------------------------------------------
+// Describing values and expectations.
+
+std::string list_names(const std::vector<std::string>& names) {
+  std::string s;
+  for (size_t i = 0; i < names.size(); ++i) s += (i ? ", " : "") + names[i];
+  return s;
+}
+
+std::string one_of(const std::vector<std::string>& names) { return "one of: " + list_names(names); }
+
+bool is_quoted(const YAML::Node& n) { return n.IsScalar() && n.Tag() == "!"; }
+
+// What a node is, for "wrong type" messages.
+std::string got(const YAML::Node& n) {
+  switch (n.Type()) {
+    case YAML::NodeType::Null: return "no value";
+    case YAML::NodeType::Sequence: return "wrong type: got a list";
+    case YAML::NodeType::Map: return "wrong type: got a map";
+    case YAML::NodeType::Scalar:
+      if (is_quoted(n)) return "wrong type: got the string \"" + n.Scalar() + "\"";
+      return "wrong type: got '" + n.Scalar() + "'";
+    default: return "no value";
+  }
+}
+
+// A numeric range check.
+struct Bound {
+  enum Kind { kAny, kGt, kGe, kIn };
+  Kind kind = kAny;
+  double lo = 0, hi = 0;
+  bool ok(double v) const {
+    switch (kind) {
+      case kAny: return true;
+      case kGt: return v > lo;
+      case kGe: return v >= lo;
+      case kIn: return v >= lo && v <= hi;
+    }
+    return true;
+  }
+  std::string text() const {
+    switch (kind) {
+      case kAny: return "";
+      case kGt: return " > " + format_number(lo);
+      case kGe: return " >= " + format_number(lo);
+      case kIn: return " in " + format_number(lo) + ".." + format_number(hi);
+    }
+    return "";
+  }
+};
+Bound any() { return {}; }
+Bound gt(double lo) { return {Bound::kGt, lo, 0}; }
+Bound ge(double lo) { return {Bound::kGe, lo, 0}; }
+Bound in(double lo, double hi) { return {Bound::kIn, lo, hi}; }
+
+template <class T> struct TypeName;
+template <> struct TypeName<double> {
+  static std::string one() { return "a number"; }
+  static std::string many() { return "numbers"; }
+};
+template <> struct TypeName<int> {
+  static std::string one() { return "an integer"; }
+  static std::string many() { return "integers"; }
+};
+template <> struct TypeName<std::uint64_t> {
+  static std::string one() { return "an integer >= 0"; }
+  static std::string many() { return "integers >= 0"; }
+};
+
+// ------------------------------------------------------------------------------------------
+// Decoding scalars strictly: a quoted scalar is a string, never a number or a bool.
+
+bool decode(const YAML::Node& n, double* out) {
+  if (!n.IsScalar() || is_quoted(n)) return false;
+  try {
+    const double v = n.as<double>();
+    if (!std::isfinite(v)) return false;
+    *out = v;
+    return true;
+  } catch (const std::exception&) {
+    return false;
+  }
+}
+
+bool decode(const YAML::Node& n, int* out) {
+  if (!n.IsScalar() || is_quoted(n)) return false;
+  try {
+    const long long v = n.as<long long>();
+    if (v < std::numeric_limits<int>::min() || v > std::numeric_limits<int>::max()) return false;
+    *out = static_cast<int>(v);
+    return true;
+  } catch (const std::exception&) {
+    return false;
+  }
+}
+
+bool decode(const YAML::Node& n, std::uint64_t* out) {
+  if (!n.IsScalar() || is_quoted(n) || n.Scalar().empty() || n.Scalar()[0] == '-') return false;
+  try {
+    *out = n.as<std::uint64_t>();
+    return true;
+  } catch (const std::exception&) {
+    return false;
+  }
+}
+
+bool decode(const YAML::Node& n, bool* out) {
+  if (!n.IsScalar() || is_quoted(n)) return false;
+  try {
+    *out = n.as<bool>();
+    return true;
+  } catch (const std::exception&) {
+    return false;
+  }
+}
+
+bool decode(const YAML::Node& n, std::string* out) {
+  if (!n.IsScalar()) return false;
+  *out = n.Scalar();
+  return true;
+}
+
+template <class T>
+bool read_number(Context* ctx, const YAML::Node& n, const std::string& path, T* out, Bound b) {
+  T v{};
+  const std::string expected = TypeName<T>::one() + b.text();
+  if (!decode(n, &v)) {
+    ctx->error(path, n.Mark(), got(n), expected);
+    return false;
+  }
+  if (!b.ok(static_cast<double>(v))) {
+    ctx->error(path, n.Mark(), format_number(static_cast<double>(v)) + " is out of range",
+               expected);
+    return false;
+  }
+  *out = v;
+  return true;
+}
+
+// A name chosen from a table (enums, and strings with a fixed set of values).
+template <class E> using Names = std::vector<std::pair<std::string, E>>;
+
+template <class E> std::vector<std::string> names_of(const Names<E>& names) {
+  std::vector<std::string> s;
+  for (const auto& p : names) s.push_back(p.first);
+  return s;
+}
+
+template <class E> std::string name_of(const Names<E>& names, const E& v) {
+  for (const auto& p : names)
+    if (p.second == v) return p.first;
+  return "?";
+}
+
+std::string unknown_value(const std::string& what, const std::string& word,
+                          const std::vector<std::string>& names) {
+  std::string m = "unknown " + what + " '" + word + "'";
+  const std::string near = did_you_mean(word, names);
+  if (!near.empty()) m += ", did you mean '" + near + "'?";
+  return m;
+}
+
+template <class E>
+bool read_choice(Context* ctx, const YAML::Node& n, const std::string& path, E* out,
+                 const Names<E>& names, const std::string& what = "value") {
+  const std::vector<std::string> words = names_of(names);
+  std::string s;
+  if (!decode(n, &s)) {
+    ctx->error(path, n.Mark(), got(n), one_of(words));
+    return false;
+  }
+  for (const auto& p : names)
+    if (p.first == s) {
+      *out = p.second;
+      return true;
+    }
+  ctx->error(path, n.Mark(), unknown_value(what, s, words), one_of(words));
+  return false;
+}
+
+// ------------------------------------------------------------------------------------------
+// Tables of names.
+
+const Names<TaskKind>& task_kinds() {
+  static const Names<TaskKind> t = [] {
+    Names<TaskKind> n;
+    for (TaskKind k : {TaskKind::kOpticalAxisRotation, TaskKind::kOpticalAxisTranslation,
+                       TaskKind::kCameraYRotation, TaskKind::kFeatureRotation, TaskKind::kPose})
+      n.emplace_back(task_name(k), k);
+    return n;
+  }();
+  return t;
+}
+
+const Names<DepthMode>& depth_modes() {
+  static const Names<DepthMode> t = [] {
+    Names<DepthMode> n;
+    for (DepthMode m : {DepthMode::kTrue, DepthMode::kGoal, DepthMode::kInitial})
+      n.emplace_back(depth_name(m), m);
+    return n;
+  }();
+  return t;
+}
+
+Names<std::string> words(std::initializer_list<const char*> w) {
+  Names<std::string> n;
+  for (const char* s : w) n.emplace_back(s, s);
+  return n;
+}
+
+const Names<HaltRules::ErrorNorm> kErrorNorms = {{"mean", HaltRules::ErrorNorm::kMean},
+                                                  {"max", HaltRules::ErrorNorm::kMax}};
+const Names<HaltRules::SteadyRule> kSteadyRules = {{"range", HaltRules::SteadyRule::kRange},
+                                                    {"endpoints", HaltRules::SteadyRule::kEndpoints}};
+const Names<char> kFeatureAxes = {{"x", 'x'}, {"y", 'y'}};
+
+// ------------------------------------------------------------------------------------------
+// Forward declarations: every struct's visitor and the custom (non-map-of-fields) shapes.
+
+struct PoseView {  // task.pose: {translation_m, theta_u_deg} over two flat TaskSpec members
+  std::array<double, 3>* translation_m;
+  std::array<double, 3>* theta_u_deg;
+};
+struct AutoGainsView {  // gains.auto: {iterations, translation_m, rotation_deg}
+  GainsSpec* g;
+};
+
+template <class A> void visit(A& a, Spec& s);
+template <class A> void visit(A& a, CameraSpec& c);
+template <class A> void visit(A& a, TargetSpec& t);
+template <class A> void visit(A& a, TaskSpec& t);
+template <class A> void visit(A& a, PoseView& p);
+template <class A> void visit(A& a, NoiseSpec& n);
+template <class A> void visit(A& a, AutoGainsView& g);
+template <class A> void visit(A& a, ControllerSpec& o);
+template <class A> void visit(A& a, HaltRules& h);
+template <class A> void visit(A& a, EpisodeSelector& e);
+template <class A> void visit(A& a, PlantSpec& p);
+template <class A> void visit(A& a, TelemetrySpec& t);
+
+struct ControllerList {  // controllers: registered names, no duplicates, non-empty
+  std::vector<std::string>* v;
+};
+void read_custom(Context* ctx, const YAML::Node& n, const std::string& path, ControllerList* out);
+void read_custom(Context* ctx, const YAML::Node& n, const std::string& path,
+                 std::vector<DepthMode>* out);
+void read_custom(Context* ctx, const YAML::Node& n, const std::string& path,
+                 std::vector<int>* out);
+void read_custom(Context* ctx, const YAML::Node& n, const std::string& path, GainsSpec* out);
+void read_custom(Context* ctx, const YAML::Node& n, const std::string& path, PlantSpec* out);
+void read_custom(Context* ctx, const YAML::Node& n, const std::string& path,
+                 std::vector<EpisodeSelector>* out);
+Json write_custom(const ControllerList& v);
+Json write_custom(const std::vector<DepthMode>& v);
+Json write_custom(const std::vector<int>& v);
+Json write_custom(const GainsSpec& g);
+Json write_custom(const PlantSpec& p);
+Json write_custom(const std::vector<EpisodeSelector>& v);
+
+bool read_grid(Context* ctx, const YAML::Node& n, const std::string& path, Grid* out, Bound b);
+
+// ------------------------------------------------------------------------------------------
+// The reader archive: one map of the YAML.
+
+class Reader {
+ public:
+  static constexpr bool kWriting = false;
+
+  // `node` must be a map (the caller reports anything else). Duplicate and non-scalar keys are
+  // reported here.
+  Reader(Context* ctx, const YAML::Node& node, std::string path)
+      : ctx_(ctx), path_(std::move(path)), mark_(node.Mark()) {
+    std::set<std::string> seen;
+    for (auto it = node.begin(); it != node.end(); ++it) {
+      const YAML::Node key = it->first;
+      if (!key.IsScalar()) {
+        ctx_->error(path_, key.Mark(), "a key must be a plain word", "a key such as 'name'");
+        continue;
+      }
+      if (!seen.insert(key.Scalar()).second) {
+        ctx_->error(join(path_, key.Scalar()), key.Mark(),
+                    "duplicate key '" + key.Scalar() + "'", "each key once");
+        continue;
+      }
+      entries_.push_back({key.Scalar(), key, it->second, false});
+    }
+  }
+
+  template <class T> void number(const char* key, T& v, Bound b = {}, bool required = false) {
+    if (const YAML::Node* n = find(key, required, TypeName<T>::one() + b.text()))
+      read_number(ctx_, *n, join(path_, key), &v, b);
+  }
+
+  template <class T, size_t N> void number(const char* key, std::array<T, N>& v, Bound b = {}) {
+    const std::string elem = TypeName<T>::one() + b.text();
+    const std::string expected =
+        "a list of " + std::to_string(N) + " " + TypeName<T>::many() + b.text();
+    const YAML::Node* n = find(key, false, expected);
+    if (!n) return;
+    const std::string path = join(path_, key);
+    if (!n->IsSequence()) return ctx_->error(path, n->Mark(), got(*n), expected);
+    if (n->size() != N)
+      return ctx_->error(path, n->Mark(),
+                         "wrong length: got " + std::to_string(n->size()) + " values", expected);
+    for (size_t i = 0; i < N; ++i) {
+      const YAML::Node e = (*n)[i];
+      ctx_->marks[index(path, i)] = e.Mark();
+      read_number(ctx_, e, index(path, i), &v[i], b);
+    }
+  }
+
+  void flag(const char* key, bool& v) {
+    const YAML::Node* n = find(key, false, "true or false");
+    if (n && !decode(*n, &v)) ctx_->error(join(path_, key), n->Mark(), got(*n), "true or false");
+  }
+
+  // A free-form string, with an optional check returning "" when the value is fine or the
+  // message, and its expected text.
+  using TextCheck = std::function<std::string(const std::string&)>;
+  void text(const char* key, std::string& v, const TextCheck& check = {},
+            const std::string& expected = "a string", bool required = false) {
+    const YAML::Node* n = find(key, required, expected);
+    if (!n) return;
+    std::string s;
+    if (!decode(*n, &s)) return ctx_->error(join(path_, key), n->Mark(), got(*n), expected);
+    if (check) {
+      const std::string problem = check(s);
+      if (!problem.empty()) return ctx_->error(join(path_, key), n->Mark(), problem, expected);
+    }
+    v = s;
+  }
+
+  template <class E> void pick(const char* key, E& v, const Names<E>& names) {
+    if (const YAML::Node* n = find(key, false, one_of(names_of(names))))
+      read_choice(ctx_, *n, join(path_, key), &v, names);
+  }
+
+  void grid(const char* key, Grid& g, Bound b, bool required) {
+    if (const YAML::Node* n = find(key, required, "a number, a list, or {from, to, step}"))
+      read_grid(ctx_, *n, join(path_, key), &g, b);
+  }
+  // A grid read into a plain value list (record selectors).
+  void values(const char* key, std::vector<double>& v, Bound b) {
+    const YAML::Node* n = find(key, false, "");
+    Grid g;
+    if (n && read_grid(ctx_, *n, join(path_, key), &g, b)) v = g.values;
+  }
+
+  template <class S>
+  void sub(const char* key, S& s, bool required = false, const std::string& expected = "a map") {
+    const YAML::Node* n = find(key, required, expected);
+    if (!n) return;
+    const std::string path = join(path_, key);
+    if (!n->IsMap()) return ctx_->error(path, n->Mark(), got(*n), "a map");
+    Reader r(ctx_, *n, path);
+    visit(r, s);
+    r.finish();
+  }
+
+  template <class T>
+  void custom(const char* key, T& v, bool required = false, const std::string& expected = "") {
+    if (const YAML::Node* n = find(key, required, expected))
+      read_custom(ctx_, *n, join(path_, key), &v);
+  }
+
+  // Unknown keys: every key the visitor did not ask for.
+  void finish() {
+    for (const Entry& e : entries_) {
+      if (e.used) continue;
+      std::string m = "unknown key '" + e.key + "'";
+      const std::string near = did_you_mean(e.key, known_);
+      if (!near.empty()) m += ", did you mean '" + near + "'?";
+      ctx_->error(join(path_, e.key), e.key_node.Mark(), m, one_of(known_));
+    }
+  }
+
+ private:
+  struct Entry {
+    std::string key;
+    YAML::Node key_node, value;
+    bool used;
+  };
+
+  // The value of `key`, or nullptr when absent (an error if required). Remembers its position.
+  const YAML::Node* find(const char* key, bool required, const std::string& expected) {
+    known_.push_back(key);
+    for (Entry& e : entries_) {
+      if (e.key != key) continue;
+      e.used = true;
+      // A null value ("key:" and nothing) has the mark of whatever follows; point at the key.
+      const YAML::Mark m = e.value.IsNull() ? e.key_node.Mark() : e.value.Mark();
+      ctx_->marks[join(path_, key)] = m;
+      if (e.value.IsNull()) {
+        ctx_->error(join(path_, key), m, "no value", expected);
+        return nullptr;
+      }
+      return &e.value;
+    }
+    if (required) ctx_->error(join(path_, key), mark_, "missing required key '" +
+                              std::string(key) + "'", expected);
+    return nullptr;
+  }
+
+  Context* ctx_;
+  std::string path_;
+  YAML::Mark mark_;
+  std::vector<Entry> entries_;
+  std::vector<std::string> known_;
+};
+
+template <class S> void read_map(Context* ctx, const YAML::Node& n, const std::string& path, S* s) {
+  if (!n.IsMap()) return ctx->error(path, n.Mark(), got(n), "a map");
+  Reader r(ctx, n, path);
+  visit(r, *s);
+  r.finish();
+}
+
+// ------------------------------------------------------------------------------------------
+// The writer archive: every field, in visitor order.
+
+class Writer {
+ public:
+  static constexpr bool kWriting = true;
+  Json j = Json::object();
+
+  template <class T> void number(const char* key, T& v, Bound = {}, bool = false) { j[key] = v; }
+  template <class T, size_t N> void number(const char* key, std::array<T, N>& v, Bound = {}) {
+    j[key] = Json::array();
+    for (const T& x : v) j[key].push_back(x);
+  }
+  void flag(const char* key, bool& v) { j[key] = v; }
+  template <class... Ignored> void text(const char* key, std::string& v, const Ignored&...) {
+    j[key] = v;
+  }
+  template <class E> void pick(const char* key, E& v, const Names<E>& names) {
+    j[key] = name_of(names, v);
+  }
+  void grid(const char* key, Grid& g, Bound, bool) { j[key] = g.values; }
+  void values(const char* key, std::vector<double>& v, Bound) { j[key] = v; }
+  template <class S> void sub(const char* key, S& s, bool = false, const std::string& = "") {
+    Writer w;
+    visit(w, s);
+    j[key] = std::move(w.j);
+  }
+  template <class T> void custom(const char* key, T& v, bool = false, const std::string& = "") {
+    j[key] = write_custom(v);
+  }
+};
+
+// ------------------------------------------------------------------------------------------
+// The visitors: key, member (default in spec.h), check.
+
+std::string check_name(const std::string& s) {
+  if (s.empty()) return "the name is empty";
+  for (char c : s)
+    if (!(std::isalnum(static_cast<unsigned char>(c)) || c == '_' || c == '.' || c == '-'))
+      return "'" + s + "' has the character '" + std::string(1, c) + "'";
+  return "";
+}
+
+template <class A> void visit(A& a, Spec& s) {
+  a.text("name", s.name, check_name, "a name of letters, digits, '_', '.' or '-'", true);
+  a.text("description", s.description);
+  a.text("paper", s.paper);
+  a.pick("study", s.study, words({"servo", "homography"}));
+  a.number("seed", s.seed);
+  a.sub("camera", s.camera);
+  a.sub("target", s.target);
+  a.sub("task", s.task, true, "a map with kind and magnitudes");
+  ControllerList controllers{&s.controllers};
+  a.custom("controllers", controllers, true, "a list of controller names");
+  a.custom("depth", s.depth);
+  a.sub("noise", s.noise);
+  a.custom("gains", s.gains);
+  a.sub("options", s.options);
+  a.sub("halt", s.halt);
+  a.custom("record", s.record);
+  a.custom("plant", s.plant);
+  a.sub("telemetry", s.telemetry);
+}
+
+template <class A> void visit(A& a, CameraSpec& c) {
+  a.number("focal_length_m", c.focal_length_m, gt(0));
+  a.number("pixel_size_m", c.pixel_size_m, gt(0));
+  a.number("principal_point_px", c.principal_point_px);
+  a.number("image_size_px", c.image_size_px, ge(0));
+}
+
+template <class A> void visit(A& a, TargetSpec& t) {
+  a.number("half_size_m", t.half_size_m, gt(0));
+  a.number("depth_m", t.depth_m, gt(0));
+}
+
+template <class A> void visit(A& a, TaskSpec& t) {
+  a.pick("kind", t.kind, task_kinds());
+  // Required except for kind: pose, whose magnitude (a scale of the pose) defaults to 1.
+  a.grid("magnitudes", t.magnitudes, any(), t.kind != TaskKind::kPose);
+  // Kind-specific keys: the writer leaves out what the kind does not use, so that its output
+  // passes validate()'s "only with kind ..." checks.
+  if (!A::kWriting || t.kind == TaskKind::kFeatureRotation)
+    a.pick("feature_axis", t.feature_axis, kFeatureAxes);
+  if (!A::kWriting || t.kind == TaskKind::kPose) {
+    PoseView pose{&t.pose_translation_m, &t.pose_theta_u_deg};
+    a.sub("pose", pose);
+  }
+}
+
+template <class A> void visit(A& a, PoseView& p) {
+  a.number("translation_m", *p.translation_m);
+  a.number("theta_u_deg", *p.theta_u_deg);
+}
+
+template <class A> void visit(A& a, NoiseSpec& n) {
+  a.grid("sigma_px", n.sigma_px, ge(0), false);
+  a.number("trials", n.trials, ge(1));
+}
+
+template <class A> void visit(A& a, AutoGainsView& g) {
+  a.number("iterations", g.g->auto_iterations, ge(1));
+  a.number("translation_m", g.g->auto_translation_m, gt(0));
+  a.number("rotation_deg", g.g->auto_rotation_deg, gt(0));
+}
+
+template <class A> void visit(A& a, ControllerSpec& o) {
+  a.pick("interaction", o.interaction, words({"current", "desired", "mean"}));
+  a.pick("homography", o.homography, words({"linear", "refined", "opencv"}));
+  a.pick("first_normal", o.first_normal, words({"goal_axis", "goal_normal"}));
+  a.number("reference_point", o.reference_point, in(0, 3));
+  a.number("angle_points", o.angle_points, in(0, 3));
+}
+
+template <class A> void visit(A& a, HaltRules& h) {
+  a.pick("converged_on", h.converged_on, kErrorNorms);
+  a.number("converged_px", h.converged_px, gt(0));
+  a.pick("steady_rule", h.steady_rule, kSteadyRules);
+  a.number("steady_px", h.steady_px, ge(0));  // 0 turns the steady-state rule off
+  a.number("steady_window", h.steady_window, in(1, 64));
+  a.number("max_iterations", h.max_iterations, ge(1));
+  a.number("retreat_m", h.retreat_m, gt(0));
+  a.number("excursion_px", h.excursion_px, gt(0));
+  a.flag("check_initial", h.check_initial);
+}
+
+template <class A> void visit(A& a, EpisodeSelector& e) {
+  // Each field a value or a list; a field left out matches everything (trial: 0).
+  ControllerList controller{&e.controller};
+  if (!A::kWriting || !e.controller.empty()) a.custom("controller", controller);
+  if (!A::kWriting || !e.magnitude.empty()) a.values("magnitude", e.magnitude, any());
+  if (!A::kWriting || !e.depth.empty()) a.custom("depth", e.depth);
+  if (!A::kWriting || !e.sigma_px.empty()) a.values("sigma_px", e.sigma_px, ge(0));
+  if (!A::kWriting || !e.trial.empty()) a.custom("trial", e.trial);
+}
+
+template <class A> void visit(A& a, PlantSpec& p) {
+  a.pick("kind", p.kind, words({"kinematic", "puma560"}));
+}
+
+std::string check_prefix(const std::string& s) {
+  for (char c : s)
+    if (!(std::isalnum(static_cast<unsigned char>(c)) || c == '_'))
+      return "'" + s + "' has the character '" + std::string(1, c) + "'";
+  return "";
+}
+
+std::string check_url(const std::string& s) {
+  return s.find("://") == std::string::npos ? "'" + s + "' is not an LCM URL" : "";
+}
+
+template <class A> void visit(A& a, TelemetrySpec& t) {
+  a.flag("enabled", t.enabled);
+  a.text("url", t.url, check_url, "an LCM URL such as udpm://239.255.76.67:7667?ttl=0");
+  a.text("channel_prefix", t.channel_prefix, check_prefix, "letters, digits or '_'");
+  a.pick("state", t.state, words({"recorded", "every_n", "none"}));
+  a.number("every_n", t.every_n, ge(1));
+  a.number("max_state_rate_hz", t.max_state_rate_hz, gt(0));
+}
+
+// ------------------------------------------------------------------------------------------
+// Grids: a scalar, a non-empty list, or {from, to, step}.
+
+double round12(double v) {
+  // Values on a range are from + i*step rounded to 12 significant digits, so that
+  // {from: 0, to: 0.8, step: 0.1} holds exactly 0.3 (the double nearest 0.3), not
+  // 0.30000000000000004, and a record selector written 0.3 matches it.
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%.12g", v);
+  return std::strtod(buf, nullptr);
+}
+
+bool read_grid(Context* ctx, const YAML::Node& n, const std::string& path, Grid* out, Bound b) {
+  const std::string each = b.kind == Bound::kAny ? "" : ", each" + b.text();
+  const std::string expected = "a number, a list of numbers, or {from, to, step}" + each;
+  if (n.IsScalar()) {
+    double v;
+    if (!read_number(ctx, n, path, &v, b)) return false;
+    out->values = {v};
+    return true;
+  }
+  if (n.IsSequence()) {
+    if (n.size() == 0) {
+      ctx->error(path, n.Mark(), "empty list", "at least one value");
+      return false;
+    }
+    std::vector<double> values;
+    bool ok = true;
+    for (size_t i = 0; i < n.size(); ++i) {
+      double v;
+      const YAML::Node e = n[i];
+      ctx->marks[index(path, i)] = e.Mark();
+      if (read_number(ctx, e, index(path, i), &v, b))
+        values.push_back(v);
+      else
+        ok = false;
+    }
+    if (ok) out->values = values;
+    return ok;
+  }
+  if (n.IsMap()) {
+    double from = 0, to = 0, step = 0;
+    const size_t before = ctx->errors.size();
+    Reader range(ctx, n, path);  // the same machinery: unknown keys, types, required keys
+    range.number("from", from, any(), true);
+    range.number("to", to, any(), true);
+    range.number("step", step, any(), true);
+    range.finish();
+    if (ctx->errors.size() != before) return false;
+    const std::string step_path = join(path, "step");
+    if (step == 0) {
+      ctx->error_at(step_path, "step is 0", "a non-zero step");
+      return false;
+    }
+    if ((to - from) * step < 0) {
+      ctx->error_at(step_path,
+                    "step " + format_number(step) + " goes away from 'to' (from " +
+                        format_number(from) + " to " + format_number(to) + ")",
+                    std::string("a ") + (to > from ? "positive" : "negative") + " step");
+      return false;
+    }
+    // Inclusive of `to` when it lies on the grid within 1e-9 of a step.
+    const double steps = std::floor((to - from) / step + 1e-9);
+    if (!(steps < kMaxGridValues)) {
+      ctx->error_at(path, "the range has " + format_number(steps + 1) + " values",
+                    "at most " + std::to_string(kMaxGridValues) + " values");
+      return false;
+    }
+    std::vector<double> values;
+    for (int i = 0; i <= static_cast<int>(steps); ++i) values.push_back(round12(from + i * step));
+    // A bound holds on the whole range if it holds at both ends (values are monotonic).
+    for (const char* end : {"from", "to"}) {
+      const double v = std::string(end) == "from" ? values.front() : values.back();
+      if (!b.ok(v)) {
+        ctx->error_at(join(path, end), format_number(v) + " is out of range",
+                      "a number" + b.text());
+        return false;
+      }
+    }
+    out->values = values;
+    return true;
+  }
+  ctx->error(path, n.Mark(), got(n), expected);
+  return false;
+}
+
+// ------------------------------------------------------------------------------------------
+// Custom shapes.
+
+// A value or a list of them, each read by `one`; empty lists and duplicates are errors.
+template <class T, class One>
+bool read_list(Context* ctx, const YAML::Node& n, const std::string& path, std::vector<T>* out,
+               const std::string& expected, One one) {
+  std::vector<T> values;
+  if (n.IsScalar()) {
+    T v;
+    if (!one(n, path, &v)) return false;
+    values.push_back(v);
+  } else if (n.IsSequence()) {
+    if (n.size() == 0) {
+      ctx->error(path, n.Mark(), "empty list", "at least one value");
+      return false;
+    }
+    bool ok = true;
+    for (size_t i = 0; i < n.size(); ++i) {
+      const YAML::Node e = n[i];
+      ctx->marks[index(path, i)] = e.Mark();
+      T v;
+      if (!one(e, index(path, i), &v)) {
+        ok = false;
+        continue;
+      }
+      if (std::find(values.begin(), values.end(), v) != values.end()) {
+        ctx->error(index(path, i), e.Mark(), "duplicate entry '" + e.Scalar() + "'",
+                   "each value once");
+        ok = false;
+        continue;
+      }
+      values.push_back(v);
+    }
+    if (!ok) return false;
+  } else {
+    ctx->error(path, n.Mark(), got(n), expected);
+    return false;
+  }
+  *out = values;
+  return true;
+}
+
+void read_custom(Context* ctx, const YAML::Node& n, const std::string& path, ControllerList* out) {
+  const std::vector<std::string> known = controller_names();
+  Names<std::string> names;
+  for (const std::string& k : known) names.emplace_back(k, k);
+  read_list(ctx, n, path, out->v, "a controller name or a list of them (" + one_of(known) + ")",
+            [&](const YAML::Node& e, const std::string& p, std::string* v) {
+              return read_choice(ctx, e, p, v, names, "controller");
+            });
+}
+
+void read_custom(Context* ctx, const YAML::Node& n, const std::string& path,
+                 std::vector<DepthMode>* out) {
+  // `true` is a YAML bool, but yaml-cpp keeps the scalar's text, so the depth mode "true" reads
+  // as itself whether quoted or not.
+  read_list(ctx, n, path, out, "a depth mode or a list of them (" +
+            one_of(names_of(depth_modes())) + ")",
+            [&](const YAML::Node& e, const std::string& p, DepthMode* v) {
+              return read_choice(ctx, e, p, v, depth_modes(), "depth mode");
+            });
+}
+
+void read_custom(Context* ctx, const YAML::Node& n, const std::string& path,
+                 std::vector<int>* out) {
+  read_list(ctx, n, path, out, "an integer >= 0 or a list of them",
+            [&](const YAML::Node& e, const std::string& p, int* v) {
+              return read_number(ctx, e, p, v, ge(0));
+            });
+}
+
+const char* kGainsExpected =
+    "auto, or a map of 'auto' and controller names to 6 gains [Tx, Ty, Tz, wx, wy, wz]";
+
+void read_custom(Context* ctx, const YAML::Node& n, const std::string& path, GainsSpec* out) {
+  if (n.IsScalar()) {
+    if (n.Scalar() == "auto" && !is_quoted(n)) {
+      out->automatic = true;
+      return;
+    }
+    return ctx->error(path, n.Mark(), got(n), kGainsExpected);
+  }
+  if (!n.IsMap()) return ctx->error(path, n.Mark(), got(n), kGainsExpected);
+  std::vector<std::string> keys = {"auto"};
+  for (const std::string& c : controller_names()) keys.push_back(c);
+  std::set<std::string> seen;
+  for (auto it = n.begin(); it != n.end(); ++it) {
+    const YAML::Node key = it->first, value = it->second;
+    const std::string k = key.IsScalar() ? key.Scalar() : "?";
+    const std::string p = join(path, k);
+    ctx->marks[p] = value.IsNull() ? key.Mark() : value.Mark();
+    if (!seen.insert(k).second) {
+      ctx->error(p, key.Mark(), "duplicate key '" + k + "'", "each key once");
+      continue;
+    }
+    if (k == "auto") {
+      bool on;
+      if (value.IsMap()) {
+        out->automatic = true;
+        AutoGainsView view{out};
+        read_map(ctx, value, p, &view);
+      } else if (decode(value, &on)) {
+        out->automatic = on;
+      } else {
+        ctx->error(p, value.IsNull() ? key.Mark() : value.Mark(), got(value),
+                   "true, false or {iterations, translation_m, rotation_deg}");
+      }
+      continue;
+    }
+    if (std::find(keys.begin(), keys.end(), k) == keys.end()) {
+      ctx->error(p, key.Mark(), unknown_value("key", k, keys), one_of(keys));
+      continue;
+    }
+    const std::string expected = "6 gains >= 0 [Tx, Ty, Tz, wx, wy, wz], or one gain for all";
+    std::array<double, 6> g;
+    if (value.IsScalar()) {
+      double v;
+      if (!read_number(ctx, value, p, &v, ge(0))) continue;
+      g.fill(v);
+    } else if (value.IsSequence() && value.size() == 6) {
+      bool ok = true;
+      for (size_t i = 0; i < 6; ++i) {
+        ctx->marks[index(p, i)] = value[i].Mark();
+        ok = read_number(ctx, value[i], index(p, i), &g[i], ge(0)) && ok;
+      }
+      if (!ok) continue;
+    } else if (value.IsSequence()) {
+      ctx->error(p, value.Mark(), "wrong length: got " + std::to_string(value.size()) + " values",
+                 expected);
+      continue;
+    } else {
+      ctx->error(p, value.IsNull() ? key.Mark() : value.Mark(), got(value), expected);
+      continue;
+    }
+    out->explicit_gains[k] = g;
+  }
+}
+
+void read_custom(Context* ctx, const YAML::Node& n, const std::string& path, PlantSpec* out) {
+  if (n.IsScalar()) {
+    // `plant: kinematic` is short for `plant: {kind: kinematic}`.
+    read_choice(ctx, n, path, &out->kind, words({"kinematic", "puma560"}), "plant");
+    return;
+  }
+  read_map(ctx, n, path, out);
+}
+
+void read_custom(Context* ctx, const YAML::Node& n, const std::string& path,
+                 std::vector<EpisodeSelector>* out) {
+  if (!n.IsSequence())
+    return ctx->error(path, n.Mark(), got(n),
+                      "a list of {controller, magnitude, depth, sigma_px, trial}");
+  for (size_t i = 0; i < n.size(); ++i) {
+    const YAML::Node e = n[i];
+    ctx->marks[index(path, i)] = e.Mark();
+    EpisodeSelector sel;
+    sel.trial = {0};
+    read_map(ctx, e, index(path, i), &sel);
+    out->push_back(sel);
+  }
+}
+
+Json write_custom(const ControllerList& v) { return *v.v; }
+Json write_custom(const std::vector<DepthMode>& v) {
+  Json j = Json::array();
+  for (DepthMode m : v) j.push_back(depth_name(m));
+  return j;
+}
+Json write_custom(const std::vector<int>& v) { return v; }
+Json write_custom(const GainsSpec& g) {
+  Json j = Json::object();
+  if (g.automatic) {
+    Writer w;
+    AutoGainsView view{const_cast<GainsSpec*>(&g)};
+    visit(w, view);
+    j["auto"] = std::move(w.j);
+  } else {
+    j["auto"] = false;
+  }
+  for (const auto& [name, v] : g.explicit_gains) j[name] = v;
+  return j;
+}
+Json write_custom(const PlantSpec& p) {
+  Writer w;
+  visit(w, const_cast<PlantSpec&>(p));
+  return w.j;
+}
+Json write_custom(const std::vector<EpisodeSelector>& v) {
+  Json j = Json::array();
+  for (const EpisodeSelector& s : v) {
+    Writer w;
+    visit(w, const_cast<EpisodeSelector&>(s));
+    j.push_back(std::move(w.j));
+  }
+  return j;
+}
+
+// ------------------------------------------------------------------------------------------
+// Checks across fields, after reading.
+
+bool on_grid(const std::vector<double>& grid, double v) {
+  for (double g : grid)
+    if (std::abs(g - v) <= 1e-9 * std::max(1.0, std::abs(g))) return true;
+  return false;
+}
+
+std::string grid_text(const std::vector<double>& grid) {
+  std::string s;
+  const size_t n = grid.size();
+  for (size_t i = 0; i < n; ++i) {
+    if (n > 8 && i == 4) {
+      s += ", ...";
+      i = n - 2;
+      continue;
+    }
+    s += (i ? ", " : "") + format_number(grid[i]);
+  }
+  return s;
+}
+
+// The path of element k of a value-or-list field: "base[k]" when it was written as a list,
+// "base" when it was a single value.
+std::string elem_path(const Context* ctx, const std::string& base, size_t k) {
+  return ctx->present(index(base, k)) ? index(base, k) : base;
+}
+
+void validate(Context* ctx, Spec* s) {
+  const TaskSpec& t = s->task;
+  if (t.kind == TaskKind::kPose && s->task.magnitudes.values.empty())
+    s->task.magnitudes.values = {1.0};
+  if (ctx->present("task.pose") && t.kind != TaskKind::kPose)
+    ctx->error_at("task.pose", "task.pose is only used with kind: pose",
+                  "no task.pose for kind " + std::string(task_name(t.kind)));
+  if (ctx->present("task.feature_axis") && t.kind != TaskKind::kFeatureRotation)
+    ctx->error_at("task.feature_axis", "task.feature_axis is only used with kind: feature_rotation",
+                  "no task.feature_axis for kind " + std::string(task_name(t.kind)));
+  if (t.kind == TaskKind::kOpticalAxisTranslation) {
+    // The camera starts at depth_m - magnitude from the target plane (positive = toward it).
+    for (size_t i = 0; i < t.magnitudes.values.size(); ++i) {
+      const double m = t.magnitudes.values[i];
+      if (m >= s->target.depth_m) {
+        ctx->error_at(elem_path(ctx, "task.magnitudes", i), "magnitude " + format_number(m) +
+                             " m puts the camera on or behind the target plane",
+                      "magnitudes < target.depth_m = " + format_number(s->target.depth_m));
+        break;
+      }
+    }
+  }
+
+  const auto& sz = s->camera.image_size_px;
+  if ((sz[0] == 0) != (sz[1] == 0))
+    ctx->error_at("camera.image_size_px", "one side of the image is 0",
+                  "[0, 0] (infinite image) or both sides > 0");
+
+  const auto& ap = s->options.angle_points;
+  if (ap[0] == ap[1] && ctx->present("options.angle_points"))
+    ctx->error_at("options.angle_points", "the two points are the same",
+                  "two different points in 0..3");
+
+  if (!s->gains.automatic)
+    for (const std::string& c : s->controllers)
+      if (!s->gains.explicit_gains.count(c))
+        ctx->error_at("gains", "no gains for controller '" + c + "' and auto is false",
+                      "gains." + c + ": [6 gains], or auto");
+
+  for (size_t i = 0; i < s->record.size(); ++i) {
+    const EpisodeSelector& r = s->record[i];
+    const std::string p = index("record", i);
+    for (size_t k = 0; k < r.controller.size(); ++k)
+      if (std::find(s->controllers.begin(), s->controllers.end(), r.controller[k]) ==
+          s->controllers.end())
+        ctx->error_at(elem_path(ctx, join(p, "controller"), k),
+                      "controller '" + r.controller[k] + "' is not in controllers",
+                      one_of(s->controllers));
+    for (size_t k = 0; k < r.magnitude.size(); ++k)
+      if (!on_grid(t.magnitudes.values, r.magnitude[k]))
+        ctx->error_at(elem_path(ctx, join(p, "magnitude"), k),
+                      "magnitude " + format_number(r.magnitude[k]) + " is not on task.magnitudes",
+                      "one of: " + grid_text(t.magnitudes.values));
+    for (size_t k = 0; k < r.depth.size(); ++k)
+      if (std::find(s->depth.begin(), s->depth.end(), r.depth[k]) == s->depth.end()) {
+        std::vector<std::string> d;
+        for (DepthMode m : s->depth) d.push_back(depth_name(m));
+        ctx->error_at(elem_path(ctx, join(p, "depth"), k),
+                      "depth '" + std::string(depth_name(r.depth[k])) + "' is not in depth",
+                      one_of(d));
+      }
+    for (size_t k = 0; k < r.sigma_px.size(); ++k)
+      if (!on_grid(s->noise.sigma_px.values, r.sigma_px[k]))
+        ctx->error_at(elem_path(ctx, join(p, "sigma_px"), k),
+                      "sigma_px " + format_number(r.sigma_px[k]) + " is not on noise.sigma_px",
+                      "one of: " + grid_text(s->noise.sigma_px.values));
+    for (size_t k = 0; k < r.trial.size(); ++k)
+      if (r.trial[k] >= s->noise.trials)
+        ctx->error_at(elem_path(ctx, join(p, "trial"), k),
+                      "trial " + std::to_string(r.trial[k]) + " is not run (noise.trials is " +
+                          std::to_string(s->noise.trials) + ")",
+                      "a trial in 0.." + std::to_string(s->noise.trials - 1));
+  }
+}
+
+// ------------------------------------------------------------------------------------------
+// --set key.path=value
+
+struct PathSegment {
+  std::string key;
+  int index = -1;  // >= 0: a list element of key
+};
+
+// Applies one override to the document. Returns false (with an error) when it cannot.
+void apply_override(Context* ctx, YAML::Node* root, const std::string& arg) {
+  SpecError e;
+  e.file = "--set";
+  e.line = 1;
+  e.column = 1;
+  const size_t eq = arg.find('=');
+  if (eq == std::string::npos || eq == 0) {
+    e.message = "'" + arg + "' is not key.path=value";
+    e.expected = "key.path=value, e.g. noise.trials=10";
+    ctx->errors.push_back(e);
+    return;
+  }
+  const std::string path_text = arg.substr(0, eq), value_text = arg.substr(eq + 1);
+  e.key_path = path_text;
+
+  // Split "a.b[2].c" into segments. Controller names may hold a dot ("2.5d"): a segment joined
+  // with the next one(s) is taken as one key when that names a controller or an existing key.
+  std::vector<std::string> parts;
+  {
+    std::string cur;
+    for (char c : path_text) {
+      if (c == '.') {
+        parts.push_back(cur);
+        cur.clear();
+      } else {
+        cur += c;
+      }
+    }
+    parts.push_back(cur);
+  }
+  const std::vector<std::string> controllers = controller_names();
+  std::vector<PathSegment> segs;
+  for (size_t i = 0; i < parts.size(); ++i) {
+    std::string key = parts[i];
+    for (size_t j = i + 1; j < parts.size(); ++j) {
+      std::string joined = key;
+      for (size_t k = i + 1; k <= j; ++k) joined += "." + parts[k];
+      if (std::find(controllers.begin(), controllers.end(), joined) != controllers.end()) {
+        key = joined;
+        i = j;
+      }
+    }
+    PathSegment seg;
+    const size_t br = key.find('[');
+    if (br != std::string::npos) {
+      const std::string idx = key.substr(br + 1);
+      char* end = nullptr;
+      const long v = std::strtol(idx.c_str(), &end, 10);
+      if (idx.empty() || end == idx.c_str() || std::string(end) != "]" || v < 0) {
+        e.message = "bad list index in '" + path_text + "'";
+        e.expected = "key[N] with N >= 0";
+        ctx->errors.push_back(e);
+        return;
+      }
+      seg.index = static_cast<int>(v);
+      key = key.substr(0, br);
+    }
+    if (key.empty()) {
+      e.message = "empty key in '" + path_text + "'";
+      e.expected = "key.path=value, e.g. noise.trials=10";
+      ctx->errors.push_back(e);
+      return;
+    }
+    seg.key = key;
+    segs.push_back(seg);
+  }
+  std::string canonical;
+  for (const PathSegment& s : segs) {
+    canonical = join(canonical, s.key);
+    if (s.index >= 0) canonical = index(canonical, s.index);
+  }
+  e.key_path = canonical;
+
+  YAML::Node value;
+  try {
+    value = YAML::Load(value_text);
+  } catch (const YAML::ParserException& ex) {
+    e.line = ex.mark.line + 1;
+    e.column = static_cast<int>(eq) + 1 + ex.mark.column + 1;
+    e.message = "YAML syntax error in the value: " + ex.msg;
+    e.expected = "a YAML value";
+    ctx->errors.push_back(e);
+    return;
+  }
+
+  if (!root->IsMap()) *root = YAML::Node(YAML::NodeType::Map);
+  YAML::Node node = *root;  // shares the document
+  std::string walked;
+  for (size_t i = 0; i < segs.size(); ++i) {
+    const PathSegment& s = segs[i];
+    const bool last = i + 1 == segs.size();
+    if (!node.IsMap()) {
+      e.message = "cannot set '" + canonical + "': '" + walked + "' is not a map";
+      e.expected = "a path through maps";
+      ctx->errors.push_back(e);
+      return;
+    }
+    walked = join(walked, s.key);
+    if (s.index < 0) {
+      if (last) {
+        node[s.key] = value;
+        break;
+      }
+      YAML::Node child = node[s.key];
+      if (!child.IsDefined() || child.IsNull()) child = YAML::Node(YAML::NodeType::Map);
+      node.reset(child);
+      continue;
+    }
+    YAML::Node list = node[s.key];
+    if (!list.IsSequence() || s.index >= static_cast<int>(list.size())) {
+      e.message = "cannot set '" + canonical + "': '" + walked + "' has no element " +
+                  std::to_string(s.index);
+      e.expected = "an index into an existing list";
+      ctx->errors.push_back(e);
+      return;
+    }
+    walked = index(walked, s.index);
+    if (last) {
+      list[s.index] = value;
+      break;
+    }
+    YAML::Node child = list[s.index];
+    node.reset(child);
+  }
+  ctx->overrides.push_back({canonical, static_cast<int>(eq) + 1});
+}
+
+// ------------------------------------------------------------------------------------------
+// Emitting the resolved spec as YAML.
+
+// Whether a string must be quoted to read back as a string (not a number, bool or null).
+bool needs_quotes(const std::string& s) {
+  if (s.empty()) return true;
+  try {
+    const YAML::Node n = YAML::Load(s);
+    if (!n.IsScalar() || n.Scalar() != s) return true;
+    double d;
+    bool b;
+    if (decode(n, &d) || decode(n, &b)) return true;
+    static const std::set<std::string> nulls = {"~", "null", "Null", "NULL"};
+    return nulls.count(s) != 0;
+  } catch (const std::exception&) {
+    return true;
+  }
+}
+
+bool all_scalars(const Json& j) {
+  for (const Json& e : j)
+    if (e.is_structured()) return false;
+  return true;
+}
+
+void emit(YAML::Emitter& out, const Json& j) {
+  switch (j.type()) {
+    case Json::value_t::object:
+      out << YAML::BeginMap;
+      for (auto it = j.begin(); it != j.end(); ++it) {
+        out << YAML::Key << it.key() << YAML::Value;
+        emit(out, it.value());
+      }
+      out << YAML::EndMap;
+      break;
+    case Json::value_t::array:
+      if (all_scalars(j)) out << YAML::Flow;
+      out << YAML::BeginSeq;
+      for (const Json& e : j) emit(out, e);
+      out << YAML::EndSeq;
+      break;
+    case Json::value_t::string: {
+      const std::string s = j.get<std::string>();
+      if (needs_quotes(s)) out << YAML::DoubleQuoted;
+      out << s;
+      break;
+    }
+    case Json::value_t::boolean: out << (j.get<bool>() ? "true" : "false"); break;
+    case Json::value_t::number_integer: out << j.get<std::int64_t>(); break;
+    case Json::value_t::number_unsigned: out << j.get<std::uint64_t>(); break;
+    case Json::value_t::number_float: out << format_number(j.get<double>()); break;
+    default: out << YAML::Null; break;
+  }
+}
+
+Json write_spec(const Spec& spec) {
+  Writer w;
+  visit(w, const_cast<Spec&>(spec));  // the writer only reads
+  return std::move(w.j);
+}
+
+void sort_errors(std::vector<SpecError>* errors) {
+  std::stable_sort(errors->begin(), errors->end(), [](const SpecError& a, const SpecError& b) {
+    const bool sa = a.file == "--set", sb = b.file == "--set";
+    if (sa != sb) return sb;
+    if (a.line != b.line) return a.line < b.line;
+    return a.column < b.column;
+  });
+}
+
+}  // namespace
+
+ParseResult parse_spec_string(const std::string& yaml_text, const std::string& filename,
+                              const std::vector<std::string>& overrides) {
+  ParseResult result;
+  Context ctx;
+  ctx.file = filename;
+  try {
+    YAML::Node root;
+    try {
+      root = YAML::Load(yaml_text);
+    } catch (const YAML::ParserException& ex) {
+      ctx.error("", ex.mark, "YAML syntax error: " + ex.msg);
+      result.errors = ctx.errors;
+      return result;
+    }
+    for (const std::string& o : overrides) apply_override(&ctx, &root, o);
+    ctx.marks[""] = root.Mark();
+    Spec spec;
+    if (!root.IsMap()) {
+      ctx.error("", root.Mark(), root.IsNull() ? "the spec is empty" : "the spec is not a map",
+                "a map of keys, starting with name: and controllers:");
+    } else {
+      Reader r(&ctx, root, "");
+      visit(r, spec);
+      r.finish();
+      validate(&ctx, &spec);
+    }
+    sort_errors(&ctx.errors);
+    result.errors = ctx.errors;
+    if (result.errors.empty()) result.spec = spec;
+  } catch (const std::exception& ex) {
+    // yaml-cpp may throw on malformed input we did not foresee; never let it escape.
+    SpecError e;
+    e.file = filename;
+    e.message = std::string("internal error reading the spec: ") + ex.what();
+    result.errors = ctx.errors;
+    result.errors.push_back(e);
+    result.spec.reset();
+  }
+  return result;
+}
+
+ParseResult parse_spec_file(const std::string& path, const std::vector<std::string>& overrides) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) {
+    ParseResult r;
+    SpecError e;
+    e.file = path;
+    e.message = "cannot read the file";
+    e.expected = "a readable YAML file";
+    r.errors.push_back(e);
+    return r;
+  }
+  std::ostringstream text;
+  text << in.rdbuf();
+  return parse_spec_string(text.str(), path, overrides);
+}
+
+nlohmann::json to_json(const Spec& spec) {
+  // nlohmann::json sorts keys; the ordered form keeps the visitor's order for YAML.
+  return nlohmann::json::parse(write_spec(spec).dump());
+}
+
+std::string to_yaml_string(const Spec& spec) {
+  YAML::Emitter out;
+  emit(out, write_spec(spec));
+  return std::string(out.c_str()) + "\n";
+}
+
+YAML::Node to_yaml(const Spec& spec) { return YAML::Load(to_yaml_string(spec)); }
+
+}  // namespace vs::spec

@@ -1,0 +1,3 @@
+name: bad/name
+task: {magnitudes: [30, 60]}
+controllers: [ibvs]

@@ -1,0 +1,2 @@
+name: missing_required
+controller: [ibvs]

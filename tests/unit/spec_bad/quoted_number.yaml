@@ -1,0 +1,4 @@
+name: quoted_number
+seed: "42"
+task: {magnitudes: [30, 60]}
+controllers: [ibvs]

@@ -1,0 +1,3 @@
+name: syntax
+task: {magnitudes: [30, 60}
+controllers: [ibvs]

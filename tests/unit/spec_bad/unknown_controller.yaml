@@ -1,0 +1,3 @@
+name: unknown_controller
+task: {magnitudes: [30, 60]}
+controllers: [ibvs, ibsv]

@@ -1,0 +1,4 @@
+name: unknown_depth
+task: {magnitudes: [30, 60]}
+controllers: [ibvs]
+depth: ture

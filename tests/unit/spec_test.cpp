@@ -1,0 +1,496 @@
+// The spec front door: YAML -> Spec with every check, Spec -> YAML/JSON, --set overrides.
+#include <gtest/gtest.h>
+
+#include <string>
+#include <vector>
+
+#include "control/controller.h"
+#include "spec/did_you_mean.h"
+#include "spec/spec_yaml.h"
+
+namespace vs::spec {
+namespace {
+
+const std::string kBadDir = std::string(VS_SOURCE_DIR) + "/tests/unit/spec_bad/";
+
+std::string known_controllers() {
+  std::string s;
+  for (const std::string& n : controller_names()) s += (s.empty() ? "" : ", ") + n;
+  return s;
+}
+
+// A spec using every section with non-default values.
+const char* kFullSpec = R"(name: full_spec-1.0
+description: "every section"
+paper: "4.1"
+study: servo
+seed: 18446744073709551615
+camera:
+  focal_length_m: 0.008
+  pixel_size_m: 1.0e-5
+  principal_point_px: [1.5, -2]
+  image_size_px: [640, 480]
+target: {half_size_m: 0.12, depth_m: 1.5}
+task:
+  kind: optical_axis_rotation
+  magnitudes: {from: 30, to: 210, step: 30}
+controllers: [ibvs]
+depth: [true, goal, initial]
+noise: {sigma_px: {from: 0, to: 0.8, step: 0.1}, trials: 3}
+gains:
+  auto: {iterations: 25, translation_m: 0.05, rotation_deg: 5}
+  ibvs: [0.1, 0.1, 0.2, 0.3, 0.3, 0.4]
+options: {interaction: desired, homography: refined, first_normal: goal_normal,
+          reference_point: 2, angle_points: [1, 3]}
+halt: {converged_on: max, converged_px: 0.5, steady_rule: endpoints, steady_px: 0.5,
+       steady_window: 10, max_iterations: 500, retreat_m: 5, excursion_px: 2000,
+       check_initial: true}
+record:
+  - {controller: ibvs, magnitude: [30, 90], depth: true, sigma_px: 0.3}
+  - {magnitude: 210, trial: [0, 2]}
+plant: {kind: kinematic}
+telemetry: {enabled: false, url: "memq://", channel_prefix: T1_, state: every_n, every_n: 10,
+            max_state_rate_hz: 50}
+)";
+
+const char* kMinimalSpec = "name: minimal\ntask: {magnitudes: 30}\ncontrollers: ibvs\n";
+
+std::string all_errors(const ParseResult& r) {
+  std::string s;
+  for (const SpecError& e : r.errors) s += e.str() + "\n";
+  return s;
+}
+
+TEST(SpecParse, FullSpecReadsEveryValue) {
+  const ParseResult r = parse_spec_string(kFullSpec, "full.yaml");
+  ASSERT_TRUE(r.spec) << all_errors(r);
+  const Spec& s = *r.spec;
+  EXPECT_EQ(s.name, "full_spec-1.0");
+  EXPECT_EQ(s.description, "every section");
+  EXPECT_EQ(s.paper, "4.1");
+  EXPECT_EQ(s.seed, 18446744073709551615ull);
+  EXPECT_EQ(s.camera.focal_length_m, 0.008);
+  EXPECT_EQ(s.camera.principal_point_px[1], -2.0);
+  EXPECT_EQ(s.camera.image_size_px[0], 640);
+  EXPECT_EQ(s.target.half_size_m, 0.12);
+  EXPECT_EQ(s.task.magnitudes.values,
+            (std::vector<double>{30, 60, 90, 120, 150, 180, 210}));
+  // The range's values are the doubles nearest the decimals, not from + i*step's rounding.
+  EXPECT_EQ(s.noise.sigma_px.values,
+            (std::vector<double>{0, 0.1, 0.2, 0.3, 0.4, 0.5, 0.6, 0.7, 0.8}));
+  EXPECT_EQ(s.depth,
+            (std::vector<DepthMode>{DepthMode::kTrue, DepthMode::kGoal, DepthMode::kInitial}));
+  EXPECT_TRUE(s.gains.automatic);
+  EXPECT_EQ(s.gains.auto_iterations, 25);
+  ASSERT_EQ(s.gains.explicit_gains.count("ibvs"), 1u);
+  EXPECT_EQ(s.gains.explicit_gains.at("ibvs")[5], 0.4);
+  EXPECT_EQ(s.options.interaction, "desired");
+  EXPECT_EQ(s.options.angle_points[1], 3);
+  EXPECT_EQ(s.halt.converged_on, HaltRules::ErrorNorm::kMax);
+  EXPECT_EQ(s.halt.steady_rule, HaltRules::SteadyRule::kEndpoints);
+  EXPECT_EQ(s.halt.steady_window, 10);
+  EXPECT_TRUE(s.halt.check_initial);
+  ASSERT_EQ(s.record.size(), 2u);
+  EXPECT_EQ(s.record[0].controller, (std::vector<std::string>{"ibvs"}));
+  EXPECT_EQ(s.record[0].magnitude, (std::vector<double>{30, 90}));
+  EXPECT_EQ(s.record[0].depth, (std::vector<DepthMode>{DepthMode::kTrue}));
+  EXPECT_EQ(s.record[0].trial, (std::vector<int>{0}));  // the default of a record entry
+  EXPECT_TRUE(s.record[1].controller.empty());          // left out: matches every controller
+  EXPECT_EQ(s.record[1].trial, (std::vector<int>{0, 2}));
+  EXPECT_FALSE(s.telemetry.enabled);
+  EXPECT_EQ(s.telemetry.state, "every_n");
+  EXPECT_EQ(s.telemetry.channel_prefix, "T1_");
+}
+
+TEST(SpecParse, RoundTripsThroughYamlAndJson) {
+  const ParseResult a = parse_spec_string(kFullSpec, "full.yaml");
+  ASSERT_TRUE(a.spec) << all_errors(a);
+  const std::string text = to_yaml_string(*a.spec);
+  const ParseResult b = parse_spec_string(text, "resolved.yaml");
+  ASSERT_TRUE(b.spec) << all_errors(b) << text;
+  EXPECT_EQ(to_json(*a.spec), to_json(*b.spec)) << text;
+  EXPECT_EQ(text, to_yaml_string(*b.spec));  // a fixed point
+  // The YAML node form reads back the same.
+  const YAML::Node node = to_yaml(*a.spec);
+  EXPECT_EQ(node["noise"]["sigma_px"].size(), 9u);
+  EXPECT_EQ(node["seed"].as<std::uint64_t>(), 18446744073709551615ull);
+  // Strings that look like numbers stay strings.
+  EXPECT_EQ(node["paper"].Tag(), "!");
+  const nlohmann::json j = to_json(*a.spec);
+  EXPECT_EQ(j["paper"], "4.1");
+  EXPECT_EQ(j["depth"][0], "true");
+  EXPECT_EQ(j["halt"]["max_iterations"], 500);
+  EXPECT_EQ(j["gains"]["auto"]["iterations"], 25);
+  EXPECT_EQ(j["task"]["magnitudes"].size(), 7u);
+}
+
+TEST(SpecParse, DefaultsAreTheStructDefaults) {
+  const ParseResult r = parse_spec_string(kMinimalSpec, "min.yaml");
+  ASSERT_TRUE(r.spec) << all_errors(r);
+  Spec expected;
+  expected.name = "minimal";
+  expected.task.magnitudes.values = {30};
+  expected.controllers = {"ibvs"};
+  EXPECT_EQ(to_json(*r.spec), to_json(expected));
+  // And those are the paper's values (section 3.2, 3.4).
+  const nlohmann::json j = to_json(*r.spec);
+  EXPECT_EQ(j["camera"]["focal_length_m"], 0.0078);
+  EXPECT_EQ(j["target"]["depth_m"], 1.4);
+  EXPECT_EQ(j["halt"]["converged_px"], 1.0);
+  EXPECT_EQ(j["halt"]["steady_px"], 0.1);
+  EXPECT_EQ(j["halt"]["steady_window"], 5);
+  EXPECT_EQ(j["halt"]["max_iterations"], 300);
+  EXPECT_EQ(j["halt"]["retreat_m"], 10.0);
+  EXPECT_EQ(j["halt"]["excursion_px"], 3000.0);
+  EXPECT_EQ(j["depth"], nlohmann::json::array({"true"}));
+  EXPECT_EQ(j["noise"]["sigma_px"], nlohmann::json::array({0.0}));
+  EXPECT_EQ(j["gains"]["auto"]["iterations"], 30);
+  EXPECT_EQ(j["plant"]["kind"], "kinematic");
+  // Kind-specific keys are left out of the resolved spec when the kind does not use them.
+  EXPECT_FALSE(j["task"].contains("pose"));
+  EXPECT_FALSE(j["task"].contains("feature_axis"));
+}
+
+TEST(SpecParse, ShorthandsAndKinds) {
+  {
+    const ParseResult r = parse_spec_string(
+        "name: a\ntask: {kind: pose, pose: {translation_m: [0, 0, -0.5], theta_u_deg: [0, 0, 90]}}\n"
+        "controllers: [ibvs]\ndepth: goal\ngains: auto\nplant: puma560\n",
+        "a.yaml");
+    ASSERT_TRUE(r.spec) << all_errors(r);
+    EXPECT_EQ(r.spec->task.kind, TaskKind::kPose);
+    EXPECT_EQ(r.spec->task.magnitudes.values, std::vector<double>{1.0});  // pose default
+    EXPECT_EQ(r.spec->task.pose_translation_m[2], -0.5);
+    EXPECT_EQ(r.spec->task.pose_theta_u_deg[2], 90.0);
+    EXPECT_EQ(r.spec->depth, std::vector<DepthMode>{DepthMode::kGoal});
+    EXPECT_EQ(r.spec->plant.kind, "puma560");
+    const std::string text = to_yaml_string(*r.spec);
+    const ParseResult b = parse_spec_string(text, "b.yaml");
+    ASSERT_TRUE(b.spec) << all_errors(b) << text;
+    EXPECT_EQ(to_json(*r.spec), to_json(*b.spec));
+  }
+  {
+    // `depth: true` is a YAML bool; quoted or not it is the depth mode "true".
+    for (const char* d : {"true", "\"true\"", "[true]"}) {
+      const ParseResult r = parse_spec_string(
+          std::string("name: a\ntask: {magnitudes: 30}\ncontrollers: [ibvs]\ndepth: ") + d + "\n",
+          "a.yaml");
+      ASSERT_TRUE(r.spec) << d << all_errors(r);
+      EXPECT_EQ(r.spec->depth, std::vector<DepthMode>{DepthMode::kTrue});
+    }
+  }
+  {
+    // One gain for all six DOF; auto off when every controller has explicit gains.
+    const ParseResult r = parse_spec_string(
+        "name: a\ntask: {magnitudes: 30}\ncontrollers: [ibvs]\ngains: {auto: false, ibvs: 0.2}\n",
+        "a.yaml");
+    ASSERT_TRUE(r.spec) << all_errors(r);
+    EXPECT_FALSE(r.spec->gains.automatic);
+    EXPECT_EQ(r.spec->gains.explicit_gains.at("ibvs"),
+              (std::array<double, 6>{0.2, 0.2, 0.2, 0.2, 0.2, 0.2}));
+    const ParseResult b = parse_spec_string(to_yaml_string(*r.spec), "b.yaml");
+    ASSERT_TRUE(b.spec) << all_errors(b);
+    EXPECT_FALSE(b.spec->gains.automatic);
+  }
+}
+
+TEST(SpecGrid, RangesAreInclusiveWithinATinyFractionOfAStep) {
+  auto grid = [](const std::string& g) {
+    const ParseResult r = parse_spec_string(
+        "name: g\ntask: {kind: camera_y_rotation, magnitudes: " + g + "}\ncontrollers: [ibvs]\n",
+        "g.yaml");
+    EXPECT_TRUE(r.spec) << g << "\n" << all_errors(r);
+    return r.spec ? r.spec->task.magnitudes.values : std::vector<double>{};
+  };
+  EXPECT_EQ(grid("{from: 210, to: 30, step: -60}"), (std::vector<double>{210, 150, 90, 30}));
+  EXPECT_EQ(grid("{from: 5, to: 5, step: 1}"), (std::vector<double>{5}));
+  // `to` off the grid: the last value is the last step before it.
+  EXPECT_EQ(grid("{from: 10, to: 35, step: 10}"), (std::vector<double>{10, 20, 30}));
+  // `to` short of the grid by 5e-11 steps still counts as on it (within 1e-9 of a step).
+  EXPECT_EQ(grid("{from: 0, to: 0.99999999999, step: 0.2}").size(), 6u);
+  EXPECT_EQ(grid("{from: 0, to: 0.9999, step: 0.2}").size(), 5u);
+  EXPECT_EQ(grid("{from: -1, to: 1, step: 0.1}").size(), 21u);
+  EXPECT_EQ(grid("{from: -1, to: 1, step: 0.1}")[10], 0.0);
+  EXPECT_EQ(grid("[10, 80, 40]"), (std::vector<double>{10, 80, 40}));
+  EXPECT_EQ(grid("{from: 1, to: 1000000, step: 1}").size(), 1000000u);
+}
+
+TEST(SpecDidYouMean, EditDistanceAndSuggestions) {
+  EXPECT_EQ(edit_distance("trails", "trials"), 1);  // a transposition is one edit
+  EXPECT_EQ(edit_distance("kitten", "sitting"), 3);
+  EXPECT_EQ(edit_distance("", "abc"), 3);
+  EXPECT_EQ(edit_distance("same", "same"), 0);
+  EXPECT_EQ(did_you_mean("controler", {"name", "controllers", "depth"}), "controllers");
+  EXPECT_EQ(did_you_mean("Noise", {"name", "noise"}), "noise");
+  EXPECT_EQ(did_you_mean("xyz", {"name", "seed"}), "");
+  EXPECT_EQ(did_you_mean("sigma", {"sigma_px", "trials"}), "");  // 3 edits for 5 letters: no
+  EXPECT_EQ(did_you_mean("sigma_p", {"sigma_px", "trials"}), "sigma_px");
+}
+
+TEST(SpecError, FormatsAsFileLineColumnKeyMessageExpected) {
+  SpecError e{"a.yaml", 3, 7, "noise.trials", "0 is out of range", "an integer >= 1"};
+  EXPECT_EQ(e.str(), "a.yaml:3:7: noise.trials: 0 is out of range (expected an integer >= 1)");
+  SpecError f{"b.yaml", 0, 0, "", "cannot read the file", ""};
+  EXPECT_EQ(f.str(), "b.yaml: cannot read the file");
+}
+
+// --- Bad specs: each fixture's full list of errors, exactly.
+
+struct Expected {
+  int line, column;
+  std::string key_path, message, expected;
+};
+
+void expect_errors(const std::string& fixture, const std::vector<Expected>& want) {
+  SCOPED_TRACE(fixture);
+  const std::string path = kBadDir + fixture;
+  const ParseResult r = parse_spec_file(path);
+  EXPECT_FALSE(r.spec);
+  ASSERT_EQ(r.errors.size(), want.size()) << all_errors(r);
+  for (size_t i = 0; i < want.size(); ++i) {
+    const SpecError& e = r.errors[i];
+    EXPECT_EQ(e.file, path);
+    EXPECT_EQ(e.line, want[i].line) << e.str();
+    EXPECT_EQ(e.column, want[i].column) << e.str();
+    EXPECT_EQ(e.key_path, want[i].key_path);
+    EXPECT_EQ(e.message, want[i].message);
+    EXPECT_EQ(e.expected, want[i].expected);
+  }
+}
+
+TEST(SpecBad, UnknownKeySuggestsTheNearest) {
+  expect_errors("unknown_key.yaml", {{6, 3, "noise.trails",
+                                      "unknown key 'trails', did you mean 'trials'?",
+                                      "one of: sigma_px, trials"}});
+}
+
+TEST(SpecBad, WrongTypeSaysWhatWasExpected) {
+  expect_errors("wrong_type.yaml", {{5, 19, "camera.focal_length_m", "wrong type: got 'abc'",
+                                     "a number > 0"}});
+  expect_errors("quoted_number.yaml", {{2, 7, "seed", "wrong type: got the string \"42\"",
+                                        "an integer >= 0"}});
+}
+
+TEST(SpecBad, EmptyGrid) {
+  expect_errors("empty_grid.yaml",
+                {{4, 15, "task.magnitudes", "empty list", "at least one value"}});
+}
+
+TEST(SpecBad, NegativeSigma) {
+  expect_errors("negative_sigma.yaml", {{4, 28, "noise.sigma_px[2]", "-0.1 is out of range",
+                                         "a number >= 0"}});
+}
+
+TEST(SpecBad, RangeStepZeroWrongDirectionTooMany) {
+  expect_errors("step_zero.yaml",
+                {{3, 40, "task.magnitudes.step", "step is 0", "a non-zero step"}});
+  expect_errors("wrong_direction.yaml",
+                {{3, 40, "task.magnitudes.step", "step 10 goes away from 'to' (from 90 to 30)",
+                  "a negative step"}});
+  expect_errors("too_many_values.yaml", {{4, 15, "task.magnitudes",
+                                          "the range has 10000001 values",
+                                          "at most 1000000 values"}});
+}
+
+TEST(SpecBad, UnknownControllerListsTheKnownOnes) {
+  expect_errors("unknown_controller.yaml",
+                {{3, 21, "controllers[1]", "unknown controller 'ibsv', did you mean 'ibvs'?",
+                  "one of: " + known_controllers()}});
+}
+
+TEST(SpecBad, DepthModes) {
+  expect_errors("duplicate_depth.yaml",
+                {{4, 21, "depth[2]", "duplicate entry 'true'", "each value once"}});
+  expect_errors("unknown_depth.yaml",
+                {{4, 8, "depth", "unknown depth mode 'ture', did you mean 'true'?",
+                  "one of: true, goal, initial"}});
+}
+
+TEST(SpecBad, OutOfRangeValues) {
+  expect_errors("trials_zero.yaml",
+                {{6, 11, "noise.trials", "0 is out of range", "an integer >= 1"}});
+  expect_errors("focal_negative.yaml", {{4, 26, "camera.focal_length_m",
+                                         "-0.0078 is out of range", "a number > 0"}});
+  expect_errors("halt_ranges.yaml",
+                {{5, 17, "halt.converged_px", "0 is out of range", "a number > 0"},
+                 {6, 18, "halt.steady_window", "65 is out of range", "an integer in 1..64"},
+                 {7, 19, "halt.max_iterations", "0 is out of range", "an integer >= 1"}});
+  expect_errors("options_points.yaml",
+                {{5, 20, "options.reference_point", "4 is out of range", "an integer in 0..3"},
+                 {6, 17, "options.angle_points", "the two points are the same",
+                  "two different points in 0..3"}});
+}
+
+TEST(SpecBad, RecordSelectorsMustSelectSomething) {
+  expect_errors("record_selectors.yaml",
+                {{6, 35, "record[0].magnitude", "magnitude 45 is not on task.magnitudes",
+                  "one of: 30, 60, 90"},
+                 {7, 17, "record[1].trial[1]", "trial 2 is not run (noise.trials is 2)",
+                  "a trial in 0..1"}});
+}
+
+TEST(SpecBad, MissingRequiredKeys) {
+  expect_errors(
+      "missing_required.yaml",
+      {{1, 1, "task", "missing required key 'task'", "a map with kind and magnitudes"},
+       {1, 1, "controllers", "missing required key 'controllers'", "a list of controller names"},
+       {2, 1, "controller", "unknown key 'controller', did you mean 'controllers'?",
+        "one of: name, description, paper, study, seed, camera, target, task, controllers, "
+        "depth, noise, gains, options, halt, record, plant, telemetry"}});
+}
+
+TEST(SpecBad, YamlSyntaxErrorHasAPosition) {
+  expect_errors("syntax_error.yaml",
+                {{2, 27, "", "YAML syntax error: illegal flow end", ""}});
+}
+
+TEST(SpecBad, NameCharacters) {
+  expect_errors("bad_name.yaml", {{1, 7, "name", "'bad/name' has the character '/'",
+                                   "a name of letters, digits, '_', '.' or '-'"}});
+}
+
+TEST(SpecBad, KindSpecificKeysAndImpossibleMagnitudes) {
+  expect_errors("kind_keys.yaml",
+                {{4, 25, "task.magnitudes[2]",
+                  "magnitude 1.4 m puts the camera on or behind the target plane",
+                  "magnitudes < target.depth_m = 1.4"},
+                 {5, 17, "task.feature_axis",
+                  "task.feature_axis is only used with kind: feature_rotation",
+                  "no task.feature_axis for kind optical_axis_translation"}});
+}
+
+TEST(SpecBad, Gains) {
+  expect_errors("gains_shape.yaml",
+                {{5, 22, "gains.auto.iterations", "0 is out of range", "an integer >= 1"},
+                 {6, 9, "gains.ibvs", "wrong length: got 3 values",
+                  "6 gains >= 0 [Tx, Ty, Tz, wx, wy, wz], or one gain for all"},
+                 {7, 3, "gains.ibsv", "unknown key 'ibsv', did you mean 'ibvs'?",
+                  "one of: auto, " + known_controllers()}});
+  expect_errors("gains_no_auto.yaml",
+                {{4, 8, "gains", "no gains for controller 'ibvs' and auto is false",
+                  "gains.ibvs: [6 gains], or auto"}});
+}
+
+TEST(SpecBad, TelemetryAndPlant) {
+  expect_errors("telemetry_plant.yaml",
+                {{4, 20, "telemetry.state", "unknown value 'all'",
+                  "one of: recorded, every_n, none"},
+                 {4, 34, "telemetry.every_n", "0 is out of range", "an integer >= 1"},
+                 {5, 8, "plant", "unknown plant 'kinemattic', did you mean 'kinematic'?",
+                  "one of: kinematic, puma560"}});
+}
+
+TEST(SpecBad, UnreadableFile) {
+  const ParseResult r = parse_spec_file(kBadDir + "no_such_file.yaml");
+  ASSERT_EQ(r.errors.size(), 1u);
+  EXPECT_EQ(r.errors[0].str(), kBadDir + "no_such_file.yaml: cannot read the file "
+                                         "(expected a readable YAML file)");
+}
+
+TEST(SpecBad, EveryFixtureIsRefused) {
+  // Guards against a fixture that silently became valid.
+  for (const char* f :
+       {"unknown_key", "wrong_type", "quoted_number", "empty_grid", "negative_sigma",
+        "step_zero", "wrong_direction", "too_many_values", "unknown_controller",
+        "duplicate_depth", "unknown_depth", "trials_zero", "focal_negative", "halt_ranges",
+        "options_points", "record_selectors", "missing_required", "syntax_error", "bad_name",
+        "kind_keys", "gains_shape", "gains_no_auto", "telemetry_plant"}) {
+    const ParseResult r = parse_spec_file(kBadDir + f + ".yaml");
+    EXPECT_FALSE(r.spec) << f;
+    EXPECT_FALSE(r.errors.empty()) << f;
+  }
+}
+
+// --- --set overrides.
+
+TEST(SpecSet, OverridesReplaceOrAddNodesBeforeValidation) {
+  const ParseResult r = parse_spec_string(
+      kFullSpec, "full.yaml",
+      {"noise.trials=5", "task.magnitudes={from: 10, to: 20, step: 5}", "record[0].magnitude=[10, 20]",
+       "record[1].magnitude=10",
+       "telemetry.enabled=true", "halt.steady_window=7", "description=changed"});
+  ASSERT_TRUE(r.spec) << all_errors(r);
+  EXPECT_EQ(r.spec->noise.trials, 5);
+  EXPECT_EQ(r.spec->task.magnitudes.values, (std::vector<double>{10, 15, 20}));
+  EXPECT_EQ(r.spec->record[0].magnitude, (std::vector<double>{10, 20}));
+  EXPECT_EQ(r.spec->record[1].magnitude, (std::vector<double>{10}));
+  // Record selectors must stay on the grid: overriding only the grid is refused.
+  const ParseResult g = parse_spec_string(kFullSpec, "full.yaml", {"task.magnitudes=[10]"});
+  ASSERT_EQ(g.errors.size(), 3u) << all_errors(g);
+  EXPECT_EQ(g.errors[0].str(), "full.yaml:27:36: record[0].magnitude[0]: magnitude 30 is not on "
+                               "task.magnitudes (expected one of: 10)");
+  EXPECT_TRUE(r.spec->telemetry.enabled);
+  EXPECT_EQ(r.spec->halt.steady_window, 7);
+  EXPECT_EQ(r.spec->description, "changed");
+  // A section the file does not have is created.
+  const ParseResult m = parse_spec_string(kMinimalSpec, "min.yaml", {"telemetry.state=none"});
+  ASSERT_TRUE(m.spec) << all_errors(m);
+  EXPECT_EQ(m.spec->telemetry.state, "none");
+  // The last --set of a key wins.
+  const ParseResult l = parse_spec_string(kMinimalSpec, "min.yaml", {"seed=1", "seed=2"});
+  ASSERT_TRUE(l.spec) << all_errors(l);
+  EXPECT_EQ(l.spec->seed, 2u);
+}
+
+TEST(SpecSet, BadOverridesAreReportedAgainstTheSetArgument) {
+  auto errors = [](const std::vector<std::string>& sets) {
+    return parse_spec_string(kMinimalSpec, "min.yaml", sets).errors;
+  };
+  {
+    const auto e = errors({"noise.trials=abc"});
+    ASSERT_EQ(e.size(), 1u);
+    // Column 14: 'abc' is the 14th character of "noise.trials=abc".
+    EXPECT_EQ(e[0].str(),
+              "--set:1:14: noise.trials: wrong type: got 'abc' (expected an integer >= 1)");
+  }
+  {
+    const auto e = errors({"noise.sigma_px=[0, -1]"});
+    ASSERT_EQ(e.size(), 1u);
+    EXPECT_EQ(e[0].str(),
+              "--set:1:20: noise.sigma_px[1]: -1 is out of range (expected a number >= 0)");
+  }
+  {
+    const auto e = errors({"noise.trails=5"});
+    ASSERT_EQ(e.size(), 1u);
+    EXPECT_EQ(e[0].str(),
+              "--set:1:1: noise.trails: unknown key 'trails', did you mean 'trials'? "
+              "(expected one of: sigma_px, trials)");
+  }
+  {
+    const auto e = errors({"name.x=1"});
+    ASSERT_EQ(e.size(), 1u);
+    EXPECT_EQ(e[0].str(), "--set:1:1: name.x: cannot set 'name.x': 'name' is not a map "
+                          "(expected a path through maps)");
+  }
+  {
+    const auto e = errors({"seed"});
+    ASSERT_EQ(e.size(), 1u);
+    EXPECT_EQ(e[0].str(),
+              "--set:1:1: 'seed' is not key.path=value (expected key.path=value, e.g. "
+              "noise.trials=10)");
+  }
+  {
+    const auto e = errors({"record[3].trial=1"});
+    ASSERT_EQ(e.size(), 1u);
+    EXPECT_EQ(e[0].message, "cannot set 'record[3].trial': 'record' has no element 3");
+  }
+  {
+    const auto e = errors({"seed=[1,"});
+    ASSERT_EQ(e.size(), 1u);
+    EXPECT_EQ(e[0].file, "--set");
+    EXPECT_EQ(e[0].key_path, "seed");
+    EXPECT_EQ(e[0].message.rfind("YAML syntax error in the value", 0), 0u) << e[0].str();
+  }
+  {
+    // File errors come first, then --set errors; all are reported.
+    const ParseResult r = parse_spec_file(kBadDir + "trials_zero.yaml", {"seed=-1"});
+    ASSERT_EQ(r.errors.size(), 2u) << all_errors(r);
+    EXPECT_EQ(r.errors[0].key_path, "noise.trials");
+    EXPECT_EQ(r.errors[1].str(), "--set:1:6: seed: wrong type: got '-1' (expected an integer >= 0)");
+    // An override can also fix the file.
+    EXPECT_TRUE(parse_spec_file(kBadDir + "trials_zero.yaml", {"noise.trials=1"}).spec);
+  }
+}
+
+}  // namespace
+}  // namespace vs::spec
