@@ -1,0 +1,65 @@
+// The work cell's camera (section 3.5): the four target points are dots on a black background;
+// each frame renders them into an 8-bit image and the features are the dots' centroids found
+// in that image, so quantization, anti-aliasing and sensor noise are real.
+//
+// Pixel coordinates: u = column, v = row of the image, the centre of the top-left pixel at
+// (0, 0) (OpenCV's convention), the same coordinates Intrinsics::project returns. A centred
+// principal point of a 640x480 image is therefore (319.5, 239.5).
+//
+// Rendering: each dot is a disc of radius dot_radius_m in the target plane (the plane through
+// the four points); its rim is sampled in 3-D, projected, and filled as an anti-aliased
+// polygon with 8 bits of sub-pixel precision (cv::fillPoly, LINE_AA), so tilted dots are the
+// right ellipses. Detection: threshold, connected components (8-connected) in the window
+// around the dots, and for each component the grey-level-weighted centroid (image moments
+// m10/m00, m01/m00 of grey - background) over its bounding box grown by one pixel (the
+// anti-aliased rim below the threshold still counts). Components are matched to points by
+// nearest projected centre, as a tracker that knows roughly where each dot should be.
+//
+// kFeatureLost when a dot is behind the camera, when any part of a dot comes within
+// border_margin_px of the image edge (its centroid would be cut), or when the dots do not give
+// exactly four components matched one-to-one (two dots merged, a dot too small to segment).
+#pragma once
+
+#include <cstdint>
+#include <random>
+
+#include <opencv2/core.hpp>
+
+#include "camera/sensor.h"
+
+namespace vs {
+
+struct RenderConfig {
+  double dot_radius_m = 0.004;   // radius of each dot on the target (8 px at 0.6 m, f=1200 px)
+  int rim_vertices = 48;         // polygon vertices of a dot's projected rim
+  int supersample = 4;           // each dot drawn S x larger and area-averaged (see .cpp)
+  int background_grey = 16;      // grey levels (0..255): black background, white dots, both
+  int dot_grey = 240;            // clear of 0/255 so that noise is not clipped
+  int threshold_grey = 128;      // segmentation threshold
+  double noise_sigma_grey = 0.0; // sensor noise: Gaussian std per pixel, grey levels (0 = off)
+  int min_area_px = 3;           // smaller components are ignored (noise specks)
+  int border_margin_px = 1;      // see kFeatureLost above
+};
+
+class RenderedCamera final : public FeatureSensor {
+ public:
+  // K: the true intrinsics, with a finite image (width_px, height_px > 0).
+  RenderedCamera(const Intrinsics& K, const RenderConfig& cfg = {});
+
+  void reset(std::uint64_t seed) override;
+  SenseStatus measure(const Points3& P_cam, Features* truth, Features* measured) override;
+  const Intrinsics& intrinsics() const override { return K_; }
+
+  const cv::Mat& image() const { return image_; }  // the last rendered frame (CV_8UC1)
+  const RenderConfig& config() const { return cfg_; }
+
+ private:
+  Intrinsics K_;
+  RenderConfig cfg_;
+  cv::Mat image_;
+  cv::Mat super_, patch_, binary_, labels_, stats_, centroids_;  // reused buffers (no per-frame allocation
+                                                  // once the window size has been seen)
+  std::mt19937_64 rng_;
+};
+
+}  // namespace vs
