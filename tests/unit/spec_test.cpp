@@ -329,6 +329,13 @@ TEST(SpecBad, RecordSelectorsMustSelectSomething) {
                   "a trial in 0..1"}});
 }
 
+TEST(SpecBad, RecordControllerMustBeInControllers) {
+  // hvs is registered (a typo would be "unknown controller") but not run by this spec.
+  expect_errors("record_controller.yaml",
+                {{5, 24, "record[0].controller[1]", "controller 'hvs' is not in controllers",
+                  "one of: ibvs"}});
+}
+
 TEST(SpecBad, MissingRequiredKeys) {
   expect_errors(
       "missing_required.yaml",
@@ -394,7 +401,7 @@ TEST(SpecBad, EveryFixtureIsRefused) {
         "step_zero", "wrong_direction", "too_many_values", "unknown_controller",
         "duplicate_depth", "unknown_depth", "trials_zero", "focal_negative", "halt_ranges",
         "options_points", "record_selectors", "missing_required", "syntax_error", "bad_name",
-        "kind_keys", "gains_shape", "gains_no_auto", "telemetry_plant"}) {
+        "kind_keys", "gains_shape", "gains_no_auto", "telemetry_plant", "record_controller"}) {
     const ParseResult r = parse_spec_file(kBadDir + f + ".yaml");
     EXPECT_FALSE(r.spec) << f;
     EXPECT_FALSE(r.errors.empty()) << f;
@@ -426,6 +433,11 @@ TEST(SpecSet, OverridesReplaceOrAddNodesBeforeValidation) {
   const ParseResult m = parse_spec_string(kMinimalSpec, "min.yaml", {"telemetry.state=none"});
   ASSERT_TRUE(m.spec) << all_errors(m);
   EXPECT_EQ(m.spec->telemetry.state, "none");
+  // Controller names may hold a dot.
+  const ParseResult d = parse_spec_string(kMinimalSpec, "min.yaml",
+                                          {"controllers=[ibvs, 2.5d]", "gains.2.5d=0.3"});
+  ASSERT_TRUE(d.spec) << all_errors(d);
+  EXPECT_EQ(d.spec->gains.explicit_gains.at("2.5d")[4], 0.3);
   // The last --set of a key wins.
   const ParseResult l = parse_spec_string(kMinimalSpec, "min.yaml", {"seed=1", "seed=2"});
   ASSERT_TRUE(l.spec) << all_errors(l);
