@@ -22,6 +22,7 @@ import numpy as np
 from . import grids, style
 
 PANEL_W, PANEL_H = 3.3, 2.6   # inches per panel
+MIN_W = 6.4                   # inches, smallest figure width
 
 
 def panel_axes(fig):
@@ -35,11 +36,18 @@ def _grid_shape(n, max_cols=3):
 
 def _panel_grid(n, extra_h=0.0, panel_w=PANEL_W, panel_h=PANEL_H, max_cols=3):
     rows, cols = _grid_shape(n, max_cols)
-    fig = Figure(figsize=(panel_w * cols, panel_h * rows + extra_h), layout="constrained")
+    # At least MIN_W wide, so that one-controller runs keep a readable title and legend.
+    fig = Figure(figsize=(max(panel_w * cols, MIN_W), panel_h * rows + extra_h),
+                 layout="constrained")
     axes = fig.subplots(rows, cols, squeeze=False).ravel()
     for a in axes[n:]:
         a.remove()
     return fig, list(axes[:n])
+
+
+def _legend_cols(fig, n, entry_in=2.1):
+    """Legend columns that fit the figure's width (about entry_in inches per entry)."""
+    return max(1, min(n, int(fig.get_figwidth() // entry_in)))
 
 
 def _edges(centres):
@@ -93,6 +101,16 @@ def _grid_values(results_cells, controller, task, value, depth, mags, sigmas):
     return p.to_numpy(float)
 
 
+def _map_axes(ax, task, xe, ye, sigmas):
+    ax.set_xlim(xe[0], xe[-1])
+    ax.set_ylim(ye[0], ye[-1])
+    if len(sigmas) <= 12:
+        # Ticks on the noise levels that were run: the cells are those levels, not a range.
+        ax.set_yticks(sigmas, [grids.fmt_num(v) for v in sigmas])
+    ax.set_xlabel(style.task_axis(task))
+    ax.set_ylabel(style.SIGMA_LABEL)
+
+
 def _failure_overlay(ax, xe, ye, sr):
     """Hatch every cell with success rate < 1: '////' when some episodes failed, 'xxxx' over a
     white veil when all failed, so failures read as failures and not just as large values."""
@@ -114,12 +132,17 @@ def _failure_overlay(ax, xe, ye, sr):
                                           linewidth=0.0))
 
 
-def _failure_legend_handles():
-    return [Patch(facecolor=(1, 1, 1, 0.2), edgecolor="#000000", hatch=style.PARTIAL_HATCH,
-                  label="some episodes failed"),
-            Patch(facecolor=(1, 1, 1, 0.45), edgecolor="#000000", hatch=style.FAILED_HATCH,
-                  label="all episodes failed"),
-            Patch(facecolor="#D9D9D9", edgecolor="#808080", label="no successful episode")]
+def _failure_legend_handles(partial, failed, grey):
+    h = []
+    if partial:
+        h.append(Patch(facecolor=(1, 1, 1, 0.2), edgecolor="#000000", hatch=style.PARTIAL_HATCH,
+                       label="some episodes failed"))
+    if failed:
+        h.append(Patch(facecolor=(1, 1, 1, 0.45), edgecolor="#000000", hatch=style.FAILED_HATCH,
+                       label="all episodes failed"))
+    if grey:
+        h.append(Patch(facecolor="#D9D9D9", edgecolor="#808080", label="no successful episode"))
+    return h
 
 
 def noise_map(cells, task, metric, depth, mean="all", controllers=None):
@@ -131,11 +154,13 @@ def noise_map(cells, task, metric, depth, mean="all", controllers=None):
     xe, ye = _edges(mags), _edges(sigmas)
     fig, axes = _panel_grid(len(controllers), extra_h=0.5)
     value = f"mean_{mean}_{metric}"
-    any_fail = False
+    any_part = any_fail = False
     for ax, ctrl in zip(axes, controllers):
         z = _grid_values(cells, ctrl, task, value, depth, mags, sigmas)
         sr = _grid_values(cells, ctrl, task, "success_rate", depth, mags, sigmas)
-        any_fail |= bool(np.any(np.nan_to_num(sr, nan=1.0) < 1.0))
+        r = np.nan_to_num(sr, nan=1.0)
+        any_part |= bool(np.any((r > 0) & (r < 1)))
+        any_fail |= bool(np.any(r <= 0))
         ax.set_facecolor("#D9D9D9")   # cells without a value (mean over successes, none)
         mesh = ax.pcolormesh(xe, ye, np.ma.masked_invalid(z), cmap=style.METRIC_CMAP,
                              norm=_norm(z), shading="flat", rasterized=True)
@@ -143,17 +168,15 @@ def noise_map(cells, task, metric, depth, mean="all", controllers=None):
         cb = fig.colorbar(mesh, ax=ax, pad=0.02, fraction=0.06)
         cb.set_label(style.METRIC_LABEL[metric])
         cb.ax.tick_params(labelsize=7)
-        ax.set_xlim(xe[0], xe[-1])
-        ax.set_ylim(ye[0], ye[-1])
-        ax.set_xlabel(style.task_axis(task))
-        ax.set_ylabel(style.SIGMA_LABEL)
+        _map_axes(ax, task, xe, ye, sigmas)
         _title(ax, ctrl)
-    which = "mean over all episodes" if mean == "all" else "mean over successful episodes"
+    which = "" if mean == "all" else " (successful episodes only)"
     _suptitle(fig, f"{style.METRIC_TEXT[metric].capitalize()}: {style.task_title(task)} "
-                 f"\u00d7 noise, {style.depth_name(depth)} ({which})")
-    if any_fail:
-        fig.legend(handles=_failure_legend_handles(), loc="outside lower center",
-                   ncols=3, frameon=False)
+                 f"\u00d7 noise, {style.depth_name(depth)}{which}")
+    handles = _failure_legend_handles(any_part, any_fail, any_fail and mean == "success")
+    if handles:
+        fig.legend(handles=handles, loc="outside lower center",
+                   ncols=_legend_cols(fig, len(handles)), frameon=False)
     return fig
 
 
@@ -171,10 +194,7 @@ def success_map(cells, task, depth, controllers=None):
         ax.set_facecolor("#D9D9D9")
         mesh = ax.pcolormesh(xe, ye, np.ma.masked_invalid(sr), cmap=style.SUCCESS_CMAP,
                              vmin=0.0, vmax=1.0, shading="flat", rasterized=True)
-        ax.set_xlim(xe[0], xe[-1])
-        ax.set_ylim(ye[0], ye[-1])
-        ax.set_xlabel(style.task_axis(task))
-        ax.set_ylabel(style.SIGMA_LABEL)
+        _map_axes(ax, task, xe, ye, sigmas)
         _title(ax, ctrl)
     cb = fig.colorbar(mesh, ax=axes, pad=0.02, fraction=0.04)
     cb.set_label(style.SUCCESS_LABEL + " (converged or steady)")
@@ -223,8 +243,8 @@ def _line_legend(fig, depths, any_part, any_fail, single=False):
                               markerfacecolor=style.FAILED_MARKER_COLOR, markeredgecolor="white",
                               markersize=7, label="all episodes failed"))
     if handles:
-        fig.legend(handles=handles, loc="outside lower center", ncols=min(len(handles), 5),
-                   frameon=False)
+        fig.legend(handles=handles, loc="outside lower center",
+                   ncols=_legend_cols(fig, len(handles)), frameon=False)
 
 
 def depth_lines(cells, task, metric, sigma, mean="all", controllers=None, xaxis="magnitude",
@@ -270,8 +290,7 @@ def depth_lines(cells, task, metric, sigma, mean="all", controllers=None, xaxis=
     else:
         cond = f"magnitude {grids.fmt_num(magnitude)}"
         vs = "pixel noise"
-    which = "" if metric == "success_rate" else (
-        ", mean over all episodes" if mean == "all" else ", mean over successful episodes")
+    which = "" if metric == "success_rate" or mean == "all" else ", successful episodes only"
     _suptitle(fig, f"{what.capitalize()} vs. {vs} with differing depth estimation "
                  f"({cond}{which})")
     _line_legend(fig, depths, any_part, any_fail)
@@ -302,8 +321,8 @@ def success_overview(cells, task, controllers=None):
         ax.set_label(f"panel:{d}")
     handles = [Line2D([], [], color=style.controller_color(k), marker="o", markersize=3,
                       label=style.controller_name(k)) for k in controllers]
-    fig.legend(handles=handles, loc="outside lower center", ncols=min(len(handles), 6),
-               frameon=False)
+    fig.legend(handles=handles, loc="outside lower center",
+               ncols=_legend_cols(fig, len(handles)), frameon=False)
     nsig = len(set(c["sigma_px"]))
     _suptitle(fig, f"Success rate per controller: {style.task_title(task)}"
                  + (f" (all {nsig} noise levels pooled)" if nsig > 1 else ""))

@@ -53,7 +53,7 @@ def write_readme(results, figures, path, mean="all"):
         lines += [str(desc).strip(), ""]
     paper = _spec_get(spec, "paper")
     if paper:
-        lines += [f"Reproduces section {paper} of Gans, Hutchinson & Corke (IJRR 2003).", ""]
+        lines += [f"Paper section(s) {paper} of Gans, Hutchinson & Corke (IJRR 2003).", ""]
 
     lines += ["## What was run", "", "| | |", "|---|---|"]
     tasks = sorted(set(e["task"]))
@@ -75,6 +75,23 @@ def write_readme(results, figures, path, mean="all"):
     seed = _spec_get(spec, "seed")
     if seed is not None:
         lines.append(f"| seed | {seed} |")
+    halt = _spec_get(spec, "halt")
+    if isinstance(halt, dict) and halt:
+        h = []
+        if "converged_px" in halt:
+            h.append(f"success below {grids.fmt_num(halt['converged_px'])} px "
+                     f"({halt.get('converged_on', 'mean')} error)")
+        if "steady_px" in halt:
+            h.append(f"steady within {grids.fmt_num(halt['steady_px'])} px over "
+                     f"{halt.get('steady_window', '?')} iterations")
+        if "max_iterations" in halt:
+            h.append(f"timeout {halt['max_iterations']} iterations")
+        if "retreat_m" in halt:
+            h.append(f"retreat > {grids.fmt_num(halt['retreat_m'])} m")
+        if "excursion_px" in halt:
+            h.append(f"excursion > {grids.fmt_num(halt['excursion_px'])} px")
+        if h:
+            lines.append("| halting (sec. 3.2) | " + "; ".join(h) + " |")
     lines.append(f"| episodes | {m.get('episodes')} |")
     wall = m.get("wall_s")
     lines.append(f"| threads, wall time | {m.get('threads')}, "
@@ -99,17 +116,34 @@ def write_readme(results, figures, path, mean="all"):
         lines.append("")
 
     lines += ["## Results per controller", "",
-              "Success = converged or steady (section 3.4). Means over all episodes, failures "
-              "included, as in the paper.", ""]
-    head = ["controller", "episodes", "success rate"] + [style.METRIC_LABEL[k]
-                                                         for k in style.METRIC_NAMES]
+              "Success = converged or steady (section 3.4). Means over all episodes (failures "
+              "included, as the paper averages its trials), and in the second row of each "
+              "controller over its successful episodes only.", ""]
+    head = ["controller", "episodes", "success rate", "mean over"] + [
+        style.METRIC_LABEL[k] for k in style.METRIC_NAMES]
     lines += ["| " + " | ".join(head) + " |", "|" + "---|" * len(head)]
     for c in ctrls:
         t = e[e["controller"] == c]
-        row = [style.controller_name(c), str(len(t)), f"{t['success'].mean():.1%}"]
+        ok = t[t["success"]]
+        row = [style.controller_name(c), str(len(t)), f"{t['success'].mean():.1%}", "all"]
         row += [_fmt(float(t[k].mean())) for k in style.METRIC_NAMES]
         lines.append("| " + " | ".join(row) + " |")
+        row = ["", "", "", f"{len(ok)} successful"]
+        row += [_fmt(float(ok[k].mean())) if len(ok) else "\u2014" for k in style.METRIC_NAMES]
+        lines.append("| " + " | ".join(row) + " |")
     lines.append("")
+
+    depths = style.order_depths(set(e["depth"]))
+    if len(depths) > 1:
+        lines += ["Success rate by depth estimation:", "",
+                  "| controller | " + " | ".join(style.depth_name(d) for d in depths) + " |",
+                  "|---|" + "---|" * len(depths)]
+        for c in ctrls:
+            t = e[e["controller"] == c]
+            lines.append(f"| {style.controller_name(c)} | " + " | ".join(
+                f"{t[t['depth'] == d]['success'].mean():.1%}" if (t["depth"] == d).any()
+                else "\u2014" for d in depths) + " |")
+        lines.append("")
 
     present = [o for o in style.OUTCOMES if (e["outcome"] == o).any()]
     lines += ["Outcome counts:", "",
@@ -123,8 +157,8 @@ def write_readme(results, figures, path, mean="all"):
     if figures:
         lines += ["## Figures", "",
                   "Hatched cells (////) and open markers: some episodes of the cell failed; "
-                  "cross-hatched cells (xxxx) and red crosses: all failed. See "
-                  "docs/FIGURES.md.", ""]
+                  "cross-hatched cells (xxxx) and red crosses: all failed "
+                  "(see docs/FIGURES.md in the vsbench repository).", ""]
         for section, items in figures:
             if not items:
                 continue
