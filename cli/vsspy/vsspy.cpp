@@ -366,6 +366,12 @@ int main(int argc, char** argv) {
   std::signal(SIGINT, on_signal);
   std::signal(SIGTERM, on_signal);
   const auto t0 = std::chrono::steady_clock::now();
+  if (plain || !::isatty(STDOUT_FILENO)) {
+    // Subscribed: a script (or a test) may start the sweep once it sees this line.
+    std::printf("vsspy: listening on %s, channels %sVS_SWEEP|VS_PROGRESS|VS_EPISODE|VS_STATE\n",
+                url.c_str(), prefix.c_str());
+    std::fflush(stdout);
+  }
   spy.draw(true);
   for (;;) {
     if (spy.ended()) {

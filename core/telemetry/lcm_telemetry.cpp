@@ -103,13 +103,15 @@ class NoTelemetry final : public SweepObserver {};
 // that the final one can be marked `last` when the episode ends.
 class StreamObserver final : public EpisodeObserver {
  public:
-  explicit StreamObserver(BoundedQueue<StateRecord>* queue) : queue_(queue) {}
+  StreamObserver(BoundedQueue<StateRecord>* queue, StateBudget* budget)
+      : queue_(queue), budget_(budget) {}
   void on_start(const Episode& ep) override {
     id_.set(ep);
     have_pending_ = false;
+    pushed_ = 0;
   }
   void on_iteration(const IterationState& st) override {
-    if (have_pending_) queue_->try_push(pending_);
+    if (have_pending_) pushed_ += queue_->try_push(pending_);
     pending_.utime = now_utime();
     pending_.ep = id_;
     pending_.iteration = st.iteration;
@@ -127,13 +129,18 @@ class StreamObserver final : public EpisodeObserver {
   void on_end(const Episode&, const EpisodeResult&) override {
     if (have_pending_) {
       pending_.last = true;
-      queue_->try_push(pending_);
+      pushed_ += queue_->try_push(pending_);
     }
     have_pending_ = false;
+    // Charged once per episode, here on the worker, so that the next admission sees the debt
+    // at once (not only when the publisher thread gets round to sending).
+    budget_->spend(static_cast<double>(pushed_), seconds(Clock::now()));
   }
 
  private:
   BoundedQueue<StateRecord>* queue_;
+  StateBudget* budget_;
+  std::int64_t pushed_ = 0;
   EpisodeId id_;
   StateRecord pending_;
   bool have_pending_ = false;
@@ -171,7 +178,7 @@ class LcmTelemetry final : public SweepObserver {
     // One observer per worker thread, created on its first streamed episode.
     std::lock_guard<std::mutex> lock(observers_mu_);
     auto& obs = observers_[std::this_thread::get_id()];
-    if (!obs) obs = std::make_unique<StreamObserver>(&states_);
+    if (!obs) obs = std::make_unique<StreamObserver>(&states_, &budget_);
     return obs.get();
   }
 
@@ -210,6 +217,9 @@ class LcmTelemetry final : public SweepObserver {
  private:
   static constexpr std::size_t kStateQueue = 8192;    // > one episode of 1000 iterations x 8
   static constexpr std::size_t kEpisodeQueue = 16384;
+  static constexpr double kMaxSendHz = 5000;
+  static constexpr auto kSendInterval = std::chrono::microseconds(200);  // 1 / kMaxSendHz
+  static constexpr auto kFlushLimit = std::chrono::seconds(2);
   using Counts = std::array<std::int64_t, kNumOutcomes>;
 
   void stop() {
@@ -238,7 +248,7 @@ class LcmTelemetry final : public SweepObserver {
         end = end_pending_ && stopping_;
       }
       if (start) publish_sweep(sweep_t_event::start);
-      drain();
+      drain(std::chrono::milliseconds(50));
       const auto now = Clock::now();
       const std::int64_t done = current_done();
       if (done != last_progress_done && now - last_progress >= std::chrono::milliseconds(100)) {
@@ -247,8 +257,10 @@ class LcmTelemetry final : public SweepObserver {
         last_progress_done = done;
       }
       if (stopping) {
-        drain();
-        publish_progress();
+        // The sweep is over: flush, but hold its end up by at most kFlushLimit.
+        const auto until = Clock::now() + kFlushLimit;
+        while (!drain(std::chrono::milliseconds(50)) && Clock::now() < until) {}
+        publish_progress(true);
         if (end) publish_sweep(sweep_t_event::end);
         return;
       }
@@ -262,17 +274,40 @@ class LcmTelemetry final : public SweepObserver {
     return done_;
   }
 
-  void drain() {
-    while (episodes_.try_pop(&ep_rec_)) publish_episode(ep_rec_);
-    std::int64_t n = 0;
-    while (states_.try_pop(&st_rec_)) {
-      publish_state(st_rec_);
-      ++n;
+  // Sends what is queued, alternating episodes and states, for at most `slice` (so that progress
+  // still goes out while the workers outpace the network). Returns true when both queues are
+  // empty.
+  bool drain(Clock::duration slice) {
+    const auto until = Clock::now() + slice;
+    for (;;) {
+      bool any = false;
+      if (episodes_.try_pop(&ep_rec_)) {
+        pace();
+        publish_episode(ep_rec_);
+        any = true;
+      }
+      if (states_.try_pop(&st_rec_)) {
+        pace();
+        publish_state(st_rec_);
+        ++states_sent_;
+        any = true;
+      }
+      if (!any) return true;
+      if (Clock::now() >= until) return false;
     }
-    if (n) {
-      states_sent_ += n;
-      budget_.spend(static_cast<double>(n), seconds(Clock::now()));
-    }
+  }
+
+  // LCM 1.3's UDP receivers (lcm-logger, lcm-spy, vsspy) lose messages that arrive back to
+  // back: measured here, 200 messages sent without a pause arrive as about 70, and 5000 sent
+  // one every ~100 us all arrive. So on udpm:// the publisher keeps to kMaxSendHz (this
+  // thread sleeps; the workers never do). A sweep finishing episodes faster than that fills
+  // the queue and drops VS_EPISODE messages, counted in progress_t; the tallies in
+  // progress_t stay complete.
+  void pace() {
+    if (!paced_) return;
+    const auto now = Clock::now();
+    next_send_ = std::max(next_send_ + kSendInterval, now);
+    if (next_send_ > now) std::this_thread::sleep_until(next_send_);
   }
 
   template <class Msg>
@@ -334,7 +369,7 @@ class LcmTelemetry final : public SweepObserver {
     lcm_->publish(channels_.episode, &m);
   }
 
-  void publish_progress() {
+  void publish_progress(bool final = false) {
     vsbench::progress_t m;
     m.utime = now_utime();
     m.sweep_id = sweep_id_;
@@ -364,6 +399,8 @@ class LcmTelemetry final : public SweepObserver {
     m.states_sent = states_sent_;
     m.episodes_not_streamed = not_streamed_.load(std::memory_order_relaxed);
     m.messages_dropped = states_.dropped() + episodes_.dropped();
+    // At the end, what the flush could not send in time is lost too.
+    if (final) m.messages_dropped += static_cast<std::int64_t>(states_.size() + episodes_.size());
     lcm_->publish(channels_.progress, &m);
   }
 
@@ -371,7 +408,8 @@ class LcmTelemetry final : public SweepObserver {
     vsbench::sweep_t m;
     m.utime = now_utime();
     m.sweep_id = sweep_id_;
-    m.event = e == sweep_t_event::start ? vsbench::sweep_t::START : vsbench::sweep_t::END;
+    // Unary + reads the constants (the generated class declares them without a definition).
+    m.event = e == sweep_t_event::start ? +vsbench::sweep_t::START : +vsbench::sweep_t::END;
     {
       std::lock_guard<std::mutex> lock(mu_);
       m.name = info_.name;
@@ -420,6 +458,8 @@ class LcmTelemetry final : public SweepObserver {
   vsbench::state_t state_msg_;
   vsbench::episode_t episode_msg_;
   std::int64_t states_sent_ = 0;
+  const bool paced_ = config_.url.rfind("udpm://", 0) == 0 || config_.url.empty();
+  Clock::time_point next_send_{};
 };
 
 // udpm:// needs a multicast route; LCM's own check prints a page to stderr. Ask the kernel

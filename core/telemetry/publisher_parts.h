@@ -61,9 +61,10 @@ class BoundedQueue {
 };
 
 // Token bucket for VS_STATE messages: refills at rate_hz up to `burst` tokens. An episode is
-// admitted to stream while the balance is positive; each state sent spends one token and may
+// admitted to stream while the balance is positive; each state queued spends one token and may
 // take the balance negative (an admitted episode is never cut short), which holds later
-// episodes back until it is repaid. So the long-run average stays at rate_hz and every
+// episodes back until it is repaid (the publisher charges an episode when it ends, from the
+// worker thread). So the long-run average stays at rate_hz and every
 // streamed episode arrives complete. rate_hz <= 0: no limit. Times in seconds (any epoch).
 class StateBudget {
  public:
