@@ -12,6 +12,7 @@
 #include "control/depth_estimate.h"
 #include "episode/halt_rules.h"
 #include "scene/task.h"
+#include "spec/expectation.h"
 
 namespace vs::spec {
 
@@ -106,6 +107,7 @@ struct Spec {
   std::vector<EpisodeSelector> record;
   PlantSpec plant;
   TelemetrySpec telemetry;
+  std::vector<Expectation> expect;  // what the results must show (spec/expectation.h)
 };
 
 }  // namespace vs::spec

@@ -25,6 +25,7 @@
 #include <sstream>
 
 #include "control/controller.h"
+#include "episode/outcome.h"
 #include "spec/did_you_mean.h"
 
 namespace vs::spec {
@@ -98,25 +99,30 @@ class Context {
   std::vector<Override> overrides;
   std::map<std::string, YAML::Mark> marks;  // path -> mark of the node the path names
 
+  // File, 1-based line and column of the node at `path` with mark `m`.
+  void locate(const std::string& path, const YAML::Mark& m, SpecError* e) const {
+    const bool has_mark = !m.is_null() && m.line >= 0;
+    const Override* ov = nullptr;
+    for (const Override& o : overrides)
+      if (path_within(path, o.path)) ov = &o;  // the last --set of a path wins, as applied
+    if (ov) {
+      e->file = "--set";
+      e->line = has_mark ? m.line + 1 : 1;
+      e->column = has_mark ? ov->offset + m.column + 1 : 1;
+    } else {
+      e->file = file;
+      e->line = has_mark ? m.line + 1 : 1;
+      e->column = has_mark ? m.column + 1 : 1;
+    }
+  }
+
   void error(const std::string& path, const YAML::Mark& m, std::string message,
              std::string expected = "") {
     SpecError e;
     e.key_path = path;
     e.message = std::move(message);
     e.expected = std::move(expected);
-    const bool has_mark = !m.is_null() && m.line >= 0;
-    const Override* ov = nullptr;
-    for (const Override& o : overrides)
-      if (path_within(path, o.path)) ov = &o;  // the last --set of a path wins, as applied
-    if (ov) {
-      e.file = "--set";
-      e.line = has_mark ? m.line + 1 : 1;
-      e.column = has_mark ? ov->offset + m.column + 1 : 1;
-    } else {
-      e.file = file;
-      e.line = has_mark ? m.line + 1 : 1;
-      e.column = has_mark ? m.column + 1 : 1;
-    }
+    locate(path, m, &e);
     errors.push_back(std::move(e));
   }
 
@@ -251,6 +257,32 @@ bool decode(const YAML::Node& n, bool* out) {
   }
 }
 
+// Whether `s` is well-formed UTF-8 (no overlongs, surrogates or code points past U+10FFFF).
+// Free-form strings go into the manifest's JSON, which holds only valid UTF-8.
+bool valid_utf8(const std::string& s) {
+  const auto* p = reinterpret_cast<const unsigned char*>(s.data());
+  const auto* end = p + s.size();
+  while (p < end) {
+    const unsigned c = *p++;
+    if (c < 0x80) continue;
+    int more;
+    unsigned cp;
+    if (c >= 0xC2 && c <= 0xDF) more = 1, cp = c & 0x1F;
+    else if (c >= 0xE0 && c <= 0xEF) more = 2, cp = c & 0x0F;
+    else if (c >= 0xF0 && c <= 0xF4) more = 3, cp = c & 0x07;
+    else return false;
+    if (end - p < more) return false;
+    for (int i = 0; i < more; ++i, ++p) {
+      if ((*p & 0xC0) != 0x80) return false;
+      cp = (cp << 6) | (*p & 0x3F);
+    }
+    if ((more == 2 && (cp < 0x800 || (cp >= 0xD800 && cp <= 0xDFFF))) ||
+        (more == 3 && (cp < 0x10000 || cp > 0x10FFFF)))
+      return false;
+  }
+  return true;
+}
+
 bool decode(const YAML::Node& n, std::string* out) {
   if (!n.IsScalar()) return false;
   *out = n.Scalar();
@@ -375,6 +407,21 @@ template <class A> void visit(A& a, EpisodeSelector& e);
 template <class A> void visit(A& a, PlantSpec& p);
 template <class A> void visit(A& a, TelemetrySpec& t);
 
+struct BoundsView {  // {min, max}: success_rate and a metric's mean
+  std::optional<double>* min;
+  std::optional<double>* max;
+  bool rate;  // success_rate: each bound in 0..1
+};
+struct TaskNameList {  // where.task: task kind names
+  std::vector<std::string>* v;
+};
+struct OutcomeList {  // outcome: outcome words and the shorthands success / failure
+  std::vector<std::string>* v;
+};
+template <class A> void visit(A& a, BoundsView& b);
+template <class A> void visit(A& a, ExpectationWhere& w);
+template <class A> void visit(A& a, Expectation& e);
+
 struct ControllerList {  // controllers: registered names, no duplicates, non-empty
   std::vector<std::string>* v;
 };
@@ -393,6 +440,15 @@ Json write_custom(const std::vector<int>& v);
 Json write_custom(const GainsSpec& g);
 Json write_custom(const PlantSpec& p);
 Json write_custom(const std::vector<EpisodeSelector>& v);
+void read_custom(Context* ctx, const YAML::Node& n, const std::string& path, ValueFilter* out);
+void read_custom(Context* ctx, const YAML::Node& n, const std::string& path, TaskNameList* out);
+void read_custom(Context* ctx, const YAML::Node& n, const std::string& path, OutcomeList* out);
+void read_custom(Context* ctx, const YAML::Node& n, const std::string& path,
+                 std::vector<Expectation>* out);
+Json write_custom(const ValueFilter& v);
+Json write_custom(const TaskNameList& v);
+Json write_custom(const OutcomeList& v);
+Json write_custom(const std::vector<Expectation>& v);
 
 bool read_grid(Context* ctx, const YAML::Node& n, const std::string& path, Grid* out, Bound b);
 
@@ -446,6 +502,13 @@ class Reader {
     }
   }
 
+  // An optional bound: left unset when the key is absent.
+  void number(const char* key, std::optional<double>& v, Bound b = {}) {
+    double x = 0;
+    const YAML::Node* n = find(key, false, TypeName<double>::one() + b.text());
+    if (n && read_number(ctx_, *n, join(path_, key), &x, b)) v = x;
+  }
+
   void flag(const char* key, bool& v) {
     const YAML::Node* n = find(key, false, "true or false");
     if (n && !decode(*n, &v)) ctx_->error(join(path_, key), n->Mark(), got(*n), "true or false");
@@ -460,6 +523,8 @@ class Reader {
     if (!n) return;
     std::string s;
     if (!decode(*n, &s)) return ctx_->error(join(path_, key), n->Mark(), got(*n), expected);
+    if (!valid_utf8(s))
+      return ctx_->error(join(path_, key), n->Mark(), "the text is not valid UTF-8", expected);
     if (check) {
       const std::string problem = check(s);
       if (!problem.empty()) return ctx_->error(join(path_, key), n->Mark(), problem, expected);
@@ -565,6 +630,9 @@ class Writer {
     j[key] = Json::array();
     for (const T& x : v) j[key].push_back(x);
   }
+  void number(const char* key, std::optional<double>& v, Bound = {}) {
+    if (v) j[key] = *v;
+  }
   void flag(const char* key, bool& v) { j[key] = v; }
   template <class... Ignored> void text(const char* key, std::string& v, const Ignored&...) {
     j[key] = v;
@@ -614,6 +682,7 @@ template <class A> void visit(A& a, Spec& s) {
   a.custom("record", s.record);
   a.custom("plant", s.plant);
   a.sub("telemetry", s.telemetry);
+  a.custom("expect", s.expect);
 }
 
 template <class A> void visit(A& a, CameraSpec& c) {
@@ -710,6 +779,58 @@ template <class A> void visit(A& a, TelemetrySpec& t) {
   a.pick("state", t.state, words({"recorded", "every_n", "none"}));
   a.number("every_n", t.every_n, ge(1));
   a.number("max_state_rate_hz", t.max_state_rate_hz, gt(0));
+}
+
+template <class A> void visit(A& a, BoundsView& b) {
+  a.number("min", *b.min, b.rate ? in(0, 1) : any());
+  a.number("max", *b.max, b.rate ? in(0, 1) : any());
+}
+
+template <class A> void visit(A& a, ExpectationWhere& w) {
+  ControllerList controller{&w.controller};
+  TaskNameList task{&w.task};
+  if (!A::kWriting || !w.controller.empty()) a.custom("controller", controller);
+  if (!A::kWriting || !w.depth.empty()) a.custom("depth", w.depth);
+  if (!A::kWriting || !w.task.empty()) a.custom("task", task);
+  if (!A::kWriting || !w.magnitude.match_all()) a.custom("magnitude", w.magnitude);
+  if (!A::kWriting || !w.sigma_px.match_all()) a.custom("sigma_px", w.sigma_px);
+}
+
+Names<std::string> metric_names() {
+  Names<std::string> n;
+  for (const std::string& m : expectation_metric_names()) n.emplace_back(m, m);
+  return n;
+}
+
+template <class A> void visit(A& a, Expectation& e) {
+  // The reader reads every condition key; read_custom(std::vector<Expectation>) then checks
+  // that exactly one is there and sets e.kind. The writer writes the one e.kind names.
+  using K = Expectation::Kind;
+  a.text("id", e.id, check_name, "an id of letters, digits, '_', '.' or '-'", true);
+  a.text("paper", e.paper);
+  a.text("claim", e.claim);
+  if (!A::kWriting || e.where.controller.size() + e.where.depth.size() + e.where.task.size() >
+                          0 || !e.where.magnitude.match_all() || !e.where.sigma_px.match_all())
+    a.sub("where", e.where);
+  if (!A::kWriting || e.kind == K::kOutcome) {
+    OutcomeList outcome{&e.outcome};
+    a.custom("outcome", outcome);
+  }
+  if (!A::kWriting || e.kind == K::kSuccessRate) {
+    BoundsView rate{&e.min, &e.max, true};
+    a.sub("success_rate", rate);
+  }
+  if (!A::kWriting || e.kind == K::kMetric) a.pick("metric", e.metric, metric_names());
+  if (!A::kWriting || (e.kind == K::kMetric && !e.mean)) {
+    a.number("min", e.min);
+    a.number("max", e.max);
+  }
+  if (!A::kWriting || (e.kind == K::kMetric && e.mean)) {
+    BoundsView mean{&e.min, &e.max, false};
+    a.sub("mean", mean);
+  }
+  a.pick("status", e.status, words({"expected", "known_difference"}));
+  if (!A::kWriting || !e.reason.empty()) a.text("reason", e.reason);
 }
 
 // ------------------------------------------------------------------------------------------
@@ -996,6 +1117,146 @@ Json write_custom(const std::vector<EpisodeSelector>& v) {
   return j;
 }
 
+// --- expect:
+
+void read_custom(Context* ctx, const YAML::Node& n, const std::string& path, ValueFilter* out) {
+  const char* expected = "a number, a list of numbers, or an inclusive range {from, to}";
+  if (n.IsMap()) {
+    double from = 0, to = 0;
+    const size_t before = ctx->errors.size();
+    Reader r(ctx, n, path);
+    r.number("from", from, any(), true);
+    r.number("to", to, any(), true);
+    r.finish();
+    if (ctx->errors.size() != before) return;
+    if (from > to)
+      return ctx->error_at(join(path, "to"), "the range is empty (from " + format_number(from) +
+                           " > to " + format_number(to) + ")", "from <= to");
+    out->is_range = true;
+    out->from = from;
+    out->to = to;
+    return;
+  }
+  if (!n.IsScalar() && !n.IsSequence()) return ctx->error(path, n.Mark(), got(n), expected);
+  read_list(ctx, n, path, &out->values, expected,
+            [&](const YAML::Node& e, const std::string& p, double* v) {
+              return read_number(ctx, e, p, v, any());
+            });
+}
+
+void read_custom(Context* ctx, const YAML::Node& n, const std::string& path, TaskNameList* out) {
+  Names<std::string> names;
+  for (const auto& k : task_kinds()) names.emplace_back(k.first, k.first);
+  read_list(ctx, n, path, out->v, "a task kind or a list of them",
+            [&](const YAML::Node& e, const std::string& p, std::string* v) {
+              return read_choice(ctx, e, p, v, names, "task");
+            });
+}
+
+void read_custom(Context* ctx, const YAML::Node& n, const std::string& path, OutcomeList* out) {
+  Names<std::string> names = words({"success", "failure"});
+  for (int i = 0; i < kNumOutcomes; ++i) {
+    const std::string w = outcome_name(static_cast<Outcome>(i));
+    names.emplace_back(w, w);
+  }
+  read_list(ctx, n, path, out->v, "an outcome or a list of them",
+            [&](const YAML::Node& e, const std::string& p, std::string* v) {
+              return read_choice(ctx, e, p, v, names, "outcome");
+            });
+}
+
+void read_custom(Context* ctx, const YAML::Node& n, const std::string& path,
+                 std::vector<Expectation>* out) {
+  if (!n.IsSequence())
+    return ctx->error(path, n.Mark(), got(n), "a list of {id, where, <condition>}");
+  using K = Expectation::Kind;
+  std::set<std::string> ids;
+  for (size_t i = 0; i < n.size(); ++i) {
+    const YAML::Node item = n[i];
+    const std::string p = index(path, i);
+    ctx->marks[p] = item.Mark();
+    Expectation e;
+    const size_t before = ctx->errors.size();
+    read_map(ctx, item, p, &e);
+    if (!item.IsMap()) continue;
+    // Exactly one condition.
+    std::vector<std::string> conditions;
+    for (const char* c : {"outcome", "success_rate", "metric"})
+      if (ctx->present(join(p, c))) conditions.push_back(c);
+    if (conditions.empty() && ctx->errors.size() == before) {
+      ctx->error_at(p, "the expectation has no condition",
+                    "one of outcome:, success_rate: or metric:");
+    } else if (conditions.size() > 1) {
+      ctx->error_at(join(p, conditions[1]),
+                    "a second condition ('" + conditions[0] + "' is already given)",
+                    "one condition per expectation");
+    } else if (!conditions.empty()) {
+      e.kind = conditions[0] == "outcome" ? K::kOutcome
+               : conditions[0] == "success_rate" ? K::kSuccessRate : K::kMetric;
+    }
+    const bool has_min = ctx->present(join(p, "min")), has_max = ctx->present(join(p, "max"));
+    const bool has_mean = ctx->present(join(p, "mean"));
+    if (conditions.size() == 1) {
+      if (e.kind != K::kMetric) {
+        for (const char* k : {"min", "max", "mean"})
+          if (ctx->present(join(p, k)))
+            ctx->error_at(join(p, k), std::string("'") + k + "' is only used with metric:",
+                          conditions[0] == "success_rate" ? "success_rate: {min, max}"
+                                                          : "outcome: [words]");
+      } else if (has_mean && (has_min || has_max)) {
+        ctx->error_at(join(p, has_min ? "min" : "max"),
+                      "bounds on every value and on the mean in one expectation",
+                      "either min:/max: or mean: {min, max}");
+      } else if (!has_mean && !has_min && !has_max) {
+        ctx->error_at(join(p, "metric"), "the metric has no bound",
+                      "min:, max:, or mean: {min, max}");
+      }
+      e.mean = has_mean;
+      const std::string bounds = e.kind == K::kSuccessRate ? join(p, "success_rate")
+                                 : has_mean ? join(p, "mean") : p;
+      if (e.kind != K::kOutcome && ctx->present(bounds) && !e.min && !e.max &&
+          (e.kind == K::kSuccessRate || has_mean) && ctx->errors.size() == before)
+        ctx->error_at(bounds, "no bound given", "{min: X}, {max: Y} or both");
+      if (e.min && e.max && *e.min > *e.max)
+        ctx->error_at(join(bounds, "max"),
+                      "max " + format_number(*e.max) + " is below min " + format_number(*e.min),
+                      "min <= max");
+    }
+    if (e.status == "known_difference" && e.reason.empty())
+      ctx->error_at(ctx->present(join(p, "status")) ? join(p, "status") : p,
+                    "a known difference needs a reason", "reason: why vsbench differs");
+    if (e.status != "known_difference" && ctx->present(join(p, "reason")))
+      ctx->error_at(join(p, "reason"), "reason is only used with status: known_difference",
+                    "status: known_difference");
+    if (!e.id.empty() && !ids.insert(e.id).second)
+      ctx->error_at(join(p, "id"), "duplicate id '" + e.id + "'", "a unique id");
+    // Where the selection was written, for the evaluator's "empty selection" error.
+    const std::string where = ctx->present(join(p, "where")) ? join(p, "where") : p;
+    SpecError pos;
+    ctx->locate(where, ctx->marks[where], &pos);
+    e.source_file = pos.file;
+    e.source_line = pos.line;
+    e.source_column = pos.column;
+    out->push_back(e);
+  }
+}
+
+Json write_custom(const ValueFilter& v) {
+  if (v.is_range) return Json{{"from", v.from}, {"to", v.to}};
+  return v.values;
+}
+Json write_custom(const TaskNameList& v) { return *v.v; }
+Json write_custom(const OutcomeList& v) { return *v.v; }
+Json write_custom(const std::vector<Expectation>& v) {
+  Json j = Json::array();
+  for (const Expectation& e : v) {
+    Writer w;
+    visit(w, const_cast<Expectation&>(e));
+    j.push_back(std::move(w.j));
+  }
+  return j;
+}
+
 // ------------------------------------------------------------------------------------------
 // Checks across fields, after reading.
 
@@ -1063,6 +1324,51 @@ void validate(Context* ctx, Spec* s) {
       if (!s->gains.explicit_gains.count(c))
         ctx->error_at("gains", "no gains for controller '" + c + "' and auto is false",
                       "gains." + c + ": [6 gains], or auto");
+
+  // An expectation's selection must name what the spec runs: a selection that matches no
+  // episode is an error of the spec, found here before anything runs.
+  for (size_t i = 0; i < s->expect.size(); ++i) {
+    const ExpectationWhere& w = s->expect[i].where;
+    const std::string p = join(index("expect", i), "where");
+    for (size_t k = 0; k < w.controller.size(); ++k)
+      if (std::find(s->controllers.begin(), s->controllers.end(), w.controller[k]) ==
+          s->controllers.end())
+        ctx->error_at(elem_path(ctx, join(p, "controller"), k),
+                      "controller '" + w.controller[k] + "' is not in controllers",
+                      one_of(s->controllers));
+    for (size_t k = 0; k < w.depth.size(); ++k)
+      if (std::find(s->depth.begin(), s->depth.end(), w.depth[k]) == s->depth.end()) {
+        std::vector<std::string> d;
+        for (DepthMode m : s->depth) d.push_back(depth_name(m));
+        ctx->error_at(elem_path(ctx, join(p, "depth"), k),
+                      "depth '" + std::string(depth_name(w.depth[k])) + "' is not in depth",
+                      one_of(d));
+      }
+    for (size_t k = 0; k < w.task.size(); ++k)
+      if (w.task[k] != task_name(s->task.kind))
+        ctx->error_at(elem_path(ctx, join(p, "task"), k),
+                      "task '" + w.task[k] + "' is not the spec's task",
+                      std::string(task_name(s->task.kind)));
+    const std::pair<const char*, const std::vector<double>*> axes[] = {
+        {"magnitude", &s->task.magnitudes.values}, {"sigma_px", &s->noise.sigma_px.values}};
+    for (const auto& [key, grid] : axes) {
+      const ValueFilter& f = std::string(key) == "magnitude" ? w.magnitude : w.sigma_px;
+      const std::string fp = join(p, key);
+      const std::string axis = std::string(key) == "magnitude" ? "task.magnitudes"
+                                                               : "noise.sigma_px";
+      if (f.is_range) {
+        if (std::none_of(grid->begin(), grid->end(), [&](double g) { return f.matches(g); }))
+          ctx->error_at(fp, "no value of " + axis + " lies in " + format_number(f.from) + ".." +
+                            format_number(f.to), "a range holding one of: " + grid_text(*grid));
+      } else {
+        for (size_t k = 0; k < f.values.size(); ++k)
+          if (!on_grid(*grid, f.values[k]))
+            ctx->error_at(elem_path(ctx, fp, k),
+                          std::string(key) + " " + format_number(f.values[k]) + " is not on " +
+                              axis, "one of: " + grid_text(*grid));
+      }
+    }
+  }
 
   for (size_t i = 0; i < s->record.size(); ++i) {
     const EpisodeSelector& r = s->record[i];

@@ -6,6 +6,7 @@
 
 #include "control/controller.h"
 #include "spec/did_you_mean.h"
+#include "spec/expectations.h"
 #include "spec/spec_yaml.h"
 
 namespace vs::spec {
@@ -343,7 +344,7 @@ TEST(SpecBad, MissingRequiredKeys) {
        {1, 1, "controllers", "missing required key 'controllers'", "a list of controller names"},
        {2, 1, "controller", "unknown key 'controller', did you mean 'controllers'?",
         "one of: name, description, paper, study, seed, camera, target, task, controllers, "
-        "depth, noise, gains, options, halt, record, plant, telemetry"}});
+        "depth, noise, gains, options, halt, record, plant, telemetry, expect"}});
 }
 
 TEST(SpecBad, YamlSyntaxErrorHasAPosition) {
@@ -401,7 +402,7 @@ TEST(SpecBad, EveryFixtureIsRefused) {
         "step_zero", "wrong_direction", "too_many_values", "unknown_controller",
         "duplicate_depth", "unknown_depth", "trials_zero", "focal_negative", "halt_ranges",
         "options_points", "record_selectors", "missing_required", "syntax_error", "bad_name",
-        "kind_keys", "gains_shape", "gains_no_auto", "telemetry_plant", "record_controller"}) {
+        "kind_keys", "gains_shape", "gains_no_auto", "telemetry_plant", "record_controller", "expect_bad"}) {
     const ParseResult r = parse_spec_file(kBadDir + f + ".yaml");
     EXPECT_FALSE(r.spec) << f;
     EXPECT_FALSE(r.errors.empty()) << f;
@@ -502,6 +503,274 @@ TEST(SpecSet, BadOverridesAreReportedAgainstTheSetArgument) {
     // An override can also fix the file.
     EXPECT_TRUE(parse_spec_file(kBadDir + "trials_zero.yaml", {"noise.trials=1"}).spec);
   }
+}
+
+// --- expect:
+
+const char* kExpectSpec = R"(name: expect_spec
+task: {magnitudes: {from: 30, to: 210, step: 30}}
+controllers: [ibvs]
+depth: [true, goal]
+noise: {sigma_px: [0, 0.5], trials: 2}
+expect:
+  - id: true_depth_converges
+    paper: "4.1.1"
+    claim: IBVS with true depth zeroes the error up to 150 deg
+    where: {controller: ibvs, depth: true, magnitude: {from: 30, to: 150}}
+    outcome: success
+  - id: rate
+    where: {sigma_px: 0.5}
+    success_rate: {min: 0.5}
+  - id: retreat
+    where: {magnitude: [180, 210], depth: goal}
+    metric: max_camera_distance_m
+    min: 1
+    max: 10
+  - id: iterations_mean
+    metric: iterations
+    mean: {max: 60}
+    status: known_difference
+    reason: the paper counts differently
+)";
+
+TEST(SpecExpect, ParsesEveryConditionKindAndRoundTrips) {
+  const ParseResult r = parse_spec_string(kExpectSpec, "e.yaml");
+  ASSERT_TRUE(r.spec) << all_errors(r);
+  const std::vector<Expectation>& x = r.spec->expect;
+  ASSERT_EQ(x.size(), 4u);
+  EXPECT_EQ(x[0].id, "true_depth_converges");
+  EXPECT_EQ(x[0].paper, "4.1.1");
+  EXPECT_EQ(x[0].kind, Expectation::Kind::kOutcome);
+  EXPECT_EQ(x[0].outcome, std::vector<std::string>{"success"});
+  EXPECT_TRUE(x[0].where.magnitude.is_range);
+  EXPECT_EQ(x[0].where.magnitude.to, 150.0);
+  EXPECT_EQ(x[0].where.depth, std::vector<DepthMode>{DepthMode::kTrue});
+  // The position of where:, for the evaluator's empty-selection error.
+  EXPECT_EQ(x[0].source_file, "e.yaml");
+  EXPECT_EQ(x[0].source_line, 10);
+  EXPECT_EQ(x[0].source_column, 12);
+  EXPECT_EQ(x[1].kind, Expectation::Kind::kSuccessRate);
+  EXPECT_EQ(x[1].min, 0.5);
+  EXPECT_FALSE(x[1].max);
+  EXPECT_EQ(x[2].kind, Expectation::Kind::kMetric);
+  EXPECT_EQ(x[2].metric, "max_camera_distance_m");
+  EXPECT_FALSE(x[2].mean);
+  EXPECT_EQ(x[2].where.magnitude.values, (std::vector<double>{180, 210}));
+  EXPECT_EQ(x[3].kind, Expectation::Kind::kMetric);
+  EXPECT_TRUE(x[3].mean);
+  EXPECT_EQ(x[3].max, 60.0);
+  EXPECT_EQ(x[3].status, "known_difference");
+  // No where: the position of the entry itself.
+  EXPECT_EQ(x[3].source_line, 20);
+  EXPECT_EQ(x[3].source_column, 5);
+
+  const std::string text = to_yaml_string(*r.spec);
+  const ParseResult b = parse_spec_string(text, "resolved.yaml");
+  ASSERT_TRUE(b.spec) << all_errors(b) << text;
+  EXPECT_EQ(to_json(*r.spec), to_json(*b.spec)) << text;
+  const nlohmann::json j = to_json(*r.spec);
+  EXPECT_EQ(j["expect"][1]["success_rate"], (nlohmann::json{{"min", 0.5}}));
+  EXPECT_EQ(j["expect"][3]["mean"], (nlohmann::json{{"max", 60.0}}));
+  EXPECT_FALSE(j["expect"][3].contains("min"));
+  EXPECT_EQ(j["expect"][0]["status"], "expected");
+}
+
+TEST(SpecExpect, BadExpectationsAreRefusedWithPositions) {
+  const std::string metrics =
+      "one of: iterations, final_error_px, max_feature_radius_px, max_camera_distance_m, "
+      "max_camera_rotation_deg, final_true_error_px";
+  expect_errors(
+      "expect_bad.yaml",
+      {{5, 5, "expect[0]", "the expectation has no condition",
+        "one of outcome:, success_rate: or metric:"},
+       {9, 19, "expect[1].success_rate", "a second condition ('outcome' is already given)",
+        "one condition per expectation"},
+       {11, 26, "expect[2].outcome[1]", "unknown outcome 'retreet', did you mean 'retreat'?",
+        "one of: success, failure, converged, steady, timeout, retreat, depth, excursion, "
+        "joint_limit, feature_lost, unreachable, numerical"},
+       {12, 13, "expect[2].status", "a known difference needs a reason",
+        "reason: why vsbench differs"},
+       {14, 13, "expect[3].metric",
+        "unknown value 'max_camera_distance', did you mean 'max_camera_distance_m'?", metrics},
+       {17, 25, "expect[4].success_rate.min", "1.5 is out of range", "a number in 0..1"},
+       {19, 24, "expect[5].where.magnitude", "no value of task.magnitudes lies in 100..200",
+        "a range holding one of: 30, 60"},
+       {19, 53, "expect[5].where.depth", "depth 'goal' is not in depth", "one of: true"},
+       {21, 9, "expect[6].id", "duplicate id 'no_condition'", "a unique id"},
+       {22, 13, "expect[6].metric", "the metric has no bound", "min:, max:, or mean: {min, max}"},
+       {25, 26, "expect[7].mean.max", "max 40 is below min 50", "min <= max"}});
+}
+
+// Synthetic results: controller ibvs, task 1, magnitudes 30..210 step 30, depth true/goal,
+// sigma 0 and 0.5, two trials. Outcomes and metrics are simple functions of the cell, so each
+// verdict below can be worked out by hand.
+std::vector<EpisodeRow> synthetic_rows() {
+  std::vector<EpisodeRow> rows;
+  for (double m = 30; m <= 210; m += 30)
+    for (const char* d : {"true", "goal"})
+      for (double s : {0.0, 0.5})
+        for (int t = 0; t < 2; ++t) {
+          EpisodeRow r;
+          r.controller = "ibvs";
+          r.task = "optical_axis_rotation";
+          r.magnitude = m;
+          r.depth = d;
+          r.sigma_px = s;
+          r.trial = t;
+          // true depth: converged up to 150 deg, retreat beyond; goal depth: steady up to
+          // 180 deg, then timeout. Noise turns trial 1 at sigma 0.5 into a timeout.
+          const bool noisy_fail = s > 0 && t == 1;
+          if (std::string(d) == "true")
+            r.outcome = noisy_fail ? "timeout" : m <= 150 ? "converged" : "retreat";
+          else
+            r.outcome = noisy_fail ? "timeout" : m <= 180 ? "steady" : "timeout";
+          r.iterations = m / 3;                         // 10 .. 70
+          r.max_camera_distance_m = m <= 150 ? 0.5 : m / 10;  // 18, 21 beyond 150
+          r.final_error_px = s;
+          rows.push_back(r);
+        }
+  return rows;
+}
+
+Expectation parse_one(const std::string& entry) {
+  const std::string text =
+      "name: e\ntask: {magnitudes: {from: 30, to: 210, step: 30}}\ncontrollers: [ibvs]\n"
+      "depth: [true, goal]\nnoise: {sigma_px: [0, 0.5], trials: 2}\nexpect:\n  - " +
+      entry + "\n";
+  const ParseResult r = parse_spec_string(text, "x.yaml");
+  EXPECT_TRUE(r.spec) << entry << "\n" << all_errors(r);
+  return r.spec ? r.spec->expect.at(0) : Expectation{};
+}
+
+Verdict verdict_of(const std::string& entry) {
+  const std::vector<Verdict> v = evaluate({parse_one(entry)}, synthetic_rows());
+  EXPECT_EQ(v.size(), 1u);
+  return v.at(0);
+}
+
+TEST(SpecExpect, OutcomeConditionWithWordsAndShorthands) {
+  Verdict v = verdict_of("{id: a, where: {depth: true, sigma_px: 0, magnitude: {from: 30, to: 150}}, "
+                         "outcome: success}");
+  EXPECT_EQ(v.result, Verdict::Result::kPass) << v.measured;
+  EXPECT_EQ(v.selected, 5 * 2);  // 30..150 inclusive = 5 magnitudes, 2 trials
+  EXPECT_EQ(v.measured, "converged 10");
+  EXPECT_STREQ(v.verdict(), "pass");
+  // Through 180: the 180 deg episodes retreat.
+  v = verdict_of("{id: a, where: {depth: true, sigma_px: 0, magnitude: {from: 30, to: 180}}, "
+                 "outcome: [converged, steady]}");
+  EXPECT_EQ(v.result, Verdict::Result::kFail);
+  EXPECT_TRUE(v.fails_run());
+  EXPECT_EQ(v.measured, "converged 10, retreat 2; 2 not converged|steady, first: ibvs magnitude "
+                        "180 depth true sigma_px 0 trial 0 retreat");
+  v = verdict_of("{id: a, where: {depth: true, sigma_px: 0, magnitude: [180, 210]}, "
+                 "outcome: failure}");
+  EXPECT_EQ(v.result, Verdict::Result::kPass) << v.measured;
+  EXPECT_EQ(v.measured, "retreat 4");
+  v = verdict_of("{id: a, where: {depth: goal, magnitude: 210}, outcome: timeout}");
+  EXPECT_EQ(v.result, Verdict::Result::kPass) << v.measured;
+  v = verdict_of("{id: a, where: {depth: goal}, outcome: [steady]}");
+  EXPECT_EQ(v.result, Verdict::Result::kFail);
+  // Steady through 180 deg (6 magnitudes x 4 episodes) but for the 6 noisy trials; 210 deg's
+  // 4 episodes and the noisy 6 time out.
+  EXPECT_EQ(v.measured.substr(0, 22), "steady 18, timeout 10;");
+}
+
+TEST(SpecExpect, SuccessRateBoundsAreInclusive) {
+  // depth true, all sigma: per magnitude 4 episodes, 30..150 succeed except the noisy trial:
+  // 5 x 3 = 15 of 28.
+  Verdict v = verdict_of("{id: r, where: {depth: true}, success_rate: {min: 0.5}}");
+  EXPECT_EQ(v.result, Verdict::Result::kPass) << v.measured;
+  EXPECT_EQ(v.measured, "0.5357 (15 of 28 succeeded; expected >= 0.5)");
+  v = verdict_of("{id: r, where: {depth: true}, success_rate: {max: 0.5}}");
+  EXPECT_EQ(v.result, Verdict::Result::kFail);
+  // Exactly on the bound: 1 of 2 (magnitude 30, sigma 0.5) with min 0.5 and max 0.5.
+  v = verdict_of("{id: r, where: {depth: true, magnitude: 30, sigma_px: 0.5}, "
+                 "success_rate: {min: 0.5, max: 0.5}}");
+  EXPECT_EQ(v.result, Verdict::Result::kPass) << v.measured;
+  // 3 of 10 against min 0.3: 3.0 / 10 is not 0.3 in binary, the bound still holds.
+  std::vector<EpisodeRow> rows(10);
+  for (int i = 0; i < 10; ++i) {
+    rows[i].controller = "ibvs";
+    rows[i].depth = "true";
+    rows[i].outcome = i < 3 ? "converged" : "timeout";
+  }
+  const std::vector<Verdict> w =
+      evaluate({parse_one("{id: r, success_rate: {min: 0.3, max: 0.3}}")}, rows);
+  EXPECT_EQ(w[0].result, Verdict::Result::kPass) << w[0].measured;
+}
+
+TEST(SpecExpect, MetricBoundsOnEveryValueAndOnTheMean) {
+  Verdict v = verdict_of("{id: m, where: {magnitude: {from: 30, to: 150}}, "
+                         "metric: max_camera_distance_m, max: 0.5}");
+  EXPECT_EQ(v.result, Verdict::Result::kPass) << v.measured;
+  v = verdict_of("{id: m, metric: max_camera_distance_m, max: 10}");
+  EXPECT_EQ(v.result, Verdict::Result::kFail);
+  EXPECT_EQ(v.measured, "max max_camera_distance_m 21 (ibvs magnitude 210 depth true sigma_px 0 "
+                        "trial 0); expected every value <= 10");
+  v = verdict_of("{id: m, where: {magnitude: [180, 210]}, metric: max_camera_distance_m, "
+                 "min: 18, max: 21}");
+  EXPECT_EQ(v.result, Verdict::Result::kPass) << v.measured;
+  EXPECT_EQ(v.measured, "min max_camera_distance_m 18 (ibvs magnitude 180 depth true sigma_px 0 "
+                        "trial 0), max max_camera_distance_m 21 (ibvs magnitude 210 depth true "
+                        "sigma_px 0 trial 0); expected every value in 18..21");
+  v = verdict_of("{id: m, metric: iterations, min: 11}");
+  EXPECT_EQ(v.result, Verdict::Result::kFail);  // 30 deg: 10 iterations
+  // Mean of iterations over all magnitudes: (10 + 20 + ... + 70) / 7 = 40.
+  v = verdict_of("{id: m, metric: iterations, mean: {min: 40, max: 40}}");
+  EXPECT_EQ(v.result, Verdict::Result::kPass) << v.measured;
+  EXPECT_EQ(v.measured, "mean iterations 40 over 56 (expected in 40..40)");
+  v = verdict_of("{id: m, metric: iterations, mean: {max: 39.9}}");
+  EXPECT_EQ(v.result, Verdict::Result::kFail);
+  // sigma_px as a list selects those cells only; final_error_px is sigma in the synthetic rows.
+  v = verdict_of("{id: m, where: {sigma_px: [0.5]}, metric: final_error_px, min: 0.5, max: 0.5}");
+  EXPECT_EQ(v.result, Verdict::Result::kPass) << v.measured;
+  EXPECT_EQ(v.selected, 28);
+  // A non-finite metric never satisfies a bound.
+  std::vector<EpisodeRow> rows = synthetic_rows();
+  rows[3].iterations = std::nan("");
+  const std::vector<Verdict> w =
+      evaluate({parse_one("{id: m, metric: iterations, max: 1000}")}, rows);
+  EXPECT_EQ(w[0].result, Verdict::Result::kFail);
+  EXPECT_NE(w[0].measured.find("max iterations .nan"), std::string::npos) << w[0].measured;
+}
+
+TEST(SpecExpect, KnownDifferencesAreEvaluatedButNeverFail) {
+  Verdict v = verdict_of("{id: k, where: {depth: true, magnitude: 180}, outcome: success, "
+                         "status: known_difference, reason: the paper says it converges}");
+  EXPECT_EQ(v.result, Verdict::Result::kKnownDifference);
+  EXPECT_STREQ(v.verdict(), "known_difference");
+  EXPECT_FALSE(v.held);
+  EXPECT_FALSE(v.fails_run());
+  EXPECT_EQ(v.status, "known_difference");
+  v = verdict_of("{id: k, where: {depth: true, magnitude: 30, sigma_px: 0}, outcome: success, "
+                 "status: known_difference, reason: now reproduces}");
+  EXPECT_EQ(v.result, Verdict::Result::kKnownDifference);
+  EXPECT_TRUE(v.held);  // a known difference that holds: worth telling the reader
+}
+
+TEST(SpecExpect, EmptySelectionIsASpecErrorWithThePositionOfWhere) {
+  // The spec's grid holds magnitude 60, but these results do not (e.g. an incomplete run).
+  const Expectation e = parse_one("id: empty\n    where: {magnitude: 60, depth: goal}\n"
+                                  "    outcome: success");
+  std::vector<EpisodeRow> rows = synthetic_rows();
+  rows.erase(std::remove_if(rows.begin(), rows.end(),
+                            [](const EpisodeRow& r) { return r.magnitude == 60; }),
+             rows.end());
+  const std::vector<Verdict> v = evaluate({e}, rows);
+  EXPECT_EQ(v[0].result, Verdict::Result::kEmptySelection);
+  EXPECT_STREQ(v[0].verdict(), "empty_selection");
+  EXPECT_EQ(v[0].selected, 0);
+  EXPECT_FALSE(v[0].held);
+  // Line 8 of the generated spec, column 12 (after "    where: ").
+  EXPECT_EQ(v[0].error, "x.yaml:8:12: expect 'empty': the selection matches no episode "
+                        "(expected a where: that selects episodes)");
+  // A selection the spec's own grid cannot satisfy is refused when parsing, before any run.
+  const ParseResult r = parse_spec_string(
+      "name: e\ntask: {magnitudes: [30]}\ncontrollers: [ibvs]\nexpect:\n"
+      "  - {id: a, where: {magnitude: 45}, outcome: success}\n", "y.yaml");
+  ASSERT_EQ(r.errors.size(), 1u);
+  EXPECT_EQ(r.errors[0].str(), "y.yaml:5:32: expect[0].where.magnitude: magnitude 45 is not on "
+                               "task.magnitudes (expected one of: 30)");
 }
 
 }  // namespace

@@ -1,0 +1,220 @@
+#include "spec/expectations.h"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <map>
+#include <set>
+
+#include "episode/outcome.h"
+#include "spec/spec_yaml.h"
+
+namespace vs::spec {
+
+namespace {
+
+bool near(double a, double b) { return std::abs(a - b) <= 1e-9 * std::max(1.0, std::abs(b)); }
+
+template <class T> bool in_list(const std::vector<T>& list, const T& v) {
+  return list.empty() || std::find(list.begin(), list.end(), v) != list.end();
+}
+
+bool selects(const ExpectationWhere& w, const EpisodeRow& r) {
+  if (!in_list(w.controller, r.controller) || !in_list(w.task, r.task)) return false;
+  if (!w.depth.empty()) {
+    bool found = false;
+    for (DepthMode m : w.depth) found = found || r.depth == depth_name(m);
+    if (!found) return false;
+  }
+  return w.magnitude.matches(r.magnitude) && w.sigma_px.matches(r.sigma_px);
+}
+
+std::string describe(const EpisodeRow& r) {
+  return r.controller + " magnitude " + format_number(r.magnitude) + " depth " + r.depth +
+         " sigma_px " + format_number(r.sigma_px) + " trial " + std::to_string(r.trial);
+}
+
+bool is_success_word(const std::string& outcome) {
+  Outcome o;
+  return parse_outcome(outcome, &o) && is_success(o);
+}
+
+// Whether `outcome` is one of `words`, with the shorthands success (converged, steady) and
+// failure (every other outcome).
+bool outcome_allowed(const std::vector<std::string>& words, const std::string& outcome) {
+  for (const std::string& w : words) {
+    if (w == outcome) return true;
+    if (w == "success" && is_success_word(outcome)) return true;
+    if (w == "failure" && !is_success_word(outcome)) return true;
+  }
+  return false;
+}
+
+// "converged 12, retreat 3", in the order of episode/outcome.h (unknown words last).
+std::string outcome_counts(const std::vector<const EpisodeRow*>& rows) {
+  std::map<std::string, int> counts;
+  for (const EpisodeRow* r : rows) ++counts[r->outcome];
+  std::string s;
+  auto add = [&](const std::string& w) {
+    auto it = counts.find(w);
+    if (it == counts.end()) return;
+    s += (s.empty() ? "" : ", ") + w + " " + std::to_string(it->second);
+    counts.erase(it);
+  };
+  for (int i = 0; i < kNumOutcomes; ++i) add(outcome_name(static_cast<Outcome>(i)));
+  while (!counts.empty()) add(counts.begin()->first);
+  return s;
+}
+
+std::string bounds_text(const Expectation& e) {
+  if (e.min && e.max) return "in " + format_number(*e.min) + ".." + format_number(*e.max);
+  if (e.min) return ">= " + format_number(*e.min);
+  if (e.max) return "<= " + format_number(*e.max);
+  return "";
+}
+
+bool within(const Expectation& e, double v) {
+  if (!std::isfinite(v)) return false;
+  if (e.min && v < *e.min) return false;
+  if (e.max && v > *e.max) return false;
+  return true;
+}
+
+void evaluate_outcome(const Expectation& e, const std::vector<const EpisodeRow*>& sel,
+                      Verdict* v) {
+  std::vector<const EpisodeRow*> bad;
+  for (const EpisodeRow* r : sel)
+    if (!outcome_allowed(e.outcome, r->outcome)) bad.push_back(r);
+  v->held = bad.empty();
+  v->measured = outcome_counts(sel);
+  if (!bad.empty())
+    v->measured += "; " + std::to_string(bad.size()) + " not " + [&] {
+      std::string w;
+      for (const std::string& x : e.outcome) w += (w.empty() ? "" : "|") + x;
+      return w;
+    }() + ", first: " + describe(*bad.front()) + " " + bad.front()->outcome;
+}
+
+void evaluate_rate(const Expectation& e, const std::vector<const EpisodeRow*>& sel, Verdict* v) {
+  int k = 0;
+  for (const EpisodeRow* r : sel) k += is_success_word(r->outcome) ? 1 : 0;
+  const double rate = static_cast<double>(k) / static_cast<double>(sel.size());
+  // The rate is a ratio of integers: compare k against the bound times n with a little slack,
+  // so that {min: 0.3} holds for 3 of 10 although 3.0 / 10 != 0.3 in binary.
+  const double n = static_cast<double>(sel.size());
+  v->held = (!e.min || k >= *e.min * n - 1e-9) && (!e.max || k <= *e.max * n + 1e-9);
+  v->measured = format_number(std::round(rate * 1e4) / 1e4) + " (" + std::to_string(k) + " of " +
+                std::to_string(sel.size()) + " succeeded; expected " + bounds_text(e) + ")";
+}
+
+void evaluate_metric(const Expectation& e, const std::vector<const EpisodeRow*>& sel,
+                     Verdict* v) {
+  if (e.mean) {
+    double sum = 0;
+    for (const EpisodeRow* r : sel) sum += r->metric(e.metric);
+    const double mean = sum / static_cast<double>(sel.size());
+    v->held = within(e, mean);
+    v->measured = "mean " + e.metric + " " + format_number(mean) + " over " +
+                  std::to_string(sel.size()) + " (expected " + bounds_text(e) + ")";
+    return;
+  }
+  // Every value: report the extremes the bounds constrain; a non-finite value (a metric that
+  // blew up) is the worst on either side.
+  auto value = [&](const EpisodeRow* r) { return r->metric(e.metric); };
+  const EpisodeRow* lo = sel.front();
+  const EpisodeRow* hi = sel.front();
+  const EpisodeRow* non_finite = nullptr;
+  for (const EpisodeRow* r : sel) {
+    const double x = value(r);
+    if (!std::isfinite(x)) {
+      if (!non_finite) non_finite = r;
+      continue;
+    }
+    if (!std::isfinite(value(lo)) || x < value(lo)) lo = r;
+    if (!std::isfinite(value(hi)) || x > value(hi)) hi = r;
+  }
+  if (non_finite) lo = hi = non_finite;
+  v->held = true;
+  for (const EpisodeRow* r : sel) v->held = v->held && within(e, value(r));
+  std::string m;
+  if (e.min) m += "min " + e.metric + " " + format_number(value(lo)) + " (" + describe(*lo) + ")";
+  if (e.max)
+    m += std::string(m.empty() ? "" : ", ") + "max " + e.metric + " " + format_number(value(hi)) +
+         " (" + describe(*hi) + ")";
+  v->measured = m + "; expected every value " + bounds_text(e);
+}
+
+}  // namespace
+
+bool ValueFilter::matches(double v) const {
+  if (is_range) return (v >= from || near(v, from)) && (v <= to || near(v, to));
+  if (values.empty()) return true;
+  for (double x : values)
+    if (near(v, x)) return true;
+  return false;
+}
+
+const std::vector<std::string>& expectation_metric_names() {
+  static const std::vector<std::string> names = {
+      "iterations",           "final_error_px",          "max_feature_radius_px",
+      "max_camera_distance_m", "max_camera_rotation_deg", "final_true_error_px"};
+  return names;
+}
+
+double EpisodeRow::metric(const std::string& name) const {
+  if (name == "iterations") return iterations;
+  if (name == "final_error_px") return final_error_px;
+  if (name == "max_feature_radius_px") return max_feature_radius_px;
+  if (name == "max_camera_distance_m") return max_camera_distance_m;
+  if (name == "max_camera_rotation_deg") return max_camera_rotation_deg;
+  if (name == "final_true_error_px") return final_true_error_px;
+  return std::numeric_limits<double>::quiet_NaN();
+}
+
+const char* Verdict::verdict() const {
+  switch (result) {
+    case Result::kPass: return "pass";
+    case Result::kFail: return "fail";
+    case Result::kKnownDifference: return "known_difference";
+    case Result::kEmptySelection: return "empty_selection";
+  }
+  return "?";
+}
+
+std::vector<Verdict> evaluate(const std::vector<Expectation>& expectations,
+                              const std::vector<EpisodeRow>& rows) {
+  std::vector<Verdict> verdicts;
+  for (const Expectation& e : expectations) {
+    Verdict v;
+    v.id = e.id;
+    v.paper = e.paper;
+    v.claim = e.claim;
+    v.status = e.status;
+    std::vector<const EpisodeRow*> sel;
+    for (const EpisodeRow& r : rows)
+      if (selects(e.where, r)) sel.push_back(&r);
+    v.selected = static_cast<int>(sel.size());
+    if (sel.empty()) {
+      v.result = Verdict::Result::kEmptySelection;
+      v.measured = "no episode selected";
+      SpecError err{e.source_file, e.source_line, e.source_column, "expect '" + e.id + "'",
+                    "the selection matches no episode", "a where: that selects episodes"};
+      v.error = err.str();
+      verdicts.push_back(v);
+      continue;
+    }
+    switch (e.kind) {
+      case Expectation::Kind::kOutcome: evaluate_outcome(e, sel, &v); break;
+      case Expectation::Kind::kSuccessRate: evaluate_rate(e, sel, &v); break;
+      case Expectation::Kind::kMetric: evaluate_metric(e, sel, &v); break;
+    }
+    if (e.status == "known_difference")
+      v.result = Verdict::Result::kKnownDifference;
+    else
+      v.result = v.held ? Verdict::Result::kPass : Verdict::Result::kFail;
+    verdicts.push_back(v);
+  }
+  return verdicts;
+}
+
+}  // namespace vs::spec
