@@ -9,6 +9,7 @@
 #include <nlohmann/json.hpp>
 #include <sstream>
 
+#include "expect_io.h"
 #include "progress.h"
 #include "results/journal.h"
 #include "results/results_dir.h"
@@ -45,6 +46,13 @@ bool parse_all(const std::vector<std::string>& paths, const RunArgs& args,
     spec::ParseResult r = spec::parse_spec_file(p, args.overrides);
     for (const auto& e : r.errors) std::cerr << e.str() << '\n';
     if (!r.spec || !r.errors.empty()) {
+      ok = false;
+      continue;
+    }
+    // A selection that matches no episode of the grid is a spec error, found before running.
+    const std::vector<std::string> empty = empty_selections(*r.spec, make_plan(*r.spec));
+    for (const auto& e : empty) std::cerr << e << '\n';
+    if (!empty.empty()) {
       ok = false;
       continue;
     }
@@ -197,6 +205,13 @@ int run_one(const spec::Spec& s, const RunArgs& args) {
     ok = ok && dir.write("trajectories/" + trajectory_filename(plan.episodes[id]), t.str());
   }
 
+  // Expectations are judged on the whole grid: sharded runs leave them to `vsrun merge`.
+  std::vector<spec::Verdict> verdicts;
+  if (shard.whole() && !s.expect.empty()) {
+    verdicts = spec::evaluate(s.expect, episode_rows(plan, &out.results));
+    ok = ok && dir.write("expectations.csv", expectations_csv(verdicts));
+  }
+
   const int threads = std::min<int>(args.threads, std::max<std::int64_t>(1, n_owned));
   nlohmann::json m;
   m["name"] = s.name;
@@ -230,9 +245,22 @@ int run_one(const spec::Spec& s, const RunArgs& args) {
   std::cout << s.name << (shard.whole() ? "" : " shard " + shard.folder()) << ": " << n_owned
               << " episodes, " << successes << " successful, in " << out.wall_s << " s -> "
               << dir.destination() << "\n";
+  int failed = 0, known = 0, passed = 0;
+  for (const auto& v : verdicts) {
+    if (v.fails_run()) ++failed;
+    else if (v.result == spec::Verdict::Result::kKnownDifference) ++known;
+    else if (v.result == spec::Verdict::Result::kPass) ++passed;
+  }
+  if (!verdicts.empty())
+    std::cout << s.name << ": expectations: " << passed << " pass, " << failed << " fail, " << known
+              << " known differences\n";
+  for (const auto& v : verdicts)
+    if (v.fails_run())
+      std::cout << "  FAIL " << v.id << (v.paper.empty() ? "" : " (" + v.paper + ")") << ": "
+                << v.claim << " -- measured " << v.measured << "\n";
   std::cout.flush();
   if (shard.whole()) draw_plots(dir.destination(), args);
-  return 0;
+  return failed ? 3 : 0;
 }
 
 }  // namespace

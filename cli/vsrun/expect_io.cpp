@@ -1,0 +1,66 @@
+#include "expect_io.h"
+
+#include <sstream>
+
+namespace vs::cli {
+
+std::vector<spec::EpisodeRow> episode_rows(const SweepPlan& plan,
+                                           const std::vector<EpisodeResult>* results) {
+  std::vector<spec::EpisodeRow> rows;
+  rows.reserve(plan.episodes.size());
+  for (std::size_t i = 0; i < plan.episodes.size(); ++i) {
+    const Episode& e = plan.episodes[i];
+    spec::EpisodeRow r;
+    r.controller = e.controller;
+    r.task = e.task;
+    r.magnitude = e.magnitude;
+    r.depth = depth_name(e.depth);
+    r.sigma_px = e.sigma_px;
+    r.trial = e.trial;
+    if (results) {
+      const EpisodeResult& x = (*results)[i];
+      r.outcome = outcome_name(x.outcome);
+      r.iterations = x.iterations;
+      r.final_error_px = x.final_error_px;
+      r.max_feature_radius_px = x.max_feature_radius_px;
+      r.max_camera_distance_m = x.max_camera_distance_m;
+      r.max_camera_rotation_deg = x.max_camera_rotation_deg;
+      r.final_true_error_px = x.final_true_error_px;
+    } else {
+      r.outcome = "converged";
+    }
+    rows.push_back(std::move(r));
+  }
+  return rows;
+}
+
+std::vector<std::string> empty_selections(const spec::Spec& s, const SweepPlan& plan) {
+  std::vector<std::string> errors;
+  const auto verdicts = spec::evaluate(s.expect, episode_rows(plan, nullptr));
+  for (const auto& v : verdicts)
+    if (v.result == spec::Verdict::Result::kEmptySelection) errors.push_back(v.error);
+  return errors;
+}
+
+namespace {
+std::string quote(const std::string& s) {
+  if (s.find_first_of(",\"\n") == std::string::npos) return s;
+  std::string q = "\"";
+  for (char c : s) {
+    if (c == '"') q += '"';
+    q += c;
+  }
+  return q + "\"";
+}
+}  // namespace
+
+std::string expectations_csv(const std::vector<spec::Verdict>& verdicts) {
+  std::ostringstream os;
+  os << "id,paper,claim,status,verdict,measured,selected\n";
+  for (const auto& v : verdicts)
+    os << quote(v.id) << ',' << quote(v.paper) << ',' << quote(v.claim) << ',' << quote(v.status)
+       << ',' << v.verdict() << ',' << quote(v.measured) << ',' << v.selected << '\n';
+  return os.str();
+}
+
+}  // namespace vs::cli

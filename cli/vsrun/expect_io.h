@@ -1,0 +1,23 @@
+// Expectations at the edge: episode rows for the evaluator, expectations.csv, and the check
+// that every selection matches some episode of the grid (done before anything runs).
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "spec/expectations.h"
+#include "sweep/sweep.h"
+
+namespace vs::cli {
+
+// Rows of the episodes in `plan` (identification only when `results` is null).
+std::vector<spec::EpisodeRow> episode_rows(const SweepPlan& plan,
+                                           const std::vector<EpisodeResult>* results);
+
+// Errors ("file:line:column: expect[i].where: ...") for selections that match no episode.
+std::vector<std::string> empty_selections(const spec::Spec& s, const SweepPlan& plan);
+
+// expectations.csv: id,paper,claim,status,verdict,measured,selected (RFC 4180 quoting).
+std::string expectations_csv(const std::vector<spec::Verdict>& verdicts);
+
+}  // namespace vs::cli
