@@ -48,7 +48,12 @@ bool decompose_homography(const Eigen::Matrix3d& H_in, const Eigen::Vector3d& fa
   // to orthonormal frames W_k; R_k = W_k U_k^T and N_k is normal to the preserved plane.
   const Eigen::Matrix3d& V = svd.matrixV();
   const Eigen::Vector3d v1 = V.col(0), v2 = V.col(1), v3 = V.col(2);
-  const double a = std::sqrt(std::max(0.0, 1.0 - s3)), b = std::sqrt(std::max(0.0, s1 - 1.0));
+  // Ties sigma_1 = sigma_2 (pure advance along the normal) or sigma_2 = sigma_3 (pure
+  // retreat) are exact in the geometry but leave round-off of ~1e-16 in s1 - 1 or 1 - s3, which
+  // the square root would amplify to ~1e-8 in n: treat differences at round-off level as 0.
+  constexpr double kTie = 1e-14;
+  const double a = 1.0 - s3 > kTie ? std::sqrt(1.0 - s3) : 0.0;
+  const double b = s1 - 1.0 > kTie ? std::sqrt(s1 - 1.0) : 0.0;
   const double c = std::sqrt(s1 - s3);
   const Eigen::Vector3d u[2] = {(a * v1 + b * v3) / c, (a * v1 - b * v3) / c};
   for (int k = 0; k < 2; ++k) {

@@ -217,9 +217,9 @@ double symmetric_transfer_error(const Eigen::Matrix3d& H,
     const Eigen::Vector3d f = H * goal.col(i).homogeneous();
     const Eigen::Vector3d b = A * current.col(i).homogeneous();
     if (f.z() == 0 || b.z() == 0) return std::numeric_limits<double>::infinity();
-    sum += 0.5 * ((f.hnormalized() - current.col(i)).norm() + (b.hnormalized() - goal.col(i)).norm());
+    sum += (f.hnormalized() - current.col(i)).squaredNorm() + (b.hnormalized() - goal.col(i)).squaredNorm();
   }
-  return sum / static_cast<double>(goal.cols());
+  return std::sqrt(sum / (2.0 * static_cast<double>(goal.cols())));
 }
 
 HomographyStatus estimate_homography(const Eigen::Ref<const Eigen::Matrix2Xd>& goal,

@@ -49,8 +49,10 @@ HomographyStatus estimate_homography(const Eigen::Ref<const Eigen::Matrix2Xd>& g
 bool normalize_euclidean(const Eigen::Ref<const Eigen::Matrix2Xd>& goal, Eigen::Matrix3d* H);
 
 // Symmetric transfer error, in the units of the coordinates (multiply by the focal length in
-// pixels for pixels): the mean over points of 0.5 (|pi(H f*_i) - f_i| + |pi(H^-1 f_i) - f*_i|),
-// pi the perspective division. +inf if a point maps to infinity.
+// pixels for pixels): the root mean square, over points and both directions, of the transfer
+// distances |pi(H f*_i) - f_i| and |pi(H^-1 f_i) - f*_i| (pi the perspective division), i.e.
+// sqrt(cost / 2N) of the refinement's cost (Hartley & Zisserman's symmetric transfer error).
+// +inf if a point maps to infinity.
 double symmetric_transfer_error(const Eigen::Matrix3d& H,
                                 const Eigen::Ref<const Eigen::Matrix2Xd>& goal,
                                 const Eigen::Ref<const Eigen::Matrix2Xd>& current);

@@ -1,5 +1,6 @@
 #include "homography/study.h"
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <limits>
@@ -21,6 +22,13 @@ std::uint64_t splitmix64(std::uint64_t x) {
 double angle_deg(const Eigen::Vector3d& a, const Eigen::Vector3d& b) {
   // atan2 form: accurate for small and large angles alike.
   return std::atan2(a.cross(b).norm(), a.dot(b)) * 180.0 / M_PI;
+}
+
+// Angle of R_a R_b^T from the chordal distance |R_a - R_b|_F = 2 sqrt(2) sin(theta/2): unlike
+// acos((trace - 1)/2) it resolves angles down to round-off.
+double rotation_error_deg(const Eigen::Matrix3d& Ra, const Eigen::Matrix3d& Rb) {
+  const double s = std::min(1.0, (Ra - Rb).norm() / (2.0 * std::sqrt(2.0)));
+  return 2.0 * std::asin(s) * 180.0 / M_PI;
 }
 
 }  // namespace
@@ -86,11 +94,13 @@ std::vector<HomographyStudyRow> run_homography_study(const HomographyStudyConfig
                 row.normal_error_deg = row.transfer_error_px = row.true_transfer_error_px = nan;
           } else {
             const PlanarMotion& m = dec.solutions[k];
-            row.rotation_error_deg = rotation_angle(m.R * R_true.transpose()) * 180.0 / M_PI;
+            row.rotation_error_deg = rotation_error_deg(m.R, R_true);
             row.translation_direction_error_deg =
                 t_true.norm() > 0 ? angle_deg(m.t_over_d, t_true) : nan;
             row.translation_error = (m.t_over_d - t_true).norm();
-            row.normal_error_deg = angle_deg(m.n, n_true);
+            // With t = 0 the homography carries no information on the plane (eq. 2): the
+            // normal error is reported only where the true translation is not zero.
+            row.normal_error_deg = t_true.norm() > 0 ? angle_deg(m.n, n_true) : nan;
             row.transfer_error_px = K.focal_px * symmetric_transfer_error(H, goal_xy, meas_xy);
             row.true_transfer_error_px = K.focal_px * symmetric_transfer_error(H, goal_xy, true_xy);
           }

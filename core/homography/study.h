@@ -52,7 +52,8 @@ struct HomographyStudyRow {
   // 1 and 3), where only translation_error means something.
   double translation_direction_error_deg = 0;
   double translation_error = 0;      // |t/d_est - t/d_true| (fraction of the goal distance d*)
-  double normal_error_deg = 0;       // angle between estimated and true plane normal
+  double normal_error_deg = 0;       // angle between estimated and true plane normal; NaN
+                                     // when the true translation is zero (n unobservable)
   double transfer_error_px = 0;      // symmetric transfer error on the measured (noisy) points
   double true_transfer_error_px = 0; // same, against the exact (noise-free) current points
   bool failed = false;
