@@ -354,7 +354,12 @@ int main(int argc, char** argv) {
     return 0;
   }
 
-  lcm::LCM lcm(url);
+  // A large kernel receive buffer rides out the moments this process is not scheduled (LCM's
+  // recv_buf_size; the kernel caps it at net.core.rmem_max).
+  std::string listen_url = url;
+  if (url.rfind("udpm://", 0) == 0 && url.find("recv_buf_size") == std::string::npos)
+    listen_url += (url.find('?') == std::string::npos ? "?" : "&") + std::string("recv_buf_size=4194304");
+  lcm::LCM lcm(listen_url);
   if (!lcm.good()) {
     std::cerr << "vsspy: LCM cannot start on '" << url
               << "' (for udpm:// on loopback: ip route replace 224.0.0.0/4 dev lo)\n";

@@ -219,7 +219,7 @@ class LcmTelemetry final : public SweepObserver {
   static constexpr std::size_t kEpisodeQueue = 16384;
   static constexpr double kMaxSendHz = 5000;
   static constexpr auto kSendInterval = std::chrono::microseconds(200);  // 1 / kMaxSendHz
-  static constexpr auto kFlushLimit = std::chrono::seconds(2);
+  static constexpr auto kFlushLimit = std::chrono::seconds(1);
   using Counts = std::array<std::int64_t, kNumOutcomes>;
 
   void stop() {
@@ -378,7 +378,9 @@ class LcmTelemetry final : public SweepObserver {
     {
       std::lock_guard<std::mutex> lock(mu_);
       total = info_.total;
-      elapsed = std::chrono::duration<double>(Clock::now() - start_).count();
+      // At the end, the sweep's own wall time (not counting our flush).
+      elapsed = final && end_pending_ ? end_wall_s_
+                                      : std::chrono::duration<double>(Clock::now() - start_).count();
     }
     {
       std::lock_guard<std::mutex> lock(tally_mu_);
