@@ -88,12 +88,32 @@ Puma560Plant::Puma560Plant(const Puma560Config& cfg) : cfg_(cfg), ode_(std::make
     dJointAttach(o.hinge[i], o.body[i], i == 0 ? nullptr : o.body[i - 1]);
     dJointSetHingeParam(o.hinge[i], dParamFMax, cfg_.torque_limit_nm[i]);
   }
+  // Attach the hinges once, at the middle of every joint's range: ODE measures a hinge angle
+  // from the configuration at which its anchor and axis were set, wrapped to [-pi, pi]
+  // (STACK.md), so q_i = q_attach_i + hinge angle (unwrapped), and a stop at lower/upper is
+  // representable exactly when the half-range is below pi: joints 1-5 (ranges of 200-320
+  // deg). Joint 6 turns through 532 deg: it has no ODE stop, only the joint-limit rule on the
+  // unwrapped angle in apply(). The hinge's anchor and axis are fixed in both bodies' frames,
+  // so later placements (place(), which only moves the bodies) keep the chain consistent.
+  q_attach_ = (lower_ + upper_) / 2;
+  set_body_poses(q_attach_);
+  const std::array<Pose, 7> T = puma560::link_frames(q_attach_);
+  for (int i = 0; i < 6; ++i) {
+    const Eigen::Vector3d p = T[i].t, z = T[i].R.col(2);
+    dJointSetHingeAnchor(o.hinge[i], p.x(), p.y(), p.z());
+    dJointSetHingeAxis(o.hinge[i], z.x(), z.y(), z.z());
+    const double lo = lower_[i] - q_attach_[i], hi = upper_[i] - q_attach_[i];
+    if (lo > -M_PI && hi < M_PI) {
+      dJointSetHingeParam(o.hinge[i], dParamLoStop, lo);
+      dJointSetHingeParam(o.hinge[i], dParamHiStop, hi);
+    }
+  }
   place(cfg_.q_goal_rad);
 }
 
 Puma560Plant::~Puma560Plant() { ensure_ode(); }
 
-void Puma560Plant::place(const JointVector& q) {
+void Puma560Plant::set_body_poses(const JointVector& q) {
   Ode& o = *ode_;
   const std::array<Pose, 7> T = puma560::link_frames(q);
   for (int i = 0; i < 6; ++i) {
@@ -109,26 +129,11 @@ void Puma560Plant::place(const JointVector& q) {
     dBodySetLinearVel(o.body[i], 0, 0, 0);
     dBodySetAngularVel(o.body[i], 0, 0, 0);
   }
-  for (int i = 0; i < 6; ++i) {
-    // Setting anchor and axis re-zeroes the hinge angle at the current configuration
-    // (STACK.md): from here q_i = q_attach_i + hinge angle (unwrapped).
-    const Eigen::Vector3d p = T[i].t, z = T[i].R.col(2);
-    dJointSetHingeAnchor(o.hinge[i], p.x(), p.y(), p.z());
-    dJointSetHingeAxis(o.hinge[i], z.x(), z.y(), z.z());
-    dJointSetHingeParam(o.hinge[i], dParamVel, 0);
-    // The stops, relative to the attach pose. ODE measures hinge angles in [-pi, pi], so a
-    // stop is only meaningful when the whole range relative to the attach pose fits in it;
-    // otherwise the angle would wrap across it. Where it does not fit (joint 6 always), the
-    // joint-limit rule on the unwrapped angles below is the only limit.
-    dJointSetHingeParam(o.hinge[i], dParamLoStop, -dInfinity);
-    dJointSetHingeParam(o.hinge[i], dParamHiStop, dInfinity);
-    const double lo = lower_[i] - q[i], hi = upper_[i] - q[i];
-    if (lo > -M_PI && hi < M_PI) {
-      dJointSetHingeParam(o.hinge[i], dParamLoStop, lo);
-      dJointSetHingeParam(o.hinge[i], dParamHiStop, hi);
-    }
-  }
-  q_attach_ = q;
+}
+
+void Puma560Plant::place(const JointVector& q) {
+  set_body_poses(q);
+  for (int i = 0; i < 6; ++i) dJointSetHingeParam(ode_->hinge[i], dParamVel, 0);
   q_ = q;
   qd_cmd_.setZero();
 }

@@ -57,28 +57,29 @@ struct Puma560Config {
   // Hand-eye transform: the camera in the flange frame (true), and the controller's belief of
   // it (equal by default; make them differ to model the paper's coarse calibration). Default:
   // optical axis along the flange z axis, centre 5 cm out and 5 cm off the joint-6 axis, and
-  // rotated 135 deg about z so that, with q_goal below, the goal camera's y axis (the default
+  // rotated 130 deg about z so that, with q_goal below, the goal camera's y axis (the default
   // feature_rotation axis) tilts the camera sideways across the arm.
   Pose T_flange_cam = default_hand_eye();
   Pose T_flange_cam_believed = default_hand_eye();
 
   // The goal configuration (radians): the toolbox's nominal pose qn with the wrist bent the
-  // other way (q5 = -45 deg) so that the flange points straight down, and joint 6 at 135 deg.
+  // other way (q5 = -45 deg) so that the flange points straight down, and joint 6 at 140 deg.
   // The goal camera then looks straight down from 0.61 m above the base, 0.63 m in front of
-  // it. Joint 6 at 135 deg leaves the wrist about 125 deg of positive roll, which reproduces
+  // it. Joint 6 at 140 deg leaves the wrist about 127 deg of positive roll (125 reachable, 130
+  // not: the roll also moves joint 1 a little), which reproduces
   // section 4.9's "120 deg was the largest rotation attainable"; the default hand-eye rotation
   // makes 40 deg of feature rotation reachable and 45 deg not (section 4.11).
   JointVector q_goal_rad = default_goal();
 
   static Pose default_hand_eye() {
     Pose T;
-    T.R = rotation(Eigen::Vector3d::UnitZ(), 135.0 * M_PI / 180.0);
+    T.R = rotation(Eigen::Vector3d::UnitZ(), 130.0 * M_PI / 180.0);
     T.t = Eigen::Vector3d(0.0, 0.05, 0.05);
     return T;
   }
   static JointVector default_goal() {
     constexpr double d = M_PI / 180.0;
-    return (JointVector() << 0.0, 45.0 * d, -180.0 * d, 0.0, -45.0 * d, 135.0 * d).finished();
+    return (JointVector() << 0.0, 45.0 * d, -180.0 * d, 0.0, -45.0 * d, 140.0 * d).finished();
   }
 };
 
@@ -113,7 +114,8 @@ class Puma560Plant final : public Plant {
 
  private:
   struct Ode;
-  void place(const JointVector& q);
+  void set_body_poses(const JointVector& q);  // bodies at rest on the DH chain of q
+  void place(const JointVector& q);           // ... and the measured state reset to q
   void read_joints();
 
   Puma560Config cfg_;
@@ -123,7 +125,7 @@ class Puma560Plant final : public Plant {
   puma560::Matrix6d Ad_believed_;  // adjoint of the believed T_flange_cam
   JointVector lower_, upper_;
   JointVector q_ = JointVector::Zero();       // measured joint angles (unwrapped)
-  JointVector q_attach_ = JointVector::Zero();  // configuration at which hinges were zeroed
+  JointVector q_attach_ = JointVector::Zero();  // where the hinges were zeroed (mid-range)
   JointVector qd_cmd_ = JointVector::Zero();
   int steps_per_frame_ = 33;
 };
