@@ -333,6 +333,8 @@ def success_overview(cells, task, controllers=None):
 
 POINT_COLORS = ["#1b9e77", "#d95f02", "#7570b3", "#e7298a"]
 TWIST_COLORS = {"x": "#0072B2", "y": "#D55E00", "z": "#009E73"}
+TWIST_ZERO = 1e-9        # m or rad per iteration: below this a twist component is zero
+TWIST_ZERO_AXIS = 0.01   # the axis half-range then shown
 
 
 def _image_plane(ax, traj):
@@ -361,22 +363,36 @@ def _image_plane(ax, traj):
     ax.grid(True)
 
 
-def _error(ax, traj, threshold=1.0):
+def _error_is_wide(e):
+    e = np.asarray(e, float)
+    return bool(e.size and np.all(e > 0) and e.max() / max(e.min(), 1e-12) > 1e3)
+
+
+def _error(ax, traj, threshold=1.0, log=None):
     e = traj["mean_error_px"].to_numpy(float)
     ax.plot(traj["iteration"], e, color="#000000")
     ax.axhline(threshold, color="#808080", linestyle="--", linewidth=0.8)
-    if np.all(e > 0) and e.max() / max(e.min(), 1e-12) > 1e3:
+    if _error_is_wide(e) if log is None else log:
         ax.set_yscale("log")
     ax.set_xlabel("Iteration")
     ax.set_ylabel("Mean feature error (px)")
     ax.grid(True)
 
 
-def _twist(ax, traj, kind):
+def _twist_peak(traj, kind):
+    cols = ["vx", "vy", "vz"] if kind == "v" else ["wx", "wy", "wz"]
+    v = np.abs(traj[cols].to_numpy(float))
+    return float(np.nanmax(v)) if v.size else 0.0
+
+
+def _twist(ax, traj, kind, zero_axis=True):
     cols = ["vx", "vy", "vz"] if kind == "v" else ["wx", "wy", "wz"]
     for c in cols:
         ax.plot(traj["iteration"], traj[c], color=TWIST_COLORS[c[1]], label=c)
     ax.axhline(0, color="#808080", linewidth=0.5)
+    if zero_axis and not _twist_peak(traj, kind) > TWIST_ZERO:
+        # Rounding-level values (1e-17): show them as the zero they are, not magnified.
+        ax.set_ylim(-TWIST_ZERO_AXIS, TWIST_ZERO_AXIS)
     ax.set_xlabel("Iteration")
     ax.set_ylabel("Translational velocity (m/iter)" if kind == "v"
                   else "Angular velocity (rad/iter)")
@@ -435,13 +451,18 @@ def comparison_figure(items):
     rows: image plane, feature error, translational, angular velocity. items: [(ref, traj,
     row)] sorted in controller order."""
     n = len(items)
-    fig = Figure(figsize=(3.2 * n, 10.0), layout="constrained")
+    fig = Figure(figsize=(max(3.2 * n, MIN_W), 10.0), layout="constrained")
     axes = fig.subplots(4, n, squeeze=False)
+    # Error and velocity rows share their y axis, so the controllers compare at a glance.
+    for i in (1, 2, 3):
+        for j in range(1, n):
+            axes[i, j].sharey(axes[i, 0])
+    log = any(_error_is_wide(t["mean_error_px"]) for _, t, _ in items)
     for j, (ref, traj, row) in enumerate(items):
         _image_plane(axes[0, j], traj)
-        _error(axes[1, j], traj)
-        _twist(axes[2, j], traj, "v")
-        _twist(axes[3, j], traj, "w")
+        _error(axes[1, j], traj, log=log)
+        _twist(axes[2, j], traj, "v", zero_axis=False)
+        _twist(axes[3, j], traj, "w", zero_axis=False)
         head = style.controller_name(ref.controller)
         if row is not None:
             head += f"\n{row['outcome']}, {int(row['iterations'])} it."
@@ -449,5 +470,8 @@ def comparison_figure(items):
                              fontweight="bold")
         for i, lab in enumerate(["image", "error", "v", "w"]):
             axes[i, j].set_label(f"panel:{ref.controller}:{lab}")
+    for i, kind in ((2, "v"), (3, "w")):
+        if not max(_twist_peak(t, kind) for _, t, _ in items) > TWIST_ZERO:
+            axes[i, 0].set_ylim(-TWIST_ZERO_AXIS, TWIST_ZERO_AXIS)
     _suptitle(fig, f"Contrasting performance: {_episode_caption(items[0][0], None)}")
     return fig

@@ -334,7 +334,10 @@ def test_plan_by_grid(tmp_path, mags, sigmas, depths, kinds):
                                      sigmas=sigmas, depths=depths, trials=1, record=())
     plans = grids.plan(contract.load_results(folder).episodes)
     assert [p.kind for p in plans] == kinds
-    assert main([folder, "--quiet"]) == 0
+    if len(mags) == 1:
+        # The paths the other tests do not draw: lines vs sigma, and a single cell.
+        assert main([folder, "--quiet", "--dpi", "50"]) == 0
+        assert len(os.listdir(os.path.join(folder, "figures"))) == 1 + 6
 
 
 def test_depth_modes_and_controllers_have_fixed_distinct_styles():
