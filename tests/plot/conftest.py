@@ -25,13 +25,15 @@ import synthetic  # noqa: E402
 VSPLOT = os.path.join(CLI, "vsplot")
 
 
-def find_vsrun():
+def find_vsruns():
+    """VSRUN alone when set (ctest passes this build's binary); else every build*/cli/vsrun of
+    the repository, newest first (a half-built tree of another build dir may not run)."""
     env = os.environ.get("VSRUN")
     if env:
-        return env if os.access(env, os.X_OK) else None
+        return [env] if os.access(env, os.X_OK) else []
     cands = [p for p in glob.glob(os.path.join(REPO, "build*", "cli", "vsrun"))
              if os.access(p, os.X_OK)]
-    return max(cands, key=os.path.getmtime) if cands else None
+    return sorted(cands, key=os.path.getmtime, reverse=True)
 
 
 def run_vsplot(*args):
@@ -75,21 +77,24 @@ telemetry: {{enabled: false}}
 
 @pytest.fixture(scope="session")
 def vsrun_dir(tmp_path_factory):
-    vsrun = find_vsrun()
-    if not vsrun:
+    vsruns = find_vsruns()
+    if not vsruns:
         pytest.skip("vsrun not built (set VSRUN or build build*/cli/vsrun)")
     root = tmp_path_factory.mktemp("vsrun")
     errors = []
-    # Use a second controller when the build has one (the registry grows while others work).
-    for other in ("2.5d", "hvs", "kd", "pcsh", None):
-        spec = root / "plot_smoke.yaml"
-        text = VSRUN_SPEC.format(other=other) if other else VSRUN_SPEC.format(
-            other="ibvs").replace("[ibvs, ibvs]", "[ibvs]")
-        spec.write_text(text)
-        r = subprocess.run([vsrun, str(spec), "--out", str(root / "out"), "--no-plots",
-                            "--quiet", "--force", "--threads", "2"],
-                           capture_output=True, text=True, timeout=600)
-        if r.returncode in (0, 3):
-            return str(root / "out" / "plot_smoke")
-        errors.append(f"{other}: rc={r.returncode} {r.stderr.strip()[:400]}")
+    for vsrun in vsruns:
+        # A second controller when the build has one (the registry grows while others work).
+        for other in ("2.5d", "hvs", "kd", "pcsh", None):
+            spec = root / "plot_smoke.yaml"
+            text = VSRUN_SPEC.format(other=other) if other else VSRUN_SPEC.format(
+                other="ibvs").replace("[ibvs, ibvs]", "[ibvs]")
+            spec.write_text(text)
+            r = subprocess.run([vsrun, str(spec), "--out", str(root / "out"), "--no-plots",
+                                "--quiet", "--force", "--threads", "2"],
+                               capture_output=True, text=True, timeout=600)
+            if r.returncode in (0, 3):
+                return str(root / "out" / "plot_smoke")
+            errors.append(f"{vsrun} ({other}): rc={r.returncode} {r.stderr.strip()[:300]}")
+            if r.returncode < 0 or r.returncode > 3:
+                break   # crashed: this binary will not run any spec
     pytest.fail("vsrun could not run the test spec:\n" + "\n".join(errors))
