@@ -54,13 +54,62 @@ std::string quote(const std::string& s) {
 }
 }  // namespace
 
-std::string expectations_csv(const std::vector<spec::Verdict>& verdicts) {
+std::string expectations_csv(const std::vector<spec::Expectation>& expectations,
+                             const std::vector<spec::Verdict>& verdicts) {
   std::ostringstream os;
-  os << "id,paper,claim,status,verdict,measured,selected\n";
-  for (const auto& v : verdicts)
+  os << "id,paper,claim,status,verdict,measured,selected,reason\n";
+  for (std::size_t i = 0; i < verdicts.size(); ++i) {
+    const auto& v = verdicts[i];
+    const std::string reason = i < expectations.size() ? expectations[i].reason : "";
     os << quote(v.id) << ',' << quote(v.paper) << ',' << quote(v.claim) << ',' << quote(v.status)
-       << ',' << v.verdict() << ',' << quote(v.measured) << ',' << v.selected << '\n';
+       << ',' << v.verdict() << ',' << quote(v.measured) << ',' << v.selected << ','
+       << quote(reason) << '\n';
+  }
   return os.str();
+}
+
+std::vector<std::vector<std::string>> parse_csv(const std::string& text) {
+  std::vector<std::vector<std::string>> rows;
+  std::vector<std::string> row;
+  std::string field;
+  bool quoted = false, any = false;
+  for (std::size_t i = 0; i < text.size(); ++i) {
+    const char c = text[i];
+    if (quoted) {
+      if (c == '"' && i + 1 < text.size() && text[i + 1] == '"') {
+        field += '"';
+        ++i;
+      } else if (c == '"') {
+        quoted = false;
+      } else {
+        field += c;
+      }
+    } else if (c == '"') {
+      quoted = true;
+      any = true;
+    } else if (c == ',') {
+      row.push_back(field);
+      field.clear();
+      any = true;
+    } else if (c == '\n' || c == '\r') {
+      if (c == '\r' && i + 1 < text.size() && text[i + 1] == '\n') ++i;
+      if (any || !field.empty()) {
+        row.push_back(field);
+        rows.push_back(row);
+      }
+      row.clear();
+      field.clear();
+      any = false;
+    } else {
+      field += c;
+      any = true;
+    }
+  }
+  if (any || !field.empty()) {
+    row.push_back(field);
+    rows.push_back(row);
+  }
+  return rows;
 }
 
 }  // namespace vs::cli

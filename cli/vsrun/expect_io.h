@@ -17,7 +17,12 @@ std::vector<spec::EpisodeRow> episode_rows(const SweepPlan& plan,
 // Errors ("file:line:column: expect[i].where: ...") for selections that match no episode.
 std::vector<std::string> empty_selections(const spec::Spec& s, const SweepPlan& plan);
 
-// expectations.csv: id,paper,claim,status,verdict,measured,selected (RFC 4180 quoting).
-std::string expectations_csv(const std::vector<spec::Verdict>& verdicts);
+// expectations.csv: id,paper,claim,status,verdict,measured,selected,reason (RFC 4180 quoting);
+// `reason` is the spec's reason for a known difference.
+std::string expectations_csv(const std::vector<spec::Expectation>& expectations,
+                             const std::vector<spec::Verdict>& verdicts);
+
+// RFC 4180 CSV, for reading expectations.csv back.
+std::vector<std::vector<std::string>> parse_csv(const std::string& text);
 
 }  // namespace vs::cli

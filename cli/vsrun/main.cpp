@@ -1,6 +1,9 @@
 // vsrun: runs the sweeps of visual-servo benchmark specs and writes the results contract.
 //   vsrun SPEC... [--out DIR] [--threads N] [--force] [--quiet] [--set key.path=value]...
 //   vsrun validate SPEC...
+//   vsrun merge RESULTS [--force]        (shards -> the files of an unsharded run)
+//   vsrun slurm SPEC --tasks N [--submit] (a Slurm job array + a merge job)
+//   vsrun report RESULTS_ROOT [-o FILE]   (docs/REPRODUCTION.md from expectations.csv files)
 // Exit codes: 0 done; 1 the run failed; 2 usage or spec error (nothing written);
 // 3 done, but an expectation failed; 130 interrupted (nothing written).
 #include <unistd.h>
@@ -14,6 +17,7 @@
 #include <vector>
 
 #include "run.h"
+#include "subcommands.h"
 
 namespace {
 std::atomic<bool> g_stop{false};
@@ -51,6 +55,10 @@ int main(int argc, char** argv) {
   validate->add_option("specs", validate_specs, "spec files")->required()->check(CLI::ExistingFile);
   validate->add_option("--set", args.overrides, "override a spec field: key.path=value");
 
+  const vs::cli::Subcommand merge_cmd = vs::cli::add_merge_command(app);
+  const vs::cli::Subcommand slurm_cmd = vs::cli::add_slurm_command(app);
+  const vs::cli::Subcommand report_cmd = vs::cli::add_report_command(app);
+
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
@@ -65,6 +73,9 @@ int main(int argc, char** argv) {
       return 2;
     }
   }
+  if (merge_cmd.app->parsed()) return merge_cmd.run();
+  if (slurm_cmd.app->parsed()) return slurm_cmd.run();
+  if (report_cmd.app->parsed()) return report_cmd.run();
   if (validate->parsed()) return vs::cli::validate_specs(validate_specs, args);
   if (specs.empty()) {
     std::cerr << "vsrun: no spec given (try vsrun --help)\n";

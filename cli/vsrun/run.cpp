@@ -209,7 +209,7 @@ int run_one(const spec::Spec& s, const RunArgs& args) {
   std::vector<spec::Verdict> verdicts;
   if (shard.whole() && !s.expect.empty()) {
     verdicts = spec::evaluate(s.expect, episode_rows(plan, &out.results));
-    ok = ok && dir.write("expectations.csv", expectations_csv(verdicts));
+    ok = ok && dir.write("expectations.csv", expectations_csv(s.expect, verdicts));
   }
 
   const int threads = std::min<int>(args.threads, std::max<std::int64_t>(1, n_owned));
