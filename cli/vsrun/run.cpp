@@ -10,6 +10,7 @@
 #include <sstream>
 
 #include "expect_io.h"
+#include "homography_study.h"
 #include "progress.h"
 #include "results/journal.h"
 #include "results/results_dir.h"
@@ -108,6 +109,7 @@ void draw_plots(const std::string& folder, const RunArgs& args) {
 }
 
 int run_one(const spec::Spec& s, const RunArgs& args) {
+  if (s.study == "homography") return run_homography_study_spec(s, args);
   SweepPlan plan = make_plan(s);
   const std::string resolved = spec::to_yaml_string(s);
   const std::string sha = sha256_hex(resolved);
