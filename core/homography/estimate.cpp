@@ -136,6 +136,9 @@ template <int kResiduals>
 void refine(const Eigen::Ref<const Eigen::Matrix2Xd>& goal,
             const Eigen::Ref<const Eigen::Matrix2Xd>& current, Eigen::Matrix3d* H) {
   using Cost = SymmetricTransferCost<kResiduals>;
+  // Already at round-off (always the case for 4 points in general position, where the DLT
+  // interpolates): nothing for LM to do, skip its set-up.
+  if (symmetric_transfer_error(*H, goal, current) < 1e-13) return;
   Eigen::Matrix<double, 9, 1> h = Eigen::Map<const Eigen::Matrix<double, 9, 1>>(
       Eigen::Matrix<double, 3, 3, Eigen::RowMajor>(*H).data());
   int fixed = 0;

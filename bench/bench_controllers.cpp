@@ -1,0 +1,134 @@
+// Cost of one control iteration of each controller, and of each homography method, on the
+// paper's target seen from task 4 (feature rotation 40 deg) with 0.5 px noise.
+//   vsbench_micro --benchmark_filter='Homography|Controller'
+#include <benchmark/benchmark.h>
+
+#include <memory>
+#include <string>
+
+#include "camera/pinhole.h"
+#include "camera/pixel_noise.h"
+#include "control/controller.h"
+#include "homography/decompose.h"
+#include "homography/estimate.h"
+#include "homography/tracker.h"
+#include "scene/target.h"
+#include "scene/task.h"
+
+namespace vs {
+namespace {
+
+struct BenchScene {
+  Features goal_px, px;
+  Eigen::Matrix<double, 2, kNumPoints> goal_xy, xy;
+  Depths z;
+  BenchScene() {
+    const Intrinsics K;
+    const Target target;
+    Task task;
+    task.kind = TaskKind::kFeatureRotation;
+    const Pose T = initial_camera_pose(task, 40, target);
+    const Points3 P = target.points_goal(), Pc = points_in_camera(P, T);
+    for (int i = 0; i < kNumPoints; ++i) {
+      goal_px.col(i) = K.project(P.col(i));
+      px.col(i) = K.project(Pc.col(i));
+    }
+    PixelNoise noise(0.5, 7);
+    noise.apply(px);
+    for (int i = 0; i < kNumPoints; ++i) {
+      goal_xy.col(i) = K.normalize(goal_px.col(i));
+      xy.col(i) = K.normalize(px.col(i));
+    }
+    z = Pc.row(2).transpose();
+  }
+};
+
+void BM_HomographyEstimate(benchmark::State& state, HomographyMethod m) {
+  const BenchScene s;
+  Eigen::Matrix3d H;
+  for (auto _ : state) {
+    benchmark::DoNotOptimize(estimate_homography(s.goal_xy, s.xy, m, &H));
+    benchmark::DoNotOptimize(H);
+  }
+}
+BENCHMARK_CAPTURE(BM_HomographyEstimate, linear, HomographyMethod::kLinear);
+BENCHMARK_CAPTURE(BM_HomographyEstimate, refined, HomographyMethod::kRefined);
+BENCHMARK_CAPTURE(BM_HomographyEstimate, opencv, HomographyMethod::kOpenCV);
+
+void BM_HomographyDecompose(benchmark::State& state) {
+  const BenchScene s;
+  Eigen::Matrix3d H;
+  estimate_homography(s.goal_xy, s.xy, HomographyMethod::kLinear, &H);
+  HomographyDecomposition dec;
+  for (auto _ : state) {
+    decompose_homography(H, Eigen::Vector3d::UnitZ(), &dec);
+    benchmark::DoNotOptimize(select_solution(dec, s.goal_xy, s.xy, Eigen::Vector3d::UnitZ()));
+  }
+}
+BENCHMARK(BM_HomographyDecompose);
+
+void BM_HomographyPipeline(benchmark::State& state, HomographyMethod m) {
+  const BenchScene s;
+  HomographyTracker tr(m, FirstNormal::kGoalAxis);
+  tr.reset(Eigen::Vector3d::UnitZ());
+  Eigen::Matrix3d H;
+  PlanarMotion mo;
+  for (auto _ : state) {
+    benchmark::DoNotOptimize(tr.update(s.goal_xy, s.xy, &H, &mo));
+    benchmark::DoNotOptimize(mo);
+  }
+}
+BENCHMARK_CAPTURE(BM_HomographyPipeline, linear, HomographyMethod::kLinear);
+BENCHMARK_CAPTURE(BM_HomographyPipeline, refined, HomographyMethod::kRefined);
+BENCHMARK_CAPTURE(BM_HomographyPipeline, opencv, HomographyMethod::kOpenCV);
+
+// One command() of a controller: everything it computes per iteration.
+void BM_ControllerCommand(benchmark::State& state, const std::string& name) {
+  const BenchScene s;
+  ControllerOptions o;
+  o.gains = Gains::Constant(0.15);
+  const std::unique_ptr<Controller> c = make_controller(name, o);
+  if (!c) {
+    state.SkipWithError("unknown controller");
+    return;
+  }
+  Goal goal;
+  goal.px = s.goal_px;
+  goal.z_m = Depths::Constant(1.4);
+  c->reset(goal);
+  Observation obs{s.px, s.z, 1.4, 1};
+  Twist tw;
+  for (auto _ : state) {
+    benchmark::DoNotOptimize(c->command(obs, goal, &tw));
+    benchmark::DoNotOptimize(tw);
+  }
+}
+BENCHMARK_CAPTURE(BM_ControllerCommand, ibvs, std::string("ibvs"));
+BENCHMARK_CAPTURE(BM_ControllerCommand, hvs, std::string("hvs"));
+BENCHMARK_CAPTURE(BM_ControllerCommand, 2.5d, std::string("2.5d"));
+BENCHMARK_CAPTURE(BM_ControllerCommand, kd, std::string("kd"));
+BENCHMARK_CAPTURE(BM_ControllerCommand, pcsh, std::string("pcsh"));
+
+void BM_ControllerCommandRefined(benchmark::State& state, const std::string& name) {
+  const BenchScene s;
+  ControllerOptions o;
+  o.gains = Gains::Constant(0.15);
+  o.homography = "refined";
+  const std::unique_ptr<Controller> c = make_controller(name, o);
+  Goal goal;
+  goal.px = s.goal_px;
+  goal.z_m = Depths::Constant(1.4);
+  c->reset(goal);
+  Observation obs{s.px, s.z, 1.4, 1};
+  Twist tw;
+  for (auto _ : state) {
+    benchmark::DoNotOptimize(c->command(obs, goal, &tw));
+    benchmark::DoNotOptimize(tw);
+  }
+}
+BENCHMARK_CAPTURE(BM_ControllerCommandRefined, hvs, std::string("hvs"));
+BENCHMARK_CAPTURE(BM_ControllerCommandRefined, 2.5d, std::string("2.5d"));
+BENCHMARK_CAPTURE(BM_ControllerCommandRefined, kd, std::string("kd"));
+
+}  // namespace
+}  // namespace vs
