@@ -15,6 +15,7 @@ APT_PACKAGES=(
   libglib2.0-dev libeigen3-dev libopencv-dev libceres-dev libyaml-cpp-dev nlohmann-json3-dev
   libssl-dev liblcm-dev liblcm-bin liblcm-java libode-dev libgtest-dev libbenchmark-dev
   libcli11-dev default-jdk-headless iproute2 python3 python3-venv python3-pip
+  slurm-wlm munge slurm-client
 )
 
 log() { printf '\033[1m[vs]\033[0m %s\n' "$*" >&2; }

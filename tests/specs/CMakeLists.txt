@@ -26,3 +26,7 @@ foreach(t ${VS_CLI_TESTS})
   add_test(NAME cli_${stem} COMMAND bash ${t} $<TARGET_FILE:vsrun> ${CMAKE_CURRENT_SOURCE_DIR}
            ${CMAKE_BINARY_DIR}/cli-test-${stem})
 endforeach()
+# The Slurm end-to-end test exits 77 with the reason when Slurm cannot run on this machine.
+if(TEST cli_slurm_e2e)
+  set_tests_properties(cli_slurm_e2e PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 300)
+endif()

@@ -1,0 +1,89 @@
+// vsrun merge results/<name>: the shards of one sweep -> the files an unsharded run writes.
+//   exit 0 merged; 1 could not write; 2 shards missing, duplicated, foreign or inconsistent
+//   (nothing written).
+#include <sys/wait.h>
+
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <iostream>
+#include <memory>
+#include <nlohmann/json.hpp>
+#include <string>
+
+#include "subcommands.h"
+#include "sweep/merge.h"
+
+namespace fs = std::filesystem;
+
+namespace vs::cli {
+
+namespace {
+
+struct MergeArgs {
+  std::string folder;
+  bool force = false;
+  bool no_plots = false;
+};
+
+// Figures, as after an unsharded run (run.cpp draws them the same way).
+void draw_plots(const std::string& folder) {
+  const char* env = std::getenv("VSPLOT");
+  const std::string vsplot = env ? env : std::string(VS_SOURCE_DIR) + "/cli/vsplot";
+  const std::string python = std::string(VS_SOURCE_DIR) + "/.venv/bin/python";
+  if (!fs::exists(vsplot) || !fs::exists(python)) {
+    std::cerr << "vsrun: warning: figures skipped (vsplot or its Python environment not found; "
+                 "run ./vs setup, or pass --no-plots)\n";
+    return;
+  }
+  const std::string cmd = "'" + python + "' '" + vsplot + "' '" + folder + "'";
+  const int rc = std::system(cmd.c_str());
+  if (rc != 0)
+    std::cerr << "vsrun: warning: vsplot failed (exit " << WEXITSTATUS(rc)
+              << "); the merged results are complete without figures\n";
+}
+
+int run_merge(const MergeArgs& a) {
+  // `--shard 1/1` (e.g. a one-task Slurm array) writes the unsharded files themselves: there is
+  // nothing to merge, and that is not an error.
+  std::error_code ec;
+  if (!fs::exists(fs::path(a.folder) / "shards", ec) && fs::exists(fs::path(a.folder) / "manifest.json", ec)) {
+    std::ifstream f(fs::path(a.folder) / "manifest.json");
+    const nlohmann::json m = nlohmann::json::parse(f, nullptr, false);
+    if (m.is_object() && !m.contains("shard") && m.contains("spec_sha256")) {
+      std::cout << a.folder << ": an unsharded run (1 shard), nothing to merge\n";
+      return 0;
+    }
+  }
+  MergedFiles files;
+  std::string err;
+  if (!merge_shards(a.folder, &files, &err)) {
+    std::cerr << "vsrun: " << err << '\n';
+    return 2;
+  }
+  if (!write_merged(a.folder, files, a.force, &err)) {
+    std::cerr << "vsrun: merge: " << err << '\n';
+    // An existing merge without --force is a usage error; anything else failed to write.
+    return err.find("--force") != std::string::npos ? 2 : 1;
+  }
+  std::cout << files.name << ": merged " << files.shards << " shards, " << files.episodes
+            << " episodes -> " << a.folder << "\n";
+  if (!a.no_plots) draw_plots(a.folder);
+  return 0;
+}
+
+}  // namespace
+
+Subcommand add_merge_command(CLI::App& parent) {
+  auto args = std::make_shared<MergeArgs>();
+  CLI::App* app = parent.add_subcommand(
+      "merge", "merge the shards in RESULTS/shards/K-of-N/ into RESULTS/ (as an unsharded run)");
+  app->add_option("results", args->folder, "the sweep's results folder, e.g. results/<name>")
+      ->required()
+      ->check(CLI::ExistingDirectory);
+  app->add_flag("--force", args->force, "replace merged results already there");
+  app->add_flag("--no-plots", args->no_plots, "do not draw figures with vsplot");
+  return {app, [args] { return run_merge(*args); }};
+}
+
+}  // namespace vs::cli

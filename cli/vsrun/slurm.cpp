@@ -1,0 +1,237 @@
+// vsrun slurm SPEC --tasks N: one sweep as a Slurm job array of N shards plus a merge job that
+// runs once every shard succeeded (--dependency=afterok:<array job id>). Writes
+// OUT/<name>.slurm/{spec.yaml, array.sbatch, merge.sbatch, logs/}, prints the sbatch commands,
+// and with --submit submits both jobs.
+//   exit 0 written (and submitted); 1 sbatch failed; 2 usage or spec error (nothing written).
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <cerrno>
+#include <cstring>
+#include <filesystem>
+#include <fstream>
+#include <iostream>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "spec/spec_yaml.h"
+#include "subcommands.h"
+#include "sweep/sweep.h"
+
+namespace fs = std::filesystem;
+
+namespace vs::cli {
+
+namespace {
+
+struct SlurmArgs {
+  std::string spec;
+  int tasks = 0;
+  std::string partition;
+  std::string time;
+  int cpus = 1;
+  std::string out_root = "results";
+  bool submit = false;
+  bool no_plots = false;
+  std::vector<std::string> overrides;
+};
+
+// Single-quoted for sh: 'it'\''s'.
+std::string quote(const std::string& s) {
+  std::string q = "'";
+  for (char c : s) q += c == '\'' ? std::string("'\\''") : std::string(1, c);
+  return q + "'";
+}
+
+std::string self_path() {
+  std::error_code ec;
+  const fs::path p = fs::read_symlink("/proc/self/exe", ec);
+  return ec ? std::string("vsrun") : p.string();
+}
+
+bool write_text(const fs::path& p, const std::string& text, bool executable) {
+  std::ofstream f(p, std::ios::binary | std::ios::trunc);
+  f << text;
+  f.close();
+  if (!f) return false;
+  if (executable) {
+    std::error_code ec;
+    fs::permissions(p, fs::perms::owner_exec | fs::perms::group_exec | fs::perms::others_exec,
+                    fs::perm_options::add, ec);
+  }
+  return true;
+}
+
+// Runs argv (no shell), returning its exit status and what it printed on stdout.
+int run_capture(const std::vector<std::string>& argv, std::string* out) {
+  int fds[2];
+  if (::pipe(fds) != 0) return -1;
+  const pid_t pid = ::fork();
+  if (pid < 0) return -1;
+  if (pid == 0) {
+    ::dup2(fds[1], STDOUT_FILENO);
+    ::close(fds[0]);
+    ::close(fds[1]);
+    std::vector<char*> cargv;
+    for (const std::string& a : argv) cargv.push_back(const_cast<char*>(a.c_str()));
+    cargv.push_back(nullptr);
+    ::execvp(cargv[0], cargv.data());
+    std::fprintf(stderr, "vsrun: cannot run %s: %s\n", cargv[0], std::strerror(errno));
+    ::_exit(127);
+  }
+  ::close(fds[1]);
+  char buf[512];
+  ssize_t n;
+  while ((n = ::read(fds[0], buf, sizeof buf)) > 0 || (n < 0 && errno == EINTR))
+    if (n > 0) out->append(buf, static_cast<std::size_t>(n));
+  ::close(fds[0]);
+  int status = 0;
+  while (::waitpid(pid, &status, 0) < 0 && errno == EINTR) {
+  }
+  return WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status);
+}
+
+// `sbatch --parsable` prints "<job id>" or "<job id>;<cluster>".
+bool parse_job_id(const std::string& text, std::string* id) {
+  std::string s = text.substr(0, text.find_first_of(";\n"));
+  if (s.empty() || s.find_first_not_of("0123456789") != std::string::npos) return false;
+  *id = s;
+  return true;
+}
+
+std::string header_lines(const SlurmArgs& a) {
+  std::string h;
+  if (!a.partition.empty()) h += "#SBATCH --partition=" + a.partition + "\n";
+  if (!a.time.empty()) h += "#SBATCH --time=" + a.time + "\n";
+  return h;
+}
+
+int run_slurm(const SlurmArgs& a) {
+  spec::ParseResult r = spec::parse_spec_file(a.spec, a.overrides);
+  for (const auto& e : r.errors) std::cerr << e.str() << '\n';
+  if (!r.spec || !r.errors.empty()) return 2;
+  const spec::Spec& s = *r.spec;
+  const std::int64_t episodes = static_cast<std::int64_t>(make_plan(s).episodes.size());
+
+  std::error_code ec;
+  const fs::path out = fs::absolute(a.out_root, ec).lexically_normal();
+  const fs::path dir = out / (s.name + ".slurm");
+  const fs::path results = out / s.name;
+  fs::create_directories(dir / "logs", ec);
+  if (ec) {
+    std::cerr << "vsrun: cannot create " << dir.string() << ": " << ec.message() << '\n';
+    return 2;
+  }
+  // Every task runs this copy of the resolved spec (overrides applied), so all shards see the
+  // same spec even if the original file changes while the array waits in the queue.
+  const fs::path spec_copy = dir / "spec.yaml";
+  const std::string vsrun = self_path();
+  const std::string threads = std::to_string(a.cpus);
+
+  std::string array =
+      "#!/bin/bash\n"
+      "# vsbench sweep '" + s.name + "': " + std::to_string(episodes) + " episodes in " +
+      std::to_string(a.tasks) + " shards, one per array task (written by vsrun slurm).\n"
+      "#SBATCH --job-name=vs-" + s.name + "\n"
+      "#SBATCH --array=1-" + std::to_string(a.tasks) + "\n"
+      "#SBATCH --ntasks=1\n"
+      "#SBATCH --cpus-per-task=" + threads + "\n" + header_lines(a) +
+      "#SBATCH --output=" + (dir / "logs" / "shard-%a.out").string() + "\n"
+      "set -euo pipefail\n"
+      "# --shard slurm: K and N from SLURM_ARRAY_TASK_ID/MIN/MAX; --resume: a requeued task\n"
+      "# continues from its journal.\n"
+      "exec " + quote(vsrun) + " " + quote(spec_copy.string()) + " --shard slurm --out " +
+      quote(out.string()) + " --threads " + threads +
+      " --resume --quiet --no-plots --no-telemetry\n";
+  std::string merge =
+      "#!/bin/bash\n"
+      "# Merges the shards of '" + s.name + "' once every array task succeeded (submitted with\n"
+      "# --dependency=afterok:<array job id>).\n"
+      "#SBATCH --job-name=vs-" + s.name + "-merge\n"
+      "#SBATCH --ntasks=1\n"
+      "#SBATCH --cpus-per-task=1\n" + header_lines(a) +
+      "#SBATCH --output=" + (dir / "logs" / "merge.out").string() + "\n"
+      "set -euo pipefail\n"
+      "exec " + quote(vsrun) + " merge " + quote(results.string()) + " --force" +
+      (a.no_plots ? " --no-plots" : "") + "\n";
+  const fs::path array_path = dir / "array.sbatch", merge_path = dir / "merge.sbatch";
+  if (!write_text(spec_copy, spec::to_yaml_string(s), false) ||
+      !write_text(array_path, array, true) || !write_text(merge_path, merge, true)) {
+    std::cerr << "vsrun: cannot write the job scripts in " << dir.string() << '\n';
+    return 1;
+  }
+
+  // Shards of an earlier sharding with another N would make the merge refuse to mix them.
+  if (fs::is_directory(results / "shards", ec))
+    for (const auto& e : fs::directory_iterator(results / "shards", ec)) {
+      const std::string f = e.path().filename().string();
+      const std::string suffix = "-of-" + std::to_string(a.tasks);
+      if (f[0] != '.' && (f.size() < suffix.size() ||
+                          f.compare(f.size() - suffix.size(), suffix.size(), suffix) != 0)) {
+        std::cerr << "vsrun: warning: " << (results / "shards" / f).string()
+                  << " is from another sharding; remove it, or the merge will refuse to mix them\n";
+        break;
+      }
+    }
+  if (a.tasks > episodes)
+    std::cerr << "vsrun: note: " << a.tasks << " tasks for " << episodes
+              << " episodes: some shards will be empty\n";
+
+  std::cout << "wrote " << array_path.string() << " and " << merge_path.string() << "\n";
+  if (!a.submit) {
+    std::cout << "submit with:\n"
+              << "  jid=$(sbatch --parsable " << quote(array_path.string()) << ")\n"
+              << "  sbatch --dependency=afterok:${jid%%;*} " << quote(merge_path.string()) << "\n";
+    return 0;
+  }
+
+  std::string text, array_id, merge_id;
+  int rc = run_capture({"sbatch", "--parsable", array_path.string()}, &text);
+  if (rc != 0 || !parse_job_id(text, &array_id)) {
+    std::cerr << "vsrun: sbatch " << array_path.string() << " failed (exit " << rc
+              << (text.empty() ? "" : ", printed '" + text.substr(0, text.find('\n')) + "'")
+              << ")\n";
+    return 1;
+  }
+  text.clear();
+  rc = run_capture({"sbatch", "--parsable", "--dependency=afterok:" + array_id, merge_path.string()},
+                   &text);
+  if (rc != 0 || !parse_job_id(text, &merge_id)) {
+    std::cerr << "vsrun: sbatch " << merge_path.string() << " failed (exit " << rc
+              << "); cancelling the array job " << array_id << '\n';
+    std::string ignored;
+    run_capture({"scancel", array_id}, &ignored);
+    return 1;
+  }
+  std::cout << "submitted array job " << array_id << " (" << a.tasks << " tasks) and merge job "
+            << merge_id << " (after every task succeeds); results: " << results.string()
+            << "/, logs: " << (dir / "logs").string() << "/\n";
+  return 0;
+}
+
+}  // namespace
+
+Subcommand add_slurm_command(CLI::App& parent) {
+  auto args = std::make_shared<SlurmArgs>();
+  CLI::App* app = parent.add_subcommand(
+      "slurm", "write (and with --submit, submit) a Slurm job array running SPEC in N shards, "
+               "and a merge job after it");
+  app->add_option("spec", args->spec, "spec file (YAML)")->required()->check(CLI::ExistingFile);
+  app->add_option("--tasks,-n", args->tasks, "array tasks = shards")
+      ->required()
+      ->check(CLI::Range(1, 1000000));
+  app->add_option("--partition,-p", args->partition, "Slurm partition (default: the cluster's)");
+  app->add_option("--time,-t", args->time, "time limit per task, e.g. 00:30:00");
+  app->add_option("--cpus,-c", args->cpus, "CPUs per task (= vsrun --threads)")
+      ->check(CLI::Range(1, 4096))
+      ->capture_default_str();
+  app->add_option("--out", args->out_root, "results root folder (shared by the nodes)")
+      ->capture_default_str();
+  app->add_option("--set", args->overrides, "override a spec field: key.path=value (repeatable)");
+  app->add_flag("--no-plots", args->no_plots, "the merge job draws no figures");
+  app->add_flag("--submit", args->submit, "submit the jobs with sbatch");
+  return {app, [args] { return run_slurm(*args); }};
+}
+
+}  // namespace vs::cli
