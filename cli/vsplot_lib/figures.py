@@ -67,8 +67,16 @@ def _norm(values):
     if v.size == 0:
         return Normalize(0, 1)
     lo, hi = float(v.min()), float(v.max())
-    if lo > 0 and hi / lo > 1e2:
-        return LogNorm(lo, hi)
+    if hi <= 1e-9:
+        return Normalize(0, 1)   # zero up to rounding everywhere
+    if lo >= 0:
+        # Rounding-level values (1e-16 m of translation when there is none) count as zero:
+        # they must not stretch a log scale over 15 decades.
+        pos = v[v > 1e-9 * hi]
+        if hi / float(pos.min()) > 1e2:
+            return LogNorm(float(pos.min()), hi, clip=True)
+        if lo <= 1e-9 * hi:
+            lo = 0.0
     # A colour range narrower than 10 % of the values would paint trial-to-trial scatter as
     # structure: widen it about its centre (never below zero for these non-negative metrics).
     span = max(hi - lo, 0.1 * max(abs(hi), abs(lo)), 1e-9)
@@ -203,15 +211,25 @@ def success_map(cells, task, depth, controllers=None):
     return fig
 
 
-def _log_if_wide(ax, values):
+def _log_if_wide(ax, values, zero_top=1.0):
     """Log axis when positive values span more than two decades; otherwise linear from zero
-    (the metrics are non-negative, and a zoomed axis would magnify scatter)."""
+    (the metrics are non-negative, and a zoomed axis would magnify scatter). A panel whose
+    values are all zero up to rounding (HVS, KD and PC&SH do not translate during a pure
+    optical-axis rotation) gets the axis [0, zero_top] instead of a 1e-17 scale."""
     v = np.asarray(values, float)
     v = v[np.isfinite(v)]
-    if v.size and v.min() > 0 and v.max() / v.min() > 1e2:
+    if not v.size:
+        return
+    hi = float(v.max())
+    if hi <= 1e-9 * max(zero_top, 1.0):
+        ax.set_ylim(0, zero_top)
+        return
+    pos = v[v > 1e-9 * hi]   # as in _norm: rounding-level values count as zero
+    if v.min() >= 0 and hi / float(pos.min()) > 1e2:
         ax.set_yscale("log")
-    elif v.size and v.min() >= 0:
-        ax.set_ylim(bottom=0, top=max(v.max() * 1.05, 1e-9))
+        ax.set_ylim(float(pos.min()) / 1.5, hi * 1.5)
+    elif v.min() >= 0:
+        ax.set_ylim(bottom=0, top=v.max() * 1.05)
 
 
 def _line_markers(ax, x, y, sr, st):
@@ -262,6 +280,9 @@ def depth_lines(cells, task, metric, sigma, mean="all", controllers=None, xaxis=
     value = f"mean_{mean}_{metric}" if metric != "success_rate" else "success_rate"
     any_part = any_fail = False
     xcol = "magnitude" if xaxis == "magnitude" else "sigma_px"
+    vals = c[value].to_numpy(float)
+    vals = vals[np.isfinite(vals)]
+    zero_top = float(vals.max()) * 1.05 if vals.size and vals.max() > 1e-9 else 1.0
     for ax, ctrl in zip(axes, controllers):
         allv = []
         for d in depths:
@@ -278,7 +299,7 @@ def depth_lines(cells, task, metric, sigma, mean="all", controllers=None, xaxis=
         if metric == "success_rate":
             ax.set_ylim(-0.05, 1.05)
         else:
-            _log_if_wide(ax, allv)
+            _log_if_wide(ax, allv, zero_top)
         ax.grid(True)
         ax.set_xlabel(style.task_axis(task) if xaxis == "magnitude" else style.SIGMA_LABEL)
         ax.set_ylabel(style.METRIC_LABEL.get(metric, style.SUCCESS_LABEL))

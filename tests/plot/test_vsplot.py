@@ -350,6 +350,22 @@ def test_depth_modes_and_controllers_have_fixed_distinct_styles():
     assert style.order_controllers({"pcsh", "zz", "ibvs", "aa"}) == ["ibvs", "pcsh", "aa", "zz"]
 
 
+def test_colour_scales():
+    from matplotlib.colors import LogNorm
+    # Converged cells near 1 px, failed ones at thousands: logarithmic.
+    n = figures._norm(np.array([0.8, 0.9, 2900.0]))
+    assert isinstance(n, LogNorm) and (n.vmin, n.vmax) == (0.8, 2900.0)
+    # No translation up to rounding (1e-16 m) next to real values: not a 15-decade log scale.
+    n = figures._norm(np.array([1e-16, 3e-17, 0.02, 0.05]))
+    assert not isinstance(n, LogNorm) and n.vmin == 0.0
+    # Exactly zero everywhere: a plain [0, 1] scale.
+    n = figures._norm(np.zeros(4))
+    assert (n.vmin, n.vmax) == (0, 1)
+    # Scatter of 0.7 % around 0.84 px is not stretched over the whole colour bar.
+    n = figures._norm(np.array([0.836, 0.842]))
+    assert n.vmax - n.vmin == pytest.approx(0.0842)
+
+
 def test_trajectory_name_parsing():
     p = contract.parse_trajectory_name(
         "x/2.5d_optical_axis_translation_-0.5_initial_0.2_3.csv",
