@@ -9,7 +9,6 @@ cell's success rate decides how it is marked as a failure (docs/FIGURES.md).
 from dataclasses import dataclass
 
 import numpy as np
-import pandas as pd
 
 from . import style
 
@@ -84,10 +83,3 @@ def cell_table(cells, controller, task, depth=None, sigma=None, magnitude=None):
         c = c[np.isclose(c["magnitude"], magnitude)]
     return c
 
-
-def pivot(c, value, index="sigma_px", columns="magnitude"):
-    """2D array value[sigma, magnitude] with sorted axes (NaN where a cell is absent)."""
-    p = pd.pivot_table(c, values=value, index=index, columns=columns, aggfunc="first",
-                       dropna=False)
-    p = p.sort_index().sort_index(axis=1)
-    return p.columns.to_numpy(float), p.index.to_numpy(float), p.to_numpy(float)
