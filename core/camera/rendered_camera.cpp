@@ -65,7 +65,9 @@ SenseStatus RenderedCamera::measure(const Points3& P, Features* truth, Features*
   // quantizes vertical coverage (centroids off by up to 0.1 px in v, measured), so each dot is
   // drawn S times larger into its own patch and area-averaged down: each pixel then holds its
   // coverage to 1/S^2, and the centroid bias shrinks by about S.
-  image_.setTo(cfg_.background_grey);
+  // Only the last frame's window holds anything but background: clear just that.
+  if (dirty_.area() > 0) image_(dirty_).setTo(cfg_.background_grey);
+  dirty_ = cv::Rect();
   const int S = cfg_.supersample;
   const cv::Scalar dot(cfg_.dot_grey);
   double u_lo = W, u_hi = -1, v_lo = H, v_hi = -1;
@@ -105,6 +107,7 @@ SenseStatus RenderedCamera::measure(const Points3& P, Features* truth, Features*
   const int y1 = std::min(H - 1, static_cast<int>(std::ceil(v_hi)) + 3);
   const cv::Rect win(x0, y0, x1 - x0 + 1, y1 - y0 + 1);
   cv::Mat roi = image_(win);
+  dirty_ = win;
 
   if (cfg_.noise_sigma_grey > 0) {
     // Box-Muller on our own uniform draws, as in PixelNoise: the same on every platform.

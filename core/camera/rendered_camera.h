@@ -57,6 +57,7 @@ class RenderedCamera final : public FeatureSensor {
   Intrinsics K_;
   RenderConfig cfg_;
   cv::Mat image_;
+  cv::Rect dirty_;  // the part of image_ drawn into by the last frame
   cv::Mat super_, patch_, binary_, labels_, stats_, centroids_;  // reused buffers (no per-frame allocation
                                                   // once the window size has been seen)
   std::mt19937_64 rng_;
