@@ -10,3 +10,13 @@ gtest_discover_tests(vs_unit_tests DISCOVERY_TIMEOUT 60)
 if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/specs/CMakeLists.txt)
   add_subdirectory(specs)
 endif()
+
+# libFuzzer target over spec parsing (clang only; see tests/fuzz/CMakeLists.txt).
+if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/fuzz/CMakeLists.txt)
+  add_subdirectory(fuzz)
+endif()
+
+# vsplot (Python) tests; skipped with a message when the project venv is missing.
+if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/plot/CMakeLists.txt)
+  add_subdirectory(plot)
+endif()

@@ -101,7 +101,8 @@ void draw_plots(const std::string& folder, const RunArgs& args) {
                  "run ./vs setup, or pass --no-plots)\n";
     return;
   }
-  const std::string cmd = "'" + python + "' '" + vsplot + "' '" + folder + "'";
+  const std::string cmd =
+      "'" + python + "' '" + vsplot + "' '" + folder + "'" + (args.quiet ? " -q" : "");
   const int rc = std::system(cmd.c_str());
   if (rc != 0)
     std::cerr << "vsrun: warning: vsplot failed (exit " << WEXITSTATUS(rc)

@@ -66,8 +66,9 @@ EpisodeResult run_episode(const Episode& ep, const EpisodeSetup& setup, Controll
   for (int k = 0;; ++k) {
     const Pose T = plant.camera();
     const Points3 P_cam = points_in_camera(P_goal, T);
-    // A point at or behind the camera has no image: end before projecting it.
-    if ((k > 0 || setup.halt.check_initial) && (P_cam.row(2).array() <= 0.0).any()) {
+    // A point at or behind the camera has no image: end before projecting it. Unlike the other
+    // failure rules this one holds at the initial pose too: such a start cannot be servoed.
+    if ((P_cam.row(2).array() <= 0.0).any()) {
       res.iterations = k;
       res.max_camera_distance_m = std::max(res.max_camera_distance_m, T.t.norm());
       res.max_camera_rotation_deg =
@@ -101,8 +102,10 @@ EpisodeResult run_episode(const Episode& ep, const EpisodeSetup& setup, Controll
           std::max(res.max_camera_rotation_deg, rotation_angle(T.R) * 180.0 / M_PI);
     }
     res.iterations = k;
-    res.final_error_px = err;
-    res.final_true_error_px = mean_error_px(truth, goal.px);
+    if (finite) {  // results files never see NaN or infinity
+      res.final_error_px = err;
+      res.final_true_error_px = mean_error_px(truth, goal.px);
+    }
 
     auto halt = [&](Outcome o) {
       if (observer) observer->on_iteration(st);

@@ -9,14 +9,37 @@ namespace vs {
 
 namespace {
 
+// Passes on only DOF j of the wrapped controller's twist: "motion in the remaining degrees of
+// freedom was held at zero" (3.4). Zeroing the other gains is not enough for the partitioned
+// laws, whose coupling terms (e.g. 2.5D's translation compensating the rotation's image motion,
+// eq. 11) move other DOFs whatever their gains.
+class SingleDof final : public Controller {
+ public:
+  SingleDof(std::unique_ptr<Controller> inner, int dof) : inner_(std::move(inner)), dof_(dof) {}
+  void reset(const Goal& g) override { inner_->reset(g); }
+  CommandStatus command(const Observation& obs, const Goal& g, Twist* out) override {
+    const CommandStatus st = inner_->command(obs, g, out);
+    Twist::Vector6d x = out->stacked();
+    for (int k = 0; k < 6; ++k)
+      if (k != dof_) x(k) = 0;
+    *out = Twist::from(x);
+    return st;
+  }
+
+ private:
+  std::unique_ptr<Controller> inner_;
+  int dof_;
+};
+
 // Iterations to converge with gain `g` on DOF `j` alone, or -1.
 int iterations_for(const std::string& name, const ControllerOptions& base, const EpisodeSetup& setup,
                    int j, double g, const Pose& start, int limit) {
   ControllerOptions o = base;
   o.gains.setZero();
-  o.gains(j) = g;
-  auto ctrl = make_controller(name, o);
-  if (!ctrl) return -1;
+  o.gains(j) = g;  // the other gains zero too, so no DOF is driven by its own error
+  auto inner = make_controller(name, o);
+  if (!inner) return -1;
+  SingleDof ctrl(std::move(inner), j);
   EpisodeSetup s = setup;
   s.halt.max_iterations = limit;
   s.halt.steady_window = 0;  // only success or the limit
@@ -27,7 +50,7 @@ int iterations_for(const std::string& name, const ControllerOptions& base, const
   ep.controller = name;
   ep.T_goal_cam_initial = start;
   ep.depth = DepthMode::kTrue;
-  const EpisodeResult r = run_episode(ep, s, *ctrl, plant, camera, nullptr);
+  const EpisodeResult r = run_episode(ep, s, ctrl, plant, camera, nullptr);
   return r.outcome == Outcome::kConverged ? r.iterations : -1;
 }
 

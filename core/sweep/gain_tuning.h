@@ -4,7 +4,8 @@
 //
 // vsbench reads this as: for DOF j, start from a pure displacement in that DOF alone
 // (translation_m along an axis, or rotation_deg about it, from the goal), give the controller
-// a gain only on DOF j (the other five are zero, so the camera moves in DOF j only), and pick
+// a gain only on DOF j, pass on only component j of its twist (the camera moves in DOF j only,
+// even for laws whose coupling terms would move other DOFs, e.g. 2.5D), and pick
 // the gain for which the episode meets the success rule (mean error < halt.converged_px)
 // after `iterations` iterations: the smallest gain that converges within that many. This is
 // done by simulation on the ideal camera with true depth and no noise, per controller.

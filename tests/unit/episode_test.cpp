@@ -216,3 +216,32 @@ TEST(GainTuning, EachDofAloneConvergesInAboutThirtyIterations) {
 
 }  // namespace
 }  // namespace vs
+
+namespace vs {
+namespace {
+
+TEST(Episode, CameraInThePlaneEndsAsDepthWithFiniteMetrics) {
+  // The camera centre on the target plane: no image can be formed, even at the initial pose.
+  ConstantTwist c(Twist{});
+  const EpisodeResult r = run(c, translated(0, 0, 1.4));
+  EXPECT_EQ(r.outcome, Outcome::kDepth);
+  EXPECT_EQ(r.iterations, 0);
+  EXPECT_TRUE(std::isfinite(r.final_error_px));
+  EXPECT_TRUE(std::isfinite(r.max_feature_radius_px));
+}
+
+TEST(GainTuning, EveryRegisteredControllerTunesEveryDof) {
+  // Single-DOF tuning holds the other DOFs still, so even the partitioned laws (whose coupling
+  // terms move other DOFs) zero a single-DOF error.
+  for (const std::string& name : controller_names()) {
+    const auto tuned = tune_gains(name, ControllerOptions{}, EpisodeSetup{}, GainTuning{});
+    for (int j = 0; j < 6; ++j) {
+      EXPECT_GT(tuned[j].gain, 0.0) << name << " dof " << j;
+      EXPECT_GE(tuned[j].iterations, 1) << name << " dof " << j;
+      EXPECT_LE(tuned[j].iterations, 30) << name << " dof " << j;
+    }
+  }
+}
+
+}  // namespace
+}  // namespace vs
