@@ -46,9 +46,20 @@ std::unique_ptr<Journal> Journal::create(const std::string& path, const std::str
 }
 
 std::unique_ptr<Journal> Journal::append_to(const std::string& path, std::string* error) {
-  const int fd = ::open(path.c_str(), O_WRONLY | O_APPEND | O_CLOEXEC);
+  const int fd = ::open(path.c_str(), O_RDWR | O_APPEND | O_CLOEXEC);
   if (fd < 0) {
     *error = "cannot open the journal " + path + ": " + std::strerror(errno);
+    return nullptr;
+  }
+  // A crash or a full disk may have torn the last line: cut it off, so that new lines do not
+  // continue it (a torn line followed by a whole one could read as one valid, wrong line).
+  const off_t end = ::lseek(fd, 0, SEEK_END);
+  off_t keep = end;
+  char c = 0;
+  while (keep > 0 && ::pread(fd, &c, 1, keep - 1) == 1 && c != '\n') --keep;
+  if (keep != end && ::ftruncate(fd, keep) != 0) {
+    *error = "cannot repair the journal " + path + ": " + std::strerror(errno);
+    ::close(fd);
     return nullptr;
   }
   return std::unique_ptr<Journal>(new Journal(fd));
@@ -69,7 +80,14 @@ void Journal::append(std::int64_t id, const EpisodeResult& r) {
                               r.max_camera_distance_m, r.max_camera_rotation_deg, 0.0,
                               static_cast<long long>(r.wall_us));
   std::lock_guard<std::mutex> lock(mu_);
-  write_all(fd_, std::string(buf, static_cast<std::size_t>(n)));
+  if (fd_ < 0) return;
+  if (!write_all(fd_, std::string(buf, static_cast<std::size_t>(n)))) {
+    // Disk full or I/O error: stop journaling, so that a torn line can only be the last one
+    // (which load() ignores). The episodes not journaled are rerun by --resume.
+    ::close(fd_);
+    fd_ = -1;
+    return;
+  }
   const double t = now_s();
   if (t - last_sync_ > sync_interval_s) {
     ::fdatasync(fd_);
@@ -79,7 +97,7 @@ void Journal::append(std::int64_t id, const EpisodeResult& r) {
 
 void Journal::sync() {
   std::lock_guard<std::mutex> lock(mu_);
-  ::fdatasync(fd_);
+  if (fd_ >= 0) ::fdatasync(fd_);
 }
 
 bool Journal::load(const std::string& path, const std::string& sha256, std::int64_t episodes,
@@ -112,8 +130,10 @@ bool Journal::load(const std::string& path, const std::string& sha256, std::int6
     long long id, wall;
     int outcome, iterations;
     double a, b, c, d, e, unused;
-    if (std::sscanf(line.c_str(), "%lld %d %d %la %la %la %la %la %la %lld", &id, &outcome,
-                    &iterations, &a, &b, &c, &d, &e, &unused, &wall) != 10)
+    int used = 0;  // the whole line must be one record, nothing before or after
+    if (std::sscanf(line.c_str(), "%lld %d %d %la %la %la %la %la %la %lld%n", &id, &outcome,
+                    &iterations, &a, &b, &c, &d, &e, &unused, &wall, &used) != 10 ||
+        used != static_cast<int>(line.size()))
       continue;
     if (id < 0 || id >= episodes || outcome < 0 || outcome >= kNumOutcomes) continue;
     EpisodeResult r;

@@ -1,0 +1,35 @@
+# libFuzzer target over the spec front door (spec_fuzz.cpp), built only when the compiler is
+# clang with -fsanitize=fuzzer (Debian: clang + libclang-rt-14-dev). scripts/sanitize.sh builds
+# it in its clang ASan/UBSan build; the default GCC build skips it.
+if(NOT CMAKE_CXX_COMPILER_ID MATCHES "Clang")
+  return()
+endif()
+include(CheckCXXSourceCompiles)
+set(CMAKE_REQUIRED_FLAGS "-fsanitize=fuzzer")
+check_cxx_source_compiles("
+#include <cstddef>
+#include <cstdint>
+extern \"C\" int LLVMFuzzerTestOneInput(const std::uint8_t*, std::size_t) { return 0; }"
+  VS_HAVE_LIBFUZZER)
+unset(CMAKE_REQUIRED_FLAGS)
+if(NOT VS_HAVE_LIBFUZZER)
+  message(STATUS "clang without libFuzzer (apt-get install libclang-rt-14-dev): no spec fuzzer")
+  return()
+endif()
+
+# The spec sources are compiled into the fuzzer itself, so that they carry libFuzzer's coverage
+# instrumentation whatever flags vscore was built with; the linker then takes nothing of
+# core/spec/ from the static vscore.
+file(GLOB VS_SPEC_SOURCES CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/core/spec/*.cpp)
+add_executable(vs_spec_fuzz spec_fuzz.cpp ${VS_SPEC_SOURCES})
+target_compile_options(vs_spec_fuzz PRIVATE -fsanitize=fuzzer,address,undefined
+                       -fno-sanitize-recover=undefined)
+target_link_options(vs_spec_fuzz PRIVATE -fsanitize=fuzzer,address,undefined)
+target_link_libraries(vs_spec_fuzz PRIVATE vscore)
+
+# A bounded run is part of the tests (VS_FUZZ_SECONDS, default 30 s).
+set(VS_FUZZ_SECONDS 30 CACHE STRING "seconds of the spec fuzzer's run in ctest")
+add_test(NAME fuzz_spec COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/run_fuzz.sh
+         $<TARGET_FILE:vs_spec_fuzz> ${PROJECT_SOURCE_DIR} ${CMAKE_BINARY_DIR}/fuzz-spec
+         ${VS_FUZZ_SECONDS})
+set_tests_properties(fuzz_spec PROPERTIES TIMEOUT 120)

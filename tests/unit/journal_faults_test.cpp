@@ -1,0 +1,105 @@
+// The sweep journal under faults (issue 9): a line torn by a crash or a full disk is never read
+// as a record, not even when a resumed run appends after it, and a journal whose writes fail
+// stops (so that a torn line can only be the last).
+#include <gtest/gtest.h>
+
+#include <unistd.h>
+
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <string>
+
+#include "results/journal.h"
+
+namespace vs {
+namespace {
+
+namespace fs = std::filesystem;
+
+EpisodeResult result(int iterations, double err) {
+  EpisodeResult r;
+  r.outcome = Outcome::kConverged;
+  r.iterations = iterations;
+  r.final_error_px = err;
+  r.final_true_error_px = err / 2;
+  r.max_feature_radius_px = 100 + err;
+  r.max_camera_distance_m = 0.5;
+  r.max_camera_rotation_deg = 30;
+  r.wall_us = 77;
+  return r;
+}
+
+std::string scratch(const std::string& name) {
+  const fs::path p = fs::temp_directory_path() / ("vs_journal_" + std::to_string(::getpid()) + name);
+  fs::remove(p);
+  return p.string();
+}
+
+TEST(JournalFaults, TornLinesAreNeverRecords) {
+  const std::string path = scratch("torn");
+  std::string err;
+  {
+    auto j = Journal::create(path, "abc", 100, &err);
+    ASSERT_TRUE(j) << err;
+    j->append(10, result(4, 0.25));
+    j->append(11, result(5, 0.5));
+  }
+  // A crash tore the next line after its first byte ("1" of "12 ...").
+  { std::ofstream(path, std::ios::app) << "1"; }
+  std::map<std::int64_t, EpisodeResult> done;
+  ASSERT_TRUE(Journal::load(path, "abc", 100, &done, &err)) << err;
+  EXPECT_EQ(done.size(), 2u);
+  // The resumed run appends episode 27: without repair, "1" + "27 ..." would read as episode
+  // 127 with episode 27's numbers.
+  {
+    auto j = Journal::append_to(path, &err);
+    ASSERT_TRUE(j) << err;
+    j->append(27, result(9, 2.0));
+  }
+  done.clear();
+  ASSERT_TRUE(Journal::load(path, "abc", 100, &done, &err)) << err;
+  ASSERT_EQ(done.size(), 3u);
+  EXPECT_EQ(done.count(127), 0u);
+  ASSERT_EQ(done.count(27), 1u);
+  EXPECT_EQ(done[27].iterations, 9);
+  EXPECT_EQ(done[27].final_error_px, 2.0);
+  EXPECT_EQ(done[10].final_true_error_px, 0.125);  // hex floats: exact
+
+  // A line torn in the middle followed by a whole one (no repair in between): the merged line
+  // has too many fields and is skipped, not misread.
+  { std::ofstream(path, std::ios::app) << "30 0 4 0x1p-2 0x1p-3\n31 0 6 0x1p-2 0x1p-3 0x1p+0 0x1p+0 0x1p+0 0x0p+0 5"
+                                      << "32 0 6 0x1p-2 0x1p-3 0x1p+0 0x1p+0 0x1p+0 0x0p+0 5\n"; }
+  done.clear();
+  ASSERT_TRUE(Journal::load(path, "abc", 100, &done, &err)) << err;
+  EXPECT_EQ(done.size(), 3u);
+  EXPECT_EQ(done.count(30) + done.count(31) + done.count(32), 0u);
+  fs::remove(path);
+}
+
+TEST(JournalFaults, AJournalOnAFullDeviceStops) {
+  if (!fs::exists("/dev/full")) GTEST_SKIP() << "no /dev/full";
+  std::string err;
+  // The header cannot be written: create() says so.
+  EXPECT_FALSE(Journal::create("/dev/full", "abc", 10, &err));
+  EXPECT_NE(err.find("cannot write the journal"), std::string::npos) << err;
+  // Appends that fail do not crash and do not throw.
+  auto j = Journal::append_to("/dev/full", &err);
+  ASSERT_TRUE(j) << err;
+  for (int i = 0; i < 3; ++i) EXPECT_NO_THROW(j->append(i, result(1, 0.1)));
+  EXPECT_NO_THROW(j->sync());
+}
+
+TEST(JournalFaults, ADifferentSpecIsRefused) {
+  const std::string path = scratch("sha");
+  std::string err;
+  { ASSERT_TRUE(Journal::create(path, "aaaaaaaaaaaaaaaa", 5, &err)); }
+  std::map<std::int64_t, EpisodeResult> done;
+  EXPECT_FALSE(Journal::load(path, "bbbbbbbbbbbbbbbb", 5, &done, &err));
+  EXPECT_NE(err.find("the spec changed"), std::string::npos) << err;
+  EXPECT_FALSE(Journal::load(path, "aaaaaaaaaaaaaaaa", 6, &done, &err));
+  fs::remove(path);
+}
+
+}  // namespace
+}  // namespace vs
