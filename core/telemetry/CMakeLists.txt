@@ -54,8 +54,8 @@ if(VS_TELEMETRY_TEST_SOURCES AND TARGET GTest::gtest_main)
   find_program(VS_LCM_LOGGER lcm-logger)
   target_compile_definitions(vs_telemetry_tests PRIVATE
     VS_LCM_LOGGER="${VS_LCM_LOGGER}"
-    VS_VSSPY="$<TARGET_FILE:vsspy>")
-  add_dependencies(vs_telemetry_tests vsspy)
+    VS_VSSPY="$<TARGET_FILE:vsspy>" VS_VSRUN="$<TARGET_FILE:vsrun>")
+  add_dependencies(vs_telemetry_tests vsspy)  # vsrun: built by `all`; the tests that run it skip without it
   # In-process tests (file:// and memq-free): run anywhere.
   add_test(NAME telemetry.local COMMAND vs_telemetry_tests --gtest_filter=TelemetryLocal.*)
   # Cross-process tests over UDP multicast, in their own network namespace with a loopback

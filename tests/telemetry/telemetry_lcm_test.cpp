@@ -7,11 +7,13 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <atomic>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
 #include <fstream>
+#include <functional>
 #include <map>
 #include <sstream>
 #include <string>
@@ -445,6 +447,27 @@ int wait_exit(pid_t pid) {
   return WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status);
 }
 
+// A child process that is stopped however the test ends (a failed ASSERT returns early).
+struct Child {
+  pid_t pid = -1;
+  int stop() {  // SIGINT: lcm-logger closes its file
+    if (pid <= 0) return -1;
+    kill(pid, SIGINT);
+    return wait();
+  }
+  int wait() {
+    const int rc = wait_exit(pid);
+    pid = -1;
+    return rc;
+  }
+  ~Child() {
+    if (pid > 0) {
+      kill(pid, SIGKILL);
+      waitpid(pid, nullptr, 0);
+    }
+  }
+};
+
 std::string slurp(const std::string& p) {
   std::ifstream f(p);
   std::stringstream s;
@@ -483,10 +506,10 @@ void wait_until_listening(lcm::LCM& lcm, const std::string& channel,
 TEST(TelemetryMulticast, LoggerAndVsspyInOtherProcessesReceiveEverything) {
   const std::string log = temp_path("mc.lcmlog"), spy_out = temp_path("spy.txt");
   // Record only our prefix: the readiness probes go to another channel.
-  const pid_t logger = spawn({VS_LCM_LOGGER, "-q", "-f", "-c", "M_VS_.*|M_PROBE",
-                              std::string("--lcm-url=") + kMulticastUrl, "--flush-interval=10", log}, "");
-  const pid_t spy = spawn({VS_VSSPY, "--url", kMulticastUrl, "--prefix", "M_", "--plain",
-                           "--timeout", "30"}, spy_out);
+  Child logger{spawn({VS_LCM_LOGGER, "-q", "-f", "-c", "M_VS_.*|M_PROBE",
+                              std::string("--lcm-url=") + kMulticastUrl, "--flush-interval=10", log}, "")};
+  Child spy{spawn({VS_VSSPY, "--url", kMulticastUrl, "--prefix", "M_", "--plain",
+                           "--timeout", "30"}, spy_out)};
   {
     lcm::LCM probe(kMulticastUrl);
     ASSERT_TRUE(probe.good());
@@ -507,10 +530,9 @@ TEST(TelemetryMulticast, LoggerAndVsspyInOtherProcessesReceiveEverything) {
     EXPECT_EQ(warning, "");
     run_fake_sweep(*obs, 40, 3);
   }
-  EXPECT_EQ(wait_exit(spy), 0) << slurp(spy_out);  // exits by itself at the sweep's end
+  EXPECT_EQ(spy.wait(), 0) << slurp(spy_out);  // exits by itself at the sweep's end
   std::this_thread::sleep_for(std::chrono::milliseconds(200));  // logger flushes every 10 ms
-  kill(logger, SIGINT);
-  wait_exit(logger);
+  logger.stop();
 
   Received r = read_log(log, "M_");
   // Drop the probes, then everything else is the sweep.
@@ -552,8 +574,8 @@ TEST(TelemetryMulticast, LoggerAndVsspyInOtherProcessesReceiveEverything) {
 
 TEST(TelemetryMulticast, OffSendsNothingOnTheNetwork) {
   const std::string log = temp_path("off_mc.lcmlog");
-  const pid_t logger = spawn({VS_LCM_LOGGER, "-q", "-f", std::string("--lcm-url=") + kMulticastUrl,
-                              "--flush-interval=10", log}, "");
+  Child logger{spawn({VS_LCM_LOGGER, "-q", "-f", std::string("--lcm-url=") + kMulticastUrl,
+                              "--flush-interval=10", log}, "")};
   {
     lcm::LCM probe(kMulticastUrl);
     ASSERT_TRUE(probe.good());
@@ -569,11 +591,146 @@ TEST(TelemetryMulticast, OffSendsNothingOnTheNetwork) {
     run_fake_sweep(*obs, 20, 3);
   }
   std::this_thread::sleep_for(std::chrono::milliseconds(300));
-  kill(logger, SIGINT);
-  wait_exit(logger);
+  logger.stop();
   const Received r = read_log(log, "");
   EXPECT_TRUE(r.sweeps.empty() && r.episodes.empty() && r.progress.empty() && r.states.empty());
   for (const auto& ch : r.channel_order) EXPECT_EQ(ch, "PROBE");
+  std::remove(log.c_str());
+}
+
+// --- The real vsrun, with lcm-logger in another process. ---
+
+// A small real sweep: 2 controllers x 2 magnitudes x 3 trials, one recorded episode.
+std::string write_small_spec(const std::string& name) {
+  const std::string path = temp_path(name + ".yaml");
+  std::ofstream f(path);
+  f << "name: " << name << "\n"
+       "task:\n  kind: optical_axis_rotation\n  magnitudes: [60, 90]\n"
+       "controllers: [ibvs]\n"
+       "depth: [true, goal]\n"
+       "noise:\n  sigma_px: [0.5]\n  trials: 3\n"
+       "record:\n  - {controller: ibvs, magnitude: 90, depth: true, sigma_px: 0.5, trial: 1}\n";
+  return path;
+}
+
+std::vector<std::vector<std::string>> read_csv(const std::string& path) {
+  std::vector<std::vector<std::string>> rows;
+  std::ifstream f(path);
+  for (std::string line; std::getline(f, line);) {
+    std::vector<std::string> row;
+    std::stringstream ss(line);
+    for (std::string cell; std::getline(ss, cell, ',');) row.push_back(cell);
+    rows.push_back(row);
+  }
+  return rows;
+}
+
+double num(const std::string& s) { return std::strtod(s.c_str(), nullptr); }
+
+TEST(TelemetryMulticast, RealVsrunMatchesEpisodesCsvAndTrajectory) {
+  if (!file_exists(VS_VSRUN)) GTEST_SKIP() << VS_VSRUN << " not built";
+  const std::string name = "tele_e2e_" + std::to_string(getpid());
+  const std::string spec = write_small_spec(name), out = temp_path("results");
+  const std::string log = temp_path("vsrun.lcmlog");
+  // One worker thread leaves a core to the logger (UDP is lossy when the receiver starves).
+  const std::string url = std::string(kMulticastUrl) + "&recv_buf_size=4194304";
+  Child logger{spawn({VS_LCM_LOGGER, "-q", "-f", "--lcm-url=" + url,
+                              "--flush-interval=10", log}, "")};
+  {
+    lcm::LCM probe(kMulticastUrl);
+    ASSERT_TRUE(probe.good());
+    wait_until_listening(probe, "PROBE", [&] {
+      return file_exists(log) && slurp(log).find("probe") != std::string::npos;
+    });
+  }
+  const std::string err = temp_path("vsrun.err");
+  const pid_t run = fork();
+  if (run == 0) {
+    FILE* e = std::fopen(err.c_str(), "w");
+    if (e) dup2(fileno(e), STDERR_FILENO);
+    execl(VS_VSRUN, VS_VSRUN, spec.c_str(), "--out", out.c_str(), "--threads", "1", "--quiet",
+          "--no-plots", "--force", static_cast<char*>(nullptr));
+    _exit(127);
+  }
+  ASSERT_EQ(wait_exit(run), 0) << slurp(err);
+  EXPECT_EQ(slurp(err).find("warning"), std::string::npos) << slurp(err);
+  std::this_thread::sleep_for(std::chrono::milliseconds(300));
+  logger.stop();
+
+  const Received r = read_log(log, "");
+  const auto rows = read_csv(out + "/" + name + "/episodes.csv");
+  ASSERT_GE(rows.size(), 2u);
+  const auto& head = rows[0];
+  auto col = [&](const std::string& c) {
+    const auto it = std::find(head.begin(), head.end(), c);
+    EXPECT_NE(it, head.end()) << c;
+    return static_cast<std::size_t>(it - head.begin());
+  };
+  const std::size_t n = rows.size() - 1;
+  EXPECT_EQ(n, 12u);
+  ASSERT_EQ(r.sweeps.size(), 2u);
+  EXPECT_EQ(r.sweeps[0].name, name);
+  EXPECT_EQ(r.sweeps[0].total, static_cast<std::int64_t>(n));
+  EXPECT_EQ(r.sweeps[1].done, static_cast<std::int64_t>(n));
+  ASSERT_EQ(r.episodes.size(), n);  // every episode result arrived
+  ASSERT_FALSE(r.progress.empty());
+  EXPECT_EQ(r.progress.back().done, static_cast<std::int64_t>(n));
+  // Each row of episodes.csv is one VS_EPISODE message, field for field.
+  std::size_t matched = 0;
+  for (std::size_t i = 1; i < rows.size(); ++i) {
+    const auto& row = rows[i];
+    for (const auto& m : r.episodes) {
+      if (m.controller != row[col("controller")] || m.magnitude != num(row[col("magnitude")]) ||
+          m.depth != row[col("depth")] || m.sigma_px != num(row[col("sigma_px")]) ||
+          m.trial != std::stoi(row[col("trial")]))
+        continue;
+      ++matched;
+      EXPECT_EQ(m.task, row[col("task")]);
+      EXPECT_EQ(static_cast<std::uint64_t>(m.seed), std::stoull(row[col("seed")]));
+      EXPECT_EQ(m.outcome, row[col("outcome")]);
+      EXPECT_EQ(m.iterations, std::stoi(row[col("iterations")]));
+      EXPECT_EQ(m.final_error_px, num(row[col("final_error_px")]));
+      EXPECT_EQ(m.max_feature_radius_px, num(row[col("max_feature_radius_px")]));
+      EXPECT_EQ(m.max_camera_distance_m, num(row[col("max_camera_distance_m")]));
+      EXPECT_EQ(m.max_camera_rotation_deg, num(row[col("max_camera_rotation_deg")]));
+      EXPECT_EQ(m.wall_us, std::stoll(row[col("wall_us")]));
+      EXPECT_EQ(m.recorded, m.magnitude == 90 && m.depth == "true" && m.trial == 1);
+    }
+  }
+  EXPECT_EQ(matched, n);
+
+  // VS_STATE: the recorded episode's trajectory file, row for row.
+  const auto traj = read_csv(out + "/" + name + "/trajectories/ibvs_optical_axis_rotation_90_true_0.5_1.csv");
+  ASSERT_GE(traj.size(), 2u);
+  ASSERT_EQ(r.states.size(), traj.size() - 1);
+  const auto& th = traj[0];
+  auto tcol = [&](const std::string& c) {
+    return static_cast<std::size_t>(std::find(th.begin(), th.end(), c) - th.begin());
+  };
+  for (std::size_t k = 0; k < r.states.size(); ++k) {
+    SCOPED_TRACE("iteration " + std::to_string(k));
+    const auto& m = r.states[k];
+    const auto& row = traj[k + 1];
+    EXPECT_EQ(m.iteration, std::stoi(row[tcol("iteration")]));
+    EXPECT_EQ(m.last, k + 1 == r.states.size());
+    EXPECT_EQ(m.mean_error_px, num(row[tcol("mean_error_px")]));
+    for (int i = 0; i < kNumPoints; ++i) {
+      EXPECT_EQ(m.measured_px[i][0], num(row[tcol("u" + std::to_string(i))]));
+      EXPECT_EQ(m.measured_px[i][1], num(row[tcol("v" + std::to_string(i))]));
+      EXPECT_EQ(m.goal_px[i][0], num(row[tcol("gu" + std::to_string(i))]));
+      EXPECT_EQ(m.goal_px[i][1], num(row[tcol("gv" + std::to_string(i))]));
+    }
+    const char* v[] = {"vx", "vy", "vz"};
+    const char* w[] = {"wx", "wy", "wz"};
+    const char* t[] = {"tx", "ty", "tz"};
+    const char* ru[] = {"rx", "ry", "rz"};
+    for (int j = 0; j < 3; ++j) {
+      EXPECT_EQ(m.v_m[j], num(row[tcol(v[j])]));
+      EXPECT_EQ(m.w_rad[j], num(row[tcol(w[j])]));
+      EXPECT_EQ(m.camera_t_m[j], num(row[tcol(t[j])]));
+      EXPECT_NEAR(m.camera_theta_u_rad[j], num(row[tcol(ru[j])]), 1e-12);
+    }
+  }
   std::remove(log.c_str());
 }
 
@@ -591,6 +748,36 @@ TEST(TelemetryNoRoute, OneWarningSaysHowToFixItAndTheSweepRuns) {
   EXPECT_NE(warning.find("continues"), std::string::npos) << warning;
   std::printf("warning: %s\n", warning.c_str());
   run_fake_sweep(*obs, 10, 3);
+}
+
+// vsrun with no multicast route, and with a URL that cannot work: one warning line each, exit 0,
+// and a complete results folder.
+TEST(TelemetryNoRoute, VsrunWarnsOnceAndWritesCompleteResults) {
+  if (!file_exists(VS_VSRUN)) GTEST_SKIP() << VS_VSRUN << " not built";
+  const std::string name = "tele_noroute_" + std::to_string(getpid());
+  const std::string spec = write_small_spec(name), out = temp_path("results_noroute");
+  for (const std::string set : {"telemetry.enabled=true", "telemetry.url=bogus://nowhere"}) {
+    SCOPED_TRACE(set);
+    const std::string err = temp_path("noroute.err");
+    const pid_t run = fork();
+    if (run == 0) {
+      FILE* e = std::fopen(err.c_str(), "w");
+      if (e) dup2(fileno(e), STDERR_FILENO);
+      execl(VS_VSRUN, VS_VSRUN, spec.c_str(), "--out", out.c_str(), "--quiet", "--no-plots",
+            "--force", "--set", set.c_str(), static_cast<char*>(nullptr));
+      _exit(127);
+    }
+    ASSERT_EQ(wait_exit(run), 0) << slurp(err);
+    const std::string e = slurp(err);
+    EXPECT_EQ(std::count(e.begin(), e.end(), '\n'), 1) << e;
+    EXPECT_NE(e.find("telemetry off"), std::string::npos) << e;
+    if (set == "telemetry.enabled=true") {
+      EXPECT_NE(e.find("ip route replace 224.0.0.0/4 dev lo"), std::string::npos) << e;
+    }
+    EXPECT_EQ(read_csv(out + "/" + name + "/episodes.csv").size(), 13u);  // header + 12
+    EXPECT_TRUE(file_exists(out + "/" + name +
+                            "/trajectories/ibvs_optical_axis_rotation_90_true_0.5_1.csv"));
+  }
 }
 
 }  // namespace
