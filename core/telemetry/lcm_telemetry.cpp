@@ -219,7 +219,7 @@ class LcmTelemetry final : public SweepObserver {
   static constexpr std::size_t kEpisodeQueue = 16384;
   static constexpr double kMaxSendHz = 5000;
   static constexpr auto kSendInterval = std::chrono::microseconds(200);  // 1 / kMaxSendHz
-  static constexpr auto kFlushLimit = std::chrono::seconds(1);
+  static constexpr auto kFlushLimit = std::chrono::milliseconds(500);
   using Counts = std::array<std::int64_t, kNumOutcomes>;
 
   void stop() {
