@@ -43,6 +43,29 @@ def _unit(task):
     return " m" if task == "optical_axis_translation" else " deg"
 
 
+def _expectations_section(folder):
+    """The spec's expectations (expectations.csv, written by vsrun) as a table, if any."""
+    path = os.path.join(folder, "expectations.csv")
+    if not os.path.exists(path):
+        return []
+    import csv
+    with open(path, newline="", encoding="utf-8") as f:
+        rows = list(csv.DictReader(f))
+    if not rows:
+        return []
+    count = {v: sum(r.get("verdict") == v for r in rows) for v in ("pass", "fail", "known_difference")}
+    out = ["## The paper's findings (expectations)", "",
+           f"{count['pass']} hold, {count['fail']} fail, {count['known_difference']} known "
+           "differences (see expectations.csv).", "",
+           "| section | claim | verdict | measured |", "|---|---|---|---|"]
+    for r in rows:
+        cells = [r.get("paper", ""), r.get("claim", ""), r.get("verdict", "").replace("_", " "),
+                 r.get("measured", "")]
+        out.append("| " + " | ".join(c.replace("|", "\\|").replace("\n", " ") for c in cells) + " |")
+    out.append("")
+    return out
+
+
 def write_readme(results, figures, path, mean="all"):
     """figures: list of (section title, [(file relative to the README, caption)])."""
     m, e = results.manifest, results.episodes
@@ -153,6 +176,8 @@ def write_readme(results, figures, path, mean="all"):
         lines.append(f"| {style.controller_name(c)} | "
                      + " | ".join(str(int((t["outcome"] == o).sum())) for o in present) + " |")
     lines.append("")
+
+    lines += _expectations_section(results.folder)
 
     if figures:
         lines += ["## Figures", "",
