@@ -16,6 +16,8 @@ APT_PACKAGES=(
   libssl-dev liblcm-dev liblcm-bin liblcm-java libode-dev libgtest-dev libbenchmark-dev
   libcli11-dev default-jdk-headless iproute2 python3 python3-venv python3-pip
   slurm-wlm munge slurm-client
+  libjchart2d-java  # cli/vs-lcm-spy: the stock LCM spy GUI needs jchart2d
+  clang libclang-rt-14-dev  # scripts/sanitize.sh: clang's ASan/UBSan and libFuzzer (tests/fuzz)
 )
 
 log() { printf '\033[1m[vs]\033[0m %s\n' "$*" >&2; }
@@ -82,8 +84,17 @@ case "$cmd" in
     ;;
   test)
     setup
-    cd "$BUILD"
-    ctest --output-on-failure -j"$JOBS" "$@"
+    (cd "$BUILD" && ctest --output-on-failure -j"$JOBS" "$@")
+    # Sanitizer step (issue 9): unit tests + a subset of the spec/CLI tests + a bounded fuzz run
+    # under ASan/UBSan, in build-asan. On in CI; elsewhere with VS_SANITIZE=1; off with =0.
+    if [ "${VS_SANITIZE:-$([ "${CI:-}" = true ] && echo 1 || echo 0)}" = 1 ]; then
+      log "sanitizer step (scripts/sanitize.sh; VS_SANITIZE=0 skips it)"
+      "$ROOT/scripts/sanitize.sh"
+    fi
     ;;
-  *) echo "usage: ./vs [run|test|setup]" >&2; exit 2 ;;
+  sanitize)
+    install_packages
+    "$ROOT/scripts/sanitize.sh" "$@"
+    ;;
+  *) echo "usage: ./vs [run|test|setup|sanitize]" >&2; exit 2 ;;
 esac

@@ -55,7 +55,7 @@ if(VS_TELEMETRY_TEST_SOURCES AND TARGET GTest::gtest_main)
   target_compile_definitions(vs_telemetry_tests PRIVATE
     VS_LCM_LOGGER="${VS_LCM_LOGGER}"
     VS_VSSPY="$<TARGET_FILE:vsspy>" VS_VSRUN="$<TARGET_FILE:vsrun>")
-  add_dependencies(vs_telemetry_tests vsspy)  # vsrun: built by `all`; the tests that run it skip without it
+  add_dependencies(vs_telemetry_tests vsspy vsrun)  # the cross-process tests run both
   # In-process tests (file:// and memq-free): run anywhere.
   add_test(NAME telemetry.local COMMAND vs_telemetry_tests --gtest_filter=TelemetryLocal.*)
   # Cross-process tests over UDP multicast, in their own network namespace with a loopback
