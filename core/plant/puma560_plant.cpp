@@ -35,11 +35,20 @@ double wrap_pi(double a) { return std::remainder(a, 2.0 * M_PI); }
 
 struct Puma560Plant::Ode {
   dWorldID world = nullptr;
+  // Each world steps on its own (self-threaded, i.e. in the caller's thread) threading
+  // implementation. Without one, ODE 0.16 steps every world on one process-wide default
+  // implementation whose job list is not thread-safe: two plants stepping in two threads then
+  // abort in ReleaseAJob() ("m_dependencies_count != 0"), as the sweep's workers did.
+  dThreadingImplementationID threading = nullptr;
   std::array<dBodyID, 6> body{};
   std::array<dJointID, 6> hinge{};
   std::array<Eigen::Vector3d, 6> com;  // centre of mass in the link frame (body origin)
   ~Ode() {
-    if (world) dWorldDestroy(world);  // destroys the bodies and joints too
+    if (world) {
+      dWorldSetStepThreadingImplementation(world, nullptr, nullptr);
+      dWorldDestroy(world);  // destroys the bodies and joints too
+    }
+    if (threading) dThreadingFreeImplementation(threading);
   }
 };
 
@@ -55,6 +64,9 @@ Puma560Plant::Puma560Plant(const Puma560Config& cfg) : cfg_(cfg), ode_(std::make
 
   Ode& o = *ode_;
   o.world = dWorldCreate();
+  o.threading = dThreadingAllocateSelfThreadedImplementation();
+  dWorldSetStepThreadingImplementation(o.world, dThreadingImplementationGetFunctions(o.threading),
+                                       o.threading);
   const double g = cfg_.gravity ? 1.0 : 0.0;
   dWorldSetGravity(o.world, g * puma560_ref::kGravity[0], g * puma560_ref::kGravity[1],
                    g * puma560_ref::kGravity[2]);

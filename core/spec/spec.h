@@ -76,8 +76,40 @@ struct EpisodeSelector {
   std::vector<int> trial;  // default {0} in a record entry
 };
 
+// A rigid transform as written in a spec: translation (m) and rotation as theta*u (degrees).
+struct RigidSpec {
+  std::array<double, 3> translation_m = {0, 0, 0};
+  std::array<double, 3> theta_u_deg = {0, 0, 0};
+};
+
+// What the controller is told about the work cell, relative to the truth (the paper's coarse
+// calibration, section 3.5). Zero / one: a perfectly calibrated cell.
+struct CalibrationErrorSpec {
+  // Believed hand-eye = true hand-eye * this transform: the believed camera frame expressed in
+  // the true camera frame (translation in m along the camera axes, rotation theta*u in deg).
+  RigidSpec hand_eye;
+  double focal_scale = 1.0;                              // believed focal length / true
+  std::array<double, 2> principal_point_px = {0.0, 0.0};  // believed - true principal point
+};
+
+// The plant. kinematic: the camera moves by the exponential map of the twist. puma560: the
+// work cell of section 3.5 (docs/ARM.md); the other fields are its settings, used only with
+// kind puma560. Their defaults are vs::Puma560Config's and vs::RenderConfig's.
 struct PlantSpec {
   std::string kind = "kinematic";  // kinematic | puma560
+  double frame_period_s = 1.0 / 30.0;  // one servo iteration = one video frame
+  double physics_dt_s = 1e-3;          // ODE step
+  std::array<double, 6> torque_limit_nm = {100.0, 190.0, 90.0, 25.0, 20.0, 21.0};
+  std::array<double, 6> rate_limit_rad_s = {2.5, 2.5, 2.5, 5.0, 5.0, 5.0};
+  bool gravity = true;
+  bool motor_inertia = true;  // reflected motor inertia G^2 Jm
+  bool friction = true;       // motor viscous and Coulomb friction
+  double joint_limit_margin_rad = 0.01;  // a joint this close to a limit is at the limit
+  std::array<double, 6> goal_joints_deg = {0.0, 45.0, -180.0, 0.0, -45.0, 140.0};
+  RigidSpec hand_eye{{0.0, 0.05, 0.05}, {0.0, 0.0, 130.0}};  // true T_flange_cam
+  CalibrationErrorSpec calibration_error;
+  double dot_radius_m = 0.004;     // radius of each rendered dot on the target
+  double sensor_noise_grey = 0.0;  // Gaussian noise per pixel, grey levels (8-bit image)
 };
 
 struct TelemetrySpec {

@@ -26,6 +26,7 @@
 
 #include "control/controller.h"
 #include "episode/outcome.h"
+#include "plant/puma560_model.h"
 #include "spec/did_you_mean.h"
 
 namespace vs::spec {
@@ -405,6 +406,8 @@ template <class A> void visit(A& a, ControllerSpec& o);
 template <class A> void visit(A& a, HaltRules& h);
 template <class A> void visit(A& a, EpisodeSelector& e);
 template <class A> void visit(A& a, PlantSpec& p);
+template <class A> void visit(A& a, RigidSpec& r);
+template <class A> void visit(A& a, CalibrationErrorSpec& c);
 template <class A> void visit(A& a, TelemetrySpec& t);
 
 struct BoundsView {  // {min, max}: success_rate and a metric's mean
@@ -757,8 +760,43 @@ template <class A> void visit(A& a, EpisodeSelector& e) {
   if (!A::kWriting || !e.trial.empty()) a.custom("trial", e.trial);
 }
 
+template <class A> void visit(A& a, RigidSpec& r) {
+  a.number("translation_m", r.translation_m);
+  a.number("theta_u_deg", r.theta_u_deg);
+}
+
+template <class A> void visit(A& a, CalibrationErrorSpec& c) {
+  a.sub("hand_eye", c.hand_eye);
+  a.number("focal_scale", c.focal_scale, gt(0));
+  a.number("principal_point_px", c.principal_point_px);
+}
+
+// The keys the puma560 plant reads; validate() refuses them with kind: kinematic.
+const std::vector<std::string>& puma560_keys() {
+  static const std::vector<std::string> k = {
+      "frame_period_s", "physics_dt_s", "torque_limit_nm", "rate_limit_rad_s", "gravity",
+      "motor_inertia", "friction", "joint_limit_margin_rad", "goal_joints_deg", "hand_eye",
+      "calibration_error", "dot_radius_m", "sensor_noise_grey"};
+  return k;
+}
+
 template <class A> void visit(A& a, PlantSpec& p) {
   a.pick("kind", p.kind, words({"kinematic", "puma560"}));
+  // The work cell's keys (docs/ARM.md); the writer leaves them out for the kinematic plant.
+  if (A::kWriting && p.kind != "puma560") return;
+  a.number("frame_period_s", p.frame_period_s, gt(0));
+  a.number("physics_dt_s", p.physics_dt_s, gt(0));
+  a.number("torque_limit_nm", p.torque_limit_nm, gt(0));
+  a.number("rate_limit_rad_s", p.rate_limit_rad_s, gt(0));
+  a.flag("gravity", p.gravity);
+  a.flag("motor_inertia", p.motor_inertia);
+  a.flag("friction", p.friction);
+  a.number("joint_limit_margin_rad", p.joint_limit_margin_rad, in(0, 0.5));
+  a.number("goal_joints_deg", p.goal_joints_deg);
+  a.sub("hand_eye", p.hand_eye);
+  a.sub("calibration_error", p.calibration_error);
+  a.number("dot_radius_m", p.dot_radius_m, gt(0));
+  a.number("sensor_noise_grey", p.sensor_noise_grey, in(0, 255));
 }
 
 std::string check_prefix(const std::string& s) {
@@ -1286,7 +1324,100 @@ std::string elem_path(const Context* ctx, const std::string& base, size_t k) {
   return ctx->present(index(base, k)) ? index(base, k) : base;
 }
 
+// plant: the work cell's keys only with kind puma560; its defaults for the camera and target
+// (section 3.5) where the spec leaves them out; combinations the cell cannot run.
+void validate_plant(Context* ctx, Spec* s) {
+  const PlantSpec& p = s->plant;
+  if (p.kind != "puma560") {
+    for (const std::string& k : puma560_keys())
+      if (ctx->present("plant." + k))
+        ctx->error_at("plant." + k, "plant." + k + " is only used with kind: puma560",
+                      "plant.kind: puma560, or no plant." + k);
+    return;
+  }
+  if (s->study != "servo")
+    ctx->error_at("plant.kind", "the puma560 plant is only used with study: servo",
+                  "study: servo, or plant.kind: kinematic");
+
+  // Section 3.5's set-up as the defaults of a work-cell spec: a 640x480 image centred on the
+  // optical axis, f = 1200 px (docs/ARM.md on the "1.2 mm" lens), the 5.08 cm square 0.60 m
+  // below the goal camera.
+  CameraSpec& c = s->camera;
+  if (!ctx->present("camera.focal_length_m")) c.focal_length_m = 1200.0 * c.pixel_size_m;
+  if (!ctx->present("camera.image_size_px")) c.image_size_px = {640, 480};
+  if (!ctx->present("camera.principal_point_px") && c.image_size_px[0] > 0 && c.image_size_px[1] > 0)
+    c.principal_point_px = {0.5 * (c.image_size_px[0] - 1), 0.5 * (c.image_size_px[1] - 1)};
+  if (!ctx->present("target.half_size_m")) s->target.half_size_m = 0.0254;
+  if (!ctx->present("target.depth_m")) s->target.depth_m = 0.60;
+
+  const auto& sz = c.image_size_px;
+  constexpr int kMaxSide = 8192;
+  if (sz[0] == 0 && sz[1] == 0) {
+    ctx->error_at("camera.image_size_px",
+                  "the puma560 work cell renders a real image: an infinite image plane ([0, 0]) "
+                  "is not possible", "[width, height] > 0, e.g. [640, 480]");
+  } else if (sz[0] > kMaxSide || sz[1] > kMaxSide) {
+    ctx->error_at("camera.image_size_px", "the rendered image would be " +
+                  std::to_string(sz[0]) + "x" + std::to_string(sz[1]) + " pixels",
+                  "each side at most " + std::to_string(kMaxSide));
+  } else if (sz[0] > 0 && sz[1] > 0) {
+    const auto& pp = c.principal_point_px;
+    if (pp[0] < 0 || pp[0] > sz[0] - 1 || pp[1] < 0 || pp[1] > sz[1] - 1)
+      ctx->error_at("camera.principal_point_px", "the principal point (" +
+                    format_number(pp[0]) + ", " + format_number(pp[1]) + ") is outside the image",
+                    "u in 0.." + std::to_string(sz[0] - 1) + ", v in 0.." +
+                    std::to_string(sz[1] - 1) + " (OpenCV pixel centres)");
+    // At the goal the dots sit at the principal point +- f h / d; the outermost rims must be
+    // inside the image (by the 1 px the rendered camera keeps clear), or every episode would
+    // end in feature_lost before it starts.
+    const double f = c.focal_px(), d = s->target.depth_m;
+    const double reach = f * (s->target.half_size_m + p.dot_radius_m) / d + 1.0;
+    if (pp[0] - reach < 0 || pp[0] + reach > sz[0] - 1 || pp[1] - reach < 0 ||
+        pp[1] + reach > sz[1] - 1)
+      ctx->error_at("camera.image_size_px", "at the goal the dots reach " +
+                    format_number(std::round(reach)) + " px from the principal point: they do "
+                    "not fit in the image", "a larger image, a shorter focal length, or a "
+                    "smaller target");
+  }
+  if (p.dot_radius_m >= s->target.half_size_m)
+    ctx->error_at(ctx->present("plant.dot_radius_m") ? "plant.dot_radius_m" : "target.half_size_m",
+                  "dots of radius " + format_number(p.dot_radius_m) + " m on corners " +
+                  format_number(2 * s->target.half_size_m) + " m apart overlap",
+                  "plant.dot_radius_m < target.half_size_m");
+  if (p.physics_dt_s > p.frame_period_s)
+    ctx->error_at("plant.physics_dt_s", "the physics step " + format_number(p.physics_dt_s) +
+                  " s is longer than a frame (" + format_number(p.frame_period_s) + " s)",
+                  "physics_dt_s <= frame_period_s");
+  else if (p.frame_period_s / p.physics_dt_s > 1e5)
+    ctx->error_at("plant.physics_dt_s", format_number(std::round(p.frame_period_s / p.physics_dt_s)) +
+                  " physics steps per frame", "at most 100000");
+  const JointVector lo = puma560::joint_lower_rad(), hi = puma560::joint_upper_rad();
+  for (int i = 0; i < 6; ++i) {
+    const double q = p.goal_joints_deg[i] * M_PI / 180.0;
+    if (q <= lo[i] + p.joint_limit_margin_rad || q >= hi[i] - p.joint_limit_margin_rad) {
+      ctx->error_at(ctx->present(index("plant.goal_joints_deg", i))
+                        ? index("plant.goal_joints_deg", i) : "plant.goal_joints_deg",
+                    "joint " + std::to_string(i + 1) + " at " +
+                    format_number(p.goal_joints_deg[i]) + " deg is not inside its limits",
+                    format_number(std::round(lo[i] * 180.0 / M_PI)) + " < q" +
+                    std::to_string(i + 1) + " < " +
+                    format_number(std::round(hi[i] * 180.0 / M_PI)) +
+                    " deg, clear of joint_limit_margin_rad");
+    }
+  }
+  // The rendered camera's noise is per pixel (plant.sensor_noise_grey); there is no separate
+  // feature-noise model on the arm (the paper's experiments added none, section 3.5).
+  for (double sigma : s->noise.sigma_px.values)
+    if (sigma != 0) {
+      ctx->error_at("noise.sigma_px", "pixel noise sigma_px " + format_number(sigma) +
+                    " is not used on the puma560 work cell",
+                    "noise.sigma_px: 0, and plant.sensor_noise_grey for image noise");
+      break;
+    }
+}
+
 void validate(Context* ctx, Spec* s) {
+  validate_plant(ctx, s);
   const TaskSpec& t = s->task;
   if (t.kind == TaskKind::kPose && s->task.magnitudes.values.empty())
     s->task.magnitudes.values = {1.0};

@@ -7,6 +7,7 @@
 #include <thread>
 
 #include "plant/kinematic_plant.h"
+#include "sweep/plant_factory.h"
 #include "sweep/seeding.h"
 
 namespace vs {
@@ -87,6 +88,7 @@ SweepPlan make_plan(const spec::Spec& s) {
   }
   plan.setup.make_plant = [] { return std::make_unique<KinematicPlant>(); };
   plan.setup.make_sensor = [K](double sigma) { return std::make_unique<IdealCamera>(K, sigma); };
+  configure_plant(s, &plan.setup);  // the work cell (plant.kind: puma560), sweep/plant_factory.h
 
   const std::vector<double>& mags = s.task.magnitudes.values;
   const std::vector<double>& sigmas = s.noise.sigma_px.values;

@@ -1,0 +1,83 @@
+#include "sweep/plant_factory.h"
+
+#include <cmath>
+
+#include "plant/kinematic_plant.h"
+#include "sweep/sweep.h"
+
+namespace vs {
+
+namespace {
+
+constexpr double kDeg = M_PI / 180.0;
+
+Pose pose_of(const spec::RigidSpec& r) {
+  Pose T;
+  const Eigen::Vector3d w(r.theta_u_deg[0] * kDeg, r.theta_u_deg[1] * kDeg, r.theta_u_deg[2] * kDeg);
+  if (w.norm() > 0) T.R = rotation(w, w.norm());
+  T.t = Eigen::Vector3d(r.translation_m[0], r.translation_m[1], r.translation_m[2]);
+  return T;
+}
+
+bool is_arm(const spec::Spec& s) { return s.plant.kind == "puma560"; }
+
+}  // namespace
+
+Puma560Config puma560_config_of(const spec::Spec& s) {
+  const spec::PlantSpec& p = s.plant;
+  Puma560Config c;
+  c.physics_dt_s = p.physics_dt_s;
+  c.frame_period_s = p.frame_period_s;
+  c.gravity = p.gravity;
+  c.torque_limit_nm = p.torque_limit_nm;
+  c.rate_limit_rad_s = p.rate_limit_rad_s;
+  c.motor_inertia = p.motor_inertia;
+  c.friction = p.friction;
+  c.joint_limit_margin_rad = p.joint_limit_margin_rad;
+  for (int i = 0; i < 6; ++i) c.q_goal_rad[i] = p.goal_joints_deg[i] * kDeg;
+  c.T_flange_cam = pose_of(p.hand_eye);
+  c.T_flange_cam_believed = c.T_flange_cam * pose_of(p.calibration_error.hand_eye);
+  return c;
+}
+
+RenderConfig render_config_of(const spec::Spec& s) {
+  RenderConfig r;
+  r.dot_radius_m = s.plant.dot_radius_m;
+  r.noise_sigma_grey = s.plant.sensor_noise_grey;
+  return r;
+}
+
+Intrinsics believed_intrinsics_of(const spec::Spec& s) {
+  Intrinsics K = intrinsics_of(s);
+  if (!is_arm(s)) return K;
+  const spec::CalibrationErrorSpec& e = s.plant.calibration_error;
+  K.focal_px *= e.focal_scale;
+  K.u0_px += e.principal_point_px[0];
+  K.v0_px += e.principal_point_px[1];
+  return K;
+}
+
+std::function<std::unique_ptr<Plant>()> plant_factory(const spec::Spec& s) {
+  if (!is_arm(s)) return [] { return std::make_unique<KinematicPlant>(); };
+  const Puma560Config c = puma560_config_of(s);
+  return [c] { return std::make_unique<Puma560Plant>(c); };
+}
+
+std::function<std::unique_ptr<FeatureSensor>(double)> sensor_factory(const spec::Spec& s) {
+  const Intrinsics K = intrinsics_of(s);
+  if (!is_arm(s))
+    return [K](double sigma) { return std::make_unique<IdealCamera>(K, sigma); };
+  const RenderConfig r = render_config_of(s);
+  // The spec refuses sigma_px != 0 on the arm (its noise is the image's, per pixel).
+  return [K, r](double) { return std::make_unique<RenderedCamera>(K, r); };
+}
+
+void configure_plant(const spec::Spec& s, SweepSetup* setup) {
+  if (!is_arm(s)) return;
+  setup->make_plant = plant_factory(s);
+  setup->make_sensor = sensor_factory(s);
+  const Intrinsics believed = believed_intrinsics_of(s);
+  for (auto& [name, o] : setup->controller_options) o.intrinsics = believed;
+}
+
+}  // namespace vs

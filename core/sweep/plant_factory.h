@@ -1,0 +1,45 @@
+// From a spec to the pieces an episode runs on: the plant, the sensor, and the intrinsics the
+// controllers believe. For `plant.kind: kinematic` these are the exponential-map camera, the
+// ideal camera and the true intrinsics (make_plan's defaults); for `puma560` the work cell of
+// section 3.5 (docs/ARM.md): the ODE arm, the rendered camera, and intrinsics off by the
+// spec's calibration error.
+//
+// Units: the spec's degrees become radians here (goal joints, hand-eye rotations); metres,
+// seconds and pixels pass through. Frames: the hand-eye transforms are T_flange_cam (camera in
+// the flange frame); the believed one is T_flange_cam * E with E = calibration_error.hand_eye
+// (the believed camera frame in the true camera frame).
+#pragma once
+
+#include <functional>
+#include <memory>
+
+#include "camera/pinhole.h"
+#include "camera/rendered_camera.h"
+#include "camera/sensor.h"
+#include "plant/plant.h"
+#include "plant/puma560_plant.h"
+#include "spec/spec.h"
+
+namespace vs {
+
+struct SweepSetup;
+
+// The arm's configuration from spec.plant (true and believed hand-eye, goal joints, limits).
+Puma560Config puma560_config_of(const spec::Spec& s);
+// The rendered camera's settings from spec.plant (dot radius, sensor noise).
+RenderConfig render_config_of(const spec::Spec& s);
+// The true intrinsics are the camera section's (intrinsics_of in sweep.h); the controllers
+// believe these: focal length scaled by calibration_error.focal_scale, principal point offset
+// by calibration_error.principal_point_px. Identical to the truth for the kinematic plant.
+Intrinsics believed_intrinsics_of(const spec::Spec& s);
+
+// One plant per call (the sweep calls it once per worker thread), one sensor per call (per
+// thread and sigma). The sensor's intrinsics are the true ones.
+std::function<std::unique_ptr<Plant>()> plant_factory(const spec::Spec& s);
+std::function<std::unique_ptr<FeatureSensor>(double sigma_px)> sensor_factory(const spec::Spec& s);
+
+// make_plan's hook for the work cell: sets setup->make_plant and make_sensor, and every
+// controller's believed intrinsics. Does nothing for the kinematic plant.
+void configure_plant(const spec::Spec& s, SweepSetup* setup);
+
+}  // namespace vs
