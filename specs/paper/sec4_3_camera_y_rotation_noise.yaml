@@ -6,7 +6,7 @@ seed: 2003
 task:
   kind: camera_y_rotation
   magnitudes: {from: 10, to: 80, step: 5}
-controllers: [ibvs]
+controllers: [ibvs, hvs, 2.5d, kd, pcsh]
 depth: [true]
 noise:
   sigma_px: {from: 0.0, to: 0.8, step: 0.1}

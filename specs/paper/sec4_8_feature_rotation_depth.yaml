@@ -6,7 +6,7 @@ seed: 2003
 task:
   kind: feature_rotation
   magnitudes: {from: 10, to: 80, step: 5}
-controllers: [ibvs]
+controllers: [ibvs, hvs, 2.5d, kd, pcsh]
 depth: [true, goal, initial]
 noise:
   sigma_px: 0.0
