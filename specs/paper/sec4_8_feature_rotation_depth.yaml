@@ -12,3 +12,121 @@ noise:
   sigma_px: 0.0
   trials: 1
 gains: auto
+# Findings of section 4.8 (Figs. 29-31). The image error of this task is small for small
+# rotations (about 1.2 px at 10 deg: the camera is 0.24 m and 10 deg from the goal but sees
+# almost the goal image), so a run can halt after a few iterations far from the goal pose.
+expect:
+  - id: ibvs_performs_well
+    paper: "4.8"
+    claim: "there is very little difference in IBVS for the depth estimates and it performs quite well: it succeeds everywhere"
+    where: {controller: ibvs}
+    outcome: success
+  - id: ibvs_hvs_error_about_one
+    paper: "4.8.1"
+    claim: "IBVS and HVS show little deviation from around one pixel of error for all depth estimates (mean at most 1.5 px)"
+    where: {controller: [ibvs, hvs]}
+    metric: final_error_px
+    mean: {max: 1.5}
+  - id: ibvs_goal_fewer_iterations
+    paper: "4.8.2"
+    claim: "generally IBVS needs fewer iterations with a constant depth (goal depth: mean at most 55, true depth about 58)"
+    where: {controller: ibvs, depth: goal}
+    metric: iterations
+    mean: {max: 55}
+  - id: ibvs_initial_fewer_iterations
+    paper: "4.8.2"
+    claim: "generally IBVS needs fewer iterations with a constant depth (initial depth: mean at most 55)"
+    where: {controller: ibvs, depth: initial}
+    metric: iterations
+    mean: {max: 55}
+    status: known_difference
+    reason: "vsbench's IBVS needs about 100 iterations with the initial depth and ends steady at 1.0-1.2 px beyond 35 deg: the initial depths are those of the tilted plane (1.4 -/+ 0.1 sin(angle) m per point), which near the goal tilt the interaction matrix the wrong way and slow the last pixel. With the goal depth (also constant) vsbench agrees with the paper."
+  - id: ibvs_excursion_grows
+    paper: "4.8.3"
+    claim: "IBVS's maximum excursion increases exponentially with the rotation of the feature plane (true depth: under 90 px at 10 deg ...)"
+    where: {controller: ibvs, depth: true, magnitude: 10}
+    metric: max_feature_radius_px
+    max: 90
+  - id: ibvs_excursion_grows_80
+    paper: "4.8.3"
+    claim: "(... over 110 px at 80 deg)"
+    where: {controller: ibvs, depth: true, magnitude: 80}
+    metric: max_feature_radius_px
+    min: 110
+  - id: ibvs_goal_larger_excursion
+    paper: "4.8.3"
+    claim: "the constant depth methods give IBVS a larger excursion than true depth (goal depth at 80 deg above the 114 px of true depth)"
+    where: {controller: ibvs, depth: goal, magnitude: 80}
+    metric: max_feature_radius_px
+    min: 120
+  - id: ibvs_initial_larger_excursion
+    paper: "4.8.3"
+    claim: "the constant depth methods give IBVS a larger excursion than true depth (initial depth at 80 deg above the 114 px of true depth)"
+    where: {controller: ibvs, depth: initial, magnitude: 80}
+    metric: max_feature_radius_px
+    min: 120
+    status: known_difference
+    reason: "vsbench: 102 px with the initial depth (goal depth 177 px, true 114 px). The initial depths are the tilted plane's, larger for the far points, which slows exactly the points that move outward."
+  - id: 2.5d_true_zeroes_all
+    paper: "4.8.1"
+    claim: "2.5D zeroes the error for all rotations using absolute depth"
+    where: {controller: 2.5d, depth: true}
+    outcome: converged
+  - id: 2.5d_constant_fails_after_60
+    paper: "4.8.1"
+    claim: "with a constant depth 2.5D's remaining error increases dramatically after about 60 deg (fails regularly after 60 deg)"
+    where: {controller: 2.5d, depth: [goal, initial], magnitude: {from: 65, to: 80}}
+    metric: final_error_px
+    mean: {min: 10}
+    status: known_difference
+    reason: "Under vsbench's reading of eq. 11 (d^* = d_hat, docs/CONTROLLERS.md) the goal mode gives 2.5D its exact depth d* rho and converges everywhere in 29-31 iterations; only the initial depth fails, at 80 deg (timeout at 6 px). The true mode rescales the translation by the current plane distance over d* (cos(angle) at the start). vsbench's goal-depth 2.5D is the paper's true-depth 2.5D."
+  - id: 2.5d_true_excursion_constant
+    paper: "4.8.3"
+    claim: "2.5D has a constant maximum excursion when true depth is used (at most 100 px over the range)"
+    where: {controller: 2.5d, depth: true}
+    metric: max_feature_radius_px
+    max: 100
+    status: known_difference
+    reason: "vsbench's true-depth 2.5D scales its translation by d_cur/d* (cos(angle) at the start), so it lags and the features spread (79 px at 10 deg to 587 px at 80 deg); its goal-depth 2.5D, which has the exact depth under vsbench's reading of eq. 11, stays at 79-86 px, the paper's constant."
+  - id: pcsh_true_around_ten
+    paper: "4.8.1"
+    claim: "PC&SH reduces the error to around ten pixels (at most 15 px) for all rotations if true depth is used"
+    where: {controller: pcsh, depth: true}
+    metric: final_error_px
+    max: 15
+  - id: pcsh_constant_dramatic_at_75
+    paper: "4.8.1"
+    claim: "PC&SH's error increases dramatically around 70 deg if either constant depth is used (unstable after 70 deg)"
+    where: {controller: pcsh, depth: [goal, initial], magnitude: {from: 75, to: 80}}
+    metric: final_error_px
+    mean: {min: 50}
+    status: known_difference
+    reason: "vsbench's PC&SH with goal depth converges at 75-80 deg and with initial depth ends steady at 12-13 px; one constant-depth run fails, at 60 deg with the initial depth (timeout at 276 px after a 178 deg turn). The outcome of PC&SH on these starts hinges on the badly conditioned xy partition (docs/CONTROLLERS.md), so where it breaks is not a stable number."
+  - id: pcsh_true_excursion_constant
+    paper: "4.8.3"
+    claim: "PC&SH keeps a constant maximum excursion for all rotations with true depth (at most 200 px)"
+    where: {controller: pcsh, depth: true}
+    metric: max_feature_radius_px
+    max: 200
+  - id: pcsh_constant_excursion_spike_80
+    paper: "4.8.3"
+    claim: "PC&SH's maximum excursion has a spike for both constant depth methods at 80 deg"
+    where: {controller: pcsh, depth: [goal, initial], magnitude: 80}
+    metric: max_feature_radius_px
+    min: 1000
+    status: known_difference
+    reason: "vsbench: 305 px (goal) and 162 px (initial) at 80 deg; PC&SH's constant-depth runs succeed there (see above)."
+  - id: kd_zeroes_under_35
+    paper: "4.8.1"
+    claim: "KD reduces the error to around one pixel for rotations of the feature points under 35 deg (at most 2 px)"
+    where: {controller: kd, magnitude: {from: 10, to: 30}}
+    metric: final_error_px
+    max: 2.0
+  - id: kd_fails_beyond_40
+    paper: "4.8.1"
+    claim: "KD fails after 35 deg with true depth and after 40 deg with a constant depth, settling at about 500 px of error (failure due to extremely large camera rotations early on)"
+    where: {controller: kd, magnitude: {from: 45, to: 80}}
+    metric: final_error_px
+    mean: {min: 100}
+    status: known_difference
+    reason: "vsbench's KD zeroes the error over 10-80 deg with true and goal depth (the initial depth times out at 80 deg only). Not the gain placement or the depths in J_v: gains on both terms of eq. 13, z_hat depths and no compensation all converge (docs/CONTROLLERS.md). The paper's 'extremely large camera rotations during the early stages' points at a wrong first-iteration homography decomposition; vsbench's rule (the normal closest to the goal optical axis) picks the true solution on this fronto-parallel target, so the rotation of eq. 13 is right from the first iteration."
