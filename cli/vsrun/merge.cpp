@@ -1,6 +1,6 @@
 // vsrun merge results/<name>: the shards of one sweep -> the files an unsharded run writes.
 //   exit 0 merged; 1 could not write; 2 shards missing, duplicated, foreign or inconsistent
-//   (nothing written).
+//   (nothing written); 3 merged, but an expectation of the spec failed (as vsrun SPEC).
 #include <sys/wait.h>
 
 #include <cstdlib>
@@ -11,8 +11,10 @@
 #include <nlohmann/json.hpp>
 #include <string>
 
+#include "expect_io.h"
 #include "subcommands.h"
 #include "sweep/merge.h"
+#include "sweep/sweep.h"
 
 namespace fs = std::filesystem;
 
@@ -61,6 +63,13 @@ int run_merge(const MergeArgs& a) {
     std::cerr << "vsrun: " << err << '\n';
     return 2;
   }
+  // Expectations are judged on the whole grid, as after an unsharded run (run.cpp).
+  std::vector<spec::Verdict> verdicts;
+  if (!files.spec.expect.empty()) {
+    const SweepPlan plan = make_plan(files.spec);
+    verdicts = spec::evaluate(files.spec.expect, episode_rows(plan, &files.results));
+    files.contents.emplace_back("expectations.csv", expectations_csv(files.spec.expect, verdicts));
+  }
   if (!write_merged(a.folder, files, a.force, &err)) {
     std::cerr << "vsrun: merge: " << err << '\n';
     // An existing merge without --force is a usage error; anything else failed to write.
@@ -68,8 +77,22 @@ int run_merge(const MergeArgs& a) {
   }
   std::cout << files.name << ": merged " << files.shards << " shards, " << files.episodes
             << " episodes -> " << a.folder << "\n";
+  int failed = 0, known = 0, passed = 0;
+  for (const auto& v : verdicts) {
+    if (v.fails_run()) ++failed;
+    else if (v.result == spec::Verdict::Result::kKnownDifference) ++known;
+    else if (v.result == spec::Verdict::Result::kPass) ++passed;
+  }
+  if (!verdicts.empty())
+    std::cout << files.name << ": expectations: " << passed << " pass, " << failed << " fail, "
+              << known << " known differences\n";
+  for (const auto& v : verdicts)
+    if (v.fails_run())
+      std::cout << "  FAIL " << v.id << (v.paper.empty() ? "" : " (" + v.paper + ")") << ": "
+                << v.claim << " -- measured " << v.measured << "\n";
+  std::cout.flush();
   if (!a.no_plots) draw_plots(a.folder);
-  return 0;
+  return failed ? 3 : 0;
 }
 
 }  // namespace

@@ -139,9 +139,12 @@ int run_slurm(const SlurmArgs& a) {
       "#SBATCH --cpus-per-task=" + threads + "\n" + header_lines(a) +
       "#SBATCH --output=" + (dir / "logs" / "shard-%a.out").string() + "\n"
       "set -euo pipefail\n"
-      "# --shard slurm: K and N from SLURM_ARRAY_TASK_ID/MIN/MAX; --resume: a requeued task\n"
-      "# continues from its journal.\n"
-      "exec " + quote(vsrun) + " " + quote(spec_copy.string()) + " --shard slurm --out " +
+      "# Shard K of " + std::to_string(a.tasks) + " with K = the array index. N is written here rather than\n"
+      "# taken from the array (--shard slurm) so that resubmitting some tasks, e.g.\n"
+      "#   sbatch --array=3,7 " + (dir / "array.sbatch").string() + "\n"
+      "# reruns exactly those shards. --resume: a requeued task continues from its journal.\n"
+      "exec " + quote(vsrun) + " " + quote(spec_copy.string()) + " --shard \"${SLURM_ARRAY_TASK_ID}/" +
+      std::to_string(a.tasks) + "\" --out " +
       quote(out.string()) + " --threads " + threads +
       " --resume --quiet --no-plots --no-telemetry\n";
   std::string merge =

@@ -245,6 +245,8 @@ bool merge_shards_impl(const std::string& results_folder, MergedFiles* out, std:
                   {"us_per_iteration_per_thread",
                    iterations > 0 ? 1e6 * thread_seconds / iterations : 0.0}};
 
+  out->spec = *parsed.spec;
+  out->results = std::move(results);
   out->name = m.value("name", "");
   out->spec_sha256 = m.value("spec_sha256", "");
   out->shards = n_shards;

@@ -12,6 +12,9 @@
 #include <string>
 #include <vector>
 
+#include "episode/episode.h"
+#include "spec/spec.h"
+
 namespace vs {
 
 struct MergedFiles {
@@ -24,6 +27,10 @@ struct MergedFiles {
   std::vector<std::pair<std::string, std::string>> contents;  // relpath, bytes
   // Trajectory files, byte-for-byte copies of the owning shard's file.
   std::vector<std::pair<std::string, std::string>> copies;    // relpath, source path
+  // The spec and every episode's result in grid order, for what the caller adds (the
+  // expectations of spec.expect are judged on the whole grid: cli/vsrun/merge.cpp).
+  spec::Spec spec;
+  std::vector<EpisodeResult> results;
 };
 
 // Reads results/<name>/shards/K-of-N/ and checks that they are all the shards of one sweep:

@@ -27,13 +27,25 @@ gains: auto
 record:
   - {controller: ibvs, magnitude: 90, depth: true, sigma_px: 0.0}
   - {controller: ibvs, magnitude: 200, depth: goal, sigma_px: 0.5, trial: [0, 2, 1]}
+# Expectations are judged on the whole grid: the merge writes expectations.csv.
+expect:
+  - id: small_rotations_converge
+    claim: true depth zeroes the error at 30-90 deg
+    where: {depth: true, magnitude: {from: 30, to: 90}}
+    outcome: converged
+  - id: made_up
+    claim: a deliberately wrong claim, recorded as a known difference
+    where: {magnitude: 30}
+    success_rate: {max: 0.0}
+    status: known_difference
+    reason: to check that merged verdicts equal unsharded ones
 YAML
 GRID=48
 
 # Same results except wall_us (column 14 of episodes.csv) and the manifest's wall_s/timings.
 same_results() {  # WHOLE MERGED
   local a=$1 b=$2 f ok=0
-  for f in summary.csv resolved_spec.yaml; do
+  for f in summary.csv resolved_spec.yaml expectations.csv; do
     cmp -s "$a/$f" "$b/$f" || { echo "  $f differs:"; diff "$a/$f" "$b/$f" | head -5; ok=1; }
   done
   [ "$(head -1 "$a/episodes.csv" | cut -d, -f14)" = wall_us ] || { echo "  wall_us is not column 14"; ok=1; }

@@ -128,12 +128,16 @@ scontrol show job "$merge_id" | grep -q "Dependency=afterok:$array_id" || fail "
 
 "$VSRUN" "$S/e2e.yaml" --out "$S/local" --threads 1 --quiet --no-plots --no-telemetry >/dev/null || fail "local run"
 
-jstate=""
-for _ in $(seq 600); do
-  jstate=$(scontrol show job "$merge_id" 2>/dev/null | sed -n 's/.*JobState=\([A-Z_]*\).*/\1/p')
-  case "$jstate" in COMPLETED|FAILED|CANCELLED|TIMEOUT|NODE_FAIL|OUT_OF_MEMORY|DEADLINE) break;; esac
-  sleep 0.2
-done
+wait_job() {  # JOB_ID -> prints its final state (waits up to 120 s)
+  local st=""
+  for _ in $(seq 600); do
+    st=$(scontrol show job "$1" 2>/dev/null | sed -n 's/.*JobState=\([A-Z_]*\).*/\1/p' | sort -u | tr '\n' ' ' | sed 's/ $//')
+    case "$st" in COMPLETED|FAILED|CANCELLED|TIMEOUT|NODE_FAIL|OUT_OF_MEMORY|DEADLINE) break;; esac
+    sleep 0.2
+  done
+  echo "$st"
+}
+jstate=$(wait_job "$merge_id")
 echo "merge job $merge_id: $jstate"
 if [ "$jstate" != COMPLETED ]; then
   fail "merge job ended $jstate"
@@ -148,6 +152,7 @@ for k in 1 2 3 4; do
 done
 
 a=$S/local/e2e b=$S/results/e2e
+same_results() {
 for f in summary.csv resolved_spec.yaml; do cmp -s "$a/$f" "$b/$f" || fail "$f differs"; done
 cmp -s <(cut -d, -f1-13,15- "$a/episodes.csv") <(cut -d, -f1-13,15- "$b/episodes.csv") || fail "episodes.csv differs (beyond wall_us)"
 strip=(-e '/"wall_s":/d' -e '/"timings": {/,/}/d')
@@ -155,6 +160,18 @@ cmp -s <(sed "${strip[@]}" "$a/manifest.json") <(sed "${strip[@]}" "$b/manifest.
   { fail "manifest.json differs"; diff <(sed "${strip[@]}" "$a/manifest.json") <(sed "${strip[@]}" "$b/manifest.json") | head; }
 diff -r "$a/trajectories" "$b/trajectories" >/dev/null || fail "trajectories differ"
 [ "$(wc -l < "$b/episodes.csv")" = 37 ] || fail "merged episodes.csv has $(wc -l < "$b/episodes.csv") lines, want 37"
+}
+same_results
+
+# A failed task is rerun alone by resubmitting its index: it must rewrite exactly its shard.
+rm -rf "$b/shards/3-of-4"
+rerun=$(sbatch --parsable --array=3 "$S/results/e2e.slurm/array.sbatch") || fail "sbatch --array=3"
+rerun=${rerun%%;*}
+st=$(wait_job "$rerun")
+[ "$st" = COMPLETED ] || fail "rerun of task 3 ended $st"
+[ "$(ls "$b/shards" | tr '\n' ' ')" = "1-of-4 2-of-4 3-of-4 4-of-4 " ] || fail "after the rerun shards/ holds: $(ls "$b/shards")"
+"$VSRUN" merge "$b" --force --no-plots >/dev/null || fail "merge after the rerun"
+same_results
 
 if [ $fails -gt 0 ]; then echo "$fails failure(s)"; exit 1; fi
 echo "slurm_e2e: the Slurm-merged results equal the local run"
