@@ -125,5 +125,18 @@ out=$("$VSRUN" merge "$S/n3/small" --no-plots 2>&1); rc=$?
 "$VSRUN" merge "$S/n3/small" --no-plots --force >/dev/null 2>&1 || fail "merge --force"
 same_results "$S/whole1/small" "$S/n3/small" || fail "after merge --force"
 
+# vsrun slurm without Slurm: the scripts it writes, run by hand with the array's variables,
+# give the unsharded results too (the real Slurm is tests/specs/cli/slurm_e2e.sh).
+out=$("$VSRUN" slurm "$S/small.yaml" --tasks 3 --cpus 1 --out "$S/sl" --no-plots 2>&1) || fail "vsrun slurm: $out"
+echo "$out" | grep -q -- "sbatch --dependency=afterok:" || fail "vsrun slurm prints no merge command: $out"
+grep -q -- "^#SBATCH --array=1-3$" "$S/sl/small.slurm/array.sbatch" || fail "array.sbatch: no --array=1-3"
+for K in 1 2 3; do
+  SLURM_ARRAY_TASK_ID=$K bash "$S/sl/small.slurm/array.sbatch" >/dev/null 2>&1 || fail "array.sbatch task $K"
+done
+bash "$S/sl/small.slurm/merge.sbatch" >/dev/null 2>&1 || fail "merge.sbatch"
+same_results "$S/whole1/small" "$S/sl/small" || fail "vsrun slurm scripts: merged != unsharded"
+out=$("$VSRUN" slurm "$S/small.yaml" --tasks 0 --out "$S/sl0" 2>&1); rc=$?
+[ $rc = 2 ] && [ ! -e "$S/sl0" ] || fail "vsrun slurm --tasks 0: exit $rc"
+
 if [ $fails -gt 0 ]; then echo "$fails failure(s)"; exit 1; fi
 echo "shard_merge: all checks passed"
