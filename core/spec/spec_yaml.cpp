@@ -66,6 +66,7 @@ namespace {
 using Json = nlohmann::ordered_json;
 
 constexpr int kMaxGridValues = 1000000;
+constexpr int kMaxEpisodes = 10000000;  // controllers x magnitudes x depth x sigma x trials
 
 // ------------------------------------------------------------------------------------------
 // Where errors go, and where each path was in the YAML.
@@ -1362,6 +1363,8 @@ void validate_plant(Context* ctx, Spec* s) {
                   "each side at most " + std::to_string(kMaxSide));
   } else if (sz[0] > 0 && sz[1] > 0) {
     const auto& pp = c.principal_point_px;
+    const double f = c.focal_px(), d = s->target.depth_m;
+    const double reach = f * (s->target.half_size_m + p.dot_radius_m) / d + 1.0;
     if (pp[0] < 0 || pp[0] > sz[0] - 1 || pp[1] < 0 || pp[1] > sz[1] - 1)
       ctx->error_at("camera.principal_point_px", "the principal point (" +
                     format_number(pp[0]) + ", " + format_number(pp[1]) + ") is outside the image",
@@ -1370,9 +1373,7 @@ void validate_plant(Context* ctx, Spec* s) {
     // At the goal the dots sit at the principal point +- f h / d; the outermost rims must be
     // inside the image (by the 1 px the rendered camera keeps clear), or every episode would
     // end in feature_lost before it starts.
-    const double f = c.focal_px(), d = s->target.depth_m;
-    const double reach = f * (s->target.half_size_m + p.dot_radius_m) / d + 1.0;
-    if (pp[0] - reach < 0 || pp[0] + reach > sz[0] - 1 || pp[1] - reach < 0 ||
+    else if (pp[0] - reach < 0 || pp[0] + reach > sz[0] - 1 || pp[1] - reach < 0 ||
         pp[1] + reach > sz[1] - 1)
       ctx->error_at("camera.image_size_px", "at the goal the dots reach " +
                     format_number(std::round(reach)) + " px from the principal point: they do "
@@ -1418,6 +1419,19 @@ void validate_plant(Context* ctx, Spec* s) {
 
 void validate(Context* ctx, Spec* s) {
   validate_plant(ctx, s);
+  {
+    // The whole grid is expanded in memory (~250 bytes an episode): a grid that cannot be is a
+    // spec error, not an out-of-memory crash of vsrun (issue 9).
+    const double n = static_cast<double>(std::max<size_t>(1, s->controllers.size())) *
+                     std::max<size_t>(1, s->task.magnitudes.values.size()) *
+                     std::max<size_t>(1, s->depth.size()) *
+                     std::max<size_t>(1, s->noise.sigma_px.values.size()) * s->noise.trials;
+    char count[32];
+    std::snprintf(count, sizeof count, n < 1e15 ? "%.0f" : "%.3g", n);
+    if (n > kMaxEpisodes)
+      ctx->error_at("", std::string("the grid has ") + count + " episodes",
+                    "at most " + std::to_string(kMaxEpisodes) + " (split the study into specs)");
+  }
   const TaskSpec& t = s->task;
   if (t.kind == TaskKind::kPose && s->task.magnitudes.values.empty())
     s->task.magnitudes.values = {1.0};
