@@ -12,3 +12,175 @@ noise:
   sigma_px: {from: 0.0, to: 0.8, step: 0.1}
   trials: 100
 gains: auto
+# Findings of section 4.1 (Figs. 6-9); true depth, sigma = standard deviation of the pixel noise.
+# With sigma = 0.8 px the noise alone gives a mean point error of about 1.0 px (Rayleigh mean
+# sigma sqrt(pi/2)), the size of the 1 px success threshold, so at high noise convergence is a
+# matter of a lucky draw.
+expect:
+  - id: ibvs_zeroes_under_160
+    paper: "4.1.1"
+    claim: "IBVS zeroes the error for rotations under about 160 deg, even with increasing noise"
+    where: {controller: ibvs, magnitude: {from: 30, to: 160}}
+    success_rate: {min: 0.95}
+  - id: ibvs_fails_beyond_165
+    paper: "4.1.4"
+    claim: "at about 165 deg IBVS's camera retreat exceeds 10 m and servoing is halted (no noise)"
+    where: {controller: ibvs, magnitude: {from: 175, to: 185}, sigma_px: 0}
+    outcome: retreat
+  - id: ibvs_fails_beyond_165_noise
+    paper: "4.1.1"
+    claim: "after about 160 deg IBVS's error increases extremely sharply at every noise level (the figures average 100 trials: at most 5 % of runs succeed over 175-185 deg)"
+    where: {controller: ibvs, magnitude: {from: 175, to: 185}}
+    success_rate: {max: 0.05}
+  - id: ibvs_retreat_small_at_90
+    paper: "4.1.4"
+    claim: "IBVS's camera translation grows roughly exponentially with the rotation (small at 90 deg ...)"
+    where: {controller: ibvs, magnitude: 90}
+    metric: max_camera_distance_m
+    max: 0.6
+  - id: ibvs_retreat_large_at_150
+    paper: "4.1.4"
+    claim: "(... metres at 150 deg)"
+    where: {controller: ibvs, magnitude: 150}
+    metric: max_camera_distance_m
+    min: 2.0
+  - id: ibvs_iterations_4x_with_noise
+    paper: "4.1.2"
+    claim: "at peak noise IBVS needs about four times as many iterations as at zero noise (mean over 30-150 deg at sigma 0.8 at least 3 x the 66 of sigma 0)"
+    where: {controller: ibvs, magnitude: {from: 30, to: 150}, sigma_px: 0.8}
+    metric: iterations
+    mean: {min: 198}
+    status: known_difference
+    reason: "vsbench: 121 iterations at sigma 0.8 against 66 at sigma 0 (1.8x). At this noise the measured mean error hovers around the 1 px threshold, so the iteration count is extremely sensitive to the noise level: the paper says 'variance' in the text and 'standard deviation' in the figures (docs/SIMULATION.md), and whether its mean error was taken over the noisy or the true features is not said."
+  - id: ibvs_flat_excursion
+    paper: "4.1.3"
+    claim: "IBVS's maximum feature excursion is flat (the 79 px of the goal) for lower rotations without noise"
+    where: {controller: ibvs, magnitude: {from: 30, to: 150}, sigma_px: 0}
+    metric: max_feature_radius_px
+    max: 80
+  - id: hvs_zeroes_without_noise
+    paper: "4.1.1"
+    claim: "HVS shows no dependence on the angle of rotation: it zeroes the error over the whole range without noise"
+    where: {controller: hvs, sigma_px: 0}
+    outcome: converged
+  - id: hvs_iterations_jump_above_05
+    paper: "4.1.2"
+    claim: "noise levels over 0.5 px cause a sharp increase in HVS's iterations (mean at sigma 0.8 above 120 ...)"
+    where: {controller: hvs, sigma_px: 0.8}
+    metric: iterations
+    mean: {min: 120}
+  - id: hvs_iterations_low_noise
+    paper: "4.1.2"
+    claim: "(... and at sigma up to 0.4 below 80)"
+    where: {controller: hvs, sigma_px: {from: 0, to: 0.4}}
+    metric: iterations
+    mean: {max: 80}
+  - id: hvs_minimal_translation
+    paper: "4.1.4"
+    claim: "HVS has minimal camera translation, slightly increasing as noise causes erroneous motions (at most 0.2 m)"
+    where: {controller: hvs}
+    metric: max_camera_distance_m
+    max: 0.2
+  - id: kd_zeroes_away_from_180
+    paper: "4.1.1"
+    claim: "KD zeroes the error for all rotations except those extremely close to 180 deg"
+    where: {controller: kd, sigma_px: 0, magnitude: [30, 60, 90, 120, 150, 170, 190, 210]}
+    outcome: converged
+  - id: kd_fails_at_180
+    paper: "4.1.1"
+    claim: "KD fails extremely close to 180 deg (no noise: the error stays)"
+    where: {controller: kd, sigma_px: 0, magnitude: 180}
+    metric: final_error_px
+    min: 50
+  - id: kd_180_error_grows_with_noise
+    paper: "4.1.1"
+    claim: "pixel error increases rapidly with noise for KD's failed cases at 180 deg; a ridge of excursion of several thousand pixels (4.1.3)"
+    where: {controller: kd, magnitude: 180, sigma_px: {from: 0.5, to: 0.8}}
+    metric: final_error_px
+    mean: {min: 157}
+    status: known_difference
+    reason: "In vsbench noise rescues KD at 180 deg: without noise the error is purely radial and J_w^+ sees no rotation in it (steady at 158 px after 5 iterations); any noise breaks that symmetry and KD turns and converges (98-99 of 100 runs at sigma 0.4-0.8, mean final error 1.7-4 px, excursion 82 px). The paper's growth of the error with noise needs a KD that diverges once it turns, which eq. 13 with the gains of section 3.4 does not."
+  - id: kd_iterations_12x_with_noise
+    paper: "4.1.2"
+    claim: "KD shows an extreme increase in iterations with noise, about twelve times as many under high noise (mean over 30-150 deg at sigma 0.8 at least 8 x the 60 of sigma 0)"
+    where: {controller: kd, magnitude: {from: 30, to: 150}, sigma_px: 0.8}
+    metric: iterations
+    mean: {min: 480}
+    status: known_difference
+    reason: "Impossible under the halting rule: 300 iterations is the timeout, so a mean of 12 x 60 iterations cannot occur (the paper's own ceiling). vsbench's KD needs 68 iterations at sigma 0.8 (about 60 without noise): with 4 points the DLT interpolates the noisy points exactly and the rotation KD takes from it is barely disturbed at this noise."
+  - id: 2.5d_zeroes_low_noise
+    paper: "4.1.1"
+    claim: "2.5D zeroes the error for all rotations under low noise"
+    where: {controller: 2.5d, sigma_px: {from: 0, to: 0.2}}
+    success_rate: {min: 0.97}
+  - id: 2.5d_error_below_7
+    paper: "4.1.1"
+    claim: "2.5D's error increases with noise, but the greatest error is below seven pixels (mean at sigma 0.8)"
+    where: {controller: 2.5d, sigma_px: 0.8}
+    metric: final_error_px
+    mean: {max: 7}
+  - id: 2.5d_iterations_10x
+    paper: "4.1.2"
+    claim: "under large rotation and high noise 2.5D's iterations rise dramatically, to about ten times the lowest value (150-180 deg at sigma 0.8: at least 5 x the 45 of 30 deg, sigma 0)"
+    where: {controller: 2.5d, magnitude: {from: 150, to: 180}, sigma_px: 0.8}
+    metric: iterations
+    mean: {min: 225}
+    status: known_difference
+    reason: "vsbench's 2.5D needs 72 iterations there (1.6x): like KD it takes its rotation from a 4-point homography that fits the noisy points exactly, and eq. 11's translation is driven by one image point and log rho, both nearly noise-proof at 0.8 px. The paper's strong noise dependence of the homography methods is not reproduced (see kd_iterations_12x_with_noise)."
+  - id: 2.5d_excursion_grows
+    paper: "4.1.3"
+    claim: "2.5D's maximum feature excursion increases steadily with the rotation (no noise: under 90 px at 30 deg ...)"
+    where: {controller: 2.5d, sigma_px: 0, magnitude: 30}
+    metric: max_feature_radius_px
+    max: 90
+  - id: 2.5d_excursion_grows_180
+    paper: "4.1.3"
+    claim: "(... over 150 px at 180 deg)"
+    where: {controller: 2.5d, sigma_px: 0, magnitude: 180}
+    metric: max_feature_radius_px
+    min: 150
+  - id: 2.5d_negligible_motion
+    paper: "4.1.4"
+    claim: "2.5D suffers negligible camera motion (at most 0.25 m), slightly increasing with noise and toward 180 deg"
+    where: {controller: 2.5d}
+    metric: max_camera_distance_m
+    mean: {max: 0.25}
+  - id: pcsh_zeroes_without_noise
+    paper: "4.1.1"
+    claim: "PC&SH greatly reduces the pixel error for all rotations, with no increase as rotation increases"
+    where: {controller: pcsh, sigma_px: 0}
+    outcome: converged
+  - id: pcsh_error_few_pixels_with_noise
+    paper: "4.1.1"
+    claim: "PC&SH's error increases slightly with noise, by only a few pixels (mean at sigma 0.8 at most 5 px)"
+    where: {controller: pcsh, sigma_px: 0.8}
+    metric: final_error_px
+    mean: {max: 5}
+    status: known_difference
+    reason: "vsbench's PC&SH ends at 19 px on average at sigma 0.8 (about 60 % of runs time out): its xy partition (eq. 17) is badly conditioned for this small target (the vx and wy columns of J_xy are nearly parallel, docs/CONTROLLERS.md), so the noise is amplified into large coupled vx/wy motions that the halting rule's 300 iterations do not undo."
+  - id: pcsh_iterations_4x_with_noise
+    paper: "4.1.2"
+    claim: "PC&SH needs perhaps four times as many iterations under high noise as at zero noise (at least 3 x the 57 of sigma 0)"
+    where: {controller: pcsh, sigma_px: 0.8}
+    metric: iterations
+    mean: {min: 171}
+  - id: pcsh_excursion_low_noise
+    paper: "4.1.3"
+    claim: "PC&SH has little excursion over the whole range when noise is low"
+    where: {controller: pcsh, sigma_px: 0}
+    metric: max_feature_radius_px
+    max: 80
+  - id: pcsh_excursion_noise_over_100
+    paper: "4.1.3"
+    claim: "as noise increases, PC&SH's feature excursion increases sharply for rotations over 100 deg"
+    where: {controller: pcsh, sigma_px: 0.8, magnitude: {from: 100, to: 210}}
+    metric: max_feature_radius_px
+    mean: {min: 300}
+  - id: pcsh_negligible_motion
+    paper: "4.1.4"
+    claim: "PC&SH suffers negligible camera motion, slightly increasing with noise (mean at sigma 0.8 at most 0.25 m)"
+    where: {controller: pcsh, sigma_px: 0.8}
+    metric: max_camera_distance_m
+    mean: {max: 0.25}
+    status: known_difference
+    reason: "vsbench's PC&SH moves the camera 1.0 m on average at sigma 0.8: the same amplification of noise by the badly conditioned xy partition as above."

@@ -12,3 +12,71 @@ noise:
   sigma_px: {from: 0.0, to: 0.8, step: 0.1}
   trials: 100
 gains: auto
+# Findings of section 4.2 (Figs. 10-11); true depth. Magnitude > 0 is an advance toward the
+# target, < 0 a retreat.
+expect:
+  - id: no_stability_issues
+    paper: "4.2"
+    claim: "there are no stability issues for translation along the optical axis (every system succeeds without noise)"
+    where: {sigma_px: 0}
+    outcome: converged
+  - id: iterations_grow_with_distance_near
+    paper: "4.2.2"
+    claim: "for low noise IBVS, HVS, KD and 2.5D show a roughly inverse exponential increase of iterations with the distance from the goal (at most 40 at +-0.1 m ...)"
+    where: {controller: [ibvs, hvs, kd, 2.5d], sigma_px: 0, magnitude: [-0.1, 0.1]}
+    metric: iterations
+    max: 40
+  - id: iterations_grow_with_distance_far
+    paper: "4.2.2"
+    claim: "(... at least 50 at +-1 m)"
+    where: {controller: [ibvs, hvs, kd, 2.5d], sigma_px: 0, magnitude: [-1, 1]}
+    metric: iterations
+    min: 50
+  - id: iterations_symmetric
+    paper: "4.2.2"
+    claim: "the iterations of IBVS, HVS, KD and 2.5D are symmetric for positive and negative translations (without noise, +1 m within 20 % of the 58 (2.5D 53) of -1 m)"
+    where: {controller: [ibvs, hvs, kd], sigma_px: 0, magnitude: 1}
+    metric: iterations
+    max: 70
+    status: known_difference
+    reason: "With true depth the translational gain of these laws scales with the current depth (IBVS: L^+ ~ Z, so Z_{k+1} - Z* = (Z_k - Z*)(1 - gamma Z_k/Z*); HVS/KD/2.5D: T = d^ t/d*): a camera 0.4 m from the target moves 3.5 times slower than one 2.4 m away. vsbench needs 90 iterations from +1 m and 58 from -1 m. With a constant depth the symmetry holds (4.6: goal depth 68 vs 67). The paper does not say which depth its noise sections used; true depth is the reading that reproduces its 4.1 (IBVS's retreat failure at ~165 deg)."
+  - id: pcsh_retreat_slower
+    paper: "4.2.2"
+    claim: "PC&SH alone is non-symmetric: negative translations (camera retreats) need more iterations (no noise: retreat mean above 57, ...)"
+    where: {controller: pcsh, sigma_px: 0, magnitude: {from: -1.0, to: -0.1}}
+    metric: iterations
+    mean: {min: 57}
+  - id: pcsh_advance_faster
+    paper: "4.2.2"
+    claim: "(... advance mean below 57)"
+    where: {controller: pcsh, sigma_px: 0, magnitude: {from: 0.1, to: 1.0}}
+    metric: iterations
+    mean: {max: 57}
+  - id: noise_increases_iterations
+    paper: "4.2.2"
+    claim: "each of IBVS, HVS, 2.5D and PC&SH needs more iterations as the noise increases (mean at sigma 0.8 above the 57 of sigma 0)"
+    where: {controller: [ibvs, hvs, 2.5d, pcsh], sigma_px: 0.8}
+    metric: iterations
+    mean: {min: 60}
+  - id: kd_worst_with_noise
+    paper: "4.2.2"
+    claim: "KD by far suffers the worst increase in iterations with noise, apparently exponential (mean at sigma 0.8 above 2 x IBVS's 112)"
+    where: {controller: kd, sigma_px: 0.8}
+    metric: iterations
+    mean: {min: 224}
+    status: known_difference
+    reason: "vsbench's KD needs 63 iterations at sigma 0.8 (57 without noise), fewer than IBVS (112). KD's translation is R d^ t/d* from a 4-point DLT that fits the noisy points exactly, and on this task the translation is large against the noise; the paper's 'translation of the homography is affected by noise worse than the rotation' does not show at 0.8 px on a 79 px target in vsbench. Among vsbench's laws PC&SH is the noise-sensitive one (247 iterations)."
+  - id: hvs_least_affected
+    paper: "4.2.2"
+    claim: "HVS seems the least affected by noise (mean iterations at sigma 0.8 at most IBVS's 112)"
+    where: {controller: hvs, sigma_px: 0.8}
+    metric: iterations
+    mean: {max: 112}
+    status: known_difference
+    reason: "vsbench's HVS needs 161 iterations at sigma 0.8 (26 % of runs from +0.5..+1 m time out): with true depth its translation scales with d^, so the 4-point homography's noise in t/d* near the goal keeps the mean error around the 1 px threshold. 2.5D (63) and KD (63) are vsbench's least affected."
+  - id: error_flat_hvs
+    paper: "4.2.1"
+    claim: "remaining pixel error: HVS shows no real correlation to noise or distance (mean at most 2 px at every noise level)"
+    where: {controller: hvs}
+    metric: final_error_px
+    mean: {max: 2}
