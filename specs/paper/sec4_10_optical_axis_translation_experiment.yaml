@@ -21,3 +21,44 @@ gains: auto
 halt: {converged_on: max, converged_px: 1, steady_px: 0.5, steady_window: 10, max_iterations: 500}
 record:
   - {magnitude: [-0.1, 0.1], depth: true}
+expect:
+  - id: ibvs_hvs_kd_zero
+    paper: "4.10.1"
+    claim: IBVS, HVS and KD reduce the error below one pixel with any depth estimate
+    where: {controller: [ibvs, hvs, kd]}
+    outcome: converged
+  - id: 25d_constant_depth_within_2px
+    paper: "4.10.1"
+    claim: 2.5D with a constant depth estimate reaches a steady error below two pixels
+    where: {controller: 2.5d, depth: [goal, initial]}
+    metric: final_error_px
+    max: 2
+  - id: max_translation_is_the_initial_offset
+    paper: "4.10"
+    claim: the maximum translation from the goal was the initial offset
+    where: {controller: [ibvs, hvs, 2.5d, kd], magnitude: [-0.1, 0.1]}
+    metric: max_camera_distance_m
+    min: 0.0999
+    max: 0.105
+  - id: little_rotation
+    paper: "4.10.2"
+    claim: IBVS, HVS, 2.5D and KD show very little camera rotation
+    where: {controller: [ibvs, hvs, 2.5d, kd]}
+    metric: max_camera_rotation_deg
+    max: 2
+  - id: pcsh_large_rotation_far
+    paper: "4.10.2"
+    claim: PC&SH undergoes large rotations when the initial pose is far from the image
+    where: {controller: pcsh, depth: true, magnitude: -0.1}
+    metric: max_camera_rotation_deg
+    min: 10
+  - id: pcsh_zeroes_below_5cm
+    paper: "4.10.1"
+    claim: PC&SH zeroes the error for motions below 5 cm
+    where: {controller: pcsh, magnitude: {from: -0.04, to: 0.04}}
+    outcome: converged
+    status: known_difference
+    reason: >-
+      the PC&SH xy-partition instability of sec4_9 (pcsh_works_to_70): with a constant depth
+      estimate the camera moving away rolls into joint limits or loses the dots; at +4 cm with
+      true depth it loses them

@@ -25,3 +25,92 @@ gains: auto
 halt: {converged_on: max, converged_px: 1, steady_px: 0.5, steady_window: 10, max_iterations: 500}
 record:
   - {magnitude: [60, 120], depth: true}
+expect:
+  - id: ibvs_zeroes_30_100
+    paper: "4.9.1"
+    claim: IBVS consistently zeroes the feature point error
+    where: {controller: ibvs, magnitude: {from: 30, to: 100}}
+    outcome: converged
+  - id: ibvs_completes_120
+    paper: "4.9.3"
+    claim: IBVS always completed, up to 120 deg, close to the kinematic limits
+    where: {controller: ibvs, magnitude: {from: 105, to: 120}}
+    outcome: converged
+    status: known_difference
+    reason: >-
+      the simulated arm's wrist has less room for the retreat: at 105-120 deg (true depth) and
+      115-120 deg (constant depth) the camera's climb of ~0.38 m drives joint 5 to its -100 deg
+      limit; a goal configuration with more joint-5 room lets constant depth finish 120 deg but
+      not true depth, and makes 45 deg of feature rotation reachable (docs/ARM.md)
+  - id: ibvs_retreat_small_at_30
+    paper: "4.9.3"
+    claim: IBVS's maximum translation grows with the rotation (small at 30 deg)
+    where: {controller: ibvs, magnitude: 30}
+    metric: max_camera_distance_m
+    max: 0.05
+  - id: ibvs_retreat_large_at_100
+    paper: "4.9.3"
+    claim: IBVS's maximum translation grows with the rotation (decimetres at 100 deg)
+    where: {controller: ibvs, depth: true, magnitude: 100}
+    metric: max_camera_distance_m
+    min: 0.3
+  - id: ibvs_retreat_half_metre_at_120
+    paper: "4.9.3"
+    claim: IBVS moves up to a half meter away from the image plane at 120 deg
+    where: {controller: ibvs, depth: true, magnitude: 120}
+    metric: max_camera_distance_m
+    min: 0.4
+    max: 0.6
+    status: known_difference
+    reason: the episode ends at joint 5's limit after 0.38 m of retreat (see ibvs_completes_120)
+  - id: kd_zeroes
+    paper: "4.9.1"
+    claim: KD consistently zeroes the feature point error
+    where: {controller: kd}
+    outcome: converged
+  - id: hvs_25d_within_2px
+    paper: "4.9.1"
+    claim: HVS and 2.5D reduce the error to within two pixels
+    where: {controller: [hvs, 2.5d]}
+    metric: final_error_px
+    max: 2
+  - id: 25d_translation_few_cm
+    paper: "4.9.3"
+    claim: 2.5D translates only a few centimetres (hand-eye calibration error)
+    where: {controller: 2.5d}
+    metric: max_camera_distance_m
+    max: 0.05
+  - id: 25d_several_hundred_iterations
+    paper: "4.9.2"
+    claim: 2.5D takes the most iterations, generally several hundred
+    where: {controller: 2.5d}
+    metric: iterations
+    mean: {min: 200}
+    status: known_difference
+    reason: >-
+      the paper does not give the experiments' gains; vsbench tunes them by the simulations' rule (each DOF alone in ~30 iterations, section 3.4), so episodes take 10-70 iterations; 2.5D's 50-67 iterations are among the most but it never stalls near 2 px
+  - id: pcsh_works_to_70
+    paper: "4.9.1"
+    claim: PC&SH fails by losing the feature points only after 70 deg
+    where: {controller: pcsh, magnitude: {from: 30, to: 70}}
+    outcome: success
+    status: known_difference
+    reason: >-
+      PC&SH loses the dots from 30 deg on: its xy partition (eq. 17) subtracts J_xy^+ J_z r_z
+      with J_xy nearly singular for the 5 cm square at 0.6 m (condition ~1e3), and any
+      asymmetric error (rendering, calibration, even round-off with a non-zero principal point
+      on the kinematic plant) grows ~10x per iteration into large erroneous motions, the
+      mechanism section 4.9.1 gives; the paper saw it take over beyond 70 deg
+  - id: pcsh_fails_after_70
+    paper: "4.9.1"
+    claim: PC&SH fails after 70 deg
+    where: {controller: pcsh, magnitude: {from: 75, to: 120}}
+    outcome: failure
+  - id: pcsh_fails_quickly
+    paper: "4.9.2"
+    claim: PC&SH's failure happens very quickly, within just a few iterations
+    where: {controller: pcsh, depth: true, magnitude: {from: 75, to: 120}}
+    metric: iterations
+    max: 10
+    status: known_difference
+    reason: the instability grows from round-off-sized errors (see pcsh_works_to_70), so the dots leave the image after 8-24 iterations, not in the first one or two
