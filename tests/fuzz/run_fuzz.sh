@@ -20,7 +20,7 @@ echo "run_fuzz: $n specs and $(ls "$src"/tests/fuzz/regressions | wc -l) regress
 # detect_leaks=0: a leak is not a crash of the front door, and LeakSanitizer's exit at the end
 # would make a clean run fail on third-party caches (yaml-cpp, OpenCV).
 set +e
-ASAN_OPTIONS=${ASAN_OPTIONS:-detect_leaks=0} "$fuzzer" \
+ASAN_OPTIONS="${ASAN_OPTIONS:+$ASAN_OPTIONS:}detect_leaks=0" "$fuzzer" \
   -max_total_time="$seconds" -timeout=10 -rss_limit_mb=2048 -max_len=4096 \
   -dict="$src/tests/fuzz/spec.dict" -artifact_prefix="$scratch/" -print_final_stats=1 \
   "$scratch/corpus" "$scratch/seeds" > "$scratch/fuzz.log" 2>&1

@@ -8,7 +8,8 @@
 //   - a valid spec holds only finite numbers and a non-empty grid;
 //   - its resolved form (to_yaml_string) reads back to the same spec: the YAML of the second
 //     reading is byte-identical to the first; to_json() does not throw and dumps;
-//   - the grid expands (make_plan) without throwing when it is small enough to expand here.
+//   - the grid has at most 1e7 episodes (it is expanded in memory), and expands (make_plan)
+//     without throwing when it is small enough to expand here.
 #pragma once
 
 #include <cmath>
@@ -83,6 +84,7 @@ inline std::string check_spec_input(const std::string& text) {
     const std::string y2 = spec::to_yaml_string(*r2.spec);
     if (y1 != y2) return "the resolved spec reads back different:\n" + y1 + "---\n" + y2;
 
+    if (grid_size(s) > 1e7) return "a valid spec has a grid of " + std::to_string(grid_size(s));
     if (grid_size(s) <= 2000) {
       const SweepPlan plan = make_plan(s);
       if (static_cast<double>(plan.episodes.size()) != grid_size(s))

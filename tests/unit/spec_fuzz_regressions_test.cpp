@@ -81,5 +81,18 @@ TEST(SpecFuzzRegressions, InvalidUtf8IsASpecError) {
   }
 }
 
+// A grid too large to expand in memory is a spec error, not an out-of-memory crash.
+TEST(SpecFuzzRegressions, AGridTooLargeToExpandIsASpecError) {
+  const std::string base =
+      "name: x\ntask: {kind: optical_axis_rotation, magnitudes: {from: 0, to: 9999, step: 1}}\n"
+      "controllers: [ibvs, hvs]\nnoise: {sigma_px: [0, 1, 2, 3, 4], trials: ";
+  // 2 x 10000 x 1 x 5 x 100 = 1e7 episodes: the limit, allowed.
+  EXPECT_TRUE(spec::parse_spec_string(base + "100}\n", "t.yaml").spec.has_value());
+  const spec::ParseResult r = spec::parse_spec_string(base + "101}\n", "t.yaml");
+  ASSERT_EQ(r.errors.size(), 1u);
+  EXPECT_NE(r.errors[0].str().find("the grid has 10100000 episodes"), std::string::npos)
+      << r.errors[0].str();
+}
+
 }  // namespace
 }  // namespace vs
