@@ -4,6 +4,7 @@
 #include <ceres/tiny_solver_autodiff_function.h>
 
 #include <Eigen/Eigenvalues>
+#include <Eigen/LU>
 #include <Eigen/SVD>
 #include <cmath>
 #include <limits>
@@ -37,7 +38,7 @@ namespace {
 // sqrt(2), so a healthy triangle of the target has area ~1).
 constexpr double kMinTriangleArea = 1e-9;  // 3 of 4 points collinear (or 2 coincident)
 constexpr double kMinEigenGap = 1e-13;     // second-smallest / largest eigenvalue of A^T A
-constexpr double kMinSingularRatio = 1e-10;
+constexpr double kMinSingularRatio = 1e-8;  // smallest / largest singular value of H
 
 // Hartley normalization (Hartley & Zisserman, alg. 4.2): the similarity T that moves the
 // centroid to 0 and scales the mean distance to sqrt(2). False if all points coincide.
@@ -70,6 +71,37 @@ HomographyStatus dlt(const Eigen::Ref<const Eigen::Matrix2Xd>& goal,
   if (!hartley(goal, &Tg) || !hartley(current, &Tc)) return HomographyStatus::kDegenerate;
   if (goal.cols() == 4 && (has_collinear_triple(goal, Tg) || has_collinear_triple(current, Tc)))
     return HomographyStatus::kDegenerate;
+
+  // Four points (the paper's target): A is 8x9 with a one-dimensional null space, and in
+  // Hartley-normalized coordinates h33 != 0 (it would send the goal centroid, a convex
+  // combination of visible points, to infinity), so h = [h'; 1] with the 8x8 system
+  // A' h' = -a9 gives the null vector exactly, at a twentieth of the eigen-solver's cost.
+  // A badly conditioned A' falls through to the eigen-solver, which also judges degeneracy.
+  if (goal.cols() == 4) {
+    Eigen::Matrix<double, 8, 8> A8;
+    Eigen::Matrix<double, 8, 1> b8;
+    for (int i = 0; i < 4; ++i) {
+      const Eigen::Vector3d g = Tg * goal.col(i).homogeneous();
+      const Eigen::Vector3d c = Tc * current.col(i).homogeneous();
+      Eigen::Matrix<double, 9, 1> r1, r2;
+      r1 << 0, 0, 0, -g, c.y() * g;
+      r2 << g, 0, 0, 0, -c.x() * g;
+      A8.row(2 * i) = r1.head<8>().transpose();
+      A8.row(2 * i + 1) = r2.head<8>().transpose();
+      b8(2 * i) = -r1(8);
+      b8(2 * i + 1) = -r2(8);
+    }
+    const Eigen::PartialPivLU<Eigen::Matrix<double, 8, 8>> lu(A8);
+    if (lu.rcond() > 1e-10) {
+      Eigen::Matrix<double, 9, 1> h;
+      h << lu.solve(b8), 1.0;
+      h.normalize();
+      const Eigen::Matrix3d Hn =
+          Eigen::Map<const Eigen::Matrix<double, 3, 3, Eigen::RowMajor>>(h.data());
+      *H = Tc.inverse() * Hn * Tg;
+      if (H->allFinite()) return HomographyStatus::kOk;
+    }
+  }
 
   // Each correspondence gives two rows of A h = 0 (from f x (H f*) = 0, h = H row-major);
   // accumulate A^T A directly so nothing depends on N at run time.
@@ -199,8 +231,13 @@ HomographyStatus opencv(const Eigen::Ref<const Eigen::Matrix2Xd>& goal,
 
 bool normalize_euclidean(const Eigen::Ref<const Eigen::Matrix2Xd>& goal, Eigen::Matrix3d* H) {
   if (!H->allFinite()) return false;
-  const Eigen::Vector3d sv = Eigen::JacobiSVD<Eigen::Matrix3d>(*H).singularValues();
-  if (!(sv(0) > 0) || !(sv(2) > kMinSingularRatio * sv(0))) return false;
+  // Singular values from the eigenvalues of H^T H in closed form (a tenth of a 3x3 SVD's
+  // cost); its absolute accuracy, ~1e-16 of the largest, bounds the degeneracy test below.
+  Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> es;
+  es.computeDirect(H->transpose() * *H, Eigen::EigenvaluesOnly);
+  const Eigen::Vector3d ev = es.eigenvalues();  // ascending
+  if (!(ev(2) > 0) || !(ev(0) > kMinSingularRatio * kMinSingularRatio * ev(2))) return false;
+  const Eigen::Vector3d sv(std::sqrt(ev(2)), std::sqrt(ev(1)), std::sqrt(ev(0)));
   // eq. (2): sigma_2(R (I - t n^T/d)) = 1, because (I - t n^T/d) leaves the vector
   // orthogonal to t and n unchanged and R is orthogonal.
   *H /= sv(1);
