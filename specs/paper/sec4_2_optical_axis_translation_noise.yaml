@@ -65,7 +65,7 @@ expect:
     metric: iterations
     mean: {min: 224}
     status: known_difference
-    reason: "vsbench's KD needs 63 iterations at sigma 0.8 (57 without noise), fewer than IBVS (112). KD's translation is R d^ t/d* from a 4-point DLT that fits the noisy points exactly, and on this task the translation is large against the noise; the paper's 'translation of the homography is affected by noise worse than the rotation' does not show at 0.8 px on a 79 px target in vsbench. Among vsbench's laws PC&SH is the noise-sensitive one (247 iterations)."
+    reason: "vsbench's KD needs 60 iterations at sigma 0.8 (54 without noise, means over the whole range), fewer than IBVS (107). KD's translation is R d^ t/d* from a 4-point DLT that fits the noisy points exactly, and on this task the translation is large against the noise; the paper's 'translation of the homography is affected by noise worse than the rotation' does not show at 0.8 px on a 79 px target in vsbench. Among vsbench's laws PC&SH is the noise-sensitive one (about 240 iterations)."
   - id: hvs_least_affected
     paper: "4.2.2"
     claim: "HVS seems the least affected by noise (mean iterations at sigma 0.8 at most IBVS's 112)"
@@ -73,7 +73,7 @@ expect:
     metric: iterations
     mean: {max: 112}
     status: known_difference
-    reason: "vsbench's HVS needs 161 iterations at sigma 0.8 (26 % of runs from +0.5..+1 m time out): with true depth its translation scales with d^, so the 4-point homography's noise in t/d* near the goal keeps the mean error around the 1 px threshold. 2.5D (63) and KD (63) are vsbench's least affected."
+    reason: "vsbench's HVS needs 155 iterations at sigma 0.8 (26 % of runs from +0.5..+1 m time out): with true depth its translation scales with d^, so the 4-point homography's noise in t/d* near the goal keeps the mean error around the 1 px threshold. 2.5D and KD (about 60) are vsbench's least affected."
   - id: error_flat_hvs
     paper: "4.2.1"
     claim: "remaining pixel error: HVS shows no real correlation to noise or distance (mean at most 2 px at every noise level)"
