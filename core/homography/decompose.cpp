@@ -79,8 +79,8 @@ int select_solution(const HomographyDecomposition& dec,
                     const Eigen::Ref<const Eigen::Matrix2Xd>& goal,
                     const Eigen::Ref<const Eigen::Matrix2Xd>& current,
                     const Eigen::Vector3d& n_ref) {
-  int best_both = -1, best_goal = -1;
-  double score_both = -2, score_goal = -2;
+  int best_both = -1, best_goal = -1, best_any = -1;
+  double score_both = -2, score_goal = -2, score_any = -2;
   for (int k = 0; k < dec.count; ++k) {
     const PlanarMotion& m = dec.solutions[k];
     bool in_goal = true, in_current = true;
@@ -90,8 +90,12 @@ int select_solution(const HomographyDecomposition& dec,
       in_goal = in_goal && m.n.dot(goal.col(i).homogeneous()) > 0;
       in_current = in_current && dcur_over_d * nc.dot(current.col(i).homogeneous()) > 0;
     }
-    if (!in_goal) continue;
     const double score = m.n.dot(n_ref);
+    if (score > score_any) {
+      score_any = score;
+      best_any = k;
+    }
+    if (!in_goal) continue;
     if (score > score_goal) {
       score_goal = score;
       best_goal = k;
@@ -101,7 +105,13 @@ int select_solution(const HomographyDecomposition& dec,
       best_both = k;
     }
   }
-  return best_both >= 0 ? best_both : best_goal;
+  // When t/d is at noise level (a pure rotation seen through pixel noise) the normal is
+  // unobservable and may put no solution's points in front; the motion is then still
+  // well defined by R, so fall back to the normal closest to the reference rather than
+  // declaring the frame degenerate.
+  if (best_both >= 0) return best_both;
+  if (best_goal >= 0) return best_goal;
+  return best_any;
 }
 
 const char* first_normal_name(FirstNormal f) {

@@ -47,8 +47,9 @@ bool decompose_homography(const Eigen::Matrix3d& H, const Eigen::Vector3d& fallb
 // camera (n^T m*_i > 0, since Z*_i = d / (n^T m*_i) with d > 0) and in front of the current
 // camera (Z_i = d_cur / (n_c^T m_i) > 0 with n_c = R n and d_cur / d = 1 - n^T t / d); among
 // those, pick the one whose normal is closest (largest n . n_ref) to `n_ref`. If no solution
-// passes the current-camera test (noise), the goal-camera test alone decides. Returns the
-// index into out->solutions, or -1 if none is visible.
+// passes the current-camera test (noise), the goal-camera test alone decides; if none passes
+// that either (t/d at noise level, the normal unobservable), the normal closest to n_ref
+// alone. Returns the index into out->solutions, or -1 if there is none.
 int select_solution(const HomographyDecomposition& dec,
                     const Eigen::Ref<const Eigen::Matrix2Xd>& goal,
                     const Eigen::Ref<const Eigen::Matrix2Xd>& current,
