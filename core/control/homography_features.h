@@ -31,4 +31,33 @@ inline bool make_homography_tracker(const ControllerOptions& o, HomographyTracke
   return true;
 }
 
+// What hvs, 2.5d and kd share: the goal points in normalized coordinates, the homography
+// tracker (the previous iteration's normal, for the decomposition's choice), and per
+// iteration the measured points, H (goal -> current, eq. 1) and the selected motion
+// {R, t/d, n} (eq. 2).
+class PlanarController : public Controller {
+ public:
+  PlanarController(const ControllerOptions& o, const HomographyTracker& tracker)
+      : gains_(o.gains), K_(o.intrinsics), tracker_(tracker) {}
+
+  void reset(const Goal& goal) override {
+    xy_goal_ = normalize_points(K_, goal.px);
+    tracker_.reset(goal.normal_goal);
+  }
+
+ protected:
+  // False when there is no usable plane-distance estimate or homography (degenerate points,
+  // no visible decomposition): the law then answers CommandStatus::kNumerical.
+  bool measure(const Observation& obs, NormalizedPoints* xy, Eigen::Matrix3d* H,
+               PlanarMotion* motion) {
+    *xy = normalize_points(K_, obs.px);
+    return obs.d_hat_m > 0 && tracker_.update(xy_goal_, *xy, H, motion) == HomographyStatus::kOk;
+  }
+
+  Gains gains_;
+  Intrinsics K_;
+  HomographyTracker tracker_;
+  NormalizedPoints xy_goal_;
+};
+
 }  // namespace vs

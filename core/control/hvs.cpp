@@ -23,33 +23,21 @@
 namespace vs {
 namespace {
 
-class Hvs final : public Controller {
+class Hvs final : public PlanarController {
  public:
   Hvs(const ControllerOptions& o, const HomographyTracker& tracker)
-      : gains_(o.gains), K_(o.intrinsics), tracker_(tracker) {}
-
-  void reset(const Goal& goal) override {
-    xy_goal_ = normalize_points(K_, goal.px);
-    tracker_.reset(goal.normal_goal);
-  }
+      : PlanarController(o, tracker) {}
 
   CommandStatus command(const Observation& obs, const Goal&, Twist* out) override {
-    const NormalizedPoints xy = normalize_points(K_, obs.px);
+    NormalizedPoints xy;
     Eigen::Matrix3d H;
     PlanarMotion m;
-    if (!(obs.d_hat_m > 0) || tracker_.update(xy_goal_, xy, &H, &m) != HomographyStatus::kOk)
-      return CommandStatus::kNumerical;
+    if (!measure(obs, &xy, &H, &m)) return CommandStatus::kNumerical;
     const Eigen::Vector3d T = obs.d_hat_m * m.t_over_d;  // goal frame, metres (eq. 4)
     out->v = -gains_.head<3>().cwiseProduct(m.R * T);
     out->w = -gains_.tail<3>().cwiseProduct(theta_u(m.R.transpose()));
     return out->finite() ? CommandStatus::kOk : CommandStatus::kNumerical;
   }
-
- private:
-  Gains gains_;
-  Intrinsics K_;
-  HomographyTracker tracker_;
-  NormalizedPoints xy_goal_;
 };
 
 }  // namespace

@@ -24,22 +24,16 @@
 namespace vs {
 namespace {
 
-class Kd final : public Controller {
+class Kd final : public PlanarController {
  public:
   Kd(const ControllerOptions& o, const HomographyTracker& tracker)
-      : gains_(o.gains), K_(o.intrinsics), tracker_(tracker) {}
-
-  void reset(const Goal& goal) override {
-    xy_goal_ = normalize_points(K_, goal.px);
-    tracker_.reset(goal.normal_goal);
-  }
+      : PlanarController(o, tracker) {}
 
   CommandStatus command(const Observation& obs, const Goal&, Twist* out) override {
-    const NormalizedPoints xy = normalize_points(K_, obs.px);
+    NormalizedPoints xy;
     Eigen::Matrix3d H;
     PlanarMotion mo;
-    if (!(obs.d_hat_m > 0) || tracker_.update(xy_goal_, xy, &H, &mo) != HomographyStatus::kOk)
-      return CommandStatus::kNumerical;
+    if (!measure(obs, &xy, &H, &mo)) return CommandStatus::kNumerical;
 
     out->v = -gains_.head<3>().cwiseProduct(mo.R * (obs.d_hat_m * mo.t_over_d));  // eq. (12)
 
@@ -58,12 +52,6 @@ class Kd final : public Controller {
     out->w = -gains_.tail<3>().cwiseProduct(w_e) - w_v;  // eq. (13)
     return out->finite() ? CommandStatus::kOk : CommandStatus::kNumerical;
   }
-
- private:
-  Gains gains_;
-  Intrinsics K_;
-  HomographyTracker tracker_;
-  NormalizedPoints xy_goal_;
 };
 
 }  // namespace

@@ -30,22 +30,16 @@
 namespace vs {
 namespace {
 
-class TwoHalfD final : public Controller {
+class TwoHalfD final : public PlanarController {
  public:
   TwoHalfD(const ControllerOptions& o, const HomographyTracker& tracker)
-      : gains_(o.gains), K_(o.intrinsics), tracker_(tracker), ref_(o.reference_point) {}
-
-  void reset(const Goal& goal) override {
-    xy_goal_ = normalize_points(K_, goal.px);
-    tracker_.reset(goal.normal_goal);
-  }
+      : PlanarController(o, tracker), ref_(o.reference_point) {}
 
   CommandStatus command(const Observation& obs, const Goal&, Twist* out) override {
-    const NormalizedPoints xy = normalize_points(K_, obs.px);
+    NormalizedPoints xy;
     Eigen::Matrix3d H;
     PlanarMotion mo;
-    if (!(obs.d_hat_m > 0) || tracker_.update(xy_goal_, xy, &H, &mo) != HomographyStatus::kOk)
-      return CommandStatus::kNumerical;
+    if (!measure(obs, &xy, &H, &mo)) return CommandStatus::kNumerical;
 
     const Eigen::Vector3d m = xy.col(ref_).homogeneous(), ms = xy_goal_.col(ref_).homogeneous();
     const double nms = mo.n.dot(ms), nm = (mo.R * mo.n).dot(m);
@@ -67,11 +61,7 @@ class TwoHalfD final : public Controller {
   }
 
  private:
-  Gains gains_;
-  Intrinsics K_;
-  HomographyTracker tracker_;
   int ref_;
-  NormalizedPoints xy_goal_;
 };
 
 }  // namespace
