@@ -31,15 +31,7 @@ ResultsDir::ResultsDir(const std::string& root, const std::string& name, bool fo
   }
   // Staging folders of runs that were killed (SIGKILL, power loss) are removed here.
   const std::string prefix = "." + name + ".tmp-";
-  for (const auto& entry : fs::directory_iterator(root, ec)) {
-    const std::string f = entry.path().filename().string();
-    if (f.rfind(prefix, 0) != 0) continue;
-    const long pid = std::atol(f.c_str() + prefix.size());
-    if (pid > 0 && ::kill(static_cast<pid_t>(pid), 0) != 0 && errno == ESRCH) {
-      std::error_code ec2;
-      fs::remove_all(entry.path(), ec2);
-    }
-  }
+  remove_stale_staging(root, prefix);
   staging_ = (fs::path(root) / (prefix + std::to_string(::getpid()))).string();
   fs::remove_all(staging_, ec);
   fs::create_directories(staging_, ec);
@@ -93,6 +85,19 @@ bool ResultsDir::commit() {
   committed_ = true;
   if (!old.empty()) fs::remove_all(old, ec);
   return true;
+}
+
+void remove_stale_staging(const std::string& root, const std::string& prefix) {
+  std::error_code ec;
+  for (const auto& entry : fs::directory_iterator(root, ec)) {
+    const std::string f = entry.path().filename().string();
+    if (f.rfind(prefix, 0) != 0) continue;
+    const long pid = std::atol(f.c_str() + prefix.size());
+    if (pid > 0 && ::kill(static_cast<pid_t>(pid), 0) != 0 && errno == ESRCH) {
+      std::error_code ec2;
+      fs::remove_all(entry.path(), ec2);
+    }
+  }
 }
 
 std::string sha256_hex(const std::string& data) {

@@ -31,6 +31,10 @@ class ResultsDir {
   bool force_ = false, committed_ = false;
 };
 
+// Removes the folders `<root>/<prefix><pid>` whose process no longer exists: the staging
+// folders of runs killed by SIGKILL or power loss.
+void remove_stale_staging(const std::string& root, const std::string& prefix);
+
 // Hex sha256 of a string.
 std::string sha256_hex(const std::string& data);
 

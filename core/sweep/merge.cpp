@@ -325,16 +325,8 @@ bool write_merged(const std::string& results_folder, const MergedFiles& files, b
   const fs::path parent = dest.has_parent_path() ? dest.parent_path() : fs::path(".");
   const std::string prefix = "." + dest.filename().string() + ".merge-";
 
-  // Staging folders of merges that were killed are removed here (as results/results_dir.cpp).
-  for (const auto& entry : fs::directory_iterator(parent, ec)) {
-    const std::string f = entry.path().filename().string();
-    if (f.rfind(prefix, 0) != 0) continue;
-    const long pid = std::atol(f.c_str() + prefix.size());
-    if (pid > 0 && ::kill(static_cast<pid_t>(pid), 0) != 0 && errno == ESRCH) {
-      std::error_code ec2;
-      fs::remove_all(entry.path(), ec2);
-    }
-  }
+  // Staging folders of merges that were killed are removed here.
+  remove_stale_staging(parent.string(), prefix);
   const fs::path staging = parent / (prefix + std::to_string(::getpid()));
   fs::remove_all(staging, ec);
   struct Cleanup {
