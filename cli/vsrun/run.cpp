@@ -8,6 +8,7 @@
 #include <iostream>
 #include <nlohmann/json.hpp>
 #include <sstream>
+#include <thread>
 
 #include "expect_io.h"
 #include "homography_study.h"
@@ -63,30 +64,49 @@ bool parse_all(const std::vector<std::string>& paths, const RunArgs& args,
 }
 
 // Gains per controller: explicit ones from the spec, or tuned by simulation (section 3.4).
-nlohmann::json resolve_gains(const spec::Spec& s, SweepPlan* plan) {
+// Controllers are tuned concurrently (each tuning is independent and deterministic).
+nlohmann::json resolve_gains(const spec::Spec& s, SweepPlan* plan, int threads) {
+  struct Job {
+    std::string name;
+    bool tune = false;
+    std::array<TunedDof, 6> tuned{};
+  };
+  std::vector<Job> jobs;
+  for (const std::string& c : s.controllers)
+    jobs.push_back({c, !(s.gains.explicit_gains.count(c) || !s.gains.automatic), {}});
+  GainTuning t;
+  t.iterations = s.gains.auto_iterations;
+  t.translation_m = s.gains.auto_translation_m;
+  t.rotation_deg = s.gains.auto_rotation_deg;
+  std::atomic<std::size_t> next{0};
+  auto work = [&] {
+    for (std::size_t i; (i = next.fetch_add(1)) < jobs.size();)
+      if (jobs[i].tune)
+        jobs[i].tuned = tune_gains(jobs[i].name, plan->setup.controller_options.at(jobs[i].name),
+                                   plan->setup.episode, t);
+  };
+  std::vector<std::thread> pool;
+  for (int k = 1; k < std::min<int>(threads, static_cast<int>(jobs.size())); ++k) pool.emplace_back(work);
+  work();
+  for (auto& th : pool) th.join();
+
   nlohmann::json j = nlohmann::json::object();
-  for (const std::string& c : s.controllers) {
-    ControllerOptions& o = plan->setup.controller_options.at(c);
+  for (const Job& job : jobs) {
+    ControllerOptions& o = plan->setup.controller_options.at(job.name);
     nlohmann::json g;
-    if (s.gains.explicit_gains.count(c) || !s.gains.automatic) {
+    if (!job.tune) {
       g["source"] = "explicit";
     } else {
-      GainTuning t;
-      t.iterations = s.gains.auto_iterations;
-      t.translation_m = s.gains.auto_translation_m;
-      t.rotation_deg = s.gains.auto_rotation_deg;
-      EpisodeSetup setup = plan->setup.episode;
-      const auto tuned = tune_gains(c, o, setup, t);
       std::vector<int> iters;
       for (int k = 0; k < 6; ++k) {
-        o.gains(k) = tuned[k].gain;
-        iters.push_back(tuned[k].iterations);
+        o.gains(k) = job.tuned[k].gain;
+        iters.push_back(job.tuned[k].iterations);
       }
       g["source"] = "auto";
       g["tuning_iterations"] = iters;
     }
     g["gains"] = std::vector<double>(o.gains.data(), o.gains.data() + 6);
-    j[c] = g;
+    j[job.name] = g;
   }
   return j;
 }
@@ -158,7 +178,7 @@ int run_one(const spec::Spec& s, const RunArgs& args) {
   }
 
   const auto t0 = std::chrono::steady_clock::now();
-  nlohmann::json gains = resolve_gains(s, &plan);
+  nlohmann::json gains = resolve_gains(s, &plan, args.threads);
   const double tuning_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
 
   FanOut fan;
