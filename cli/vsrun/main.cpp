@@ -44,6 +44,10 @@ int main(int argc, char** argv) {
   app.add_flag("--no-plots", args.no_plots, "do not draw figures with vsplot");
   app.add_option("--set", args.overrides, "override a spec field: key.path=value (repeatable)");
   app.add_flag("--no-telemetry", args.no_telemetry, "do not publish LCM telemetry");
+  std::string lcm_url;
+  app.add_option("--lcm-url", lcm_url,
+                 "LCM URL for telemetry (same as --set telemetry.url=...; default "
+                 "udpm://239.255.76.67:7667?ttl=0)");
   app.add_flag("--resume", args.resume,
                "finish an interrupted run of the same spec (episodes already journaled are kept)");
   std::string shard_text;
@@ -66,6 +70,11 @@ int main(int argc, char** argv) {
     return rc == 0 ? 0 : 2;
   }
 
+  if (!lcm_url.empty()) {
+    std::string quoted = "\"";
+    for (char c : lcm_url) quoted += (c == '"' || c == '\\') ? std::string("\\") + c : std::string(1, c);
+    args.overrides.push_back("telemetry.url=" + quoted + "\"");
+  }
   if (!shard_text.empty()) {
     std::string err;
     if (!vs::parse_shard(shard_text, &args.shard, &err)) {
