@@ -83,10 +83,11 @@ BENCHMARK_CAPTURE(BM_HomographyPipeline, refined, HomographyMethod::kRefined);
 BENCHMARK_CAPTURE(BM_HomographyPipeline, opencv, HomographyMethod::kOpenCV);
 
 // One command() of a controller: everything it computes per iteration.
-void BM_ControllerCommand(benchmark::State& state, const std::string& name) {
+void run_command(benchmark::State& state, const std::string& name, const std::string& homography) {
   const BenchScene s;
   ControllerOptions o;
   o.gains = Gains::Constant(0.15);
+  o.homography = homography;
   const std::unique_ptr<Controller> c = make_controller(name, o);
   if (!c) {
     state.SkipWithError("unknown controller");
@@ -103,29 +104,18 @@ void BM_ControllerCommand(benchmark::State& state, const std::string& name) {
     benchmark::DoNotOptimize(tw);
   }
 }
+void BM_ControllerCommand(benchmark::State& state, const std::string& name) {
+  run_command(state, name, "linear");
+}
+void BM_ControllerCommandRefined(benchmark::State& state, const std::string& name) {
+  run_command(state, name, "refined");
+}
 BENCHMARK_CAPTURE(BM_ControllerCommand, ibvs, std::string("ibvs"));
 BENCHMARK_CAPTURE(BM_ControllerCommand, hvs, std::string("hvs"));
 BENCHMARK_CAPTURE(BM_ControllerCommand, 2.5d, std::string("2.5d"));
 BENCHMARK_CAPTURE(BM_ControllerCommand, kd, std::string("kd"));
 BENCHMARK_CAPTURE(BM_ControllerCommand, pcsh, std::string("pcsh"));
 
-void BM_ControllerCommandRefined(benchmark::State& state, const std::string& name) {
-  const BenchScene s;
-  ControllerOptions o;
-  o.gains = Gains::Constant(0.15);
-  o.homography = "refined";
-  const std::unique_ptr<Controller> c = make_controller(name, o);
-  Goal goal;
-  goal.px = s.goal_px;
-  goal.z_m = Depths::Constant(1.4);
-  c->reset(goal);
-  Observation obs{s.px, s.z, 1.4, 1};
-  Twist tw;
-  for (auto _ : state) {
-    benchmark::DoNotOptimize(c->command(obs, goal, &tw));
-    benchmark::DoNotOptimize(tw);
-  }
-}
 BENCHMARK_CAPTURE(BM_ControllerCommandRefined, hvs, std::string("hvs"));
 BENCHMARK_CAPTURE(BM_ControllerCommandRefined, 2.5d, std::string("2.5d"));
 BENCHMARK_CAPTURE(BM_ControllerCommandRefined, kd, std::string("kd"));

@@ -43,7 +43,6 @@ struct Stats {
 }  // namespace
 
 int run_homography_study_spec(const spec::Spec& s, const RunArgs& args) {
-  const SweepPlan plan = make_plan(s);  // for the task poses of the grid
   HomographyStudyConfig cfg;
   cfg.target = target_of(s);
   cfg.intrinsics = intrinsics_of(s);
@@ -53,17 +52,9 @@ int run_homography_study_spec(const spec::Spec& s, const RunArgs& args) {
   cfg.first_normal = s.options.first_normal == "goal_normal" ? FirstNormal::kGoalNormal
                                                              : FirstNormal::kGoalAxis;
   const std::string task = task_name(s.task.kind);
-  for (double m : s.task.magnitudes.values) {
-    Task t;
-    t.kind = s.task.kind;
-    t.feature_axis = s.task.feature_axis;
-    for (int i = 0; i < 3; ++i) {
-      t.pose_translation_m(i) = s.task.pose_translation_m[i];
-      t.pose_theta_u_rad(i) = s.task.pose_theta_u_deg[i] * M_PI / 180.0;
-    }
+  const Task t = task_of(s);
+  for (double m : s.task.magnitudes.values)
     cfg.poses.push_back({task, m, initial_camera_pose(t, m, cfg.target)});
-  }
-  (void)plan;
 
   ResultsDir dir(args.out_root, s.name, args.force);
   if (!dir.ok()) {

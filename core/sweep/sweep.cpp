@@ -50,6 +50,8 @@ bool selected(const spec::EpisodeSelector& sel, const Episode& ep) {
   return true;
 }
 
+}  // namespace
+
 Task task_of(const spec::Spec& s) {
   Task t;
   t.kind = s.task.kind;
@@ -61,8 +63,6 @@ Task task_of(const spec::Spec& s) {
   }
   return t;
 }
-
-}  // namespace
 
 SweepPlan make_plan(const spec::Spec& s) {
   SweepPlan plan;
@@ -157,14 +157,14 @@ SweepOutput run_sweep(const SweepPlan& plan, const SweepRunOptions& opts) {
   const std::int64_t n = static_cast<std::int64_t>(plan.episodes.size());
   out.results.resize(n);
 
-  std::vector<std::int64_t> todo;
-  todo.reserve(n);
+  std::vector<std::int64_t> queue;  // grid indices this run executes
+  queue.reserve(n);
   for (std::int64_t i = 0; i < n; ++i)
-    if (!opts.select || opts.select(i)) todo.push_back(i);
+    if (!opts.select || opts.select(i)) queue.push_back(i);
 
-  const int threads = std::max(1, std::min<int>(opts.threads, std::max<std::int64_t>(1, todo.size())));
+  const int threads = std::max(1, std::min<int>(opts.threads, std::max<std::int64_t>(1, queue.size())));
   if (opts.observer) {
-    SweepInfo info{opts.name, opts.sha256, static_cast<std::int64_t>(todo.size()), threads};
+    SweepInfo info{opts.name, opts.sha256, static_cast<std::int64_t>(queue.size()), threads};
     opts.observer->on_sweep_start(info);
   }
 
@@ -179,8 +179,8 @@ SweepOutput run_sweep(const SweepPlan& plan, const SweepRunOptions& opts) {
     for (;;) {
       if (opts.stop && opts.stop->load(std::memory_order_relaxed)) return;
       const std::int64_t k = next.fetch_add(1);
-      if (k >= static_cast<std::int64_t>(todo.size())) return;
-      const Episode& ep = plan.episodes[todo[k]];
+      if (k >= static_cast<std::int64_t>(queue.size())) return;
+      const Episode& ep = plan.episodes[queue[k]];
       auto& ctrl = controllers[ep.controller];
       if (!ctrl) ctrl = make_controller(ep.controller, plan.setup.controller_options.at(ep.controller));
       auto& sensor = sensors[ep.sigma_px];
@@ -210,7 +210,7 @@ SweepOutput run_sweep(const SweepPlan& plan, const SweepRunOptions& opts) {
   }
   out.done = done.load();
   out.iterations = iterations.load();
-  out.interrupted = out.done < static_cast<std::int64_t>(todo.size());
+  out.interrupted = out.done < static_cast<std::int64_t>(queue.size());
   out.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   if (opts.observer) opts.observer->on_sweep_end(out.done, out.wall_s, out.interrupted);
   return out;

@@ -55,6 +55,7 @@ SweepPlan make_plan(const spec::Spec& s);
 // Intrinsics and target of a spec (true values).
 Intrinsics intrinsics_of(const spec::Spec& s);
 Target target_of(const spec::Spec& s);
+Task task_of(const spec::Spec& s);  // the task of a spec (feature axis, explicit pose)
 
 struct SweepOutput {
   std::vector<EpisodeResult> results;        // indexed like plan.episodes
