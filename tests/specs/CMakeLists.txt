@@ -30,3 +30,11 @@ endforeach()
 if(TEST cli_slurm_e2e)
   set_tests_properties(cli_slurm_e2e PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 300)
 endif()
+
+# Results digest: every paper spec on a reduced grid, its episode table (but wall times) compared
+# with tests/specs/results_unchanged.sha256. Regenerate on purpose only:
+#   tests/specs/results_unchanged.sh build/cli/vsrun . /tmp/digest --update
+add_test(NAME results_unchanged
+  COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/results_unchanged.sh $<TARGET_FILE:vsrun>
+          ${PROJECT_SOURCE_DIR} ${CMAKE_BINARY_DIR}/results-unchanged)
+set_tests_properties(results_unchanged PROPERTIES TIMEOUT 300)
