@@ -1325,24 +1325,18 @@ std::string elem_path(const Context* ctx, const std::string& base, size_t k) {
   return ctx->present(index(base, k)) ? index(base, k) : base;
 }
 
-// plant: the work cell's keys only with kind puma560; its defaults for the camera and target
-// (section 3.5) where the spec leaves them out; combinations the cell cannot run.
-void validate_plant(Context* ctx, Spec* s) {
-  const PlantSpec& p = s->plant;
-  if (p.kind != "puma560") {
-    for (const std::string& k : puma560_keys())
-      if (ctx->present("plant." + k))
-        ctx->error_at("plant." + k, "plant." + k + " is only used with kind: puma560",
-                      "plant.kind: puma560, or no plant." + k);
-    return;
-  }
-  if (s->study != "servo")
-    ctx->error_at("plant.kind", "the puma560 plant is only used with study: servo",
-                  "study: servo, or plant.kind: kinematic");
+// plant: the work cell's keys only with kind puma560.
+void check_plant_keys(Context* ctx, const Spec& s) {
+  for (const std::string& k : puma560_keys())
+    if (ctx->present("plant." + k))
+      ctx->error_at("plant." + k, "plant." + k + " is only used with kind: puma560",
+                    "plant.kind: puma560, or no plant." + k);
+}
 
-  // Section 3.5's set-up as the defaults of a work-cell spec: a 640x480 image centred on the
-  // optical axis, f = 1200 px (docs/ARM.md on the "1.2 mm" lens), the 5.08 cm square 0.60 m
-  // below the goal camera.
+// Section 3.5's set-up as the defaults of a work-cell spec: a 640x480 image centred on the
+// optical axis, f = 1200 px (docs/ARM.md on the "1.2 mm" lens), the 5.08 cm square 0.60 m
+// below the goal camera.
+void apply_work_cell_defaults(const Context* ctx, Spec* s) {
   CameraSpec& c = s->camera;
   if (!ctx->present("camera.focal_length_m")) c.focal_length_m = 1200.0 * c.pixel_size_m;
   if (!ctx->present("camera.image_size_px")) c.image_size_px = {640, 480};
@@ -1350,7 +1344,12 @@ void validate_plant(Context* ctx, Spec* s) {
     c.principal_point_px = {0.5 * (c.image_size_px[0] - 1), 0.5 * (c.image_size_px[1] - 1)};
   if (!ctx->present("target.half_size_m")) s->target.half_size_m = 0.0254;
   if (!ctx->present("target.depth_m")) s->target.depth_m = 0.60;
+}
 
+// The work cell renders a real image: its size, its principal point, and the target seen from
+// the goal must fit in it.
+void check_work_cell_image(Context* ctx, const Spec& s) {
+  const CameraSpec& c = s.camera;
   const auto& sz = c.image_size_px;
   constexpr int kMaxSide = 8192;
   if (sz[0] == 0 && sz[1] == 0) {
@@ -1363,8 +1362,8 @@ void validate_plant(Context* ctx, Spec* s) {
                   "each side at most " + std::to_string(kMaxSide));
   } else if (sz[0] > 0 && sz[1] > 0) {
     const auto& pp = c.principal_point_px;
-    const double f = c.focal_px(), d = s->target.depth_m;
-    const double reach = f * (s->target.half_size_m + p.dot_radius_m) / d + 1.0;
+    const double f = c.focal_px(), d = s.target.depth_m;
+    const double reach = f * (s.target.half_size_m + s.plant.dot_radius_m) / d + 1.0;
     if (pp[0] < 0 || pp[0] > sz[0] - 1 || pp[1] < 0 || pp[1] > sz[1] - 1)
       ctx->error_at("camera.principal_point_px", "the principal point (" +
                     format_number(pp[0]) + ", " + format_number(pp[1]) + ") is outside the image",
@@ -1380,10 +1379,15 @@ void validate_plant(Context* ctx, Spec* s) {
                     "not fit in the image", "a larger image, a shorter focal length, or a "
                     "smaller target");
   }
-  if (p.dot_radius_m >= s->target.half_size_m)
+}
+
+// The dots, the physics step against the frame, and the goal pose within the joint limits.
+void check_work_cell_settings(Context* ctx, const Spec& s) {
+  const PlantSpec& p = s.plant;
+  if (p.dot_radius_m >= s.target.half_size_m)
     ctx->error_at(ctx->present("plant.dot_radius_m") ? "plant.dot_radius_m" : "target.half_size_m",
                   "dots of radius " + format_number(p.dot_radius_m) + " m on corners " +
-                  format_number(2 * s->target.half_size_m) + " m apart overlap",
+                  format_number(2 * s.target.half_size_m) + " m apart overlap",
                   "plant.dot_radius_m < target.half_size_m");
   if (p.physics_dt_s > p.frame_period_s)
     ctx->error_at("plant.physics_dt_s", "the physics step " + format_number(p.physics_dt_s) +
@@ -1406,9 +1410,12 @@ void validate_plant(Context* ctx, Spec* s) {
                     " deg, clear of joint_limit_margin_rad");
     }
   }
-  // The rendered camera's noise is per pixel (plant.sensor_noise_grey); there is no separate
-  // feature-noise model on the arm (the paper's experiments added none, section 3.5).
-  for (double sigma : s->noise.sigma_px.values)
+}
+
+// The rendered camera's noise is per pixel (plant.sensor_noise_grey); there is no separate
+// feature-noise model on the arm (the paper's experiments added none, section 3.5).
+void check_work_cell_noise(Context* ctx, const Spec& s) {
+  for (double sigma : s.noise.sigma_px.values)
     if (sigma != 0) {
       ctx->error_at("noise.sigma_px", "pixel noise sigma_px " + format_number(sigma) +
                     " is not used on the puma560 work cell",
@@ -1417,21 +1424,36 @@ void validate_plant(Context* ctx, Spec* s) {
     }
 }
 
-void validate(Context* ctx, Spec* s) {
-  validate_plant(ctx, s);
-  {
-    // The whole grid is expanded in memory (~250 bytes an episode): a grid that cannot be is a
-    // spec error, not an out-of-memory crash of vsrun (issue 9).
-    const double n = static_cast<double>(std::max<size_t>(1, s->controllers.size())) *
-                     std::max<size_t>(1, s->task.magnitudes.values.size()) *
-                     std::max<size_t>(1, s->depth.size()) *
-                     std::max<size_t>(1, s->noise.sigma_px.values.size()) * s->noise.trials;
-    char count[32];
-    std::snprintf(count, sizeof count, n < 1e15 ? "%.0f" : "%.3g", n);
-    if (n > kMaxEpisodes)
-      ctx->error_at("", std::string("the grid has ") + count + " episodes",
-                    "at most " + std::to_string(kMaxEpisodes) + " (split the study into specs)");
-  }
+// plant: the work cell's keys only with kind puma560; its defaults for the camera and target
+// (section 3.5) where the spec leaves them out; combinations the cell cannot run.
+void validate_plant(Context* ctx, Spec* s) {
+  if (s->plant.kind != "puma560") return check_plant_keys(ctx, *s);
+  if (s->study != "servo")
+    ctx->error_at("plant.kind", "the puma560 plant is only used with study: servo",
+                  "study: servo, or plant.kind: kinematic");
+  apply_work_cell_defaults(ctx, s);
+  check_work_cell_image(ctx, *s);
+  check_work_cell_settings(ctx, *s);
+  check_work_cell_noise(ctx, *s);
+}
+
+// The whole grid is expanded in memory (~250 bytes an episode): a grid that cannot be is a
+// spec error, not an out-of-memory crash of vsrun.
+void check_episode_count(Context* ctx, const Spec& s) {
+  const double n = static_cast<double>(std::max<size_t>(1, s.controllers.size())) *
+                   std::max<size_t>(1, s.task.magnitudes.values.size()) *
+                   std::max<size_t>(1, s.depth.size()) *
+                   std::max<size_t>(1, s.noise.sigma_px.values.size()) * s.noise.trials;
+  char count[32];
+  std::snprintf(count, sizeof count, n < 1e15 ? "%.0f" : "%.3g", n);
+  if (n > kMaxEpisodes)
+    ctx->error_at("", std::string("the grid has ") + count + " episodes",
+                  "at most " + std::to_string(kMaxEpisodes) + " (split the study into specs)");
+}
+
+// task: the pose task's one implied magnitude, the keys of one kind only, and starts in front
+// of the target.
+void validate_task(Context* ctx, Spec* s) {
   const TaskSpec& t = s->task;
   if (t.kind == TaskKind::kPose && s->task.magnitudes.values.empty())
     s->task.magnitudes.values = {1.0};
@@ -1453,102 +1475,118 @@ void validate(Context* ctx, Spec* s) {
       }
     }
   }
+}
 
-  const auto& sz = s->camera.image_size_px;
+void check_image_size(Context* ctx, const Spec& s) {
+  const auto& sz = s.camera.image_size_px;
   if ((sz[0] == 0) != (sz[1] == 0))
     ctx->error_at("camera.image_size_px", "one side of the image is 0",
                   "[0, 0] (infinite image) or both sides > 0");
+}
 
-  const auto& ap = s->options.angle_points;
+void check_angle_points(Context* ctx, const Spec& s) {
+  const auto& ap = s.options.angle_points;
   if (ap[0] == ap[1] && ctx->present("options.angle_points"))
     ctx->error_at("options.angle_points", "the two points are the same",
                   "two different points in 0..3");
+}
 
-  if (!s->gains.automatic)
-    for (const std::string& c : s->controllers)
-      if (!s->gains.explicit_gains.count(c))
-        ctx->error_at("gains", "no gains for controller '" + c + "' and auto is false",
-                      "gains." + c + ": [6 gains], or auto");
+void check_gains_given(Context* ctx, const Spec& s) {
+  if (s.gains.automatic) return;
+  for (const std::string& c : s.controllers)
+    if (!s.gains.explicit_gains.count(c))
+      ctx->error_at("gains", "no gains for controller '" + c + "' and auto is false",
+                    "gains." + c + ": [6 gains], or auto");
+}
 
-  // An expectation's selection must name what the spec runs: a selection that matches no
-  // episode is an error of the spec, found here before anything runs.
-  for (size_t i = 0; i < s->expect.size(); ++i) {
-    const ExpectationWhere& w = s->expect[i].where;
+// What a selection (an expectation's where, a record entry) names must be what the spec runs:
+// a selection that matches no episode is an error of the spec, found before anything runs.
+// `path` is the selection's key, e.g. "expect[0].where" or "record[1]".
+
+void check_controllers_run(Context* ctx, const Spec& s, const std::string& path,
+                           const std::vector<std::string>& names) {
+  for (size_t k = 0; k < names.size(); ++k)
+    if (std::find(s.controllers.begin(), s.controllers.end(), names[k]) == s.controllers.end())
+      ctx->error_at(elem_path(ctx, join(path, "controller"), k),
+                    "controller '" + names[k] + "' is not in controllers", one_of(s.controllers));
+}
+
+void check_depths_run(Context* ctx, const Spec& s, const std::string& path,
+                      const std::vector<DepthMode>& modes) {
+  for (size_t k = 0; k < modes.size(); ++k)
+    if (std::find(s.depth.begin(), s.depth.end(), modes[k]) == s.depth.end()) {
+      std::vector<std::string> d;
+      for (DepthMode m : s.depth) d.push_back(depth_name(m));
+      ctx->error_at(elem_path(ctx, join(path, "depth"), k),
+                    "depth '" + std::string(depth_name(modes[k])) + "' is not in depth", one_of(d));
+    }
+}
+
+// Each of `values` (the selection's `key`) must be a value of the grid axis `axis`.
+void check_on_axis(Context* ctx, const std::string& path, const std::string& key,
+                   const std::vector<double>& values, const std::string& axis,
+                   const std::vector<double>& grid) {
+  for (size_t k = 0; k < values.size(); ++k)
+    if (!on_grid(grid, values[k]))
+      ctx->error_at(elem_path(ctx, join(path, key), k),
+                    key + " " + format_number(values[k]) + " is not on " + axis,
+                    "one of: " + grid_text(grid));
+}
+
+// A filter's values must be on the axis; a range must hold at least one of its values.
+void check_filter_on_axis(Context* ctx, const std::string& path, const std::string& key,
+                          const ValueFilter& f, const std::string& axis,
+                          const std::vector<double>& grid) {
+  if (!f.is_range) return check_on_axis(ctx, path, key, f.values, axis, grid);
+  if (std::none_of(grid.begin(), grid.end(), [&](double g) { return f.matches(g); }))
+    ctx->error_at(join(path, key), "no value of " + axis + " lies in " + format_number(f.from) +
+                      ".." + format_number(f.to), "a range holding one of: " + grid_text(grid));
+}
+
+void check_expectation_selections(Context* ctx, const Spec& s) {
+  for (size_t i = 0; i < s.expect.size(); ++i) {
+    const ExpectationWhere& w = s.expect[i].where;
     const std::string p = join(index("expect", i), "where");
-    for (size_t k = 0; k < w.controller.size(); ++k)
-      if (std::find(s->controllers.begin(), s->controllers.end(), w.controller[k]) ==
-          s->controllers.end())
-        ctx->error_at(elem_path(ctx, join(p, "controller"), k),
-                      "controller '" + w.controller[k] + "' is not in controllers",
-                      one_of(s->controllers));
-    for (size_t k = 0; k < w.depth.size(); ++k)
-      if (std::find(s->depth.begin(), s->depth.end(), w.depth[k]) == s->depth.end()) {
-        std::vector<std::string> d;
-        for (DepthMode m : s->depth) d.push_back(depth_name(m));
-        ctx->error_at(elem_path(ctx, join(p, "depth"), k),
-                      "depth '" + std::string(depth_name(w.depth[k])) + "' is not in depth",
-                      one_of(d));
-      }
+    check_controllers_run(ctx, s, p, w.controller);
+    check_depths_run(ctx, s, p, w.depth);
     for (size_t k = 0; k < w.task.size(); ++k)
-      if (w.task[k] != task_name(s->task.kind))
+      if (w.task[k] != task_name(s.task.kind))
         ctx->error_at(elem_path(ctx, join(p, "task"), k),
                       "task '" + w.task[k] + "' is not the spec's task",
-                      std::string(task_name(s->task.kind)));
-    const std::pair<const char*, const std::vector<double>*> axes[] = {
-        {"magnitude", &s->task.magnitudes.values}, {"sigma_px", &s->noise.sigma_px.values}};
-    for (const auto& [key, grid] : axes) {
-      const ValueFilter& f = std::string(key) == "magnitude" ? w.magnitude : w.sigma_px;
-      const std::string fp = join(p, key);
-      const std::string axis = std::string(key) == "magnitude" ? "task.magnitudes"
-                                                               : "noise.sigma_px";
-      if (f.is_range) {
-        if (std::none_of(grid->begin(), grid->end(), [&](double g) { return f.matches(g); }))
-          ctx->error_at(fp, "no value of " + axis + " lies in " + format_number(f.from) + ".." +
-                            format_number(f.to), "a range holding one of: " + grid_text(*grid));
-      } else {
-        for (size_t k = 0; k < f.values.size(); ++k)
-          if (!on_grid(*grid, f.values[k]))
-            ctx->error_at(elem_path(ctx, fp, k),
-                          std::string(key) + " " + format_number(f.values[k]) + " is not on " +
-                              axis, "one of: " + grid_text(*grid));
-      }
-    }
+                      std::string(task_name(s.task.kind)));
+    check_filter_on_axis(ctx, p, "magnitude", w.magnitude, "task.magnitudes",
+                         s.task.magnitudes.values);
+    check_filter_on_axis(ctx, p, "sigma_px", w.sigma_px, "noise.sigma_px",
+                         s.noise.sigma_px.values);
   }
+}
 
-  for (size_t i = 0; i < s->record.size(); ++i) {
-    const EpisodeSelector& r = s->record[i];
+void check_record_selections(Context* ctx, const Spec& s) {
+  for (size_t i = 0; i < s.record.size(); ++i) {
+    const EpisodeSelector& r = s.record[i];
     const std::string p = index("record", i);
-    for (size_t k = 0; k < r.controller.size(); ++k)
-      if (std::find(s->controllers.begin(), s->controllers.end(), r.controller[k]) ==
-          s->controllers.end())
-        ctx->error_at(elem_path(ctx, join(p, "controller"), k),
-                      "controller '" + r.controller[k] + "' is not in controllers",
-                      one_of(s->controllers));
-    for (size_t k = 0; k < r.magnitude.size(); ++k)
-      if (!on_grid(t.magnitudes.values, r.magnitude[k]))
-        ctx->error_at(elem_path(ctx, join(p, "magnitude"), k),
-                      "magnitude " + format_number(r.magnitude[k]) + " is not on task.magnitudes",
-                      "one of: " + grid_text(t.magnitudes.values));
-    for (size_t k = 0; k < r.depth.size(); ++k)
-      if (std::find(s->depth.begin(), s->depth.end(), r.depth[k]) == s->depth.end()) {
-        std::vector<std::string> d;
-        for (DepthMode m : s->depth) d.push_back(depth_name(m));
-        ctx->error_at(elem_path(ctx, join(p, "depth"), k),
-                      "depth '" + std::string(depth_name(r.depth[k])) + "' is not in depth",
-                      one_of(d));
-      }
-    for (size_t k = 0; k < r.sigma_px.size(); ++k)
-      if (!on_grid(s->noise.sigma_px.values, r.sigma_px[k]))
-        ctx->error_at(elem_path(ctx, join(p, "sigma_px"), k),
-                      "sigma_px " + format_number(r.sigma_px[k]) + " is not on noise.sigma_px",
-                      "one of: " + grid_text(s->noise.sigma_px.values));
+    check_controllers_run(ctx, s, p, r.controller);
+    check_on_axis(ctx, p, "magnitude", r.magnitude, "task.magnitudes", s.task.magnitudes.values);
+    check_depths_run(ctx, s, p, r.depth);
+    check_on_axis(ctx, p, "sigma_px", r.sigma_px, "noise.sigma_px", s.noise.sigma_px.values);
     for (size_t k = 0; k < r.trial.size(); ++k)
-      if (r.trial[k] >= s->noise.trials)
+      if (r.trial[k] >= s.noise.trials)
         ctx->error_at(elem_path(ctx, join(p, "trial"), k),
                       "trial " + std::to_string(r.trial[k]) + " is not run (noise.trials is " +
-                          std::to_string(s->noise.trials) + ")",
-                      "a trial in 0.." + std::to_string(s->noise.trials - 1));
+                          std::to_string(s.noise.trials) + ")",
+                      "a trial in 0.." + std::to_string(s.noise.trials - 1));
   }
+}
+
+void validate(Context* ctx, Spec* s) {
+  validate_plant(ctx, s);
+  check_episode_count(ctx, *s);
+  validate_task(ctx, s);
+  check_image_size(ctx, *s);
+  check_angle_points(ctx, *s);
+  check_gains_given(ctx, *s);
+  check_expectation_selections(ctx, *s);
+  check_record_selections(ctx, *s);
 }
 
 // ------------------------------------------------------------------------------------------
@@ -1559,24 +1597,23 @@ struct PathSegment {
   int index = -1;  // >= 0: a list element of key
 };
 
-// Applies one override to the document. Returns false (with an error) when it cannot.
-void apply_override(Context* ctx, YAML::Node* root, const std::string& arg) {
+// An error of the --set argument itself, at its first character.
+void override_error(Context* ctx, const std::string& key_path, std::string message,
+                    std::string expected, int line = 1, int column = 1) {
   SpecError e;
   e.file = "--set";
-  e.line = 1;
-  e.column = 1;
-  const size_t eq = arg.find('=');
-  if (eq == std::string::npos || eq == 0) {
-    e.message = "'" + arg + "' is not key.path=value";
-    e.expected = "key.path=value, e.g. noise.trials=10";
-    ctx->errors.push_back(e);
-    return;
-  }
-  const std::string path_text = arg.substr(0, eq), value_text = arg.substr(eq + 1);
-  e.key_path = path_text;
+  e.line = line;
+  e.column = column;
+  e.key_path = key_path;
+  e.message = std::move(message);
+  e.expected = std::move(expected);
+  ctx->errors.push_back(std::move(e));
+}
 
-  // Split "a.b[2].c" into segments. Controller names may hold a dot ("2.5d"): a segment joined
-  // with the next one(s) is taken as one key when that names a controller or an existing key.
+// "a.b[2].c" as its segments. Controller names may hold a dot ("2.5d"): a segment joined with
+// the next one(s) is taken as one key when that names a controller. False (with an error) on a
+// bad index or an empty key.
+bool split_key_path(Context* ctx, const std::string& path_text, std::vector<PathSegment>* segs) {
   std::vector<std::string> parts;
   {
     std::string cur;
@@ -1591,7 +1628,6 @@ void apply_override(Context* ctx, YAML::Node* root, const std::string& arg) {
     parts.push_back(cur);
   }
   const std::vector<std::string> controllers = controller_names();
-  std::vector<PathSegment> segs;
   for (size_t i = 0; i < parts.size(); ++i) {
     std::string key = parts[i];
     for (size_t j = i + 1; j < parts.size(); ++j) {
@@ -1609,42 +1645,38 @@ void apply_override(Context* ctx, YAML::Node* root, const std::string& arg) {
       char* end = nullptr;
       const long v = std::strtol(idx.c_str(), &end, 10);
       if (idx.empty() || end == idx.c_str() || std::string(end) != "]" || v < 0) {
-        e.message = "bad list index in '" + path_text + "'";
-        e.expected = "key[N] with N >= 0";
-        ctx->errors.push_back(e);
-        return;
+        override_error(ctx, path_text, "bad list index in '" + path_text + "'",
+                       "key[N] with N >= 0");
+        return false;
       }
       seg.index = static_cast<int>(v);
       key = key.substr(0, br);
     }
     if (key.empty()) {
-      e.message = "empty key in '" + path_text + "'";
-      e.expected = "key.path=value, e.g. noise.trials=10";
-      ctx->errors.push_back(e);
-      return;
+      override_error(ctx, path_text, "empty key in '" + path_text + "'",
+                     "key.path=value, e.g. noise.trials=10");
+      return false;
     }
     seg.key = key;
-    segs.push_back(seg);
+    segs->push_back(seg);
   }
+  return true;
+}
+
+// The path as the reader names it, e.g. "record[0].trial".
+std::string canonical_path(const std::vector<PathSegment>& segs) {
   std::string canonical;
   for (const PathSegment& s : segs) {
     canonical = join(canonical, s.key);
     if (s.index >= 0) canonical = index(canonical, s.index);
   }
-  e.key_path = canonical;
+  return canonical;
+}
 
-  YAML::Node value;
-  try {
-    value = YAML::Load(value_text);
-  } catch (const YAML::ParserException& ex) {
-    e.line = ex.mark.line + 1;
-    e.column = static_cast<int>(eq) + 1 + ex.mark.column + 1;
-    e.message = "YAML syntax error in the value: " + ex.msg;
-    e.expected = "a YAML value";
-    ctx->errors.push_back(e);
-    return;
-  }
-
+// Sets the node at `segs` to `value`, making the maps on the way that are missing. A list
+// element must exist already. False (with an error) when the path cannot be walked.
+bool set_at_path(Context* ctx, YAML::Node* root, const std::vector<PathSegment>& segs,
+                 const std::string& canonical, const YAML::Node& value) {
   if (!root->IsMap()) *root = YAML::Node(YAML::NodeType::Map);
   YAML::Node node = *root;  // shares the document
   std::string walked;
@@ -1652,10 +1684,9 @@ void apply_override(Context* ctx, YAML::Node* root, const std::string& arg) {
     const PathSegment& s = segs[i];
     const bool last = i + 1 == segs.size();
     if (!node.IsMap()) {
-      e.message = "cannot set '" + canonical + "': '" + walked + "' is not a map";
-      e.expected = "a path through maps";
-      ctx->errors.push_back(e);
-      return;
+      override_error(ctx, canonical, "cannot set '" + canonical + "': '" + walked +
+                     "' is not a map", "a path through maps");
+      return false;
     }
     walked = join(walked, s.key);
     if (s.index < 0) {
@@ -1670,11 +1701,10 @@ void apply_override(Context* ctx, YAML::Node* root, const std::string& arg) {
     }
     YAML::Node list = node[s.key];
     if (!list.IsSequence() || s.index >= static_cast<int>(list.size())) {
-      e.message = "cannot set '" + canonical + "': '" + walked + "' has no element " +
-                  std::to_string(s.index);
-      e.expected = "an index into an existing list";
-      ctx->errors.push_back(e);
-      return;
+      override_error(ctx, canonical, "cannot set '" + canonical + "': '" + walked +
+                     "' has no element " + std::to_string(s.index),
+                     "an index into an existing list");
+      return false;
     }
     walked = index(walked, s.index);
     if (last) {
@@ -1684,6 +1714,31 @@ void apply_override(Context* ctx, YAML::Node* root, const std::string& arg) {
     YAML::Node child = list[s.index];
     node.reset(child);
   }
+  return true;
+}
+
+// Applies one override to the document; an override that cannot be applied is an error.
+void apply_override(Context* ctx, YAML::Node* root, const std::string& arg) {
+  const size_t eq = arg.find('=');
+  if (eq == std::string::npos || eq == 0) {
+    override_error(ctx, "", "'" + arg + "' is not key.path=value",
+                   "key.path=value, e.g. noise.trials=10");
+    return;
+  }
+  const std::string path_text = arg.substr(0, eq), value_text = arg.substr(eq + 1);
+  std::vector<PathSegment> segs;
+  if (!split_key_path(ctx, path_text, &segs)) return;
+  const std::string canonical = canonical_path(segs);
+  YAML::Node value;
+  try {
+    value = YAML::Load(value_text);
+  } catch (const YAML::ParserException& ex) {
+    // Positioned in the argument: the value starts after "key.path=".
+    override_error(ctx, canonical, "YAML syntax error in the value: " + ex.msg, "a YAML value",
+                   ex.mark.line + 1, static_cast<int>(eq) + 1 + ex.mark.column + 1);
+    return;
+  }
+  if (!set_at_path(ctx, root, segs, canonical, value)) return;
   ctx->overrides.push_back({canonical, static_cast<int>(eq) + 1});
 }
 
