@@ -338,7 +338,6 @@ TEST(HomographyStudy, RowsAndZeroNoiseExactness) {
   ASSERT_EQ(rows.size(), cfg.poses.size() * 2 * 3 * 3);
   for (const HomographyStudyRow& r : rows) {
     ASSERT_FALSE(r.failed) << r.task << " " << r.magnitude;
-    EXPECT_GE(r.time_us, 0);
     if (r.sigma_px == 0) {
       // OpenCV works in 32-bit floats (see AllMethodsExactWithoutNoise).
       const double f = r.method == HomographyMethod::kOpenCV ? 1e3 : 1.0;

@@ -1,8 +1,10 @@
-// The sweep journal under faults (issue 9): a line torn by a crash or a full disk is never read
+// The sweep journal under faults: a line torn by a crash or a full disk is never read
 // as a record, not even when a resumed run appends after it, and a journal whose writes fail
 // stops (so that a torn line can only be the last).
 #include <gtest/gtest.h>
 
+#include <signal.h>
+#include <sys/resource.h>
 #include <unistd.h>
 
 #include <cstdio>
@@ -77,17 +79,58 @@ TEST(JournalFaults, TornLinesAreNeverRecords) {
   fs::remove(path);
 }
 
-TEST(JournalFaults, AJournalOnAFullDeviceStops) {
+TEST(JournalFaults, AJournalOnAFullDeviceIsRefused) {
   if (!fs::exists("/dev/full")) GTEST_SKIP() << "no /dev/full";
   std::string err;
   // The header cannot be written: create() says so.
   EXPECT_FALSE(Journal::create("/dev/full", "abc", 10, &err));
   EXPECT_NE(err.find("cannot write the journal"), std::string::npos) << err;
-  // Appends that fail do not crash and do not throw.
-  auto j = Journal::append_to("/dev/full", &err);
+}
+
+// The file size limit restored (and SIGXFSZ's action) when the test ends, even when it fails.
+struct FileSizeLimit {
+  rlimit old{};
+  struct sigaction old_action {};
+  explicit FileSizeLimit(rlim_t bytes) {
+    ::getrlimit(RLIMIT_FSIZE, &old);
+    struct sigaction ignore {};
+    ignore.sa_handler = SIG_IGN;
+    ::sigaction(SIGXFSZ, &ignore, &old_action);  // a write past the limit fails with EFBIG
+    rlimit r = old;
+    r.rlim_cur = bytes;
+    ::setrlimit(RLIMIT_FSIZE, &r);
+  }
+  ~FileSizeLimit() {
+    ::setrlimit(RLIMIT_FSIZE, &old);
+    ::sigaction(SIGXFSZ, &old_action, nullptr);
+  }
+};
+
+TEST(JournalFaults, AJournalWhoseWriteFailsStops) {
+  const std::string path = scratch("full");
+  std::string err;
+  auto j = Journal::create(path, "abc", 10, &err);
   ASSERT_TRUE(j) << err;
-  for (int i = 0; i < 3; ++i) EXPECT_NO_THROW(j->append(i, result(1, 0.1)));
-  EXPECT_NO_THROW(j->sync());
+  j->append(0, result(3, 0.1));
+  j->append(1, result(4, 0.2));
+  // The disk fills 10 bytes into the next line: it is torn, and the write fails.
+  const auto whole = fs::file_size(path);
+  {
+    FileSizeLimit full(static_cast<rlim_t>(whole + 10));
+    j->append(2, result(5, 0.3));
+  }
+  EXPECT_EQ(fs::file_size(path), whole + 10);
+  // Space again: a journal that went on would write episode 3 after the torn line (and
+  // "2 0 5 0x1.9" + "3 0 ..." could read as a record); it writes nothing more.
+  j->append(3, result(6, 0.4));
+  j->sync();
+  j.reset();
+  EXPECT_EQ(fs::file_size(path), whole + 10);
+  std::map<std::int64_t, EpisodeResult> done;
+  ASSERT_TRUE(Journal::load(path, "abc", 10, &done, &err)) << err;
+  EXPECT_EQ(done.size(), 2u);
+  EXPECT_EQ(done.count(0) + done.count(1), 2u);
+  fs::remove(path);
 }
 
 TEST(JournalFaults, ADifferentSpecIsRefused) {

@@ -187,9 +187,21 @@ TEST_P(GridProperty, EveryControllerEndsCleanlyFromEveryStart) {
                                   << ", max_feature_radius_px " << r.max_feature_radius_px
                                   << ", max_camera_distance_m " << r.max_camera_distance_m
                                   << ", max_camera_rotation_deg " << r.max_camera_rotation_deg;
-    EXPECT_GE(r.iterations, 0) << where;
     EXPECT_LE(r.iterations, limit) << where;
-    EXPECT_GE(r.wall_us, 0) << where;
+    // The recorded trajectory is the iterations counted: one row per iteration from 0, plus the
+    // row of the iteration that halted when the episode ended on what it sensed there.
+    const auto traj = out.trajectories.find(ep.id);
+    ASSERT_NE(traj, out.trajectories.end()) << where;
+    const Trajectory& rows = traj->second;
+    EXPECT_TRUE(rows.size() == static_cast<std::size_t>(r.iterations) ||
+                rows.size() == static_cast<std::size_t>(r.iterations) + 1)
+        << where << ": " << rows.size() << " rows for " << r.iterations << " iterations ("
+        << outcome_name(r.outcome) << ")";
+    for (std::size_t i = 0; i < rows.size(); ++i)
+      if (rows[i].iteration != static_cast<int>(i)) {
+        ADD_FAILURE() << where << ": row " << i << " is iteration " << rows[i].iteration;
+        break;
+      }
     // Success means the error is below the thresholds, not a NaN that compared false.
     if (is_success(r.outcome)) {
       EXPECT_LT(r.final_error_px, 1e6) << where;
