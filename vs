@@ -18,6 +18,7 @@ APT_PACKAGES=(
   slurm-wlm munge slurm-client
   libjchart2d-java  # cli/vs-lcm-spy: the stock LCM spy GUI needs jchart2d
   clang libclang-rt-14-dev  # scripts/sanitize.sh: clang's ASan/UBSan and libFuzzer (tests/fuzz)
+  python3-dev pybind11-dev  # Python control laws: vsrun embeds the interpreter (cli/python_bridge)
 )
 
 log() { printf '\033[1m[vs]\033[0m %s\n' "$*" >&2; }
@@ -52,6 +53,11 @@ python_env() {
     log "installing vsplot's Python packages"
     "$ROOT/.venv/bin/pip" install -q --disable-pip-version-check -r "$ROOT/cli/requirements-plot.txt" pytest
     echo "$want" > "$stamp"
+  fi
+  # The vsbench package (python/), editable: the venv imports it from this checkout.
+  if ! "$ROOT/.venv/bin/python" -c 'import vsbench' 2>/dev/null; then
+    log "installing the vsbench Python package into .venv"
+    "$ROOT/.venv/bin/pip" install -q --disable-pip-version-check -e "$ROOT/python"
   fi
 }
 
