@@ -48,6 +48,8 @@ int main(int argc, char** argv) {
   app.add_option("--lcm-url", lcm_url,
                  "LCM URL for telemetry (same as --set telemetry.url=...; default "
                  "udpm://239.255.76.67:7667?ttl=0)");
+  app.add_option("--lcm-log", args.lcm_log,
+                 "write telemetry to this LCM log file (created; an existing one only with --force)");
   app.add_flag("--resume", args.resume,
                "finish an interrupted run of the same spec (episodes already journaled are kept)");
   std::string shard_text;

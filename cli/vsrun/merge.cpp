@@ -12,6 +12,7 @@
 #include <string>
 
 #include "expect_io.h"
+#include "results/results_dir.h"
 #include "subcommands.h"
 #include "sweep/merge.h"
 #include "sweep/sweep.h"
@@ -46,6 +47,23 @@ void draw_plots(const std::string& folder) {
 }
 
 int run_merge(const MergeArgs& a) {
+  // results/<name>: its last part is one study's name, never `.` or `..` (merge replaces the
+  // folder it is given: given the results root or its parent, it would replace those).
+  fs::path dest = fs::path(a.folder).lexically_normal();
+  if (dest.filename().empty()) dest = dest.parent_path();
+  const std::string base = dest.filename().string();
+  if (base.empty() || base == "." || base == ".." || base[0] == '.') {
+    std::cerr << "vsrun: merge " << a.folder << ": not a study's results folder "
+              << "(expected results/<name>)\n";
+    return 2;
+  }
+  // The study's lock, as vsrun SPEC takes it: no run of the same study while merging.
+  StudyLock lock;
+  std::string lock_err;
+  if (!lock.acquire(dest.has_parent_path() ? dest.parent_path().string() : ".", base, &lock_err)) {
+    std::cerr << "vsrun: " << lock_err << '\n';
+    return 2;
+  }
   // `--shard 1/1` (e.g. a one-task Slurm array) writes the unsharded files themselves: there is
   // nothing to merge, and that is not an error.
   std::error_code ec;

@@ -1,7 +1,12 @@
 #include "run.h"
 
+#include <fcntl.h>
+#include <sys/stat.h>
 #include <sys/wait.h>
 #include <unistd.h>
+
+#include <cerrno>
+#include <cstring>
 
 #include <cstdlib>
 #include <filesystem>
@@ -129,49 +134,205 @@ void draw_plots(const std::string& folder, const RunArgs& args) {
               << "); the results are complete without figures\n";
 }
 
+// Where a study's files go: results/<name>/ (or, sharded, results/<name>/shards/K-of-N/), and
+// beside it in the results root its journal and lock.
+struct StudyPaths {
+  std::string root;       // the folder the results folder is committed into
+  std::string folder;     // the results folder's name in `root`
+  std::string study;      // results/<name> (the user-visible study folder)
+  std::string journal;    // results/.<name>[.K-of-N].journal
+  std::string lock_name;  // <name>[.K-of-N]: shards of one study run side by side
+};
+
+StudyPaths study_paths(const spec::Spec& s, const RunArgs& args) {
+  const Shard& shard = args.shard;
+  StudyPaths p;
+  p.study = (fs::path(args.out_root) / s.name).string();
+  p.root = shard.whole() ? args.out_root : (fs::path(p.study) / "shards").string();
+  p.folder = shard.whole() ? s.name : shard.folder();
+  p.lock_name = s.name + (shard.whole() ? "" : "." + shard.folder());
+  p.journal = (fs::path(args.out_root) / ("." + p.lock_name + ".journal")).string();
+  return p;
+}
+
+// The spec_sha256 of the finished results in `folder`, "" if there are none (or unreadable).
+std::string finished_spec_sha(const std::string& folder) {
+  std::string text, err;
+  if (!read_regular_file((fs::path(folder) / "manifest.json").string(), &text, &err)) return "";
+  const nlohmann::json m = nlohmann::json::parse(text, nullptr, false);
+  return m.is_object() && m.contains("spec_sha256") && m["spec_sha256"].is_string()
+             ? m["spec_sha256"].get<std::string>()
+             : "";
+}
+
+// Resume: episodes already in the journal are not run again. Recorded episodes are always
+// rerun (their trajectories are not journaled; they are deterministic). Every check is made
+// before anything is written; returns 0, or the exit code.
+int open_journal(const spec::Spec& s, const RunArgs& args, const StudyPaths& paths,
+                 const SweepPlan& plan, const std::string& sha,
+                 std::map<std::int64_t, EpisodeResult>* journaled, std::unique_ptr<Journal>* journal) {
+  struct stat st {};
+  const bool have_journal = ::lstat(paths.journal.c_str(), &st) == 0;
+  if (have_journal && !S_ISREG(st.st_mode)) {
+    std::cerr << "vsrun: " << paths.journal << " is not a journal file (a link or folder?); "
+              << "vsrun does not write through links: remove it\n";
+    return 2;
+  }
+  if (!args.resume) return 0;
+  if (!have_journal) {
+    if (args.force) return 0;  // --resume --force: start over when there is nothing to resume
+    std::cerr << "vsrun: --resume: no journal of " << s.name << " at " << paths.journal
+              << " (nothing to resume); run without --resume, with --force to replace "
+              << "existing results\n";
+    return 2;
+  }
+  const std::string dest = (fs::path(paths.root) / paths.folder).string();
+  const std::string finished = finished_spec_sha(dest);
+  if (!finished.empty() && finished != sha && !args.force) {
+    std::cerr << "vsrun: --resume: " << dest << " holds finished results of another spec (sha256 "
+              << finished.substr(0, 12) << "..., this spec is " << sha.substr(0, 12)
+              << "...); use --force to replace them\n";
+    return 2;
+  }
+  const std::int64_t n_all = static_cast<std::int64_t>(plan.episodes.size());
+  std::string err;
+  if (!Journal::load(paths.journal, sha, n_all, journaled, &err)) {
+    std::cerr << "vsrun: " << err << '\n';
+    return 2;
+  }
+  for (auto it = journaled->begin(); it != journaled->end();)
+    it = (!args.shard.owns(it->first) || plan.episodes[it->first].record) ? journaled->erase(it)
+                                                                          : std::next(it);
+  *journal = Journal::append_to(paths.journal, &err);
+  if (!*journal) {
+    std::cerr << "vsrun: " << err << '\n';
+    return 1;
+  }
+  return 0;
+}
+
+// The LCM log of --lcm-log: created here (never through a link; an existing file only with
+// --force), then written by LCM's file provider.
+bool open_lcm_log(const std::string& path, bool force, std::string* url, std::string* error) {
+  if (path.find_first_of("?&") != std::string::npos) {
+    *error = "--lcm-log " + path + ": the path may not contain '?' or '&'";
+    return false;
+  }
+  const int fd = ::open(path.c_str(),
+                        O_WRONLY | O_CREAT | O_NOFOLLOW | O_CLOEXEC | (force ? O_TRUNC : O_EXCL),
+                        0644);
+  if (fd < 0) {
+    *error = "--lcm-log " + path + ": " +
+             (errno == EEXIST ? std::string("exists (use --force to replace it)")
+                              : errno == ELOOP ? std::string("is a symbolic link")
+                                               : std::strerror(errno));
+    return false;
+  }
+  ::close(fd);
+  std::error_code ec;
+  *url = "file://" + fs::absolute(path, ec).string() + "?mode=w";
+  return true;
+}
+
+// The files of a finished sweep, into the staging folder.
+bool write_sweep_files(ResultsDir& dir, const spec::Spec& s, const SweepPlan& plan,
+                       const SweepOutput& out, const Shard& shard,
+                       std::vector<spec::Verdict>* verdicts) {
+  auto owned = [&](std::int64_t i) { return shard.owns(i); };
+  std::ostringstream eps;
+  write_episodes_csv(eps, plan.episodes, out.results, owned);
+  bool ok = dir.write("episodes.csv", eps.str());
+  if (shard.whole()) {
+    std::ostringstream sum;
+    write_summary_csv(sum, plan.episodes, out.results, nullptr);
+    ok = ok && dir.write("summary.csv", sum.str());
+  }
+  for (const auto& [id, traj] : out.trajectories) {
+    std::ostringstream t;
+    write_trajectory_csv(t, traj);
+    ok = ok && dir.write("trajectories/" + trajectory_filename(plan.episodes[id]), t.str());
+  }
+  // Expectations are judged on the whole grid: sharded runs leave them to `vsrun merge`.
+  if (shard.whole() && !s.expect.empty()) {
+    std::vector<spec::Verdict> v = spec::evaluate(s.expect, episode_rows(plan, &out.results));
+    ok = ok && dir.write("expectations.csv", expectations_csv(s.expect, v));
+    *verdicts = std::move(v);
+  }
+  return ok;
+}
+
+// What the terminal says after a run; the exit code (3 if an expectation failed).
+int report_run(const spec::Spec& s, const SweepPlan& plan, const SweepOutput& out,
+               const Shard& shard, const std::string& destination,
+               const std::vector<spec::Verdict>& verdicts) {
+  const std::int64_t n_all = static_cast<std::int64_t>(plan.episodes.size());
+  std::int64_t n_owned = 0, successes = 0;
+  for (std::int64_t i = 0; i < n_all; ++i)
+    if (shard.owns(i)) {
+      ++n_owned;
+      successes += is_success(out.results[i].outcome);
+    }
+  std::cout << s.name << (shard.whole() ? "" : " shard " + shard.folder()) << ": " << n_owned
+            << " episodes, " << successes << " successful, in " << out.wall_s << " s -> "
+            << destination << "\n";
+  int failed = 0, known = 0, passed = 0;
+  for (const auto& v : verdicts) {
+    if (v.fails_run()) ++failed;
+    else if (v.result == spec::Verdict::Result::kKnownDifference) ++known;
+    else if (v.result == spec::Verdict::Result::kPass) ++passed;
+  }
+  if (!verdicts.empty())
+    std::cout << s.name << ": expectations: " << passed << " pass, " << failed << " fail, " << known
+              << " known differences\n";
+  for (const auto& v : verdicts)
+    if (v.fails_run())
+      std::cout << "  FAIL " << v.id << (v.paper.empty() ? "" : " (" + v.paper + ")") << ": "
+                << v.claim << " -- measured " << v.measured << "\n";
+  std::cout.flush();
+  return failed ? 3 : 0;
+}
+
 int run_one(const spec::Spec& s, const RunArgs& args) {
+  const StudyPaths paths = study_paths(s, args);
+  // One vsrun per study (or shard) at a time, from the first check to the commit.
+  StudyLock lock;
+  std::string err;
+  if (!lock.acquire(args.out_root, paths.lock_name, &err)) {
+    std::cerr << "vsrun: " << err << '\n';
+    return 2;
+  }
+  if (const std::string problem = destination_problem(paths.study); !problem.empty()) {
+    std::cerr << "vsrun: " << problem << '\n';
+    return 2;
+  }
   if (s.study == "homography") return run_homography_study_spec(s, args);
+
   SweepPlan plan = make_plan(s);
   const std::string resolved = spec::to_yaml_string(s);
   const std::string sha = sha256_hex(resolved);
   const Shard& shard = args.shard;
   const std::int64_t n_all = static_cast<std::int64_t>(plan.episodes.size());
-  auto owned = [&](std::int64_t i) { return shard.owns(i); };
   std::int64_t n_owned = 0;
-  for (std::int64_t i = 0; i < n_all; ++i) n_owned += owned(i);
+  for (std::int64_t i = 0; i < n_all; ++i) n_owned += shard.owns(i);
 
-  // Sharded runs land in results/<name>/shards/K-of-N/; `vsrun merge` assembles them.
-  const std::string root =
-      shard.whole() ? args.out_root : (fs::path(args.out_root) / s.name / "shards").string();
-  const std::string folder = shard.whole() ? s.name : shard.folder();
-  const std::string journal_path =
-      (fs::path(args.out_root) / ("." + s.name + (shard.whole() ? "" : "." + shard.folder()) +
-                                  ".journal")).string();
-
-  // Resume: episodes already in the journal are not run again. Recorded episodes are always
-  // rerun (their trajectories are not journaled; they are deterministic).
   std::map<std::int64_t, EpisodeResult> journaled;
-  std::string err;
   std::unique_ptr<Journal> journal;
-  if (args.resume && fs::exists(journal_path)) {
-    if (!Journal::load(journal_path, sha, n_all, &journaled, &err)) {
-      std::cerr << "vsrun: " << err << '\n';
-      return 2;
-    }
-    for (auto it = journaled.begin(); it != journaled.end();)
-      it = (!owned(it->first) || plan.episodes[it->first].record) ? journaled.erase(it) : std::next(it);
-    journal = Journal::append_to(journal_path, &err);
-    if (!args.quiet)
-      std::cerr << "vsrun: resuming " << s.name << ": " << journaled.size() << " of " << n_owned
-                << " episodes already done\n";
-  }
+  if (const int rc = open_journal(s, args, paths, plan, sha, &journaled, &journal)) return rc;
+  if (journal && !args.quiet)
+    std::cerr << "vsrun: resuming " << s.name << ": " << journaled.size() << " of " << n_owned
+              << " episodes already done\n";
 
-  ResultsDir dir(root, folder, args.force || args.resume);
+  ResultsDir dir(paths.root, paths.folder, args.force || journal != nullptr);
   if (!dir.ok()) {
     std::cerr << "vsrun: " << dir.error() << '\n';
     return 2;
   }
-  if (!journal) journal = Journal::create(journal_path, sha, n_all, &err);
+  std::string lcm_url;
+  if (!args.lcm_log.empty() && !open_lcm_log(args.lcm_log, args.force, &lcm_url, &err)) {
+    std::cerr << "vsrun: " << err << '\n';
+    return 2;
+  }
+  if (!journal) journal = Journal::create(paths.journal, sha, n_all, &err);
   if (!journal) {
     std::cerr << "vsrun: " << err << '\n';
     return 1;
@@ -188,9 +349,11 @@ int run_one(const spec::Spec& s, const RunArgs& args) {
   fan.add(&journal_obs);
   std::unique_ptr<SweepObserver> lcm;
 #ifdef VS_HAVE_TELEMETRY
-  if (s.telemetry.enabled && !args.no_telemetry) {
+  if ((s.telemetry.enabled || !lcm_url.empty()) && !args.no_telemetry) {
     std::string warning;
-    lcm = telemetry::make_lcm_telemetry(telemetry::config_from_spec(s.telemetry), &warning);
+    telemetry::TelemetryConfig tc = telemetry::config_from_spec(s.telemetry);
+    if (!lcm_url.empty()) tc.url = lcm_url;
+    lcm = telemetry::make_lcm_telemetry(tc, &warning);
     if (!warning.empty()) std::cerr << "vsrun: warning: " << warning << '\n';
     fan.add(lcm.get());
   }
@@ -202,7 +365,7 @@ int run_one(const spec::Spec& s, const RunArgs& args) {
   ro.observer = &fan;
   ro.name = s.name;
   ro.sha256 = sha;
-  ro.select = [&](std::int64_t i) { return owned(i) && !journaled.count(i); };
+  ro.select = [&](std::int64_t i) { return shard.owns(i) && !journaled.count(i); };
   SweepOutput out = run_sweep(plan, ro);
   lcm.reset();  // flush telemetry
   journal->sync();
@@ -214,26 +377,8 @@ int run_one(const spec::Spec& s, const RunArgs& args) {
   }
   for (const auto& [id, r] : journaled) out.results[id] = r;
 
-  std::ostringstream eps;
-  write_episodes_csv(eps, plan.episodes, out.results, owned);
-  bool ok = dir.write("episodes.csv", eps.str());
-  if (shard.whole()) {
-    std::ostringstream sum;
-    write_summary_csv(sum, plan.episodes, out.results, nullptr);
-    ok = ok && dir.write("summary.csv", sum.str());
-  }
-  for (const auto& [id, traj] : out.trajectories) {
-    std::ostringstream t;
-    write_trajectory_csv(t, traj);
-    ok = ok && dir.write("trajectories/" + trajectory_filename(plan.episodes[id]), t.str());
-  }
-
-  // Expectations are judged on the whole grid: sharded runs leave them to `vsrun merge`.
   std::vector<spec::Verdict> verdicts;
-  if (shard.whole() && !s.expect.empty()) {
-    verdicts = spec::evaluate(s.expect, episode_rows(plan, &out.results));
-    ok = ok && dir.write("expectations.csv", expectations_csv(s.expect, verdicts));
-  }
+  bool ok = write_sweep_files(dir, s, plan, out, shard, &verdicts);
 
   const int threads = std::min<int>(args.threads, std::max<std::int64_t>(1, n_owned));
   nlohmann::json m;
@@ -261,29 +406,11 @@ int run_one(const spec::Spec& s, const RunArgs& args) {
   }
   journal.reset();
   std::error_code ec;
-  fs::remove(journal_path, ec);
+  fs::remove(paths.journal, ec);
 
-  int successes = 0;
-  for (std::int64_t i = 0; i < n_all; ++i) successes += owned(i) && is_success(out.results[i].outcome);
-  std::cout << s.name << (shard.whole() ? "" : " shard " + shard.folder()) << ": " << n_owned
-              << " episodes, " << successes << " successful, in " << out.wall_s << " s -> "
-              << dir.destination() << "\n";
-  int failed = 0, known = 0, passed = 0;
-  for (const auto& v : verdicts) {
-    if (v.fails_run()) ++failed;
-    else if (v.result == spec::Verdict::Result::kKnownDifference) ++known;
-    else if (v.result == spec::Verdict::Result::kPass) ++passed;
-  }
-  if (!verdicts.empty())
-    std::cout << s.name << ": expectations: " << passed << " pass, " << failed << " fail, " << known
-              << " known differences\n";
-  for (const auto& v : verdicts)
-    if (v.fails_run())
-      std::cout << "  FAIL " << v.id << (v.paper.empty() ? "" : " (" + v.paper + ")") << ": "
-                << v.claim << " -- measured " << v.measured << "\n";
-  std::cout.flush();
+  const int rc = report_run(s, plan, out, shard, dir.destination(), verdicts);
   if (shard.whole()) draw_plots(dir.destination(), args);
-  return failed ? 3 : 0;
+  return rc;
 }
 
 }  // namespace
@@ -301,6 +428,18 @@ int validate_specs(const std::vector<std::string>& paths, const RunArgs& args) {
 int run_specs(const std::vector<std::string>& paths, const RunArgs& args) {
   std::vector<spec::Spec> specs;
   if (!parse_all(paths, args, &specs)) return 2;  // every spec is checked before any runs
+  // Two specs of one name would write one folder: refused before anything runs.
+  std::map<std::string, std::string> seen;
+  for (std::size_t i = 0; i < specs.size(); ++i)
+    if (auto [it, fresh] = seen.emplace(specs[i].name, paths[i]); !fresh) {
+      std::cerr << "vsrun: " << paths[i] << " and " << it->second << " have the same name '"
+                << specs[i].name << "' (one results folder): rename one of them\n";
+      return 2;
+    }
+  if (!args.lcm_log.empty() && specs.size() > 1) {
+    std::cerr << "vsrun: --lcm-log takes one spec (each run would replace the log)\n";
+    return 2;
+  }
   int worst = 0;
   for (const spec::Spec& s : specs) {
     const int rc = run_one(s, args);

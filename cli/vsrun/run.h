@@ -18,6 +18,7 @@ struct RunArgs {
   bool no_plots = false;
   bool no_telemetry = false;
   bool resume = false;
+  std::string lcm_log;  // --lcm-log: telemetry into this LCM log file instead of the network
   Shard shard;  // 1/1 = the whole grid
   std::vector<std::string> overrides;
   const std::atomic<bool>* stop = nullptr;

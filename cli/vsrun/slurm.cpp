@@ -3,6 +3,7 @@
 // OUT/<name>.slurm/{spec.yaml, array.sbatch, merge.sbatch, logs/}, prints the sbatch commands,
 // and with --submit submits both jobs.
 //   exit 0 written (and submitted); 1 sbatch failed; 2 usage or spec error (nothing written).
+#include <fcntl.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
@@ -15,6 +16,7 @@
 #include <string>
 #include <vector>
 
+#include "results/results_dir.h"
 #include "spec/spec_yaml.h"
 #include "subcommands.h"
 #include "sweep/sweep.h"
@@ -50,17 +52,24 @@ std::string self_path() {
   return ec ? std::string("vsrun") : p.string();
 }
 
+// Never through a link: a planted OUT/<name>.slurm/array.sbatch -> ~/.bashrc is refused.
 bool write_text(const fs::path& p, const std::string& text, bool executable) {
-  std::ofstream f(p, std::ios::binary | std::ios::trunc);
-  f << text;
-  f.close();
-  if (!f) return false;
-  if (executable) {
-    std::error_code ec;
-    fs::permissions(p, fs::perms::owner_exec | fs::perms::group_exec | fs::perms::others_exec,
-                    fs::perm_options::add, ec);
+  const int fd = ::open(p.c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_NOFOLLOW | O_CLOEXEC,
+                        executable ? 0755 : 0644);
+  if (fd < 0) return false;
+  const char* q = text.data();
+  std::size_t left = text.size();
+  while (left > 0) {
+    const ssize_t n = ::write(fd, q, left);
+    if (n < 0 && errno == EINTR) continue;
+    if (n <= 0) {
+      ::close(fd);
+      return false;
+    }
+    q += n;
+    left -= static_cast<std::size_t>(n);
   }
-  return true;
+  return ::close(fd) == 0;
 }
 
 // Runs argv (no shell), returning its exit status and what it printed on stdout.
@@ -118,6 +127,11 @@ int run_slurm(const SlurmArgs& a) {
   const fs::path out = fs::absolute(a.out_root, ec).lexically_normal();
   const fs::path dir = out / (s.name + ".slurm");
   const fs::path results = out / s.name;
+  for (const fs::path& p : {dir, dir / "logs", results})
+    if (const std::string problem = destination_problem(p.string()); !problem.empty()) {
+      std::cerr << "vsrun: " << problem << '\n';
+      return 2;
+    }
   fs::create_directories(dir / "logs", ec);
   if (ec) {
     std::cerr << "vsrun: cannot create " << dir.string() << ": " << ec.message() << '\n';
@@ -142,11 +156,12 @@ int run_slurm(const SlurmArgs& a) {
       "# Shard K of " + std::to_string(a.tasks) + " with K = the array index. N is written here rather than\n"
       "# taken from the array (--shard slurm) so that resubmitting some tasks, e.g.\n"
       "#   sbatch --array=3,7 " + (dir / "array.sbatch").string() + "\n"
-      "# reruns exactly those shards. --resume: a requeued task continues from its journal.\n"
+      "# reruns exactly those shards. --resume: a requeued task continues from its journal\n"
+      "# (--force: a task that has none starts over, replacing its own shard folder).\n"
       "exec " + quote(vsrun) + " " + quote(spec_copy.string()) + " --shard \"${SLURM_ARRAY_TASK_ID}/" +
       std::to_string(a.tasks) + "\" --out " +
       quote(out.string()) + " --threads " + threads +
-      " --resume --quiet --no-plots --no-telemetry\n";
+      " --resume --force --quiet --no-plots --no-telemetry\n";
   std::string merge =
       "#!/bin/bash\n"
       "# Merges the shards of '" + s.name + "' once every array task succeeded (submitted with\n"

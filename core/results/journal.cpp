@@ -1,8 +1,10 @@
 #include "results/journal.h"
 
 #include <fcntl.h>
+#include <sys/stat.h>
 #include <unistd.h>
 
+#include <cerrno>
 #include <chrono>
 #include <cstdio>
 #include <cstdlib>
@@ -29,9 +31,61 @@ bool write_all(int fd, const std::string& s) {
 }
 }  // namespace
 
+bool read_regular_file(const std::string& path, std::string* out, std::string* error) {
+  const int fd = ::open(path.c_str(), O_RDONLY | O_CLOEXEC | O_NOFOLLOW | O_NONBLOCK);
+  if (fd < 0) {
+    *error = "cannot read " + path + ": " +
+             (errno == ELOOP ? std::string("it is a symbolic link") : std::strerror(errno));
+    return false;
+  }
+  struct stat st {};
+  if (::fstat(fd, &st) != 0 || !S_ISREG(st.st_mode)) {
+    ::close(fd);
+    *error = "cannot read " + path + ": not a regular file";
+    return false;
+  }
+  out->clear();
+  char buf[1 << 16];
+  for (;;) {
+    const ssize_t n = ::read(fd, buf, sizeof buf);
+    if (n < 0 && errno == EINTR) continue;
+    if (n < 0) {
+      *error = "cannot read " + path + ": " + std::strerror(errno);
+      ::close(fd);
+      return false;
+    }
+    if (n == 0) break;
+    out->append(buf, static_cast<std::size_t>(n));
+  }
+  ::close(fd);
+  return true;
+}
+
 std::unique_ptr<Journal> Journal::create(const std::string& path, const std::string& sha256,
                                          std::int64_t episodes, std::string* error) {
-  const int fd = ::open(path.c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_APPEND | O_CLOEXEC, 0644);
+  // Never through a link (a planted `.<name>.journal -> ~/thesis.tex` must not be truncated):
+  // an old journal file is unlinked and a new one created exclusively, so that a link planted
+  // in between makes the open fail instead of being followed. Devices (/dev/null) are opened
+  // as they are.
+  struct stat st {};
+  int flags = O_WRONLY | O_CREAT | O_APPEND | O_CLOEXEC | O_NOFOLLOW | O_EXCL;
+  if (::lstat(path.c_str(), &st) == 0) {
+    if (S_ISLNK(st.st_mode) || S_ISDIR(st.st_mode)) {
+      *error = "cannot create the journal " + path + ": it is a " +
+               (S_ISLNK(st.st_mode) ? "symbolic link" : "folder") +
+               " (vsrun does not write through links; remove it)";
+      return nullptr;
+    }
+    if (S_ISREG(st.st_mode)) {
+      if (::unlink(path.c_str()) != 0 && errno != ENOENT) {
+        *error = "cannot replace the journal " + path + ": " + std::strerror(errno);
+        return nullptr;
+      }
+    } else {
+      flags = (flags & ~(O_EXCL | O_CREAT)) | O_NONBLOCK;
+    }
+  }
+  const int fd = ::open(path.c_str(), flags, 0644);
   if (fd < 0) {
     *error = "cannot create the journal " + path + ": " + std::strerror(errno);
     return nullptr;
@@ -46,7 +100,7 @@ std::unique_ptr<Journal> Journal::create(const std::string& path, const std::str
 }
 
 std::unique_ptr<Journal> Journal::append_to(const std::string& path, std::string* error) {
-  const int fd = ::open(path.c_str(), O_RDWR | O_APPEND | O_CLOEXEC);
+  const int fd = ::open(path.c_str(), O_RDWR | O_APPEND | O_CLOEXEC | O_NOFOLLOW);
   if (fd < 0) {
     *error = "cannot open the journal " + path + ": " + std::strerror(errno);
     return nullptr;
@@ -102,11 +156,9 @@ void Journal::sync() {
 
 bool Journal::load(const std::string& path, const std::string& sha256, std::int64_t episodes,
                    std::map<std::int64_t, EpisodeResult>* done, std::string* error) {
-  std::ifstream f(path);
-  if (!f) {
-    *error = "no journal at " + path;
-    return false;
-  }
+  std::string text;
+  if (!read_regular_file(path, &text, error)) return false;
+  std::istringstream f(text);
   std::string header;
   std::getline(f, header);
   std::istringstream hs(header);

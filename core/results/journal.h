@@ -18,9 +18,12 @@
 
 namespace vs {
 
+// Reads a whole regular file without following a symbolic link; false with the reason.
+bool read_regular_file(const std::string& path, std::string* out, std::string* error);
+
 class Journal {
  public:
-  // Starts a new journal at `path` (truncating any old one).
+  // Starts a new journal at `path`, replacing an old journal file (never following a link).
   static std::unique_ptr<Journal> create(const std::string& path, const std::string& sha256,
                                          std::int64_t episodes, std::string* error);
   // Re-opens an existing journal for appending after load().

@@ -1,41 +1,100 @@
 #include "results/results_dir.h"
 
+#include <fcntl.h>
 #include <openssl/evp.h>
 #include <signal.h>
+#include <stdio.h>  // renameat2, RENAME_EXCHANGE, RENAME_NOREPLACE (glibc >= 2.28)
+#include <sys/file.h>
+#include <sys/stat.h>
 #include <unistd.h>
 
 #include <cerrno>
 #include <cstdlib>
-
+#include <cstring>
 #include <filesystem>
-#include <fstream>
 #include <system_error>
 
 namespace fs = std::filesystem;
 
 namespace vs {
 
+namespace {
+
+bool write_all(int fd, const std::string& s) {
+  const char* p = s.data();
+  std::size_t left = s.size();
+  while (left > 0) {
+    const ssize_t n = ::write(fd, p, left);
+    if (n < 0 && errno == EINTR) continue;
+    if (n <= 0) {
+      if (n == 0) errno = EIO;
+      return false;
+    }
+    p += n;
+    left -= static_cast<std::size_t>(n);
+  }
+  return true;
+}
+
+bool exists_no_follow(const std::string& p) {
+  struct stat st {};
+  return ::lstat(p.c_str(), &st) == 0;
+}
+
+}  // namespace
+
+std::string destination_problem(const std::string& dest) {
+  struct stat st {};
+  if (::lstat(dest.c_str(), &st) != 0) return "";
+  if (S_ISLNK(st.st_mode))
+    return dest + " is a symbolic link (vsrun does not write through links; remove it)";
+  if (!S_ISDIR(st.st_mode)) return dest + " exists and is not a folder";
+  return "";
+}
+
+bool write_new_file(const std::string& path, const std::string& content, std::string* error) {
+  const int fd = ::open(path.c_str(), O_WRONLY | O_CREAT | O_EXCL | O_NOFOLLOW | O_CLOEXEC, 0644);
+  if (fd < 0) {
+    *error = "cannot write " + path + ": " + std::strerror(errno);
+    return false;
+  }
+  bool ok = write_all(fd, content);
+  int e = errno;
+  if (ok && ::close(fd) != 0) {
+    ok = false;
+    e = errno;
+  } else if (!ok) {
+    ::close(fd);
+  }
+  if (!ok) *error = "cannot write " + path + ": " + std::strerror(e);
+  return ok;
+}
+
 ResultsDir::ResultsDir(const std::string& root, const std::string& name, bool force)
     : force_(force) {
   const fs::path dest = fs::path(root) / name;
   dest_ = dest.string();
   std::error_code ec;
-  if (fs::exists(dest, ec) && !force) {
-    error_ = dest_ + " already exists (use --force to replace it)";
-    return;
-  }
   fs::create_directories(root, ec);
   if (ec) {
     error_ = "cannot create " + root + ": " + ec.message();
     return;
   }
-  // Staging folders of runs that were killed (SIGKILL, power loss) are removed here.
+  // Staging folders of runs that were killed (SIGKILL, power loss) are removed here, first:
+  // an old copy a crash left as the only one is back in place before the checks below.
   const std::string prefix = "." + name + ".tmp-";
-  remove_stale_staging(root, prefix);
+  remove_stale_staging(root, prefix, dest_);
+  error_ = destination_problem(dest_);
+  if (!ok()) return;
+  if (exists_no_follow(dest_) && !force) {
+    error_ = dest_ + " already exists (use --force to replace it)";
+    return;
+  }
   staging_ = (fs::path(root) / (prefix + std::to_string(::getpid()))).string();
-  fs::remove_all(staging_, ec);
-  fs::create_directories(staging_, ec);
-  if (ec) error_ = "cannot create " + staging_ + ": " + ec.message();
+  if (::mkdir(staging_.c_str(), 0755) != 0) {
+    error_ = "cannot create " + staging_ + ": " + std::strerror(errno);
+    staging_.clear();  // not ours: never removed
+  }
 }
 
 ResultsDir::~ResultsDir() {
@@ -50,54 +109,159 @@ bool ResultsDir::write(const std::string& relpath, const std::string& content) {
   const fs::path p = fs::path(staging_) / relpath;
   std::error_code ec;
   fs::create_directories(p.parent_path(), ec);
-  std::ofstream f(p, std::ios::binary);
-  f << content;
-  f.flush();
-  if (!f) {
-    error_ = "cannot write " + p.string();
+  if (ec) {
+    error_ = "cannot create " + p.parent_path().string() + ": " + ec.message();
     return false;
   }
-  return true;
+  return write_new_file(p.string(), content, &error_);
 }
 
 bool ResultsDir::commit() {
   if (!ok()) return false;
-  std::error_code ec;
-  std::string old;
-  if (fs::exists(dest_, ec)) {
-    if (!force_) {
-      error_ = dest_ + " already exists (use --force to replace it)";
-      return false;
-    }
-    old = staging_ + ".old";
-    fs::rename(dest_, old, ec);
-    if (ec) {
-      error_ = "cannot move the old " + dest_ + " aside: " + ec.message();
-      return false;
-    }
-  }
-  fs::rename(staging_, dest_, ec);
-  if (ec) {
-    error_ = "cannot rename " + staging_ + " to " + dest_ + ": " + ec.message();
-    if (!old.empty()) fs::rename(old, dest_, ec);
+  if (!force_ && exists_no_follow(dest_)) {
+    error_ = dest_ + " already exists (use --force to replace it)";
     return false;
   }
+  if (!commit_folder(staging_, dest_, force_, &error_)) return false;
   committed_ = true;
-  if (!old.empty()) fs::remove_all(old, ec);
   return true;
 }
 
-void remove_stale_staging(const std::string& root, const std::string& prefix) {
+bool commit_folder(const std::string& staging, const std::string& dest, bool replace,
+                   std::string* error) {
+  const std::string problem = destination_problem(dest);
+  if (!problem.empty()) {
+    *error = problem;
+    return false;
+  }
+  std::error_code ec;
+  if (!exists_no_follow(dest)) {
+    // RENAME_NOREPLACE: a folder that appeared meanwhile is never replaced unasked.
+    if (::renameat2(AT_FDCWD, staging.c_str(), AT_FDCWD, dest.c_str(), RENAME_NOREPLACE) == 0)
+      return true;
+    const int e = errno;
+    if (e == EEXIST || e == ENOTEMPTY) {
+      *error = dest + " appeared while this run was writing (use --force to replace it)";
+      return false;
+    }
+    if (e != EINVAL && e != ENOSYS && e != ENOTSUP) {
+      *error = "cannot rename " + staging + " to " + dest + ": " + std::strerror(e);
+      return false;
+    }
+    if (::rename(staging.c_str(), dest.c_str()) != 0) {
+      *error = "cannot rename " + staging + " to " + dest + ": " + std::strerror(errno);
+      return false;
+    }
+    return true;
+  }
+  if (!replace) {
+    *error = dest + " already exists (use --force to replace it)";
+    return false;
+  }
+  // One atomic step: the staged folder and the old one change places; the old one, now at
+  // `staging`, is removed. A crash in between leaves the new results in place.
+  if (::renameat2(AT_FDCWD, staging.c_str(), AT_FDCWD, dest.c_str(), RENAME_EXCHANGE) == 0) {
+    fs::remove_all(staging, ec);
+    return true;
+  }
+  const int e = errno;
+  if (e != EINVAL && e != ENOSYS && e != ENOTSUP) {
+    *error = "cannot move " + staging + " into place: " + std::strerror(e);
+    return false;
+  }
+  // File systems without RENAME_EXCHANGE: old aside, new in, old removed. A crash between the
+  // two renames leaves the old copy at `.old`, which remove_stale_staging() moves back.
+  const std::string old = staging + ".old";
+  if (::rename(dest.c_str(), old.c_str()) != 0) {
+    *error = "cannot move the old " + dest + " aside: " + std::strerror(errno);
+    return false;
+  }
+  if (::rename(staging.c_str(), dest.c_str()) != 0) {
+    *error = "cannot rename " + staging + " to " + dest + ": " + std::strerror(errno);
+    ::rename(old.c_str(), dest.c_str());
+    return false;
+  }
+  fs::remove_all(old, ec);
+  return true;
+}
+
+void remove_stale_staging(const std::string& root, const std::string& prefix,
+                          const std::string& dest) {
   std::error_code ec;
   for (const auto& entry : fs::directory_iterator(root, ec)) {
     const std::string f = entry.path().filename().string();
     if (f.rfind(prefix, 0) != 0) continue;
-    const long pid = std::atol(f.c_str() + prefix.size());
-    if (pid > 0 && ::kill(static_cast<pid_t>(pid), 0) != 0 && errno == ESRCH) {
-      std::error_code ec2;
-      fs::remove_all(entry.path(), ec2);
+    std::error_code e2;
+    if (entry.is_symlink(e2) || !entry.is_directory(e2)) continue;  // not a folder we made
+    char* end = nullptr;
+    const long pid = std::strtol(f.c_str() + prefix.size(), &end, 10);
+    const std::string rest = end ? end : "";
+    if (pid <= 0 || (rest != "" && rest != ".old")) continue;
+    if (::kill(static_cast<pid_t>(pid), 0) == 0 || errno != ESRCH) continue;  // still running
+    if (rest == ".old" && !exists_no_follow(dest)) {
+      // A crash between commit_folder's two renames: this is the only copy of the results.
+      ::rename(entry.path().c_str(), dest.c_str());
+      continue;
     }
+    fs::remove_all(entry.path(), e2);
   }
+}
+
+StudyLock::~StudyLock() {
+  if (fd_ >= 0) {
+    ::unlink(path_.c_str());  // while still holding it: see acquire()
+    ::close(fd_);
+  }
+}
+
+bool StudyLock::acquire(const std::string& root, const std::string& name, std::string* error) {
+  std::error_code ec;
+  fs::create_directories(root, ec);
+  if (ec) {
+    *error = "cannot create " + root + ": " + ec.message();
+    return false;
+  }
+  path_ = (fs::path(root) / ("." + name + ".lock")).string();
+  // A holder unlinks the file before releasing it, so a lock taken on an unlinked file is
+  // retried on the file now at the path.
+  for (int attempt = 0; attempt < 100; ++attempt) {
+    const int fd = ::open(path_.c_str(), O_RDWR | O_CREAT | O_NOFOLLOW | O_CLOEXEC, 0644);
+    if (fd < 0) {
+      *error = "cannot open the lock " + path_ + ": " +
+               (errno == ELOOP ? std::string("it is a symbolic link (remove it)")
+                               : std::strerror(errno));
+      return false;
+    }
+    struct stat st {};
+    if (::fstat(fd, &st) != 0 || !S_ISREG(st.st_mode)) {
+      ::close(fd);
+      *error = "the lock " + path_ + " is not a regular file (remove it)";
+      return false;
+    }
+    if (::flock(fd, LOCK_EX | LOCK_NB) != 0) {
+      char buf[32] = {0};
+      const ssize_t n = ::pread(fd, buf, sizeof buf - 1, 0);
+      const long pid = n > 0 ? std::atol(buf) : 0;
+      ::close(fd);
+      *error = (fs::path(root) / name).string() + " is in use by another vsrun" +
+               (pid > 0 ? " (PID " + std::to_string(pid) + ")" : std::string()) +
+               ": wait for it to finish, or stop it (lock " + path_ + ")";
+      return false;
+    }
+    struct stat now {};
+    if (::stat(path_.c_str(), &now) != 0 || now.st_ino != st.st_ino || now.st_dev != st.st_dev) {
+      ::close(fd);
+      continue;
+    }
+    const std::string pid = std::to_string(::getpid()) + "\n";
+    if (::ftruncate(fd, 0) != 0 || ::pwrite(fd, pid.data(), pid.size(), 0) < 0) {
+      // The lock holds without the PID in it; only the message of a second run is poorer.
+    }
+    fd_ = fd;
+    return true;
+  }
+  *error = "cannot take the lock " + path_ + " (it keeps being replaced)";
+  return false;
 }
 
 std::string sha256_hex(const std::string& data) {

@@ -67,6 +67,7 @@ using Json = nlohmann::ordered_json;
 
 constexpr int kMaxGridValues = 1000000;
 constexpr int kMaxEpisodes = 10000000;  // controllers x magnitudes x depth x sigma x trials
+constexpr std::size_t kMaxNameLength = 100;  // the study name (results/<name>/)
 
 // ------------------------------------------------------------------------------------------
 // Where errors go, and where each path was in the YAML.
@@ -667,8 +668,25 @@ std::string check_name(const std::string& s) {
   return "";
 }
 
+// The study's name is the results folder's name (results/<name>/) and part of the journal's,
+// lock's and staging folders' names beside it: one path component that cannot leave the
+// results root, is not hidden (those are vsrun's own files) and leaves room for the suffixes.
+std::string check_study_name(const std::string& s) {
+  const std::string bad = check_name(s);
+  if (!bad.empty()) return bad;
+  if (s == "." || s == "..") return "'" + s + "' is not a folder name inside the results root";
+  if (s[0] == '.') return "'" + s + "' starts with '.' (hidden names are vsrun's own files)";
+  if (s.size() > kMaxNameLength)
+    return "the name has " + std::to_string(s.size()) + " characters, more than " +
+           std::to_string(kMaxNameLength);
+  return "";
+}
+
 template <class A> void visit(A& a, Spec& s) {
-  a.text("name", s.name, check_name, "a name of letters, digits, '_', '.' or '-'", true);
+  a.text("name", s.name, check_study_name,
+         "a name of letters, digits, '_', '.' or '-', not starting with '.', at most " +
+             std::to_string(kMaxNameLength) + " characters",
+         true);
   a.text("description", s.description);
   a.text("paper", s.paper);
   a.pick("study", s.study, words({"servo", "homography"}));
@@ -807,13 +825,18 @@ std::string check_prefix(const std::string& s) {
   return "";
 }
 
+// Only the network providers: a spec is untrusted input, and LCM's file:// provider would let
+// it overwrite any file the user can write. A log file is `vsrun --lcm-log PATH`.
 std::string check_url(const std::string& s) {
-  return s.find("://") == std::string::npos ? "'" + s + "' is not an LCM URL" : "";
+  if (s.find("://") == std::string::npos) return "'" + s + "' is not an LCM URL";
+  if (s.rfind("udpm://", 0) == 0 || s.rfind("memq://", 0) == 0) return "";
+  return "'" + s.substr(0, s.find("://") + 3) + "' is not allowed in a spec" +
+         (s.rfind("file://", 0) == 0 ? " (an LCM log file is vsrun --lcm-log PATH)" : "");
 }
 
 template <class A> void visit(A& a, TelemetrySpec& t) {
   a.flag("enabled", t.enabled);
-  a.text("url", t.url, check_url, "an LCM URL such as udpm://239.255.76.67:7667?ttl=0");
+  a.text("url", t.url, check_url, "a udpm:// (or memq://) LCM URL such as udpm://239.255.76.67:7667?ttl=0");
   a.text("channel_prefix", t.channel_prefix, check_prefix, "letters, digits or '_'");
   a.pick("state", t.state, words({"recorded", "every_n", "none"}));
   a.number("every_n", t.every_n, ge(1));

@@ -1,8 +1,6 @@
 #include "sweep/merge.h"
 
-#include <fcntl.h>
-#include <signal.h>
-#include <stdio.h>  // renameat2, RENAME_EXCHANGE (glibc >= 2.28)
+#include <sys/stat.h>
 #include <unistd.h>
 
 #include <algorithm>
@@ -17,6 +15,7 @@
 #include <sstream>
 
 #include "results/episodes_reader.h"
+#include "results/journal.h"
 #include "results/results_dir.h"
 #include "results/tables.h"
 #include "spec/spec_yaml.h"
@@ -29,14 +28,10 @@ namespace vs {
 
 namespace {
 
+// Shard files are read as regular files only, never through a link.
 bool read_file(const fs::path& p, std::string* out) {
-  std::ifstream f(p, std::ios::binary);
-  if (!f) return false;
-  std::ostringstream ss;
-  ss << f.rdbuf();
-  if (f.bad()) return false;
-  *out = ss.str();
-  return true;
+  std::string ignored;
+  return read_regular_file(p.string(), out, &ignored);
 }
 
 std::string join(const std::vector<std::string>& v, std::size_t max_items = 8) {
@@ -313,22 +308,64 @@ bool link_tree(const fs::path& src, const fs::path& dst, std::string* error) {
 
 }  // namespace
 
+// Why `dest` cannot take the merged results without --force: files merge did not write.
+// Merged results (manifest.json), and vsplot's figures/ drawn from them, are merge's own.
+static std::string foreign_files(const fs::path& dest) {
+  std::error_code ec;
+  const bool merged = fs::exists(dest / "manifest.json", ec);
+  std::vector<std::string> foreign;
+  for (const auto& e : fs::directory_iterator(dest, ec)) {
+    const std::string f = e.path().filename().string();
+    if (f == "shards") continue;
+    if (merged && (f == "manifest.json" || f == "episodes.csv" || f == "summary.csv" ||
+                   f == "resolved_spec.yaml" || f == "expectations.csv" || f == "trajectories" ||
+                   f == "figures"))
+      continue;
+    foreign.push_back(f);
+  }
+  std::sort(foreign.begin(), foreign.end());
+  return join(foreign);
+}
+
 bool write_merged(const std::string& results_folder, const MergedFiles& files, bool force,
                   std::string* error) {
   fs::path dest = fs::path(results_folder).lexically_normal();
   if (dest.filename().empty()) dest = dest.parent_path();
+  // The folder is results/<name>: its last part is the spec's name, one safe path component,
+  // never `.` or `..` (which would make the staging folder and the exchange act on the
+  // results root or its parent).
+  const std::string base = dest.filename().string();
+  if (base.empty() || base == "." || base == ".." || base != files.name) {
+    *error = results_folder + " is not the results folder of '" + files.name +
+             "' (expected a path ending in /" + files.name + ")";
+    return false;
+  }
+  const std::string problem = destination_problem(dest.string());
+  if (!problem.empty()) {
+    *error = problem;
+    return false;
+  }
   std::error_code ec;
   if (fs::exists(dest / "manifest.json", ec) && !force) {
     *error = dest.string() + " already holds merged results (use --force to replace them)";
     return false;
   }
+  const std::string foreign = foreign_files(dest);
+  if (!foreign.empty() && !force) {
+    *error = dest.string() + " holds files merge did not write (" + foreign +
+             "); move them, or use --force to replace them";
+    return false;
+  }
   const fs::path parent = dest.has_parent_path() ? dest.parent_path() : fs::path(".");
-  const std::string prefix = "." + dest.filename().string() + ".merge-";
+  const std::string prefix = "." + base + ".merge-";
 
   // Staging folders of merges that were killed are removed here.
-  remove_stale_staging(parent.string(), prefix);
+  remove_stale_staging(parent.string(), prefix, dest.string());
   const fs::path staging = parent / (prefix + std::to_string(::getpid()));
-  fs::remove_all(staging, ec);
+  if (::mkdir(staging.c_str(), 0755) != 0) {
+    *error = "cannot create " + staging.string() + ": " + std::strerror(errno);
+    return false;
+  }
   struct Cleanup {
     fs::path p;
     ~Cleanup() {
@@ -337,21 +374,10 @@ bool write_merged(const std::string& results_folder, const MergedFiles& files, b
     }
   } cleanup{staging};
 
-  fs::create_directories(staging, ec);
-  if (ec) {
-    *error = "cannot create " + staging.string() + ": " + ec.message();
-    return false;
-  }
   for (const auto& [rel, content] : files.contents) {
     const fs::path p = staging / rel;
     fs::create_directories(p.parent_path(), ec);
-    std::ofstream f(p, std::ios::binary);
-    f << content;
-    f.flush();
-    if (!f) {
-      *error = "cannot write " + p.string();
-      return false;
-    }
+    if (!write_new_file(p.string(), content, error)) return false;
   }
   for (const auto& [rel, src] : files.copies) {
     const fs::path p = staging / rel;
@@ -360,32 +386,9 @@ bool write_merged(const std::string& results_folder, const MergedFiles& files, b
   }
   if (!link_tree(dest / "shards", staging / "shards", error)) return false;
 
-  // One atomic step: the staged folder and the old one change places.
-  if (::renameat2(AT_FDCWD, staging.c_str(), AT_FDCWD, dest.c_str(), RENAME_EXCHANGE) != 0) {
-    const int e = errno;
-    if (e != EINVAL && e != ENOSYS && e != ENOTSUP) {
-      *error = "cannot move " + staging.string() + " into place: " + std::strerror(e);
-      return false;
-    }
-    // File systems without RENAME_EXCHANGE: old aside, new in, old removed (two renames; the
-    // shards stay whole in either folder).
-    const fs::path old = staging.string() + ".old";
-    fs::rename(dest, old, ec);
-    if (ec) {
-      *error = "cannot move the old " + dest.string() + " aside: " + ec.message();
-      return false;
-    }
-    fs::rename(staging, dest, ec);
-    if (ec) {
-      *error = "cannot move " + staging.string() + " into place: " + ec.message();
-      std::error_code e2;
-      fs::rename(old, dest, e2);
-      return false;
-    }
-    cleanup.p = old;  // removed on return
-    return true;
-  }
-  return true;  // staging now holds the old folder; cleanup removes it
+  if (!commit_folder(staging.string(), dest.string(), true, error)) return false;
+  cleanup.p.clear();  // commit_folder removed the old folder
+  return true;
 }
 
 }  // namespace vs

@@ -487,7 +487,7 @@ bool multicast_route_ok(const std::string& url, std::string* why) {
   if (rc == 0) return true;
   *why = "no route to the multicast group " + host + " (" + std::strerror(err) +
          "); as root, `ip route replace 224.0.0.0/4 dev lo` fixes it (or log to a file: "
-         "--set telemetry.url=file:///tmp/sweep.lcmlog?mode=w)";
+         "vsrun --lcm-log /tmp/sweep.lcmlog)";
   return false;
 }
 

@@ -756,7 +756,7 @@ TEST(TelemetryNoRoute, VsrunWarnsOnceAndWritesCompleteResults) {
   if (!file_exists(VS_VSRUN)) GTEST_SKIP() << VS_VSRUN << " not built";
   const std::string name = "tele_noroute_" + std::to_string(getpid());
   const std::string spec = write_small_spec(name), out = temp_path("results_noroute");
-  for (const std::string set : {"telemetry.enabled=true", "telemetry.url=bogus://nowhere"}) {
+  for (const std::string set : {"telemetry.enabled=true", "telemetry.url=udpm://not-an-address:1"}) {
     SCOPED_TRACE(set);
     const std::string err = temp_path("noroute.err");
     const pid_t run = fork();

@@ -354,7 +354,8 @@ TEST(SpecBad, YamlSyntaxErrorHasAPosition) {
 
 TEST(SpecBad, NameCharacters) {
   expect_errors("bad_name.yaml", {{1, 7, "name", "'bad/name' has the character '/'",
-                                   "a name of letters, digits, '_', '.' or '-'"}});
+                                   "a name of letters, digits, '_', '.' or '-', not starting "
+                                   "with '.', at most 100 characters"}});
 }
 
 TEST(SpecBad, KindSpecificKeysAndImpossibleMagnitudes) {

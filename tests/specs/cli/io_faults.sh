@@ -83,11 +83,11 @@ expect 2 "cannot create" "output under a file" -- "$S/io.yaml" --out "$S/afile/s
 expect 2 "cannot create" "output is a file" -- "$S/io.yaml" --out "$S/afile"
 [ "$(cat "$S/afile")" = x ] || fail "the file given as --out was changed"
 
-# --- A journal that cannot be written (/dev/full): exit 1, no results, no staging folder.
+# --- A journal planted as a link: refused (exit 2), the link kept, nothing else written.
 mkdir -p "$S/devfull"
 ln -s /dev/full "$S/devfull/.io.journal"
-expect 1 "cannot write the journal" "journal on /dev/full" -- "$S/io.yaml" --out "$S/devfull"
-only "$S/devfull" "journal on /dev/full" .io.journal
+expect 2 "does not write through links" "journal planted as a link" -- "$S/io.yaml" --out "$S/devfull"
+only "$S/devfull" "journal planted as a link" .io.journal
 
 # --- Not writable: a read-only mount (or a mode-555 folder when not root).
 mkdir -p "$MNT"

@@ -131,7 +131,9 @@ done
 mkdir -p "$S/changed"
 interrupt "$S/changed" KILL
 cp "$S/changed/.long.journal" "$S/journal.before"
-before=$(ls -A "$S/changed")  # the killed run's staging folder is still there
+# The killed run's staging folder is still there; its lock file (.long.lock, never a lock once
+# its holder is dead) is vsrun's to remove.
+before=$(ls -A "$S/changed" | grep -v '\.lock$')
 sed 's/seed: 7/seed: 8/' "$S/long.yaml" > "$S/changed.yaml"
 for how in file set; do
   if [ $how = file ]; then
@@ -145,14 +147,18 @@ for how in file set; do
     fail "resume with a changed spec ($how): unclear message: $out"
   echo "$out" | grep -q "sha256" || fail "resume with a changed spec ($how): the message names no sha256: $out"
   [ ! -e "$S/changed/long" ] || fail "a refused resume ($how) wrote results"
-  [ "$(ls -A "$S/changed")" = "$before" ] || fail "a refused resume ($how) left files: $(ls -A "$S/changed")"
+  [ "$(ls -A "$S/changed" | grep -v '\.lock$')" = "$before" ] || fail "a refused resume ($how) left files: $(ls -A "$S/changed")"
   cmp -s "$S/changed/.long.journal" "$S/journal.before" || fail "a refused resume ($how) changed the journal"
 done
 V "$S/long.yaml" --out "$S/changed" --resume >/dev/null 2>&1 || fail "--resume with the original spec after a refusal"
 same_results "$S/changed/long" "$S/ref/long" || fail "resume after a refusal != the uninterrupted run"
 
-# --resume with no journal is a plain run.
-V "$S/long.yaml" --out "$S/fresh" --threads 2 --resume >/dev/null 2>&1 || fail "--resume without a journal"
+# --resume with no journal is an error (nothing to resume: it must not replace results as
+# --force would); with --force too it is a plain run.
+V "$S/long.yaml" --out "$S/fresh" --threads 2 --resume >/dev/null 2>&1
+[ $? = 2 ] || fail "--resume without a journal: not exit 2"
+[ ! -e "$S/fresh/long" ] || fail "--resume without a journal wrote results"
+V "$S/long.yaml" --out "$S/fresh" --threads 2 --resume --force >/dev/null 2>&1 || fail "--resume --force without a journal"
 same_results "$S/fresh/long" "$S/ref/long" || fail "--resume without a journal != a plain run"
 
 if [ $fails -gt 0 ]; then echo "$fails failure(s)"; exit 1; fi
