@@ -33,7 +33,7 @@ const SweepPlan& plan_for(const std::string& controller) {
   spec::ParseResult r = spec::parse_spec_string(yaml, "bench_sweep");
   if (!r.spec) return *(p = std::make_unique<SweepPlan>());
   p = std::make_unique<SweepPlan>(make_plan(*r.spec));
-  ControllerOptions& o = p->setup.controller_options.at(controller);
+  ControllerOptions& o = p->setup.controllers.at(controller).options;
   const auto tuned = tune_gains(controller, o, p->setup.episode, GainTuning{});
   for (int k = 0; k < 6; ++k) o.gains(k) = tuned[k].gain;
   return *p;

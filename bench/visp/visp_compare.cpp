@@ -52,7 +52,7 @@ vpHomogeneousMatrix to_visp(const vs::Pose& T) {
 class VispIbvs {
  public:
   VispIbvs(const vs::SweepPlan& plan, const vs::Gains& gains) : setup_(plan.setup.episode), gains_(gains) {
-    K_ = plan.setup.controller_options.begin()->second.intrinsics;
+    K_ = plan.setup.controllers.begin()->second.options.intrinsics;
     const vs::Points3 P = setup_.target.points_goal();
     for (int i = 0; i < vs::kNumPoints; ++i) {
       points_[i].setWorldCoordinates(P(0, i), P(1, i), P(2, i));
@@ -120,7 +120,7 @@ int main(int argc, char** argv) {
   for (const auto& e : r.errors) std::fprintf(stderr, "%s\n", e.str().c_str());
   if (!r.spec) return 2;
   vs::SweepPlan plan = vs::make_plan(*r.spec);
-  vs::ControllerOptions& o = plan.setup.controller_options.at("ibvs");
+  vs::ControllerOptions& o = plan.setup.controllers.at("ibvs").options;
   if (r.spec->gains.automatic && !r.spec->gains.explicit_gains.count("ibvs")) {
     const auto tuned = vs::tune_gains("ibvs", o, plan.setup.episode, vs::GainTuning{});
     for (int k = 0; k < 6; ++k) o.gains(k) = tuned[k].gain;

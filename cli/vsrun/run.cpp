@@ -77,7 +77,7 @@ nlohmann::json resolve_gains(const spec::Spec& s, SweepPlan* plan, int threads) 
     std::array<TunedDof, 6> tuned{};
   };
   std::vector<Job> jobs;
-  for (const std::string& c : s.controllers)
+  for (const std::string& c : s.controller_names())
     jobs.push_back({c, !(s.gains.explicit_gains.count(c) || !s.gains.automatic), {}});
   GainTuning t;
   t.iterations = s.gains.auto_iterations;
@@ -87,7 +87,8 @@ nlohmann::json resolve_gains(const spec::Spec& s, SweepPlan* plan, int threads) 
   auto work = [&] {
     for (std::size_t i; (i = next.fetch_add(1)) < jobs.size();)
       if (jobs[i].tune)
-        jobs[i].tuned = tune_gains(jobs[i].name, plan->setup.controller_options.at(jobs[i].name),
+        jobs[i].tuned = tune_gains(plan->setup.controllers.at(jobs[i].name).make,
+                                   plan->setup.controllers.at(jobs[i].name).options,
                                    plan->setup.episode, t);
   };
   std::vector<std::thread> pool;
@@ -97,7 +98,7 @@ nlohmann::json resolve_gains(const spec::Spec& s, SweepPlan* plan, int threads) 
 
   nlohmann::json j = nlohmann::json::object();
   for (const Job& job : jobs) {
-    ControllerOptions& o = plan->setup.controller_options.at(job.name);
+    ControllerOptions& o = plan->setup.controllers.at(job.name).options;
     nlohmann::json g;
     if (!job.tune) {
       g["source"] = "explicit";

@@ -2,12 +2,15 @@
 #pragma once
 
 #include <functional>
+#include <map>
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
 #include "camera/features.h"
 #include "camera/pinhole.h"
+#include "control/law_options.h"
 #include "control/twist.h"
 
 namespace vs {
@@ -33,20 +36,13 @@ enum class CommandStatus {
   kNumerical,  // degenerate input (singular system, collinear points, NaN): ends the episode
 };
 
-// Per-controller settings the spec may give. Each controller reads what it needs.
-struct ControllerOptions {
+// What a controller is built from: the gains and intrinsics every law gets, each built-in
+// law's own options (control/law_options.h; a law reads its own and ignores the others), and
+// for a law from outside the core (a plugin) the entry's own `options:` as numbers.
+struct ControllerOptions : LawOptions {
   Gains gains = Gains::Constant(0.1);  // Gamma diagonal, (Tx, Ty, Tz, wx, wy, wz)
   Intrinsics intrinsics;  // the intrinsics the controller believes (may differ from the truth)
-  // IBVS: where the interaction matrix is evaluated: "current" (L(s, Z^), the paper's law),
-  // "desired" (L(s*, Z*), ViSP's DESIRED) or "mean" (0.5 (L(s) + L(s*))).
-  std::string interaction = "current";
-  // HVS, KD, 2.5D: "linear" (normalized DLT), "refined" (DLT + Ceres), "opencv".
-  std::string homography = "linear";
-  // Decomposition, first iteration: "goal_axis" (normal closest to the goal optical axis) or
-  // "goal_normal" (closest to the known goal normal n*). Later iterations: previous normal.
-  std::string first_normal = "goal_axis";
-  int reference_point = 0;  // 2.5D: index of the image point used (eqs. 8-11)
-  int angle_points[2] = {0, 1};  // PC&SH: the segment whose angle gives wz (eq. 16)
+  std::map<std::string, double> params;  // a plugin's options, by key
 };
 
 class Controller {
@@ -59,10 +55,24 @@ class Controller {
 };
 
 using ControllerFactory = std::unique_ptr<Controller> (*)(const ControllerOptions&);
+// Builds one entry's controller from options: a registered law's factory, or a plugin's. On
+// failure nullptr, and *why (if given) says why.
+using ControllerMaker =
+    std::function<std::unique_ptr<Controller>(const ControllerOptions&, std::string* why)>;
 
-// The registry (control/registry.cpp): one line per controller, naming its factory function,
-// which the controller's own file defines.
-std::unique_ptr<Controller> make_controller(const std::string& name, const ControllerOptions& o);
-std::vector<std::string> controller_names();  // in the paper's order
+// The registry (control/registry.cpp): one line per built-in law, naming its factory function,
+// which the law's own file defines, and the options it reads.
+//
+// A new controller for `law`, or nullptr when `law` is not registered or `o` fails the law's
+// IsValid; *why (if given) then says which. A validated spec never gets nullptr.
+std::unique_ptr<Controller> make_controller(const std::string& law, const ControllerOptions& o,
+                                            std::string* why = nullptr);
+std::vector<std::string> controller_names();  // the registered laws, in the paper's order
+bool is_registered_law(const std::string& law);
+// The `options:` keys `law` reads (empty for an unregistered name).
+std::vector<std::string> controller_option_keys(const std::string& law);
+// The first of `law`'s options that it cannot run, or nothing.
+std::optional<OptionProblem> controller_options_problem(const std::string& law,
+                                                        const ControllerOptions& o);
 
 }  // namespace vs

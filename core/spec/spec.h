@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "control/depth_estimate.h"
+#include "control/law_options.h"
 #include "episode/halt_rules.h"
 #include "scene/task.h"
 #include "spec/expectation.h"
@@ -54,16 +55,40 @@ struct GainsSpec {
   int auto_iterations = 30;            // each DOF alone zeroes its error in this many iterations
   double auto_translation_m = 0.1;     // size of the single-DOF displacement used for tuning
   double auto_rotation_deg = 10.0;
-  // Explicit 6-vectors (Tx, Ty, Tz, wx, wy, wz) per controller name; these override auto.
+  // Explicit 6-vectors (Tx, Ty, Tz, wx, wy, wz) per controller (entry) name; these override auto.
   std::map<std::string, std::array<double, 6>> explicit_gains;
 };
 
-struct ControllerSpec {
-  std::string interaction = "current";   // ibvs: current | desired | mean
-  std::string homography = "linear";     // linear | refined | opencv
-  std::string first_normal = "goal_axis";  // goal_axis | goal_normal
-  int reference_point = 0;               // 2.5d
-  std::array<int, 2> angle_points = {0, 1};  // pcsh
+// The built-in laws' options as the spec writes them (`options:`, and an entry's own
+// `options:`): each law's struct with its defaults and IsValid is in control/law_options.h.
+using ControllerSpec = LawOptions;
+
+// One entry of `controllers:`. Written as a registered law's name ("ibvs": name and law
+// alike) or as a map {name, law, options} (a variant of a built-in law) or {name, plugin,
+// options} (a law built outside vsbench, docs/EXTENDING.md). The name is what episodes.csv,
+// summary.csv, figures, expectations, record selectors, gains, telemetry and --set see.
+struct ControllerEntry {
+  enum class Kind { kLaw, kPlugin };
+  ControllerEntry() = default;
+  // A registered law by its name (`controllers: [ibvs]`).
+  ControllerEntry(const char* registered) : name(registered), law(registered) {}
+  ControllerEntry(const std::string& registered) : name(registered), law(registered) {}
+
+  std::string name;   // unique in the spec, [A-Za-z0-9_.-]+
+  Kind kind = Kind::kLaw;
+  std::string law;     // kLaw: a registered law (control/registry.cpp)
+  std::string plugin;  // kPlugin: the shared library's path as written (relative: to the spec)
+  // kLaw: the spec-wide `options:` with this entry's own applied; `own_options` are the keys
+  // the entry gives itself (the only ones the resolved spec writes back).
+  ControllerSpec options;
+  std::vector<std::string> own_options;
+  std::map<std::string, double> params;  // kPlugin: the entry's `options:`, numbers by key
+  // Where the entry is written, for errors found when its law is loaded (spec_yaml.h).
+  std::string source_file;
+  int source_line = 0, source_column = 0;
+
+  // A plain registered name, written back as just that name.
+  bool is_plain() const { return kind == Kind::kLaw && name == law && own_options.empty(); }
 };
 
 // Selects episodes whose trajectories are written (and streamed per iteration). Each field
@@ -130,7 +155,7 @@ struct Spec {
   CameraSpec camera;
   TargetSpec target;
   TaskSpec task;
-  std::vector<std::string> controllers;  // registry names; required, non-empty
+  std::vector<ControllerEntry> controllers;  // required, non-empty, names unique
   std::vector<DepthMode> depth = {DepthMode::kTrue};
   NoiseSpec noise;
   GainsSpec gains;
@@ -140,6 +165,12 @@ struct Spec {
   PlantSpec plant;
   TelemetrySpec telemetry;
   std::vector<Expectation> expect;  // what the results must show (spec/expectation.h)
+
+  std::vector<std::string> controller_names() const {  // the entries' names, in spec order
+    std::vector<std::string> n;
+    for (const ControllerEntry& c : controllers) n.push_back(c.name);
+    return n;
+  }
 };
 
 }  // namespace vs::spec

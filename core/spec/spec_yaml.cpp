@@ -101,6 +101,11 @@ class Context {
   std::vector<SpecError> errors;
   std::vector<Override> overrides;
   std::map<std::string, YAML::Mark> marks;  // path -> mark of the node the path names
+  // controllers[i].options of each law entry, read over the spec-wide options once those are
+  // read (resolve_entry_options).
+  std::map<size_t, YAML::Node> entry_options;
+  // gains keys that are no registered law: entry names, checked once the entries are known.
+  std::map<std::string, YAML::Mark> gains_entry_keys;
 
   // File, 1-based line and column of the node at `path` with mark `m`.
   void locate(const std::string& path, const YAML::Mark& m, SpecError* e) const {
@@ -427,10 +432,12 @@ template <class A> void visit(A& a, BoundsView& b);
 template <class A> void visit(A& a, ExpectationWhere& w);
 template <class A> void visit(A& a, Expectation& e);
 
-struct ControllerList {  // controllers: registered names, no duplicates, non-empty
+struct ControllerNames {  // a selector's controller: entry names (validate() checks them)
   std::vector<std::string>* v;
 };
-void read_custom(Context* ctx, const YAML::Node& n, const std::string& path, ControllerList* out);
+void read_custom(Context* ctx, const YAML::Node& n, const std::string& path, ControllerNames* out);
+void read_custom(Context* ctx, const YAML::Node& n, const std::string& path,
+                 std::vector<ControllerEntry>* out);
 void read_custom(Context* ctx, const YAML::Node& n, const std::string& path,
                  std::vector<DepthMode>* out);
 void read_custom(Context* ctx, const YAML::Node& n, const std::string& path,
@@ -439,7 +446,8 @@ void read_custom(Context* ctx, const YAML::Node& n, const std::string& path, Gai
 void read_custom(Context* ctx, const YAML::Node& n, const std::string& path, PlantSpec* out);
 void read_custom(Context* ctx, const YAML::Node& n, const std::string& path,
                  std::vector<EpisodeSelector>* out);
-Json write_custom(const ControllerList& v);
+Json write_custom(const ControllerNames& v);
+Json write_custom(const std::vector<ControllerEntry>& v);
 Json write_custom(const std::vector<DepthMode>& v);
 Json write_custom(const std::vector<int>& v);
 Json write_custom(const GainsSpec& g);
@@ -570,6 +578,9 @@ class Reader {
       read_custom(ctx_, *n, join(path_, key), &v);
   }
 
+  // A key read elsewhere: not an unknown key.
+  void known(const char* key) { find(key, false, ""); }
+
   // Unknown keys: every key the visitor did not ask for.
   void finish() {
     for (const Entry& e : entries_) {
@@ -694,8 +705,7 @@ template <class A> void visit(A& a, Spec& s) {
   a.sub("camera", s.camera);
   a.sub("target", s.target);
   a.sub("task", s.task, true, "a map with kind and magnitudes");
-  ControllerList controllers{&s.controllers};
-  a.custom("controllers", controllers, true, "a list of controller names");
+  a.custom("controllers", s.controllers, true, "a list of controller names");
   a.custom("depth", s.depth);
   a.sub("noise", s.noise);
   a.custom("gains", s.gains);
@@ -749,10 +759,17 @@ template <class A> void visit(A& a, AutoGainsView& g) {
   a.number("rotation_deg", g.g->auto_rotation_deg, gt(0));
 }
 
+Names<std::string> words(const std::vector<std::string>& w) {
+  Names<std::string> n;
+  for (const std::string& s : w) n.emplace_back(s, s);
+  return n;
+}
+
+// The keys are each law's (control/law_options.h); so are the values the choices accept.
 template <class A> void visit(A& a, ControllerSpec& o) {
-  a.pick("interaction", o.interaction, words({"current", "desired", "mean"}));
-  a.pick("homography", o.homography, words({"linear", "refined", "opencv"}));
-  a.pick("first_normal", o.first_normal, words({"goal_axis", "goal_normal"}));
+  a.pick("interaction", o.interaction, words(IbvsOptions::interactions()));
+  a.pick("homography", o.homography, words(HomographyOptions::homographies()));
+  a.pick("first_normal", o.first_normal, words(HomographyOptions::first_normals()));
   a.number("reference_point", o.reference_point, in(0, 3));
   a.number("angle_points", o.angle_points, in(0, 3));
 }
@@ -771,7 +788,7 @@ template <class A> void visit(A& a, HaltRules& h) {
 
 template <class A> void visit(A& a, EpisodeSelector& e) {
   // Each field a value or a list; a field left out matches everything (trial: 0).
-  ControllerList controller{&e.controller};
+  ControllerNames controller{&e.controller};
   if (!A::kWriting || !e.controller.empty()) a.custom("controller", controller);
   if (!A::kWriting || !e.magnitude.empty()) a.values("magnitude", e.magnitude, any());
   if (!A::kWriting || !e.depth.empty()) a.custom("depth", e.depth);
@@ -849,7 +866,7 @@ template <class A> void visit(A& a, BoundsView& b) {
 }
 
 template <class A> void visit(A& a, ExpectationWhere& w) {
-  ControllerList controller{&w.controller};
+  ControllerNames controller{&w.controller};
   TaskNameList task{&w.task};
   if (!A::kWriting || !w.controller.empty()) a.custom("controller", controller);
   if (!A::kWriting || !w.depth.empty()) a.custom("depth", w.depth);
@@ -1024,14 +1041,145 @@ bool read_list(Context* ctx, const YAML::Node& n, const std::string& path, std::
   return true;
 }
 
-void read_custom(Context* ctx, const YAML::Node& n, const std::string& path, ControllerList* out) {
-  const std::vector<std::string> known = controller_names();
-  Names<std::string> names;
-  for (const std::string& k : known) names.emplace_back(k, k);
-  read_list(ctx, n, path, out->v, "a controller name or a list of them (" + one_of(known) + ")",
+void read_custom(Context* ctx, const YAML::Node& n, const std::string& path,
+                 ControllerNames* out) {
+  read_list(ctx, n, path, out->v, "a controller name or a list of them",
             [&](const YAML::Node& e, const std::string& p, std::string* v) {
-              return read_choice(ctx, e, p, v, names, "controller");
+              if (!decode(e, v) || v->empty()) {
+                ctx->error(p, e.Mark(), got(e), "a controller name");
+                return false;
+              }
+              return true;
             });
+}
+
+// --- controllers: each entry a registered name or a map naming its law.
+
+const char* kEntryExpected =
+    "a registered law's name, {name, law, options} or {name, plugin, options}";
+
+// The entry's kind, from the key that names its law. Each kind of law outside the core has
+// its key here and its reading in read_entry_law.
+struct EntryKind {
+  const char* key;
+  ControllerEntry::Kind kind;
+};
+const EntryKind kEntryKinds[] = {{"law", ControllerEntry::Kind::kLaw},
+                                 {"plugin", ControllerEntry::Kind::kPlugin}};
+
+std::string check_plugin_path(const std::string& s) {
+  return s.empty() ? "the path is empty" : "";
+}
+
+// A plugin's options: a map of numbers, handed to the plugin as ControllerOptions::params.
+void read_params(Context* ctx, const YAML::Node& n, const std::string& path,
+                 std::map<std::string, double>* out) {
+  if (!n.IsMap()) return ctx->error(path, n.Mark(), got(n), "a map of option names to numbers");
+  for (auto it = n.begin(); it != n.end(); ++it) {
+    const YAML::Node key = it->first, value = it->second;
+    if (!key.IsScalar()) {
+      ctx->error(path, key.Mark(), "a key must be a plain word", "an option name");
+      continue;
+    }
+    const std::string p = join(path, key.Scalar());
+    ctx->marks[p] = value.IsNull() ? key.Mark() : value.Mark();
+    if (out->count(key.Scalar())) {
+      ctx->error(p, key.Mark(), "duplicate key '" + key.Scalar() + "'", "each key once");
+      continue;
+    }
+    double v;
+    if (read_number(ctx, value.IsNull() ? key : value, p, &v, any())) (*out)[key.Scalar()] = v;
+  }
+}
+
+void read_entry(Context* ctx, const YAML::Node& n, const std::string& path, size_t i,
+                ControllerEntry* e) {
+  SpecError pos;
+  ctx->locate(path, n.Mark(), &pos);
+  e->source_file = pos.file;
+  e->source_line = pos.line;
+  e->source_column = pos.column;
+  if (n.IsScalar()) {
+    const std::vector<std::string> known = controller_names();
+    std::string law;
+    if (read_choice(ctx, n, path, &law, words(known), "controller")) *e = ControllerEntry(law);
+    e->source_file = pos.file;
+    e->source_line = pos.line;
+    e->source_column = pos.column;
+    return;
+  }
+  if (!n.IsMap()) return ctx->error(path, n.Mark(), got(n), kEntryExpected);
+  std::vector<const EntryKind*> given;
+  for (const EntryKind& k : kEntryKinds)
+    if (n[k.key]) given.push_back(&k);
+  if (given.empty())
+    return ctx->error(path, n.Mark(), "the entry names no law",
+                      "law: one of " + list_names(controller_names()) + ", or plugin: path");
+  if (given.size() > 1)
+    return ctx->error(join(path, given[1]->key), n[given[1]->key].Mark(),
+                      std::string("a second law ('") + given[0]->key + "' is already given)",
+                      "one of law:, plugin:");
+  e->kind = given[0]->kind;
+  Reader r(ctx, n, path);
+  r.text("name", e->name, check_name, "a name of letters, digits, '_', '.' or '-'", true);
+  switch (e->kind) {
+    case ControllerEntry::Kind::kLaw: {
+      r.text("law", e->law);
+      if (!e->law.empty() && !is_registered_law(e->law))
+        ctx->error_at(join(path, "law"), unknown_value("law", e->law, controller_names()),
+                      one_of(controller_names()));
+      // Read over the spec-wide options later (resolve_entry_options).
+      if (const YAML::Node o = n["options"]) {
+        ctx->marks[join(path, "options")] = o.Mark();
+        ctx->entry_options[i] = o;
+      }
+      r.known("options");  // read later
+      break;
+    }
+    case ControllerEntry::Kind::kPlugin: {
+      r.text("plugin", e->plugin, check_plugin_path, "the path of a vsbench plugin library");
+      if (const YAML::Node o = n["options"]) {
+        ctx->marks[join(path, "options")] = o.Mark();
+        read_params(ctx, o, join(path, "options"), &e->params);
+      }
+      r.known("options");
+      break;
+    }
+  }
+  r.finish();
+}
+
+void read_custom(Context* ctx, const YAML::Node& n, const std::string& path,
+                 std::vector<ControllerEntry>* out) {
+  const std::string expected = "a controller or a list of them (" + std::string(kEntryExpected) +
+                               "; registered: " + list_names(controller_names()) + ")";
+  std::vector<YAML::Node> items;
+  if (n.IsScalar()) {
+    items.push_back(n);
+  } else if (n.IsSequence()) {
+    if (n.size() == 0) return ctx->error(path, n.Mark(), "empty list", "at least one value");
+    for (size_t i = 0; i < n.size(); ++i) items.push_back(n[i]);
+  } else {
+    return ctx->error(path, n.Mark(), got(n), expected);
+  }
+  std::vector<ControllerEntry> entries;
+  for (size_t i = 0; i < items.size(); ++i) {
+    const std::string p = n.IsSequence() ? index(path, i) : path;
+    ctx->marks[p] = items[i].Mark();
+    ControllerEntry e;
+    read_entry(ctx, items[i], p, i, &e);
+    if (!e.name.empty()) {
+      for (const ControllerEntry& other : entries)
+        if (other.name == e.name) {
+          ctx->error_at(items[i].IsMap() ? join(p, "name") : p,
+                        "duplicate controller name '" + e.name + "'",
+                        "each name once (a variant of a law: {name, law, options})");
+          break;
+        }
+    }
+    entries.push_back(e);
+  }
+  *out = entries;
 }
 
 void read_custom(Context* ctx, const YAML::Node& n, const std::string& path,
@@ -1091,10 +1239,7 @@ void read_custom(Context* ctx, const YAML::Node& n, const std::string& path, Gai
       }
       continue;
     }
-    if (std::find(keys.begin(), keys.end(), k) == keys.end()) {
-      ctx->error(p, key.Mark(), unknown_value("key", k, keys), one_of(keys));
-      continue;
-    }
+    if (std::find(keys.begin(), keys.end(), k) == keys.end()) ctx->gains_entry_keys[k] = key.Mark();
     const std::string expected = "6 gains >= 0 [Tx, Ty, Tz, wx, wy, wz], or one gain for all";
     std::array<double, 6> g;
     if (value.IsScalar()) {
@@ -1144,7 +1289,38 @@ void read_custom(Context* ctx, const YAML::Node& n, const std::string& path,
   }
 }
 
-Json write_custom(const ControllerList& v) { return *v.v; }
+Json write_custom(const ControllerNames& v) { return *v.v; }
+Json write_custom(const std::vector<ControllerEntry>& v) {
+  Json j = Json::array();
+  for (const ControllerEntry& e : v) {
+    if (e.is_plain()) {
+      j.push_back(e.name);
+      continue;
+    }
+    Json m = Json::object();
+    m["name"] = e.name;
+    switch (e.kind) {
+      case ControllerEntry::Kind::kLaw: {
+        m["law"] = e.law;
+        if (e.own_options.empty()) break;
+        Writer w;
+        visit(w, const_cast<ControllerSpec&>(e.options));
+        Json own = Json::object();
+        for (auto it = w.j.begin(); it != w.j.end(); ++it)
+          if (std::find(e.own_options.begin(), e.own_options.end(), it.key()) != e.own_options.end())
+            own[it.key()] = it.value();
+        m["options"] = std::move(own);
+        break;
+      }
+      case ControllerEntry::Kind::kPlugin:
+        m["plugin"] = e.plugin;
+        if (!e.params.empty()) m["options"] = e.params;
+        break;
+    }
+    j.push_back(std::move(m));
+  }
+  return j;
+}
 Json write_custom(const std::vector<DepthMode>& v) {
   Json j = Json::array();
   for (DepthMode m : v) j.push_back(depth_name(m));
@@ -1447,6 +1623,66 @@ void check_work_cell_noise(Context* ctx, const Spec& s) {
     }
 }
 
+// Each law entry's own options, read over the spec-wide ones: keys the entry leaves out keep
+// the spec-wide value.
+void resolve_entry_options(Context* ctx, Spec* s) {
+  for (size_t i = 0; i < s->controllers.size(); ++i) {
+    ControllerEntry& e = s->controllers[i];
+    if (e.kind != ControllerEntry::Kind::kLaw) continue;
+    e.options = s->options;
+    const auto it = ctx->entry_options.find(i);
+    if (it == ctx->entry_options.end()) continue;
+    const std::string p = join(ctx->present(index("controllers", i)) ? index("controllers", i)
+                                                                     : "controllers", "options");
+    read_map(ctx, it->second, p, &e.options);
+    if (!it->second.IsMap()) continue;
+    const std::vector<std::string> keys = controller_option_keys(e.law);
+    for (auto kv = it->second.begin(); kv != it->second.end(); ++kv) {
+      const std::string k = kv->first.IsScalar() ? kv->first.Scalar() : "";
+      if (k.empty() || !ctx->present(join(p, k))) continue;
+      e.own_options.push_back(k);
+      if (!e.law.empty() && is_registered_law(e.law) &&
+          std::find(keys.begin(), keys.end(), k) == keys.end())
+        ctx->error(join(p, k), kv->first.Mark(), "law " + e.law + " has no option '" + k + "'",
+                   keys.empty() ? "no options" : one_of(keys));
+    }
+  }
+}
+
+// Controllers: options each law can run (its IsValid), gains for entries that exist.
+void validate_controllers(Context* ctx, Spec* s) {
+  // The spec-wide options hold every law's: each must be valid whichever laws run.
+  for (const std::string& law : controller_names()) {
+    ControllerOptions o;
+    static_cast<LawOptions&>(o) = s->options;
+    if (const std::optional<OptionProblem> p = controller_options_problem(law, o)) {
+      const std::string path = join("options", p->key);
+      if (ctx->present(path)) ctx->error_at(path, p->message, p->expected);
+    }
+  }
+  for (size_t i = 0; i < s->controllers.size(); ++i) {
+    const ControllerEntry& e = s->controllers[i];
+    if (e.kind != ControllerEntry::Kind::kLaw || !is_registered_law(e.law)) continue;
+    ControllerOptions o;
+    static_cast<LawOptions&>(o) = e.options;
+    const std::optional<OptionProblem> p = controller_options_problem(e.law, o);
+    if (!p) continue;
+    const std::string own = join(join(index("controllers", i), "options"), p->key);
+    if (ctx->present(own)) ctx->error_at(own, p->message, p->expected);
+    // Otherwise the spec-wide key is wrong and reported above.
+  }
+  const std::vector<std::string> names = s->controller_names();
+  std::vector<std::string> keys = {"auto"};
+  for (const std::string& c : names) keys.push_back(c);
+  for (const std::string& c : controller_names())
+    if (std::find(keys.begin(), keys.end(), c) == keys.end()) keys.push_back(c);
+  for (const auto& [k, mark] : ctx->gains_entry_keys)
+    if (std::find(names.begin(), names.end(), k) == names.end()) {
+      s->gains.explicit_gains.erase(k);
+      ctx->error(join("gains", k), mark, unknown_value("key", k, keys), one_of(keys));
+    }
+}
+
 // plant: the work cell's keys only with kind puma560; its defaults for the camera and target
 // (section 3.5) where the spec leaves them out; combinations the cell cannot run.
 void validate_plant(Context* ctx, Spec* s) {
@@ -1507,16 +1743,9 @@ void check_image_size(Context* ctx, const Spec& s) {
                   "[0, 0] (infinite image) or both sides > 0");
 }
 
-void check_angle_points(Context* ctx, const Spec& s) {
-  const auto& ap = s.options.angle_points;
-  if (ap[0] == ap[1] && ctx->present("options.angle_points"))
-    ctx->error_at("options.angle_points", "the two points are the same",
-                  "two different points in 0..3");
-}
-
 void check_gains_given(Context* ctx, const Spec& s) {
   if (s.gains.automatic) return;
-  for (const std::string& c : s.controllers)
+  for (const std::string& c : s.controller_names())
     if (!s.gains.explicit_gains.count(c))
       ctx->error_at("gains", "no gains for controller '" + c + "' and auto is false",
                     "gains." + c + ": [6 gains], or auto");
@@ -1528,10 +1757,14 @@ void check_gains_given(Context* ctx, const Spec& s) {
 
 void check_controllers_run(Context* ctx, const Spec& s, const std::string& path,
                            const std::vector<std::string>& names) {
-  for (size_t k = 0; k < names.size(); ++k)
-    if (std::find(s.controllers.begin(), s.controllers.end(), names[k]) == s.controllers.end())
-      ctx->error_at(elem_path(ctx, join(path, "controller"), k),
-                    "controller '" + names[k] + "' is not in controllers", one_of(s.controllers));
+  const std::vector<std::string> entries = s.controller_names();
+  for (size_t k = 0; k < names.size(); ++k) {
+    if (std::find(entries.begin(), entries.end(), names[k]) != entries.end()) continue;
+    std::string m = "controller '" + names[k] + "' is not in controllers";
+    const std::string near = did_you_mean(names[k], entries);
+    if (!near.empty()) m += ", did you mean '" + near + "'?";
+    ctx->error_at(elem_path(ctx, join(path, "controller"), k), m, one_of(entries));
+  }
 }
 
 void check_depths_run(Context* ctx, const Spec& s, const std::string& path,
@@ -1602,11 +1835,12 @@ void check_record_selections(Context* ctx, const Spec& s) {
 }
 
 void validate(Context* ctx, Spec* s) {
+  resolve_entry_options(ctx, s);
   validate_plant(ctx, s);
   check_episode_count(ctx, *s);
   validate_task(ctx, s);
   check_image_size(ctx, *s);
-  check_angle_points(ctx, *s);
+  validate_controllers(ctx, s);
   check_gains_given(ctx, *s);
   check_expectation_selections(ctx, *s);
   check_record_selections(ctx, *s);
@@ -1619,6 +1853,19 @@ struct PathSegment {
   std::string key;
   int index = -1;  // >= 0: a list element of key
 };
+
+// The names the document's controllers: entries give themselves ({name: ...}).
+std::vector<std::string> entry_names(const YAML::Node& root) {
+  std::vector<std::string> names;
+  if (!root.IsMap()) return names;
+  const YAML::Node list = root["controllers"];
+  if (!list.IsSequence()) return names;
+  for (size_t i = 0; i < list.size(); ++i) {
+    const YAML::Node e = list[i];
+    if (e.IsMap() && e["name"] && e["name"].IsScalar()) names.push_back(e["name"].Scalar());
+  }
+  return names;
+}
 
 // An error of the --set argument itself, at its first character.
 void override_error(Context* ctx, const std::string& key_path, std::string message,
@@ -1634,9 +1881,10 @@ void override_error(Context* ctx, const std::string& key_path, std::string messa
 }
 
 // "a.b[2].c" as its segments. Controller names may hold a dot ("2.5d"): a segment joined with
-// the next one(s) is taken as one key when that names a controller. False (with an error) on a
-// bad index or an empty key.
-bool split_key_path(Context* ctx, const std::string& path_text, std::vector<PathSegment>* segs) {
+// the next one(s) is taken as one key when that names a registered law or one of `entries`.
+// False (with an error) on a bad index or an empty key.
+bool split_key_path(Context* ctx, const std::string& path_text,
+                    const std::vector<std::string>& entries, std::vector<PathSegment>* segs) {
   std::vector<std::string> parts;
   {
     std::string cur;
@@ -1650,7 +1898,8 @@ bool split_key_path(Context* ctx, const std::string& path_text, std::vector<Path
     }
     parts.push_back(cur);
   }
-  const std::vector<std::string> controllers = controller_names();
+  std::vector<std::string> controllers = controller_names();
+  controllers.insert(controllers.end(), entries.begin(), entries.end());
   for (size_t i = 0; i < parts.size(); ++i) {
     std::string key = parts[i];
     for (size_t j = i + 1; j < parts.size(); ++j) {
@@ -1750,7 +1999,7 @@ void apply_override(Context* ctx, YAML::Node* root, const std::string& arg) {
   }
   const std::string path_text = arg.substr(0, eq), value_text = arg.substr(eq + 1);
   std::vector<PathSegment> segs;
-  if (!split_key_path(ctx, path_text, &segs)) return;
+  if (!split_key_path(ctx, path_text, entry_names(*root), &segs)) return;
   const std::string canonical = canonical_path(segs);
   YAML::Node value;
   try {

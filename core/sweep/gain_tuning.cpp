@@ -32,12 +32,12 @@ class SingleDof final : public Controller {
 };
 
 // Iterations to converge with gain `g` on DOF `j` alone, or -1.
-int iterations_for(const std::string& name, const ControllerOptions& base, const EpisodeSetup& setup,
-                   int j, double g, const Pose& start, int limit) {
+int iterations_for(const ControllerMaker& make, const ControllerOptions& base,
+                   const EpisodeSetup& setup, int j, double g, const Pose& start, int limit) {
   ControllerOptions o = base;
   o.gains.setZero();
   o.gains(j) = g;  // the other gains zero too, so no DOF is driven by its own error
-  auto inner = make_controller(name, o);
+  auto inner = make(o, nullptr);
   if (!inner) return -1;
   SingleDof ctrl(std::move(inner), j);
   EpisodeSetup s = setup;
@@ -47,7 +47,6 @@ int iterations_for(const std::string& name, const ControllerOptions& base, const
   KinematicPlant plant;
   IdealCamera camera(o.intrinsics, 0.0);
   Episode ep;
-  ep.controller = name;
   ep.T_goal_cam_initial = start;
   ep.depth = DepthMode::kTrue;
   const EpisodeResult r = run_episode(ep, s, ctrl, plant, camera, nullptr);
@@ -56,7 +55,7 @@ int iterations_for(const std::string& name, const ControllerOptions& base, const
 
 }  // namespace
 
-std::array<TunedDof, 6> tune_gains(const std::string& controller, const ControllerOptions& base,
+std::array<TunedDof, 6> tune_gains(const ControllerMaker& controller, const ControllerOptions& base,
                                    const EpisodeSetup& setup, const GainTuning& tuning) {
   std::array<TunedDof, 6> out{};
   const int target = tuning.iterations;
@@ -104,6 +103,14 @@ std::array<TunedDof, 6> tune_gains(const std::string& controller, const Controll
     out[j] = {hi, hi_iters};
   }
   return out;
+}
+
+std::array<TunedDof, 6> tune_gains(const std::string& law, const ControllerOptions& base,
+                                   const EpisodeSetup& setup, const GainTuning& tuning) {
+  const ControllerMaker make = [&law](const ControllerOptions& o, std::string* why) {
+    return make_controller(law, o, why);
+  };
+  return tune_gains(make, base, setup, tuning);
 }
 
 }  // namespace vs

@@ -29,9 +29,13 @@ struct TunedDof {
   int iterations = -1;  // iterations to converge at that gain, -1 if it never converged
 };
 
-// Tunes all six DOFs of `controller` (base options: intrinsics, homography, ...).
-// Returns per-DOF results; a DOF that converges for no gain gets the largest stable gain tried.
-std::array<TunedDof, 6> tune_gains(const std::string& controller, const ControllerOptions& base,
+// Tunes all six DOFs of the controller `make` builds (base options: intrinsics, homography,
+// ...). Returns per-DOF results; a DOF that converges for no gain gets the largest stable
+// gain tried.
+std::array<TunedDof, 6> tune_gains(const ControllerMaker& make, const ControllerOptions& base,
+                                   const EpisodeSetup& setup, const GainTuning& tuning);
+// The same for a registered law.
+std::array<TunedDof, 6> tune_gains(const std::string& law, const ControllerOptions& base,
                                    const EpisodeSetup& setup, const GainTuning& tuning);
 
 }  // namespace vs

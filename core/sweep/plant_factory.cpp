@@ -77,7 +77,7 @@ void configure_plant(const spec::Spec& s, SweepSetup* setup) {
   setup->make_plant = plant_factory(s);
   setup->make_sensor = sensor_factory(s);
   const Intrinsics believed = believed_intrinsics_of(s);
-  for (auto& [name, o] : setup->controller_options) o.intrinsics = believed;
+  for (auto& [name, c] : setup->controllers) c.options.intrinsics = believed;
 }
 
 }  // namespace vs

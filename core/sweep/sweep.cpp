@@ -4,6 +4,7 @@
 #include <chrono>
 #include <cmath>
 #include <mutex>
+#include <stdexcept>
 #include <thread>
 
 #include "plant/kinematic_plant.h"
@@ -72,19 +73,26 @@ SweepPlan make_plan(const spec::Spec& s) {
 
   plan.setup.episode.target = target;
   plan.setup.episode.halt = s.halt;
-  for (const std::string& c : s.controllers) {
-    ControllerOptions o;
-    o.intrinsics = K;
-    o.interaction = s.options.interaction;
-    o.homography = s.options.homography;
-    o.first_normal = s.options.first_normal;
-    o.reference_point = s.options.reference_point;
-    o.angle_points[0] = s.options.angle_points[0];
-    o.angle_points[1] = s.options.angle_points[1];
-    auto it = s.gains.explicit_gains.find(c);
+  for (const spec::ControllerEntry& c : s.controllers) {
+    ControllerBinding b;
+    b.options.intrinsics = K;
+    auto it = s.gains.explicit_gains.find(c.name);
     if (it != s.gains.explicit_gains.end())
-      for (int i = 0; i < 6; ++i) o.gains(i) = it->second[i];
-    plan.setup.controller_options[c] = o;
+      for (int i = 0; i < 6; ++i) b.options.gains(i) = it->second[i];
+    switch (c.kind) {
+      case spec::ControllerEntry::Kind::kLaw:
+        b.law = c.law;
+        static_cast<LawOptions&>(b.options) = c.options;
+        b.make = [law = c.law](const ControllerOptions& o, std::string* why) {
+          return make_controller(law, o, why);
+        };
+        break;
+      case spec::ControllerEntry::Kind::kPlugin:
+        b.law = c.plugin;
+        b.options.params = c.params;
+        break;
+    }
+    plan.setup.controllers[c.name] = std::move(b);
   }
   plan.setup.make_plant = [] { return std::make_unique<KinematicPlant>(); };
   plan.setup.make_sensor = [K](double sigma) { return std::make_unique<IdealCamera>(K, sigma); };
@@ -93,7 +101,7 @@ SweepPlan make_plan(const spec::Spec& s) {
   const std::vector<double>& mags = s.task.magnitudes.values;
   const std::vector<double>& sigmas = s.noise.sigma_px.values;
   std::int64_t id = 0;
-  for (const std::string& c : s.controllers)
+  for (const std::string& c : s.controller_names())
     for (double m : mags)
       for (DepthMode d : s.depth)
         for (double sigma : sigmas)
@@ -151,11 +159,26 @@ class ThreadObserver final : public EpisodeObserver {
 
 }  // namespace
 
+std::unique_ptr<Controller> make_bound_controller(const SweepSetup& setup, const std::string& name) {
+  const auto it = setup.controllers.find(name);
+  if (it == setup.controllers.end())
+    throw std::logic_error("controller '" + name + "' is not in the sweep's setup");
+  const ControllerBinding& b = it->second;
+  if (!b.make) throw std::logic_error("controller '" + name + "' (" + b.law + ") is not bound");
+  std::string why;
+  std::unique_ptr<Controller> c = b.make(b.options, &why);
+  if (!c) throw std::runtime_error("controller '" + name + "': " + why);
+  return c;
+}
+
 SweepOutput run_sweep(const SweepPlan& plan, const SweepRunOptions& opts) {
   const auto t0 = std::chrono::steady_clock::now();
   SweepOutput out;
   const std::int64_t n = static_cast<std::int64_t>(plan.episodes.size());
   out.results.resize(n);
+
+  // Every entry builds a controller before any episode runs (a worker thread cannot report).
+  for (const auto& entry : plan.setup.controllers) make_bound_controller(plan.setup, entry.first);
 
   std::vector<std::int64_t> queue;  // grid indices this run executes
   queue.reserve(n);
@@ -182,7 +205,7 @@ SweepOutput run_sweep(const SweepPlan& plan, const SweepRunOptions& opts) {
       if (k >= static_cast<std::int64_t>(queue.size())) return;
       const Episode& ep = plan.episodes[queue[k]];
       auto& ctrl = controllers[ep.controller];
-      if (!ctrl) ctrl = make_controller(ep.controller, plan.setup.controller_options.at(ep.controller));
+      if (!ctrl) ctrl = make_bound_controller(plan.setup, ep.controller);
       auto& sensor = sensors[ep.sigma_px];
       if (!sensor) sensor = plan.setup.make_sensor(ep.sigma_px);
 

@@ -34,10 +34,17 @@ struct TrajectoryRow {
 };
 using Trajectory = std::vector<TrajectoryRow>;
 
+// How the sweep builds the controller of one entry of `controllers:`.
+struct ControllerBinding {
+  std::string law;             // the registered law, or the plugin's path (for messages)
+  ControllerOptions options;   // gains: the spec's explicit ones or defaults until tuned
+  ControllerMaker make;        // make_plan binds registered laws; plugins are bound by the caller
+};
+
 // What the sweep needs besides the episodes: how to build the pieces each thread owns.
 struct SweepSetup {
   EpisodeSetup episode;
-  std::map<std::string, ControllerOptions> controller_options;  // per controller name
+  std::map<std::string, ControllerBinding> controllers;  // per entry name
   std::function<std::unique_ptr<Plant>()> make_plant;
   std::function<std::unique_ptr<FeatureSensor>(double sigma_px)> make_sensor;
 };
@@ -48,8 +55,9 @@ struct SweepPlan {
   SweepSetup setup;
 };
 
-// Expands the spec's grid. Gains in setup.controller_options are the spec's explicit gains or
-// the defaults; tune_gains() fills in `gains: auto`.
+// Expands the spec's grid. Gains in setup.controllers are the spec's explicit gains or the
+// defaults; tune_gains() fills in `gains: auto`. Entries of kind plugin get no `make`: the
+// caller binds them (vsrun loads the library) before running.
 SweepPlan make_plan(const spec::Spec& s);
 
 // Intrinsics and target of a spec (true values).
@@ -77,5 +85,9 @@ struct SweepRunOptions {
 };
 
 SweepOutput run_sweep(const SweepPlan& plan, const SweepRunOptions& opts);
+
+// The controller of entry `name`, built by its binding. Throws when the entry is missing or
+// unbound, or the law builds nothing (a validated, bound spec never does).
+std::unique_ptr<Controller> make_bound_controller(const SweepSetup& setup, const std::string& name);
 
 }  // namespace vs

@@ -176,7 +176,7 @@ TEST(PlantFactory, MakePlanBuildsTheArmTheRenderedCameraAndBelievedIntrinsics) {
   EXPECT_DOUBLE_EQ(cam->config().dot_radius_m, 0.005);
   EXPECT_DOUBLE_EQ(cam->config().noise_sigma_grey, 2.5);
   for (const char* c : {"ibvs", "kd"}) {
-    const Intrinsics& B = plan.setup.controller_options.at(c).intrinsics;
+    const Intrinsics& B = plan.setup.controllers.at(c).options.intrinsics;
     EXPECT_DOUBLE_EQ(B.focal_px, 1050.0) << c;
     EXPECT_DOUBLE_EQ(B.u0_px, 403.0) << c;
     EXPECT_DOUBLE_EQ(B.v0_px, 298.0) << c;
@@ -190,7 +190,7 @@ TEST(PlantFactory, MakePlanBuildsTheArmTheRenderedCameraAndBelievedIntrinsics) {
   const SweepPlan kp = make_plan(k);
   EXPECT_NE(dynamic_cast<KinematicPlant*>(kp.setup.make_plant().get()), nullptr);
   EXPECT_NE(dynamic_cast<IdealCamera*>(kp.setup.make_sensor(0.0).get()), nullptr);
-  EXPECT_DOUBLE_EQ(kp.setup.controller_options.at("ibvs").intrinsics.focal_px, 780.0);
+  EXPECT_DOUBLE_EQ(kp.setup.controllers.at("ibvs").options.intrinsics.focal_px, 780.0);
 }
 
 TEST(PlantFactory, SweepOnTheArmRecordsJointAnglesAndMatchesAcrossThreads) {

@@ -119,7 +119,9 @@ SweepPlan plan_for(const std::vector<Start>& starts, const std::string& homograp
     o.intrinsics = K;
     o.homography = homography;
     o.gains = Gains::Constant(0.1);
-    plan.setup.controller_options[c] = o;
+    plan.setup.controllers[c] = {c, o, [c](const ControllerOptions& opt, std::string* why) {
+                                   return make_controller(c, opt, why);
+                                 }};
   }
   plan.setup.make_plant = [] { return std::make_unique<KinematicPlant>(); };
   plan.setup.make_sensor = [K](double sigma) { return std::make_unique<IdealCamera>(K, sigma); };

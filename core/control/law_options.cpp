@@ -1,0 +1,90 @@
+#include "control/law_options.h"
+
+#include <algorithm>
+
+#include "camera/features.h"
+
+namespace vs {
+namespace {
+
+std::string one_of(const std::vector<std::string>& words) {
+  std::string s = "one of: ";
+  for (size_t i = 0; i < words.size(); ++i) s += (i ? ", " : "") + words[i];
+  return s;
+}
+
+std::optional<OptionProblem> choice(const char* key, const std::string& value,
+                                    const std::vector<std::string>& words) {
+  if (std::find(words.begin(), words.end(), value) != words.end()) return std::nullopt;
+  return OptionProblem{key, "unknown value '" + value + "'", one_of(words)};
+}
+
+bool report(const std::optional<OptionProblem>& p, std::string* why) {
+  if (p && why) *why = p->key + ": " + p->message + " (expected " + p->expected + ")";
+  return !p;
+}
+
+const std::string kPointRange = "0.." + std::to_string(kNumPoints - 1);
+
+bool is_point(int i) { return i >= 0 && i < kNumPoints; }
+
+}  // namespace
+
+const std::vector<std::string>& IbvsOptions::interactions() {
+  static const std::vector<std::string> w = {"current", "desired", "mean"};
+  return w;
+}
+const std::vector<std::string>& IbvsOptions::keys() {
+  static const std::vector<std::string> k = {"interaction"};
+  return k;
+}
+std::optional<OptionProblem> IbvsOptions::problem() const {
+  return choice("interaction", interaction, interactions());
+}
+bool IbvsOptions::IsValid(std::string* why) const { return report(problem(), why); }
+
+const std::vector<std::string>& HomographyOptions::homographies() {
+  static const std::vector<std::string> w = {"linear", "refined", "opencv"};
+  return w;
+}
+const std::vector<std::string>& HomographyOptions::first_normals() {
+  static const std::vector<std::string> w = {"goal_axis", "goal_normal"};
+  return w;
+}
+const std::vector<std::string>& HomographyOptions::keys() {
+  static const std::vector<std::string> k = {"homography", "first_normal"};
+  return k;
+}
+std::optional<OptionProblem> HomographyOptions::problem() const {
+  if (auto p = choice("homography", homography, homographies())) return p;
+  return choice("first_normal", first_normal, first_normals());
+}
+bool HomographyOptions::IsValid(std::string* why) const { return report(problem(), why); }
+
+const std::vector<std::string>& TwoHalfDOptions::keys() {
+  static const std::vector<std::string> k = {"reference_point"};
+  return k;
+}
+std::optional<OptionProblem> TwoHalfDOptions::problem() const {
+  if (is_point(reference_point)) return std::nullopt;
+  return OptionProblem{"reference_point", std::to_string(reference_point) + " is out of range",
+                       "an integer in " + kPointRange};
+}
+bool TwoHalfDOptions::IsValid(std::string* why) const { return report(problem(), why); }
+
+const std::vector<std::string>& PcshOptions::keys() {
+  static const std::vector<std::string> k = {"angle_points"};
+  return k;
+}
+std::optional<OptionProblem> PcshOptions::problem() const {
+  if (!is_point(angle_points[0]) || !is_point(angle_points[1]))
+    return OptionProblem{"angle_points", "a point is out of range",
+                         "two different points in " + kPointRange};
+  if (angle_points[0] == angle_points[1])
+    return OptionProblem{"angle_points", "the two points are the same",
+                         "two different points in " + kPointRange};
+  return std::nullopt;
+}
+bool PcshOptions::IsValid(std::string* why) const { return report(problem(), why); }
+
+}  // namespace vs

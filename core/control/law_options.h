@@ -1,0 +1,73 @@
+// The options of the built-in control laws: one struct per law (or per group of laws sharing
+// a piece, such as the homography of hvs, 2.5d and kd), each with the values it accepts and
+// its own IsValid (Ceres' habit). The spec validator and the controller factory both ask
+// IsValid, so an option no law can run is a spec error before anything runs, never a silent
+// fallback or a factory that returns nothing.
+//
+// The YAML keys are the member names (docs/SPEC.md, `options:`).
+#pragma once
+
+#include <array>
+#include <optional>
+#include <string>
+#include <vector>
+
+namespace vs {
+
+// What is wrong with one option, for the spec's file:line:column error.
+struct OptionProblem {
+  std::string key;       // the option's YAML key, e.g. "angle_points"
+  std::string message;   // e.g. "the two points are the same"
+  std::string expected;  // e.g. "two different points in 0..3"
+};
+
+// IBVS (section 2.3): where the interaction matrix is evaluated.
+struct IbvsOptions {
+  // "current": L(s, Z^), the paper's law (eq. 7); "desired": L(s*, Z*) (ViSP's DESIRED);
+  // "mean": 0.5 (L(s, Z^) + L(s*, Z*)).
+  std::string interaction = "current";
+
+  static const std::vector<std::string>& interactions();
+  static const std::vector<std::string>& keys();
+  std::optional<OptionProblem> problem() const;
+  bool IsValid(std::string* why) const;
+};
+
+// The homography of the laws built on one (hvs, 2.5d, kd; section 2.2) and the choice among
+// the decomposition's solutions.
+struct HomographyOptions {
+  std::string homography = "linear";  // "linear" (normalized DLT), "refined" (+ Ceres), "opencv"
+  // First iteration: "goal_axis" (the normal closest to the goal optical axis) or
+  // "goal_normal" (closest to the known goal normal n*). Later iterations: the previous normal.
+  std::string first_normal = "goal_axis";
+
+  static const std::vector<std::string>& homographies();
+  static const std::vector<std::string>& first_normals();
+  static const std::vector<std::string>& keys();
+  std::optional<OptionProblem> problem() const;
+  bool IsValid(std::string* why) const;
+};
+
+// 2.5D (Malis, eqs. 8-11): the image point whose coordinates and log-depth ratio are servoed.
+struct TwoHalfDOptions {
+  int reference_point = 0;  // 0..3
+
+  static const std::vector<std::string>& keys();
+  std::optional<OptionProblem> problem() const;
+  bool IsValid(std::string* why) const;
+};
+
+// PC&SH (Corke & Hutchinson): the segment whose image angle gives wz (eq. 16).
+struct PcshOptions {
+  std::array<int, 2> angle_points = {0, 1};  // two different points in 0..3; 0 -> 1: the top edge
+
+  static const std::vector<std::string>& keys();
+  std::optional<OptionProblem> problem() const;
+  bool IsValid(std::string* why) const;
+};
+
+// Every built-in law's options together: what the spec's `options:` holds (each law reads its
+// own part).
+struct LawOptions : IbvsOptions, HomographyOptions, TwoHalfDOptions, PcshOptions {};
+
+}  // namespace vs
