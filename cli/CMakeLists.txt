@@ -1,6 +1,6 @@
 file(GLOB VSRUN_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/vsrun/*.cpp)
 add_executable(vsrun ${VSRUN_SOURCES})
-target_link_libraries(vsrun PRIVATE vscore CLI11::CLI11)
+target_link_libraries(vsrun PRIVATE vscore CLI11::CLI11 ${CMAKE_DL_LIBS})
 target_compile_definitions(vsrun PRIVATE VS_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 if(TARGET vstelemetry)
   target_link_libraries(vsrun PRIVATE vstelemetry)

@@ -11,6 +11,9 @@ if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/specs/CMakeLists.txt)
   add_subdirectory(specs)
 endif()
 
+# Plugins: loader errors and the out-of-tree example (tests/plugins/CMakeLists.txt).
+add_subdirectory(plugins)
+
 # libFuzzer target over spec parsing (clang only; see tests/fuzz/CMakeLists.txt).
 if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/fuzz/CMakeLists.txt)
   add_subdirectory(fuzz)

@@ -16,6 +16,7 @@
 #include <thread>
 
 #include "expect_io.h"
+#include "external_laws.h"
 #include "homography_study.h"
 #include "progress.h"
 #include "results/journal.h"
@@ -53,6 +54,13 @@ bool parse_all(const std::vector<std::string>& paths, const RunArgs& args,
     spec::ParseResult r = spec::parse_spec_file(p, args.overrides);
     for (const auto& e : r.errors) std::cerr << e.str() << '\n';
     if (!r.spec || !r.errors.empty()) {
+      ok = false;
+      continue;
+    }
+    // Laws from outside the core load, and accept their options, before anything runs.
+    std::vector<std::string> load_errors;
+    if (!load_external_laws(*r.spec, p, &load_errors)) {
+      for (const auto& e : load_errors) std::cerr << e << '\n';
       ok = false;
       continue;
     }
@@ -309,6 +317,7 @@ int run_one(const spec::Spec& s, const RunArgs& args) {
   if (s.study == "homography") return run_homography_study_spec(s, args);
 
   SweepPlan plan = make_plan(s);
+  bind_external_laws(s, &plan);
   const std::string resolved = spec::to_yaml_string(s);
   const std::string sha = sha256_hex(resolved);
   const Shard& shard = args.shard;

@@ -1,0 +1,18 @@
+# IBVS with a velocity limit (a plugin built outside vsbench: examples/cpp_plugin) beside the
+# built-in IBVS on the paper's task 1 (rotation about the optical axis, section 4.1 grid,
+# fewer trials). Build the plugin first (examples/cpp_plugin/CMakeLists.txt), then
+#   vsrun examples/cpp_plugin/ibvs_velocity_limit.yaml
+name: ibvs_velocity_limit
+description: IBVS with the twist scaled to a velocity limit, against the paper's IBVS
+paper: "4.1"
+task: {kind: optical_axis_rotation, magnitudes: {from: 30, to: 150, step: 30}}
+controllers:
+  - ibvs
+  # No limit: the same law as the built-in ibvs, built out of tree.
+  - {name: ibvs_unlimited, plugin: build/libibvs_velocity_limit.so}
+  - {name: ibvs_vlimit, plugin: build/libibvs_velocity_limit.so,
+     options: {v_max_m: 0.01, w_max_rad: 0.05}}
+depth: [true]
+noise: {sigma_px: [0, 0.5], trials: 5}
+gains: auto
+record: [{controller: [ibvs, ibvs_vlimit], magnitude: 150, sigma_px: 0}]
