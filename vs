@@ -1,8 +1,8 @@
 #!/usr/bin/env bash
 # vsbench set-up and entry points. On a fresh Debian (bookworm) machine:
-#   ./vs run     install what is missing, build (Release), run specs/examples/quickstart.yaml
-#   ./vs test    install what is missing, build, run every test (ctest)
-#   ./vs setup   install and build only
+#   ./vs run     install what is missing, build vsrun (Release), run specs/examples/quickstart.yaml
+#   ./vs test    install what is missing, build every target, run every test (ctest)
+#   ./vs setup   install and build every target
 # Everything the project needs is installed from here; nothing by hand.
 set -euo pipefail
 cd "$(dirname "$0")"
@@ -67,16 +67,21 @@ multicast_route() {
 }
 
 build() {
-  log "configuring and building in $BUILD"
+  # build [TARGET...]: only those targets (`run` needs vsrun alone), or every target.
+  log "configuring and building ${*:-every target} in $BUILD"
   cmake -S "$ROOT" -B "$BUILD" -DCMAKE_BUILD_TYPE=Release >/dev/null
-  cmake --build "$BUILD" -j"$JOBS"
+  if [ $# -gt 0 ]; then
+    cmake --build "$BUILD" -j"$JOBS" --target "$@"
+  else
+    cmake --build "$BUILD" -j"$JOBS"
+  fi
 }
 
 setup() {
   install_packages
   python_env
   multicast_route
-  build
+  build "$@"
 }
 
 cmd=${1:-run}
@@ -84,7 +89,7 @@ shift || true
 case "$cmd" in
   setup) setup ;;
   run)
-    setup
+    setup vsrun
     "$BUILD/cli/vsrun" specs/examples/quickstart.yaml --out "$ROOT/results" --force "$@"
     log "results: $ROOT/results/quickstart/ (episodes.csv, summary.csv, manifest.json, figures/, README.md)"
     ;;

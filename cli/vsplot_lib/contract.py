@@ -215,6 +215,23 @@ def load_results(folder):
                    trajectories=trajs)
 
 
+def scene(results):
+    """The target and the image of the run (manifest.json's resolved spec), for the episode
+    figures; the defaults of docs/SPEC.md where a key is absent."""
+    from .figures import Scene
+    spec = results.manifest.get("spec") if isinstance(results.manifest.get("spec"), dict) else {}
+    target = spec.get("target") if isinstance(spec.get("target"), dict) else {}
+    camera = spec.get("camera") if isinstance(spec.get("camera"), dict) else {}
+    size = camera.get("image_size_px") or [0, 0]
+    try:
+        return Scene(half_size_m=float(target.get("half_size_m", 0.1)),
+                     depth_m=float(target.get("depth_m", 1.4)),
+                     image_size_px=(int(size[0]), int(size[1])))
+    except (TypeError, ValueError, IndexError):
+        raise ContractError(f"{results.folder}/manifest.json: spec.target or "
+                            "spec.camera.image_size_px is not numeric")
+
+
 def episode_row(results, ref):
     """The episodes.csv row of a recorded trajectory, or None."""
     e = results.episodes

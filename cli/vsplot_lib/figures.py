@@ -10,6 +10,7 @@ error and camera twist vs iteration).
 
 import math
 import textwrap
+from dataclasses import dataclass
 
 import matplotlib
 from matplotlib.collections import PatchCollection
@@ -17,6 +18,8 @@ from matplotlib.colors import LogNorm, Normalize
 from matplotlib.figure import Figure
 from matplotlib.lines import Line2D
 from matplotlib.patches import Patch, Rectangle
+from matplotlib.ticker import MaxNLocator
+from mpl_toolkits.mplot3d.art3d import Poly3DCollection
 import numpy as np
 
 from . import grids, style
@@ -153,8 +156,11 @@ def _failure_legend_handles(partial, failed, grey):
     return h
 
 
-def noise_map(cells, task, metric, depth, mean="all", controllers=None):
-    """Metric over magnitude x sigma, one panel per controller (Figs. 6-18)."""
+def noise_map(cells, task, metric, depth, mean="all", controllers=None, scale="shared"):
+    """Metric over magnitude x sigma, one panel per controller (Figs. 6-18). scale="shared":
+    one colour scale (and one colour bar) for every panel, so that controllers compare by
+    colour; "panel": each panel its own scale, as each panel of the paper has its own z axis.
+    Log or linear is chosen by _norm over the values the scale covers."""
     c = cells[(cells["task"] == task) & (cells["depth"] == depth)]
     controllers = controllers or style.order_controllers(set(c["controller"]))
     mags = sorted(set(c["magnitude"]))
@@ -162,22 +168,31 @@ def noise_map(cells, task, metric, depth, mean="all", controllers=None):
     xe, ye = _edges(mags), _edges(sigmas)
     fig, axes = _panel_grid(len(controllers), extra_h=0.5)
     value = f"mean_{mean}_{metric}"
+    zs = {ctrl: _grid_values(cells, ctrl, task, value, depth, mags, sigmas) for ctrl in controllers}
+    shared = _norm(np.concatenate([z.ravel() for z in zs.values()])) if scale == "shared" else None
     any_part = any_fail = False
+    mesh = None
     for ax, ctrl in zip(axes, controllers):
-        z = _grid_values(cells, ctrl, task, value, depth, mags, sigmas)
+        z = zs[ctrl]
         sr = _grid_values(cells, ctrl, task, "success_rate", depth, mags, sigmas)
         r = np.nan_to_num(sr, nan=1.0)
         any_part |= bool(np.any((r > 0) & (r < 1)))
         any_fail |= bool(np.any(r <= 0))
         ax.set_facecolor("#D9D9D9")   # cells without a value (mean over successes, none)
         mesh = ax.pcolormesh(xe, ye, np.ma.masked_invalid(z), cmap=style.METRIC_CMAP,
-                             norm=_norm(z), shading="flat", rasterized=True)
+                             norm=shared if shared is not None else _norm(z), shading="flat",
+                             rasterized=True)
         _failure_overlay(ax, xe, ye, sr)
-        cb = fig.colorbar(mesh, ax=ax, pad=0.02, fraction=0.06)
-        cb.set_label(style.METRIC_LABEL[metric])
-        cb.ax.tick_params(labelsize=7)
+        if shared is None:
+            cb = fig.colorbar(mesh, ax=ax, pad=0.02, fraction=0.06)
+            cb.set_label(style.METRIC_LABEL[metric])
+            cb.ax.tick_params(labelsize=7)
         _map_axes(ax, task, xe, ye, sigmas)
         _title(ax, ctrl)
+    if shared is not None and mesh is not None:
+        cb = fig.colorbar(mesh, ax=axes, pad=0.02, fraction=0.04)
+        cb.set_label(style.METRIC_LABEL[metric] + (" (log scale)" if isinstance(shared, LogNorm)
+                                                   else ""))
     which = "" if mean == "all" else " (successful episodes only)"
     _suptitle(fig, f"{style.METRIC_TEXT[metric].capitalize()}: {style.task_title(task)} "
                  f"\u00d7 noise, {style.depth_name(depth)}{which}")
@@ -358,7 +373,22 @@ TWIST_ZERO = 1e-9        # m or rad per iteration: below this a twist component 
 TWIST_ZERO_AXIS = 0.01   # the axis half-range then shown
 
 
-def _image_plane(ax, traj):
+@dataclass
+class Scene:
+    """What the figures of an episode need to know of the set-up (manifest.json's spec): the
+    target square in the goal frame and the image the features live in."""
+    half_size_m: float = 0.1
+    depth_m: float = 1.4
+    image_size_px: tuple = (0, 0)     # (0, 0): the paper's infinite image plane
+
+    def target_goal(self):
+        """Corners in the goal frame, in image order (top-left, top-right, bottom-right,
+        bottom-left: x right, y down), 4x3, metres (core/scene/target.h)."""
+        h, z = self.half_size_m, self.depth_m
+        return np.array([[-h, -h, z], [h, -h, z], [h, h, z], [-h, h, z]], float)
+
+
+def _image_plane(ax, traj, scene=None):
     for i in range(4):
         u, v = traj[f"u{i}"].to_numpy(), traj[f"v{i}"].to_numpy()
         ax.plot(u, v, color=POINT_COLORS[i], linewidth=1.0)
@@ -371,6 +401,13 @@ def _image_plane(ax, traj):
         us = [traj[f"{prefix}u{i}"].iloc[row] for i in (0, 1, 2, 3, 0)]
         vs = [traj[f"{prefix}v{i}"].iloc[row] for i in (0, 1, 2, 3, 0)]
         ax.plot(us, vs, color="#808080", linestyle=st, linewidth=0.7)
+    w, h = scene.image_size_px if scene is not None else (0, 0)
+    if w > 0 and h > 0:
+        # A finite image (the arm's camera): its border, pixel centres at integers (OpenCV).
+        ax.add_patch(Rectangle((-0.5, -0.5), w, h, fill=False, edgecolor="#000000",
+                               linewidth=1.0, label="image border"))
+        ax.text(w - 0.5, -0.5, f"{w}\u00d7{h} px ", ha="right", va="bottom", fontsize=6,
+                color="#404040")
     ax.legend(handles=[Line2D([], [], marker="o", linestyle="none", markerfacecolor="white",
                               markeredgecolor="#404040", label="start"),
                        Line2D([], [], marker="*", linestyle="none", color="#000000",
@@ -382,6 +419,88 @@ def _image_plane(ax, traj):
     ax.set_xlabel("u (px)")
     ax.set_ylabel("v (px)")
     ax.grid(True)
+
+
+def rotation_matrix(theta_u):
+    """R from the axis-angle vector theta*u (Rodrigues' formula; numpy has no rotation type
+    and the figures need nothing else of one)."""
+    r = np.asarray(theta_u, float)
+    t = float(np.linalg.norm(r))
+    if t < 1e-12:
+        return np.eye(3)
+    k = r / t
+    K = np.array([[0, -k[2], k[1]], [k[2], 0, -k[0]], [-k[1], k[0], 0]])
+    return np.eye(3) + math.sin(t) * K + (1 - math.cos(t)) * (K @ K)
+
+
+# The 3-D view shows the goal frame turned so that "up" is the image's up: (x, z, -y) of the
+# goal camera (x right, y down, z along the optical axis towards the target).
+def _view(p):
+    p = np.asarray(p, float)
+    return p[..., 0], p[..., 2], -p[..., 1]
+
+
+FRAME_COLORS = ("#D55E00", "#009E73", "#0072B2")   # camera x, y, z (the optical axis)
+
+
+def _frame_segments(origin, R, length):
+    return [np.array([origin, origin + length * R[:, k]]) for k in range(3)]
+
+
+def camera_path_extent(traj, scene):
+    """The cube (centre, half side) that holds the path, the goal and the target."""
+    pts = np.vstack([traj[["tx", "ty", "tz"]].to_numpy(float), np.zeros((1, 3)),
+                     scene.target_goal()])
+    lo, hi = pts.min(axis=0), pts.max(axis=0)
+    return (lo + hi) / 2, max(float((hi - lo).max()) / 2, 1e-3) * 1.1
+
+
+def _camera_path(ax, traj, scene, n_frames=6, upto=None):
+    """The camera's path in the goal frame with its orientation every few iterations, the
+    target square (corners in the image plane's point colours) and the goal pose (black
+    frame, star); equal axes, so a retreat looks as long as it is."""
+    scene = scene or Scene()
+    P = traj[["tx", "ty", "tz"]].to_numpy(float)
+    TU = traj[["rx", "ry", "rz"]].to_numpy(float)
+    n = len(P) if upto is None else max(1, min(upto, len(P)))
+    centre, half = camera_path_extent(traj, scene)
+    L = 0.12 * half
+    tgt = scene.target_goal()
+    ax.add_collection3d(Poly3DCollection([list(zip(*_view(tgt)))], facecolor="#BBBBBB",
+                                         edgecolor="#606060", alpha=0.5, linewidth=0.6))
+    for i in range(4):
+        ax.plot(*[[c] for c in _view(tgt[i])], marker="o", color=POINT_COLORS[i],
+                linestyle="none", markersize=4)
+    # The goal pose: identity in its own frame.
+    for k, seg in enumerate(_frame_segments(np.zeros(3), np.eye(3), L)):
+        ax.plot(*_view(seg), color="#000000", linewidth=1.6)
+    ax.plot([0], [0], [0], marker="*", color="#000000", linestyle="none", markersize=9,
+            label="goal")
+    ax.plot(*_view(P[:n]), color="#404040", linewidth=1.2, label="camera path")
+    ax.plot(*[[c] for c in _view(P[0])], marker="o", markerfacecolor="white",
+            markeredgecolor="#404040", linestyle="none", markersize=5, label="start")
+    idx = sorted(set(np.linspace(0, n - 1, n_frames).round().astype(int).tolist()))
+    for i in idx:
+        R = rotation_matrix(TU[i])
+        for k, seg in enumerate(_frame_segments(P[i], R, L)):
+            ax.plot(*_view(seg), color=FRAME_COLORS[k], linewidth=0.9)
+    cx, cy, cz = _view(centre)
+    ax.set_xlim(cx - half, cx + half)
+    ax.set_ylim(cy - half, cy + half)
+    ax.set_zlim(cz - half, cz + half)
+    ax.set_box_aspect((1, 1, 1))
+    for axis in (ax.xaxis, ax.yaxis, ax.zaxis):
+        axis.set_major_locator(MaxNLocator(4))
+    ax.set_xlabel("x (m)", labelpad=-6, fontsize=7)
+    ax.set_ylabel("z (m)", labelpad=-6, fontsize=7)
+    ax.set_zlabel("\u2212y (m)", labelpad=-6, fontsize=7)
+    ax.tick_params(labelsize=6, pad=-3)
+    ax.view_init(elev=18, azim=-55)
+    ax.legend(handles=[Line2D([], [], color="#404040", label="camera path"),
+                       Line2D([], [], marker="*", linestyle="none", color="#000000",
+                              label="goal pose"),
+                       Line2D([], [], color=FRAME_COLORS[2], label="optical axis")],
+              loc="upper left", fontsize=6, frameon=False, handlelength=1.2, borderpad=0.1)
 
 
 def _error_is_wide(e):
@@ -438,22 +557,26 @@ def _episode_caption(ref, row):
     return s
 
 
-def trajectory_figure(traj, ref, row=None):
-    """Fig. 1 for one recorded episode: image-plane trajectories (start o, goal *), mean error,
-    translational and angular twist vs iteration; joint angles too on the arm."""
+def trajectory_figure(traj, ref, row=None, scene=None):
+    """Fig. 1 for one recorded episode: image-plane trajectories (start o, goal *), the
+    camera's path in 3-D next to them, mean error, translational and angular twist vs
+    iteration; joint angles too on the arm."""
     qcols = [q for q in [f"q{i}" for i in range(1, 7)] if q in traj.columns]
-    n = 5 if qcols else 4
-    fig = Figure(figsize=(3.0 * n, 3.0), layout="constrained")
-    axes = fig.subplots(1, n)
-    labels = ["image", "error", "v", "w", "q"]
-    _image_plane(axes[0], traj)
-    _error(axes[1], traj)
-    _twist(axes[2], traj, "v")
-    _twist(axes[3], traj, "w")
+    labels = ["image", "path", "error", "v", "w"] + (["q"] if qcols else [])
+    titles = ["Feature trajectories", "Camera path (goal frame)", "Feature error",
+              "Camera translational velocity", "Camera angular velocity", "Joint angles"]
+    n = len(labels)
+    fig = Figure(figsize=(3.0 * n + 0.6, 3.4), layout="constrained")
+    gs = fig.add_gridspec(1, n, width_ratios=[1.2 if lab == "path" else 1 for lab in labels])
+    axes = [fig.add_subplot(gs[0, k], projection="3d" if lab == "path" else None)
+            for k, lab in enumerate(labels)]
+    _image_plane(axes[0], traj, scene)
+    _camera_path(axes[1], traj, scene)
+    _error(axes[2], traj)
+    _twist(axes[3], traj, "v")
+    _twist(axes[4], traj, "w")
     if qcols:
-        _joints(axes[4], traj, qcols)
-    titles = ["Feature trajectories", "Feature error", "Camera translational velocity",
-              "Camera angular velocity", "Joint angles"]
+        _joints(axes[5], traj, qcols)
     for a, lab, t in zip(axes, labels, titles):
         a.set_title(t)
         a.set_label(f"panel:{lab}")
@@ -467,32 +590,55 @@ def trajectory_figure(traj, ref, row=None):
     return fig
 
 
-def comparison_figure(items):
+COMPARISON_ROWS = ["image", "path", "error", "v", "w"]
+
+
+def comparison_figure(items, scene=None):
     """Fig. 1 proper: the same episode under several controllers, one column per controller,
-    rows: image plane, feature error, translational, angular velocity. items: [(ref, traj,
+    rows: image plane, camera path in 3-D (the paper's argument about IBVS's retreat, 4.1, is
+    about this path), feature error, translational, angular velocity. items: [(ref, traj,
     row)] sorted in controller order."""
     n = len(items)
-    fig = Figure(figsize=(max(3.2 * n, MIN_W), 10.0), layout="constrained")
-    axes = fig.subplots(4, n, squeeze=False)
-    # Error and velocity rows share their y axis, so the controllers compare at a glance.
-    for i in (1, 2, 3):
+    rows = len(COMPARISON_ROWS)
+    fig = Figure(figsize=(max(3.2 * n, MIN_W), 12.5), layout="constrained")
+    axes = np.empty((rows, n), dtype=object)
+    for i, lab in enumerate(COMPARISON_ROWS):
+        for j in range(n):
+            axes[i, j] = fig.add_subplot(rows, n, i * n + j + 1,
+                                         projection="3d" if lab == "path" else None)
+    # Error and velocity rows share their y axis, so the controllers compare at a glance; the
+    # 3-D panels share one cube, so their paths compare by length.
+    for i in (2, 3, 4):
         for j in range(1, n):
             axes[i, j].sharey(axes[i, 0])
     log = any(_error_is_wide(t["mean_error_px"]) for _, t, _ in items)
     for j, (ref, traj, row) in enumerate(items):
-        _image_plane(axes[0, j], traj)
-        _error(axes[1, j], traj, log=log)
-        _twist(axes[2, j], traj, "v", zero_axis=False)
-        _twist(axes[3, j], traj, "w", zero_axis=False)
+        _image_plane(axes[0, j], traj, scene)
+        _camera_path(axes[1, j], traj, scene)
+        _error(axes[2, j], traj, log=log)
+        _twist(axes[3, j], traj, "v", zero_axis=False)
+        _twist(axes[4, j], traj, "w", zero_axis=False)
         head = style.controller_name(ref.controller)
         if row is not None:
             head += f"\n{row['outcome']}, {int(row['iterations'])} it."
         axes[0, j].set_title(head, color=style.controller_color(ref.controller),
                              fontweight="bold")
-        for i, lab in enumerate(["image", "error", "v", "w"]):
+        for i, lab in enumerate(COMPARISON_ROWS):
             axes[i, j].set_label(f"panel:{ref.controller}:{lab}")
-    for i, kind in ((2, "v"), (3, "w")):
+    _share_cube([axes[1, j] for j in range(n)])
+    for i, kind in ((3, "v"), (4, "w")):
         if not max(_twist_peak(t, kind) for _, t, _ in items) > TWIST_ZERO:
             axes[i, 0].set_ylim(-TWIST_ZERO_AXIS, TWIST_ZERO_AXIS)
     _suptitle(fig, f"Contrasting performance: {_episode_caption(items[0][0], None)}")
     return fig
+
+
+def _share_cube(axes3d):
+    """One cube for several 3-D panels (the union of their limits), equal sides."""
+    lims = np.array([[a.get_xlim3d(), a.get_ylim3d(), a.get_zlim3d()] for a in axes3d])
+    lo, hi = lims[:, :, 0].min(axis=0), lims[:, :, 1].max(axis=0)
+    c, half = (lo + hi) / 2, float((hi - lo).max()) / 2
+    for a in axes3d:
+        a.set_xlim(c[0] - half, c[0] + half)
+        a.set_ylim(c[1] - half, c[1] + half)
+        a.set_zlim(c[2] - half, c[2] + half)

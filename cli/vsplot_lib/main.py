@@ -1,13 +1,16 @@
-"""vsplot command line: vsplot RESULTS_DIR [--format png|svg|pdf] [--out DIR] ...
+"""vsplot command line: vsplot RESULTS_DIR [--all] [--format png|svg|pdf] [--out DIR] ...,
+and vsplot animate RESULTS_DIR --episode STEM.
 
 Exit codes: 0 figures written; 2 bad input (not a results folder, a missing column, a bad
 value: one clear message on stderr); 1 any other failure.
 """
 
 import argparse
+import multiprocessing as mp
 import os
 import sys
 import time
+from dataclasses import dataclass, field
 
 import matplotlib
 
@@ -20,72 +23,94 @@ def _parser():
     p = argparse.ArgumentParser(
         prog="vsplot",
         description="Draw the paper's figure kinds for a vsbench results folder and write "
-                    "its one-page README.md.")
+                    "its one-page README.md. `vsplot animate RESULTS --episode STEM` animates "
+                    "one recorded episode.")
     p.add_argument("results", help="a results folder (results/<name>)")
+    p.add_argument("--all", action="store_true",
+                   help="every figure kind for every metric (default: the chosen set of "
+                        "docs/FIGURES.md: success rates, remaining pixel error, the recorded "
+                        "episodes and one animation)")
     p.add_argument("--format", choices=["png", "svg", "pdf"], default="png",
                    help="figure file format (default png)")
     p.add_argument("--out", help="figure folder (default RESULTS/figures)")
     p.add_argument("--mean", choices=["all", "success"], default="all",
                    help="cell value: mean over all episodes (the paper's, default) or over "
                         "the successful ones only")
+    p.add_argument("--scale", choices=["shared", "panel"], default="shared",
+                   help="heat maps: one colour scale for every controller (default) or one "
+                        "per panel")
     p.add_argument("--dpi", type=int, default=150, help="raster resolution (default 150)")
+    p.add_argument("--jobs", type=int, default=0,
+                   help="drawing processes (default: the CPUs this process may use, at most 4)")
     p.add_argument("--no-readme", action="store_true", help="do not write RESULTS/README.md")
     p.add_argument("--no-trajectories", action="store_true",
                    help="skip the Fig.-1 figures of recorded episodes")
+    p.add_argument("--no-animation", action="store_true",
+                   help="skip the animation of the first recorded episode")
     p.add_argument("-q", "--quiet", action="store_true", help="no progress on stdout")
     return p
 
 
-class _Writer:
-    def __init__(self, out, fmt, dpi, readme_dir):
-        self.out, self.fmt, self.dpi, self.readme_dir = out, fmt, dpi, readme_dir
-        self.written = []
+@dataclass
+class Job:
+    """One figure to draw: builder(*args, **kwargs) -> Figure, saved as <stem>.<format>."""
+    section: str
+    stem: str
+    caption: str
+    builder: object
+    args: tuple = ()
+    kwargs: dict = field(default_factory=dict)
+    cost: float = 1.0     # relative drawing time, to start the longest first
+    animation: bool = False
 
-    def save(self, fig, stem):
-        path = os.path.join(self.out, f"{stem}.{self.fmt}")
-        tmp = os.path.join(self.out, f".{stem}.tmp.{self.fmt}")
-        fig.savefig(tmp, format=self.fmt, dpi=self.dpi)
-        os.replace(tmp, path)
-        self.written.append(path)
-        return os.path.relpath(path, self.readme_dir)
 
-
-def draw_all(results, out, fmt="png", mean="all", dpi=150, trajectories=True, log=None):
-    """Draw every figure for the run; returns [(section, [(path rel. to results, caption)])]."""
-    log = log or (lambda s: None)
-    os.makedirs(out, exist_ok=True)
-    w = _Writer(out, fmt, dpi, results.folder)
-    cells = grids.aggregate(results.episodes)
+def plan_jobs(results, cells, mean="all", scale="shared", everything=False,
+              trajectories=True, animation=True):
+    """The figures of a run, grouped in README sections: [(section, [Job])]. Without
+    `everything`, the chosen default set (docs/FIGURES.md)."""
     plans = grids.plan(results.episodes)
     tasks = sorted(set(results.episodes["task"]))
     suffix = (lambda t: f"_{t}") if len(tasks) > 1 else (lambda t: "")
+    scene = contract.scene(results)
     sections = []
 
-    over = []
-    for t in tasks:
-        fig = figures.success_overview(cells, t)
-        over.append((w.save(fig, f"success_overview{suffix(t)}"),
-                     f"Success rate per controller, {style.task_title(t)}"))
+    over = [Job("Success rate", f"success_overview{suffix(t)}",
+                f"Success rate per controller, {style.task_title(t)}",
+                figures.success_overview, (cells, t), cost=0.6) for t in tasks]
     sections.append(("Success rate", over))
 
+    metrics = style.METRIC_NAMES if everything else style.DEFAULT_METRICS
+    first_sigma = {}
+    for p in plans:
+        if p.kind == "depth":
+            first_sigma.setdefault(p.task, p.sigma)
+    first_depth = {}
+    for p in plans:
+        if p.kind == "noise":
+            first_depth.setdefault(p.task, p.depth)
     for p in plans:
         items = []
         if p.kind == "noise":
             tag = f"noise_{p.depth}{suffix(p.task)}"
             title = (f"Noise grid: {style.task_title(p.task)} \u00d7 \u03c3, "
                      f"{style.depth_name(p.depth)} (Figs. 6-18 kind)")
-            for m in style.METRIC_NAMES:
-                fig = figures.noise_map(cells, p.task, m, p.depth, mean=mean)
-                items.append((w.save(fig, f"{m}_{tag}"),
-                              f"{style.METRIC_TEXT[m].capitalize()} over "
-                              f"{style.task_title(p.task)} and pixel noise, "
-                              f"{style.depth_name(p.depth)}"))
-            fig = figures.success_map(cells, p.task, p.depth)
-            items.append((w.save(fig, f"success_{tag}"),
-                          f"Success rate over {style.task_title(p.task)} and pixel noise, "
-                          f"{style.depth_name(p.depth)}"))
+            # The default set: the remaining-error map of the first depth mode (true depth
+            # when it was run), success maps of every depth mode.
+            for m in (metrics if everything or p.depth == first_depth[p.task] else []):
+                items.append(Job(title, f"{m}_{tag}",
+                                 f"{style.METRIC_TEXT[m].capitalize()} over "
+                                 f"{style.task_title(p.task)} and pixel noise, "
+                                 f"{style.depth_name(p.depth)}",
+                                 figures.noise_map, (cells, p.task, m, p.depth),
+                                 dict(mean=mean, scale=scale), cost=1.2))
+            items.append(Job(title, f"success_{tag}",
+                             f"Success rate over {style.task_title(p.task)} and pixel noise, "
+                             f"{style.depth_name(p.depth)}",
+                             figures.success_map, (cells, p.task, p.depth), cost=0.8))
         else:
             if p.kind == "depth":
+                if not everything and p.sigma != first_sigma[p.task]:
+                    continue   # the default set: depth lines at the lowest noise level only
                 tag = f"depth_sigma{grids.fmt_num(p.sigma)}{suffix(p.task)}"
                 cond = f"\u03c3 = {grids.fmt_num(p.sigma)} px"
                 kw = dict(sigma=p.sigma)
@@ -96,43 +121,154 @@ def draw_all(results, out, fmt="png", mean="all", dpi=150, trajectories=True, lo
                 cond = f"magnitude {grids.fmt_num(p.magnitude)}"
                 kw = dict(xaxis="sigma", sigma=None, magnitude=p.magnitude)
                 title = f"Noise at one magnitude: {style.task_title(p.task)}, {cond}"
-            for m in style.METRIC_NAMES + ["success_rate"]:
-                fig = figures.depth_lines(cells, p.task, m, mean=mean, **kw)
+            for m in metrics + ["success_rate"]:
                 name = "success" if m == "success_rate" else m
                 text = "success rate" if m == "success_rate" else style.METRIC_TEXT[m]
-                items.append((w.save(fig, f"{name}_{tag}"),
-                              f"{text.capitalize()}, one line per depth mode, {cond}"))
-        log(f"  {title}: {len(items)} figures")
+                items.append(Job(title, f"{name}_{tag}",
+                                 f"{text.capitalize()}, one line per depth mode, {cond}",
+                                 figures.depth_lines, (cells, p.task, m),
+                                 dict(mean=mean, **kw), cost=1.0))
         sections.append((title, items))
 
     if trajectories and results.trajectories:
-        eps, comps, groups = [], [], {}
-        for ref in results.trajectories:
-            traj = contract.load_trajectory(ref)
-            row = contract.episode_row(results, ref)
-            fig = figures.trajectory_figure(traj, ref, row)
-            eps.append((w.save(fig, f"episode_{ref.stem}"),
-                        f"{style.controller_name(ref.controller)}: "
-                        f"{figures._episode_caption(ref, row)}"))
-            groups.setdefault(ref.key(), []).append((ref, traj, row))
         order = {c: i for i, c in enumerate(style.order_controllers(
             {r.controller for r in results.trajectories}))}
-        for key, items in sorted(groups.items(), key=lambda kv: str(kv[0])):
-            if len(items) < 2:
+        groups = {}
+        for ref in results.trajectories:
+            groups.setdefault(ref.key(), []).append(ref)
+        comps, eps, compared = [], [], set()
+        sec_c = "Recorded episodes, controllers side by side (Fig. 1 kind)"
+        sec_e = "Recorded episodes (Fig. 1 kind, with the camera's path)"
+        for key, refs in sorted(groups.items(), key=lambda kv: str(kv[0])):
+            if len(refs) < 2:
                 continue
-            items.sort(key=lambda it: order[it[0].controller])
+            refs.sort(key=lambda r: order[r.controller])
             task, mag, depth, sigma, trial = key
-            stem = (f"fig1_{task}_{grids.fmt_num(mag)}_{depth}_{grids.fmt_num(sigma)}_{trial}")
-            fig = figures.comparison_figure(items)
-            comps.append((w.save(fig, stem), "Contrasting performance (Fig. 1 kind): "
-                          + figures._episode_caption(items[0][0], None)))
-        sections.append(("Recorded episodes, controllers side by side (Fig. 1 kind)", comps))
-        sections.append(("Recorded episodes (Fig. 1 kind)", eps))
-        log(f"  recorded episodes: {len(eps)} figures, {len(comps)} comparisons")
-    return sections, w.written
+            items = [(r, r.data, contract.episode_row(results, r)) for r in refs]
+            compared.update(r.stem for r in refs)
+            comps.append(Job(sec_c, f"fig1_{task}_{grids.fmt_num(mag)}_{depth}_"
+                                    f"{grids.fmt_num(sigma)}_{trial}",
+                             "Contrasting performance (Fig. 1 kind): "
+                             + figures._episode_caption(refs[0], None),
+                             figures.comparison_figure, (items, scene), cost=1.5 + 0.7 * len(refs)))
+        for ref in results.trajectories:
+            if not everything and ref.stem in compared:
+                continue   # the default set: shown in its comparison figure already
+            row = contract.episode_row(results, ref)
+            eps.append(Job(sec_e, f"episode_{ref.stem}",
+                           f"{style.controller_name(ref.controller)}: "
+                           f"{figures._episode_caption(ref, row)}",
+                           figures.trajectory_figure, (ref.data, ref, row, scene), cost=1.2))
+        sections.append((sec_c, comps))
+        sections.append((sec_e, eps))
+        if animation:
+            ref = animated_episode(results)
+            sections.append(("An animated episode", [Job(
+                "An animated episode", f"animation_{ref.stem}",
+                f"{style.controller_name(ref.controller)}: "
+                f"{figures._episode_caption(ref, contract.episode_row(results, ref))}",
+                None, (ref,), dict(scene=scene, row=contract.episode_row(results, ref), mp4=False),
+                cost=4.0, animation=True)]))
+    return sections
+
+
+def animated_episode(results):
+    """The recorded episode the default set animates: the one whose camera travels farthest
+    (largest max_camera_distance_m; ties by file name), so the 3-D panel has something to show."""
+    def travel(ref):
+        return float((ref.data[["tx", "ty", "tz"]] ** 2).sum(axis=1).max() ** 0.5)
+    return sorted(results.trajectories, key=lambda r: (-travel(r), r.stem))[0]
+
+
+class _Writer:
+    def __init__(self, out, fmt, dpi, readme_dir):
+        self.out, self.fmt, self.dpi, self.readme_dir = out, fmt, dpi, readme_dir
+
+    def path(self, stem, fmt=None):
+        return os.path.join(self.out, f"{stem}.{fmt or self.fmt}")
+
+    def save(self, fig, stem):
+        path = self.path(stem)
+        tmp = os.path.join(self.out, f".{stem}.tmp.{self.fmt}")
+        fig.savefig(tmp, format=self.fmt, dpi=self.dpi)
+        os.replace(tmp, path)
+        return path
+
+
+# The jobs of the running draw, for the worker processes (inherited by fork, never pickled).
+_JOBS = []
+_WRITER = None
+
+
+def _run_job(k):
+    job = _JOBS[k]
+    if job.animation:
+        from . import animate
+        (ref,) = job.args
+        paths = animate.write(ref, _WRITER.out, job.stem, **job.kwargs)
+        return k, paths
+    fig = job.builder(*job.args, **job.kwargs)
+    return k, [_WRITER.save(fig, job.stem)]
+
+
+def default_jobs():
+    """Drawing processes: the CPUs this process may run on, at most 4 (a figure takes about
+    a quarter to one second; more processes than that only add their start-up)."""
+    try:
+        n = len(os.sched_getaffinity(0))
+    except AttributeError:
+        n = os.cpu_count() or 1
+    return max(1, min(n, 4))
+
+
+def draw_jobs(sections, out, fmt="png", dpi=150, jobs=0, readme_dir=None, log=None):
+    """Draw every job of sections; returns [(section, [(path rel. to readme_dir, caption)])] and
+    the paths written. With jobs > 1, forked processes draw the figures, longest first."""
+    global _JOBS, _WRITER
+    log = log or (lambda s: None)
+    os.makedirs(out, exist_ok=True)
+    _WRITER = _Writer(out, fmt, dpi, readme_dir or out)
+    _JOBS = [j for _, items in sections for j in items]
+    jobs = jobs or default_jobs()
+    order = sorted(range(len(_JOBS)), key=lambda k: -_JOBS[k].cost)
+    done = {}
+    if jobs > 1 and len(_JOBS) > 1 and "fork" in mp.get_all_start_methods():
+        with mp.get_context("fork").Pool(min(jobs, len(_JOBS))) as pool:
+            for k, paths in pool.imap_unordered(_run_job, order):
+                done[k] = paths
+    else:
+        for k in order:
+            done[k] = _run_job(k)[1]
+    written, out_sections, k = [], [], 0
+    for title, items in sections:
+        rels = []
+        for job in items:
+            paths = done[k]
+            k += 1
+            written += paths
+            rels.append((os.path.relpath(paths[0], _WRITER.readme_dir), job.caption))
+        if items:
+            log(f"  {title}: {len(items)} figure{'s' if len(items) != 1 else ''}")
+        out_sections.append((title, rels))
+    return out_sections, written
+
+
+def draw_all(results, out, fmt="png", mean="all", dpi=150, trajectories=True, log=None,
+             everything=True, scale="shared", animation=False, jobs=1):
+    """Draw the figures for the run; returns [(section, [(path rel. to results, caption)])] and
+    the paths written."""
+    cells = grids.aggregate(results.episodes)
+    sections = plan_jobs(results, cells, mean=mean, scale=scale, everything=everything,
+                         trajectories=trajectories, animation=animation)
+    return draw_jobs(sections, out, fmt=fmt, dpi=dpi, jobs=jobs, readme_dir=results.folder,
+                     log=log)
 
 
 def main(argv=None):
+    argv = sys.argv[1:] if argv is None else list(argv)
+    if argv and argv[0] == "animate":
+        from . import animate
+        return animate.main(argv[1:])
     args = _parser().parse_args(argv)
     t0 = time.time()
     log = (lambda s: None) if args.quiet else (lambda s: print(s, flush=True))
@@ -142,9 +278,11 @@ def main(argv=None):
         style.apply_rcparams(matplotlib)
         log(f"vsplot: {results.name}: {len(results.episodes)} episodes, "
             f"{len(results.trajectories)} recorded")
-        sections, written = draw_all(results, out, fmt=args.format, mean=args.mean,
-                                     dpi=args.dpi, trajectories=not args.no_trajectories,
-                                     log=log)
+        sections, written = draw_all(
+            results, out, fmt=args.format, mean=args.mean, dpi=args.dpi,
+            trajectories=not args.no_trajectories, log=log, everything=args.all,
+            scale=args.scale, animation=not (args.no_animation or args.no_trajectories),
+            jobs=args.jobs)
         if not args.no_readme:
             summary.write_readme(results, sections, os.path.join(args.results, "README.md"),
                                  mean=args.mean)
@@ -154,6 +292,7 @@ def main(argv=None):
     except OSError as e:
         print(f"vsplot: error: {e}", file=sys.stderr)
         return 1
-    log(f"vsplot: wrote {len(written)} figures to {out} in {time.time() - t0:.1f} s"
-        + ("" if args.no_readme else f", and {os.path.join(args.results, 'README.md')}"))
+    log(f"vsplot: wrote {len(written)} files to {out} in {time.time() - t0:.1f} s"
+        + ("" if args.no_readme else f", and {os.path.join(args.results, 'README.md')}")
+        + ("" if args.all else " (vsplot --all: every figure)"))
     return 0

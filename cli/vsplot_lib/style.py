@@ -17,6 +17,9 @@ METRICS = [
     ("max_camera_rotation_deg", "Max. camera rotation (deg)", "maximum camera rotation"),
 ]
 METRIC_NAMES = [m[0] for m in METRICS]
+# The metrics of the default figure set (vsplot --all draws every one): the remaining pixel
+# error decides success and is the paper's first figure of every section.
+DEFAULT_METRICS = ["final_error_px"]
 METRIC_LABEL = {m[0]: m[1] for m in METRICS}
 METRIC_TEXT = {m[0]: m[2] for m in METRICS}
 

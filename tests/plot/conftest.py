@@ -25,15 +25,17 @@ import synthetic  # noqa: E402
 VSPLOT = os.path.join(CLI, "vsplot")
 
 
-def find_vsruns():
-    """VSRUN alone when set (ctest passes this build's binary); else every build*/cli/vsrun of
-    the repository, newest first (a half-built tree of another build dir may not run)."""
+def find_vsrun():
+    """VSRUN when set (ctest passes this build's binary; then it must exist), else the newest
+    build*/cli/vsrun of the repository, else None."""
     env = os.environ.get("VSRUN")
     if env:
-        return [env] if os.access(env, os.X_OK) else []
+        if not os.access(env, os.X_OK):
+            pytest.fail(f"VSRUN={env} is not an executable")
+        return env
     cands = [p for p in glob.glob(os.path.join(REPO, "build*", "cli", "vsrun"))
              if os.access(p, os.X_OK)]
-    return sorted(cands, key=os.path.getmtime, reverse=True)
+    return max(cands, key=os.path.getmtime) if cands else None
 
 
 def run_vsplot(*args):
@@ -56,7 +58,8 @@ def fresh_synthetic(tmp_path, synthetic_dir):
 
 
 # A small real sweep: both grids vary (3 magnitudes x 2 sigma x 2 depth modes), two
-# controllers, two recorded episodes of the same task (a Fig.-1 comparison).
+# controllers, two recorded episodes of the same task (a Fig.-1 comparison). No expectations:
+# the run must exit 0.
 VSRUN_SPEC = """\
 name: plot_smoke
 description: vsplot test, a small noise x depth grid
@@ -64,37 +67,27 @@ seed: 7
 task:
   kind: optical_axis_rotation
   magnitudes: [30, 90, 150]
-controllers: [ibvs, {other}]
+controllers: [ibvs, 2.5d]
 depth: [true, goal]
 noise:
   sigma_px: [0.0, 0.5]
   trials: 2
 record:
-  - {{magnitude: 90, depth: true, sigma_px: 0.0}}
-telemetry: {{enabled: false}}
+  - {magnitude: 90, depth: true, sigma_px: 0.0}
+telemetry: {enabled: false}
 """
 
 
 @pytest.fixture(scope="session")
 def vsrun_dir(tmp_path_factory):
-    vsruns = find_vsruns()
-    if not vsruns:
-        pytest.skip("vsrun not built (set VSRUN or build build*/cli/vsrun)")
+    vsrun = find_vsrun()
+    if vsrun is None:
+        pytest.skip("vsrun not built (ctest sets VSRUN; or build build*/cli/vsrun)")
     root = tmp_path_factory.mktemp("vsrun")
-    errors = []
-    for vsrun in vsruns:
-        # A second controller when the build has one (the registry grows while others work).
-        for other in ("2.5d", "hvs", "kd", "pcsh", None):
-            spec = root / "plot_smoke.yaml"
-            text = VSRUN_SPEC.format(other=other) if other else VSRUN_SPEC.format(
-                other="ibvs").replace("[ibvs, ibvs]", "[ibvs]")
-            spec.write_text(text)
-            r = subprocess.run([vsrun, str(spec), "--out", str(root / "out"), "--no-plots",
-                                "--quiet", "--force", "--threads", "2"],
-                               capture_output=True, text=True, timeout=600)
-            if r.returncode in (0, 3):
-                return str(root / "out" / "plot_smoke")
-            errors.append(f"{vsrun} ({other}): rc={r.returncode} {r.stderr.strip()[:300]}")
-            if r.returncode < 0 or r.returncode > 3:
-                break   # crashed: this binary will not run any spec
-    pytest.fail("vsrun could not run the test spec:\n" + "\n".join(errors))
+    spec = root / "plot_smoke.yaml"
+    spec.write_text(VSRUN_SPEC)
+    r = subprocess.run([vsrun, str(spec), "--out", str(root / "out"), "--no-plots",
+                        "--quiet", "--force", "--threads", "2"],
+                       capture_output=True, text=True, timeout=600)
+    assert r.returncode == 0, f"{vsrun} exit {r.returncode}: {r.stderr.strip()}"
+    return str(root / "out" / "plot_smoke")

@@ -42,20 +42,29 @@ def close(fig):
 
 # ---- the whole command on the synthetic folder ---------------------------------------------
 
-def expected_synthetic_files():
-    """What the grid of synthetic.write_results() calls for: noise maps per depth mode (both
-    sigma and magnitude vary), depth lines at the lowest and highest sigma (two depth modes),
-    success companions, the overview, one episode figure per recorded trajectory and one
-    side-by-side comparison (two controllers recorded the same episode)."""
+ANIMATION = "animation_ibvs_optical_axis_rotation_60_true_0_0.gif"
+
+
+def expected_synthetic_files(everything=False):
+    """What the grid of synthetic.write_results() calls for. The default set: the overview, per
+    depth mode the success map and the remaining-error map (both sigma and magnitude vary),
+    depth lines of success and remaining error at the lowest sigma, the side-by-side comparison
+    (two controllers recorded the same episode, so no single-episode figures) and the
+    animation of the episode whose camera travels farthest (IBVS retreats); the remaining
+    error map only for the first depth mode. With --all: every
+    metric, depth lines at the lowest and highest sigma, every episode figure."""
+    metrics = style.METRIC_NAMES if everything else ["final_error_px"]
     names = ["success_overview"]
     for d in ("true", "goal"):
-        names += [f"{m}_noise_{d}" for m in style.METRIC_NAMES] + [f"success_noise_{d}"]
-    for s in ("0", "0.8"):
-        names += [f"{m}_depth_sigma{s}" for m in style.METRIC_NAMES] + [f"success_depth_sigma{s}"]
-    names += ["episode_ibvs_optical_axis_rotation_60_true_0_0",
-              "episode_2.5d_optical_axis_rotation_60_true_0_0",
-              "fig1_optical_axis_rotation_60_true_0_0"]
-    return sorted(n + ".png" for n in names)
+        names += [f"{m}_noise_{d}" for m in metrics if everything or d == "true"]
+        names += [f"success_noise_{d}"]
+    for s in (("0", "0.8") if everything else ("0",)):
+        names += [f"{m}_depth_sigma{s}" for m in metrics] + [f"success_depth_sigma{s}"]
+    if everything:
+        names += ["episode_ibvs_optical_axis_rotation_60_true_0_0",
+                  "episode_2.5d_optical_axis_rotation_60_true_0_0"]
+    names += ["fig1_optical_axis_rotation_60_true_0_0"]
+    return sorted([n + ".png" for n in names] + [ANIMATION])
 
 
 @pytest.fixture(scope="module")
@@ -69,11 +78,25 @@ def drawn_synthetic(synthetic_dir, tmp_path_factory):
     return dst
 
 
+def assert_valid_gif(path, frames):
+    from PIL import Image
+    assert os.path.isfile(path), path
+    with open(path, "rb") as f:
+        assert f.read(6) == b"GIF89a", path
+    with Image.open(path) as im:
+        assert im.n_frames == frames, (path, im.n_frames)
+        w, h = im.size
+        assert w >= 500 and h >= 200, (path, w, h)
+
+
 def test_synthetic_writes_expected_pngs_and_readme(drawn_synthetic):
     figdir = os.path.join(drawn_synthetic, "figures")
     assert sorted(os.listdir(figdir)) == expected_synthetic_files()
     for fn in os.listdir(figdir):
-        assert_valid_png(os.path.join(figdir, fn))
+        if fn.endswith(".png"):
+            assert_valid_png(os.path.join(figdir, fn))
+    # 40 iterations, thinned to the default 24 frames.
+    assert_valid_gif(os.path.join(figdir, ANIMATION), 24)
     readme = open(os.path.join(drawn_synthetic, "README.md"), encoding="utf-8").read()
     links = [l.split("](", 1)[1].rstrip(")") for l in readme.splitlines() if l.startswith("![")]
     # Every figure appears inline once, by a relative link that resolves.
@@ -85,6 +108,14 @@ def test_synthetic_writes_expected_pngs_and_readme(drawn_synthetic):
     assert "| controllers | IBVS, 2\u00bdD |" in readme
     assert "| episodes | 420 |" in readme
     assert "Outcome counts" in readme
+
+
+def test_all_draws_every_figure(synthetic_dir, tmp_path):
+    """--all: every kind (drawn by two processes; test_other_formats draws in one)."""
+    dst = str(tmp_path / "all")
+    shutil.copytree(synthetic_dir, dst)
+    assert main([dst, "--quiet", "--all", "--jobs", "2", "--dpi", "40"]) == 0
+    assert sorted(os.listdir(os.path.join(dst, "figures"))) == expected_synthetic_files(True)
 
 
 def test_readme_numbers_match_episodes(drawn_synthetic):
@@ -109,7 +140,8 @@ def test_other_formats(tmp_path, fmt):
                                      sigmas=(0.0, 0.4), depths=("true",), trials=1,
                                      record=((30, "true", 0.0, 0),))
     out = str(tmp_path / "figs")
-    assert main([folder, "--quiet", "--format", fmt, "--out", out]) == 0
+    assert main([folder, "--quiet", "--all", "--no-animation", "--jobs", "1", "--format", fmt,
+                 "--out", out]) == 0
     files = sorted(os.listdir(out))
     stems = (["success_overview", "success_noise_true",
               "episode_ibvs_optical_axis_rotation_30_true_0_0",
@@ -290,7 +322,10 @@ def test_trajectory_figures(syn, tmp_path):
     traj = contract.load_trajectory(ref)
     fig = figures.trajectory_figure(traj, ref, contract.episode_row(res, ref))
     panels = figures.panel_axes(fig)
-    assert [a.get_label() for a in panels] == ["panel:image", "panel:error", "panel:v", "panel:w"]
+    assert [a.get_label() for a in panels] == ["panel:image", "panel:path", "panel:error",
+                                               "panel:v", "panel:w"]
+    for a in panels:
+        assert a.has_data(), a.get_label()   # every panel draws something
     img = panels[0]
     assert img.yaxis_inverted()   # image convention, v down
     # Start markers at the first measured features, goal stars at the goal features.
@@ -303,7 +338,12 @@ def test_trajectory_figures(syn, tmp_path):
     close(fig)
     items = [(refs[c], contract.load_trajectory(refs[c]), None) for c in ("ibvs", "2.5d")]
     fig = figures.comparison_figure(items)
-    assert len(figures.panel_axes(fig)) == 8
+    panels = figures.panel_axes(fig)
+    assert len(panels) == 10
+    # The two 3-D panels share one cube, so their paths compare by length.
+    cubes = [(a.get_xlim3d(), a.get_ylim3d(), a.get_zlim3d()) for a in panels
+             if a.get_label().endswith(":path")]
+    assert len(cubes) == 2 and cubes[0] == cubes[1]
     close(fig)
 
 
@@ -315,7 +355,7 @@ def test_arm_trajectory_has_joint_panel(tmp_path):
     (ref,) = res.trajectories
     fig = figures.trajectory_figure(contract.load_trajectory(ref), ref)
     assert [a.get_label() for a in figures.panel_axes(fig)][-1] == "panel:q"
-    assert len(figures.panel_axes(fig)) == 5
+    assert len(figures.panel_axes(fig)) == 6
     close(fig)
 
 
@@ -336,8 +376,19 @@ def test_plan_by_grid(tmp_path, mags, sigmas, depths, kinds):
     assert [p.kind for p in plans] == kinds
     if len(mags) == 1:
         # The paths the other tests do not draw: lines vs sigma, and a single cell.
-        assert main([folder, "--quiet", "--dpi", "50"]) == 0
+        assert main([folder, "--quiet", "--all", "--dpi", "50"]) == 0
         assert len(os.listdir(os.path.join(folder, "figures"))) == 1 + 6
+        # The default set: the overview, remaining error and success rate.
+        shutil.rmtree(os.path.join(folder, "figures"))
+        assert main([folder, "--quiet", "--dpi", "50"]) == 0
+        assert sorted(os.listdir(os.path.join(folder, "figures"))) == sorted(
+            [f"{n}_{figures_tag(mags, sigmas)}.png" for n in ("final_error_px", "success")]
+            + ["success_overview.png"])
+
+
+def figures_tag(mags, sigmas):
+    return (f"sigma_mag{grids.fmt_num(mags[0])}" if len(sigmas) > 1
+            else f"depth_sigma{grids.fmt_num(sigmas[0])}")
 
 
 def test_depth_modes_and_controllers_have_fixed_distinct_styles():
@@ -459,19 +510,19 @@ def test_vsrun_results(vsrun_dir, tmp_path):
     assert r.returncode == 0, r.stderr
     figdir = os.path.join(vsrun_dir, "figures")
     names = sorted(os.listdir(figdir))
+    # The default set for this grid (docs/FIGURES.md).
     expected = ["success_overview.png"]
-    for d in ("true", "goal"):
-        expected += [f"{m}_noise_{d}.png" for m in style.METRIC_NAMES] + [f"success_noise_{d}.png"]
-    for s in ("0", "0.5"):
-        expected += ([f"{m}_depth_sigma{s}.png" for m in style.METRIC_NAMES]
-                     + [f"success_depth_sigma{s}.png"])
-    expected += [f"episode_{t.stem}.png" for t in res.trajectories]
-    if len(ctrls) > 1:
-        expected.append("fig1_optical_axis_rotation_90_true_0_0.png")
-    assert names == sorted(expected)
+    expected += ["final_error_px_noise_true.png", "success_noise_true.png",
+                 "success_noise_goal.png"]
+    expected += ["final_error_px_depth_sigma0.png", "success_depth_sigma0.png",
+                 "fig1_optical_axis_rotation_90_true_0_0.png"]
+    gifs = [n for n in names if n.endswith(".gif")]
+    assert len(gifs) == 1 and gifs[0].startswith("animation_")
+    assert names == sorted(expected + gifs)
     assert len(res.trajectories) == len(ctrls)   # the record entry matches every controller
     for fn in names:
-        assert_valid_png(os.path.join(figdir, fn))
+        if fn.endswith(".png"):
+            assert_valid_png(os.path.join(figdir, fn))
     cells = grids.aggregate(e)
     for m in style.METRIC_NAMES:
         fig = figures.noise_map(cells, "optical_axis_rotation", m, "true")
@@ -489,8 +540,8 @@ def test_vsrun_results(vsrun_dir, tmp_path):
         assert traj["mean_error_px"].iloc[-1] == pytest.approx(row["final_error_px"], rel=1e-6,
                                                                 abs=1e-9) or \
             len(traj) in (int(row["iterations"]), int(row["iterations"]) + 1)
-        fig = figures.trajectory_figure(traj, ref, row)
-        assert len(figures.panel_axes(fig)) == 4
+        fig = figures.trajectory_figure(traj, ref, row, contract.scene(res))
+        assert len(figures.panel_axes(fig)) == 5
         close(fig)
     readme = open(os.path.join(vsrun_dir, "README.md"), encoding="utf-8").read()
     assert f"| episodes | {len(e)} |" in readme

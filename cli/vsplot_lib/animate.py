@@ -1,0 +1,204 @@
+"""vsplot animate RESULTS --episode STEM: one recorded episode as an animation.
+
+Three panels grow frame by frame: the image plane (the features moving to the goal), the
+camera in 3-D (its path and its frame, the target and the goal pose as in the episode figure),
+and the feature error. Written with matplotlib's animation writers: a GIF with Pillow (always;
+Pillow comes with matplotlib), and an MP4 with ffmpeg when ffmpeg is on the PATH.
+
+Frames: the iterations 0..n-1 of the trajectory, evenly thinned to at most --frames of them
+(the first and the last always included), one frame each.
+"""
+
+import argparse
+import os
+import sys
+
+import numpy as np
+from matplotlib import animation
+from matplotlib.figure import Figure
+from matplotlib.ticker import FixedLocator
+
+from . import contract, figures, style
+
+DEFAULT_FRAMES = 24
+DEFAULT_FPS = 8
+DEFAULT_DPI = 72
+
+
+def frame_iterations(n_rows, max_frames):
+    """The trajectory rows shown, one per frame: all of them, or max_frames evenly spread
+    (first and last included)."""
+    if n_rows <= max_frames:
+        return list(range(n_rows))
+    return sorted(set(np.linspace(0, n_rows - 1, max_frames).round().astype(int).tolist()))
+
+
+def build(ref, scene=None, max_frames=DEFAULT_FRAMES, row=None):
+    """The figure and a FuncAnimation over it (not yet written)."""
+    traj = ref.data
+    scene = scene or figures.Scene()
+    rows = frame_iterations(len(traj), max_frames)
+    fig = Figure(figsize=(10.5, 3.6), layout="constrained")
+    fig.get_layout_engine().set(wspace=0.08)   # room for the 3-D panel's labels
+    gs = fig.add_gridspec(1, 3, width_ratios=[1, 1.15, 1])
+    ax_img = fig.add_subplot(gs[0, 0])
+    ax_cam = fig.add_subplot(gs[0, 1], projection="3d")
+    ax_err = fig.add_subplot(gs[0, 2])
+    for a, lab, t in ((ax_img, "image", "Image plane"), (ax_cam, "path", "Camera (goal frame)"),
+                      (ax_err, "error", "Feature error")):
+        a.set_title(t)
+        a.set_label(f"panel:{lab}")
+
+    # Static parts first: the whole episode drawn faintly, so the frame has its final extent.
+    figures._image_plane(ax_img, traj, scene)
+    for line in ax_img.get_lines():
+        if line.get_marker() in ("None", None, "") and line.get_linestyle() == "-" \
+                and line.get_color() in figures.POINT_COLORS:
+            line.set_alpha(0.15)
+    u = [traj[f"u{i}"].to_numpy(float) for i in range(4)]
+    v = [traj[f"v{i}"].to_numpy(float) for i in range(4)]
+    img_paths = [ax_img.plot([], [], color=figures.POINT_COLORS[i], linewidth=1.4)[0]
+                 for i in range(4)]
+    img_now = ax_img.plot([], [], linestyle="none", marker="o", color="#000000",
+                          markersize=4)[0]
+
+    figures._camera_path(ax_cam, traj.iloc[:1], scene)
+    centre, half = figures.camera_path_extent(traj, scene)
+    cx, cy, cz = figures._view(centre)
+    ax_cam.set_xlim(cx - half, cx + half)
+    ax_cam.set_ylim(cy - half, cy + half)
+    ax_cam.set_zlim(cz - half, cz + half)
+    P = traj[["tx", "ty", "tz"]].to_numpy(float)
+    TU = traj[["rx", "ry", "rz"]].to_numpy(float)
+    L = 0.12 * half
+    cam_path = ax_cam.plot([], [], [], color="#404040", linewidth=1.4)[0]
+    cam_axes = [ax_cam.plot([], [], [], color=c, linewidth=1.6)[0] for c in figures.FRAME_COLORS]
+
+    it = traj["iteration"].to_numpy(float)
+    e = traj["mean_error_px"].to_numpy(float)
+    ax_err.axhline(1.0, color="#808080", linestyle="--", linewidth=0.8)
+    if figures._error_is_wide(e):
+        ax_err.set_yscale("log")
+        ax_err.set_ylim(e.min() / 1.5, e.max() * 1.5)
+    else:
+        ax_err.set_ylim(0, max(float(e.max()), 1.0) * 1.05)
+    ax_err.set_xlim(it[0], max(it[-1], it[0] + 1))
+    ax_err.set_xlabel("Iteration")
+    ax_err.set_ylabel("Mean feature error (px)")
+    ax_err.grid(True)
+    err_line = ax_err.plot([], [], color="#000000")[0]
+    err_now = ax_err.plot([], [], marker="o", color="#000000", markersize=4)[0]
+    text = ax_err.text(0.98, 0.95, "", transform=ax_err.transAxes, ha="right", va="top",
+                       fontsize=8)
+
+    outcome = "" if row is None else f" \u2014 {row['outcome']} after {int(row['iterations'])} it."
+    figures._suptitle(fig, f"{style.controller_name(ref.controller)}: "
+                           f"{figures._episode_caption(ref, row)}{outcome}",
+                      color=style.controller_color(ref.controller))
+
+    def update(frame):
+        k = rows[frame]
+        for i in range(4):
+            img_paths[i].set_data(u[i][:k + 1], v[i][:k + 1])
+        img_now.set_data([u[i][k] for i in range(4)], [v[i][k] for i in range(4)])
+        cam_path.set_data_3d(*figures._view(P[:k + 1]))
+        R = figures.rotation_matrix(TU[k])
+        for line, seg in zip(cam_axes, figures._frame_segments(P[k], R, L)):
+            line.set_data_3d(*figures._view(seg))
+        err_line.set_data(it[:k + 1], e[:k + 1])
+        err_now.set_data([it[k]], [e[k]])
+        text.set_text(f"iteration {int(it[k])}: {e[k]:.3g} px")
+        return []
+
+    # Lay the figure out once, on the last frame (the widest tick labels), then keep it: the
+    # layout engine would otherwise run again for every frame, a third of the drawing time.
+    update(len(rows) - 1)
+    fig.canvas.draw()
+    fig.set_layout_engine("none")
+    for a in (ax_img, ax_err):
+        for axis in (a.xaxis, a.yaxis):
+            axis.set_major_locator(FixedLocator(axis.get_majorticklocs()))
+    anim = animation.FuncAnimation(fig, update, frames=len(rows), blit=False, repeat=False)
+    return fig, anim, rows
+
+
+def write(ref, out, stem, scene=None, max_frames=DEFAULT_FRAMES, fps=DEFAULT_FPS,
+          dpi=DEFAULT_DPI, row=None, mp4=None):
+    """Write <out>/<stem>.gif (and .mp4 when ffmpeg is there, or mp4=True); the paths."""
+    os.makedirs(out, exist_ok=True)
+    fig, anim, _ = build(ref, scene, max_frames, row)
+    paths = []
+    gif = os.path.join(out, f"{stem}.gif")
+    tmp = os.path.join(out, f".{stem}.tmp.gif")
+    anim.save(tmp, writer=animation.PillowWriter(fps=fps), dpi=dpi)
+    os.replace(tmp, gif)
+    paths.append(gif)
+    if mp4 is None:
+        mp4 = animation.FFMpegWriter.isAvailable()
+    if mp4:
+        path = os.path.join(out, f"{stem}.mp4")
+        tmp = os.path.join(out, f".{stem}.tmp.mp4")
+        anim.save(tmp, writer=animation.FFMpegWriter(fps=fps), dpi=max(dpi, 100))
+        os.replace(tmp, path)
+        paths.append(path)
+    return paths
+
+
+def _parser():
+    p = argparse.ArgumentParser(
+        prog="vsplot animate",
+        description="Animate one recorded episode of a results folder: a GIF (Pillow), and an "
+                    "MP4 when ffmpeg is present.")
+    p.add_argument("results", help="a results folder (results/<name>)")
+    p.add_argument("--episode", help="the recorded episode: its trajectory file name without "
+                                     ".csv (<controller>_<task>_<mag>_<depth>_<sigma>_<trial>); "
+                                     "may be left out when only one was recorded")
+    p.add_argument("--out", help="folder (default RESULTS/figures)")
+    p.add_argument("--frames", type=int, default=DEFAULT_FRAMES,
+                   help=f"at most this many frames (default {DEFAULT_FRAMES})")
+    p.add_argument("--fps", type=int, default=DEFAULT_FPS,
+                   help=f"frames per second (default {DEFAULT_FPS})")
+    p.add_argument("--dpi", type=int, default=DEFAULT_DPI,
+                   help=f"resolution (default {DEFAULT_DPI})")
+    p.add_argument("--no-mp4", action="store_true", help="the GIF only, even with ffmpeg")
+    p.add_argument("-q", "--quiet", action="store_true")
+    return p
+
+
+def main(argv):
+    args = _parser().parse_args(argv)
+    import matplotlib
+    style.apply_rcparams(matplotlib)
+    try:
+        if args.frames < 1 or args.fps < 1 or args.dpi < 10:
+            raise contract.ContractError("--frames and --fps must be >= 1, --dpi >= 10")
+        results = contract.load_results(args.results)
+        refs = {r.stem: r for r in results.trajectories}
+        if not refs:
+            raise contract.ContractError(f"{args.results}: no recorded episodes "
+                                         "(trajectories/*.csv; see `record:` in docs/SPEC.md)")
+        if args.episode is None:
+            if len(refs) > 1:
+                raise contract.ContractError(
+                    "--episode is needed (recorded: " + ", ".join(sorted(refs)) + ")")
+            ref = next(iter(refs.values()))
+        else:
+            stem = os.path.splitext(os.path.basename(args.episode))[0]
+            if stem not in refs:
+                raise contract.ContractError(f"{args.results}: no recorded episode {stem} "
+                                             "(recorded: " + ", ".join(sorted(refs)) + ")")
+            ref = refs[stem]
+        out = args.out or os.path.join(args.results, "figures")
+        paths = write(ref, out, f"animation_{ref.stem}", contract.scene(results),
+                      max_frames=args.frames, fps=args.fps, dpi=args.dpi,
+                      row=contract.episode_row(results, ref),
+                      mp4=False if args.no_mp4 else None)
+    except contract.ContractError as e:
+        print(f"vsplot animate: error: {e}", file=sys.stderr)
+        return 2
+    except OSError as e:
+        print(f"vsplot animate: error: {e}", file=sys.stderr)
+        return 1
+    if not args.quiet:
+        print("vsplot animate: wrote " + ", ".join(paths))
+    return 0

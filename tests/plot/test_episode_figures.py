@@ -1,0 +1,160 @@
+"""The camera's path in 3-D, the arm's image border, the animation and shared colour scales."""
+
+import math
+import os
+
+import numpy as np
+import pytest
+from matplotlib.colors import LogNorm
+from matplotlib.patches import Rectangle
+from PIL import Image
+
+from conftest import run_vsplot
+import synthetic
+from vsplot_lib import animate, contract, figures, grids
+
+
+def _ibvs(res):
+    return [r for r in res.trajectories if r.controller == "ibvs"][0]
+
+
+@pytest.fixture(scope="module")
+def syn(synthetic_dir):
+    res = contract.load_results(synthetic_dir)
+    return res, grids.aggregate(res.episodes)
+
+
+def test_rotation_matrix_against_first_principles():
+    # A quarter turn about z takes x to y; about x takes y to z.
+    assert np.allclose(figures.rotation_matrix([0, 0, math.pi / 2]) @ [1, 0, 0], [0, 1, 0])
+    assert np.allclose(figures.rotation_matrix([math.pi / 2, 0, 0]) @ [0, 1, 0], [0, 0, 1])
+    # Orthonormal with determinant 1 for an arbitrary axis; the axis is left fixed.
+    r = np.array([0.3, -1.1, 0.7])
+    R = figures.rotation_matrix(r)
+    assert np.allclose(R.T @ R, np.eye(3)) and np.isclose(np.linalg.det(R), 1.0)
+    assert np.allclose(R @ r, r)
+    assert np.allclose(figures.rotation_matrix([0, 0, 0]), np.eye(3))
+
+
+def test_camera_path_panel(syn):
+    res, _ = syn
+    ref = _ibvs(res)
+    traj = ref.data
+    scene = contract.scene(res)
+    fig = figures.trajectory_figure(traj, ref, None, scene)
+    (ax,) = [a for a in figures.panel_axes(fig) if a.get_label() == "panel:path"]
+    assert ax.name == "3d"
+    # The path is the recorded camera position, drawn as (x, z, -y) of the goal frame.
+    (path,) = [l for l in ax.get_lines() if l.get_label() == "camera path"]
+    x, y, z = path.get_data_3d()
+    assert np.allclose(x, traj["tx"]) and np.allclose(y, traj["tz"])
+    assert np.allclose(z, -traj["ty"])
+    # The goal pose at the origin, the target square at its depth: the default target.
+    (goal,) = [l for l in ax.get_lines() if l.get_label() == "goal"]
+    assert [float(c[0]) for c in goal.get_data_3d()] == [0.0, 0.0, 0.0]
+    assert len(ax.collections) >= 1   # the target's polygon
+    corners = [l for l in ax.get_lines() if l.get_marker() == "o" and
+               l.get_color() in figures.POINT_COLORS]
+    assert sorted(round(float(l.get_data_3d()[1][0]), 9) for l in corners) == [1.4] * 4
+    # Equal axes: one cube holding the path (IBVS retreats) and the target.
+    spans = [np.diff(lim)[0] for lim in (ax.get_xlim3d(), ax.get_ylim3d(), ax.get_zlim3d())]
+    assert spans[0] == pytest.approx(spans[1]) == pytest.approx(spans[2])
+    lo, hi = ax.get_ylim3d()
+    assert lo <= min(traj["tz"].min(), 0) and hi >= 1.4
+    fig.clf()
+
+
+def test_arm_image_plane_draws_the_image_border(tmp_path):
+    folder = synthetic.write_results(str(tmp_path / "arm"), controllers=("ibvs",),
+                                     magnitudes=(30, 60), sigmas=(0.0,), depths=("true",),
+                                     trials=1, record=((30, "true", 0.0, 0),), joints=True)
+    res = contract.load_results(folder)
+    (ref,) = res.trajectories
+    for scene, borders in ((figures.Scene(image_size_px=(640, 480)), 1), (figures.Scene(), 0)):
+        fig = figures.trajectory_figure(ref.data, ref, None, scene)
+        img = figures.panel_axes(fig)[0]
+        rects = [p for p in img.patches if isinstance(p, Rectangle)
+                 and p.get_label() == "image border"]
+        assert len(rects) == borders
+        if borders:
+            (r,) = rects
+            assert (r.get_x(), r.get_y(), r.get_width(), r.get_height()) == (-0.5, -0.5, 640, 480)
+        fig.clf()
+
+
+def test_scene_from_manifest(tmp_path):
+    folder = synthetic.write_results(str(tmp_path / "s"), controllers=("ibvs",),
+                                     magnitudes=(30, 60), sigmas=(0.0,), depths=("true",),
+                                     trials=1, record=())
+    res = contract.load_results(folder)
+    res.manifest["spec"]["target"] = {"half_size_m": 0.0254, "depth_m": 0.6}
+    res.manifest["spec"]["camera"] = {"image_size_px": [640, 480]}
+    sc = contract.scene(res)
+    assert (sc.half_size_m, sc.depth_m, sc.image_size_px) == (0.0254, 0.6, (640, 480))
+    assert sc.target_goal()[2].tolist() == [0.0254, 0.0254, 0.6]   # bottom-right corner
+
+
+def test_heat_maps_share_one_scale_by_default(syn):
+    _, cells = syn
+    fig = figures.noise_map(cells, "optical_axis_rotation", "final_error_px", "true")
+    meshes = [a.collections[0] for a in figures.panel_axes(fig)]
+    norms = {(m.norm.vmin, m.norm.vmax, type(m.norm)) for m in meshes}
+    assert len(norms) == 1
+    # The scale covers both controllers' values; IBVS's failures (thousands of px) next to
+    # 2.5D's converged cells (below 1 px): logarithmic.
+    allz = np.concatenate([np.asarray(m.get_array()).ravel() for m in meshes])
+    (vmin, vmax, kind), = norms
+    assert kind is LogNorm and vmax == pytest.approx(np.nanmax(allz))
+    # One colour bar for the figure (axes = panels + 1).
+    assert len(fig.axes) == len(meshes) + 1
+    fig.clf()
+    fig = figures.noise_map(cells, "optical_axis_rotation", "final_error_px", "true",
+                            scale="panel")
+    meshes = [a.collections[0] for a in figures.panel_axes(fig)]
+    assert len({(m.norm.vmin, m.norm.vmax) for m in meshes}) == 2
+    assert len(fig.axes) == 2 * len(meshes)   # a colour bar per panel
+    fig.clf()
+
+
+@pytest.mark.parametrize("rows,cap,frames", [(40, 24, 24), (10, 24, 10), (300, 7, 7)])
+def test_frame_iterations(rows, cap, frames):
+    it = animate.frame_iterations(rows, cap)
+    assert len(it) == frames and it[0] == 0 and it[-1] == rows - 1
+    assert it == sorted(set(it))
+
+
+@pytest.mark.filterwarnings("ignore:Animation was deleted")
+def test_animate_writes_a_gif_with_one_frame_per_shown_iteration(fresh_synthetic):
+    stem = "ibvs_optical_axis_rotation_60_true_0_0"
+    r = run_vsplot("animate", fresh_synthetic, "--episode", stem, "--frames", "9", "--no-mp4",
+                   "--dpi", "50")
+    assert r.returncode == 0, r.stderr
+    path = os.path.join(fresh_synthetic, "figures", f"animation_{stem}.gif")
+    assert r.stdout.strip() == f"vsplot animate: wrote {path}"
+    with Image.open(path) as im:
+        assert im.n_frames == 9
+        # Frames differ: the features move (first and last frame are not the same picture).
+        im.seek(0)
+        first = np.asarray(im.convert("RGB"), dtype=int)
+        im.seek(8)
+        last = np.asarray(im.convert("RGB"), dtype=int)
+    assert np.abs(first - last).sum() > 0
+    # The animation's panels: image plane, camera in 3-D, the error curve at full length.
+    ref = [t for t in contract.load_results(fresh_synthetic).trajectories if t.stem == stem][0]
+    fig, anim, rows = animate.build(ref, max_frames=9)
+    anim._func(len(rows) - 1)
+    err = [a for a in fig.axes if a.get_label() == "panel:error"][0]
+    xs = max((len(l.get_xdata()) for l in err.get_lines()), default=0)
+    assert xs == len(ref.data)
+    anim._func(0)   # and a frame can be drawn again from the start
+
+
+def test_animate_bad_input(fresh_synthetic):
+    # Two episodes recorded: --episode is needed, and the message lists them.
+    r = run_vsplot("animate", fresh_synthetic)
+    assert r.returncode == 2 and "--episode is needed" in r.stderr
+    assert "ibvs_optical_axis_rotation_60_true_0_0" in r.stderr
+    r = run_vsplot("animate", fresh_synthetic, "--episode", "nope")
+    assert r.returncode == 2 and "no recorded episode nope" in r.stderr
+    r = run_vsplot("animate", fresh_synthetic, "--episode", "x", "--frames", "0")
+    assert r.returncode == 2 and "Traceback" not in r.stderr
