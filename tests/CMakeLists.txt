@@ -28,3 +28,7 @@ endif()
 if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/python/CMakeLists.txt)
   add_subdirectory(python)
 endif()
+
+# vsrun report: where the report goes and what it says.
+add_test(NAME vsrun_report COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/report/report.sh
+         $<TARGET_FILE:vsrun> ${CMAKE_CURRENT_BINARY_DIR}/report_scratch)

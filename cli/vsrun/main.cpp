@@ -3,7 +3,7 @@
 //   vsrun validate SPEC...
 //   vsrun merge RESULTS [--force]        (shards -> the files of an unsharded run)
 //   vsrun slurm SPEC --tasks N [--submit] (a Slurm job array + a merge job)
-//   vsrun report RESULTS_ROOT [-o FILE]   (docs/REPRODUCTION.md from expectations.csv files)
+//   vsrun report RESULTS_ROOT [-o FILE]   (ROOT/REPRODUCTION.md from expectations.csv files)
 // Exit codes: 0 done; 1 the run failed; 2 usage or spec error (nothing written);
 // 3 done, but an expectation failed; 130 interrupted (nothing written).
 #include <unistd.h>
