@@ -1,0 +1,53 @@
+"""What a plain pd.read_csv makes of a real run's episodes.csv and summary.csv: the dtypes
+docs/RESULTS.md states, checked with pandas itself."""
+
+import os
+
+import pandas as pd
+
+from vsplot_lib import style
+
+TEXT = ["controller", "task", "depth", "outcome"]
+
+
+def test_episodes_dtypes(vsrun_dir):
+    e = pd.read_csv(os.path.join(vsrun_dir, "episodes.csv"))
+    assert set(TEXT) <= set(e.columns)
+    for c in TEXT:
+        assert e[c].dtype == object and all(isinstance(v, str) for v in e[c]), c
+    # Two depth modes run: strings, selectable by their word.
+    assert set(e["depth"]) == {"true", "goal"} and len(e[e["depth"] == "true"]) == len(e) // 2
+    assert e["magnitude"].dtype == "int64"          # the grid's magnitudes are whole degrees
+    assert e["sigma_px"].dtype == "float64"
+    for c in ("trial", "iterations", "wall_us"):
+        assert e[c].dtype == "int64", c
+    assert e["seed"].dtype in ("uint64", "int64")
+    for c in style.METRIC_NAMES + ["final_true_error_px"]:
+        if c != "iterations":
+            whole = all(float(v).is_integer() for v in e[c])
+            assert e[c].dtype == ("int64" if whole else "float64"), c
+
+
+def test_summary_dtypes(vsrun_dir):
+    s = pd.read_csv(os.path.join(vsrun_dir, "summary.csv"))
+    assert s["depth"].dtype == object
+    assert s["n"].dtype == "int64"
+    for o in style.OUTCOMES:
+        assert s[f"n_{o}"].dtype == "int64", o
+    # Numbers are written in their shortest form ("1", "44", "0.5"): a column whose every value
+    # is whole reads as int64, else float64 (docs/RESULTS.md).
+    for c in ["success_rate"] + [f"{k}_{m}" for m in style.METRIC_NAMES for k in ("mean", "std")]:
+        whole = all(float(v).is_integer() for v in s[c])
+        assert s[c].dtype == ("int64" if whole else "float64"), c
+    assert s["mean_final_error_px"].dtype == "float64"   # errors are never all whole
+
+
+def test_depth_true_alone_reads_as_bool_unless_told(vsrun_dir, tmp_path):
+    """The caveat of docs/RESULTS.md: a column of `true` only becomes booleans; the documented
+    dtype= argument keeps the word."""
+    e = pd.read_csv(os.path.join(vsrun_dir, "episodes.csv"), dtype=str)
+    only = tmp_path / "episodes.csv"
+    e[e["depth"] == "true"].to_csv(only, index=False)
+    assert pd.read_csv(only)["depth"].dtype == bool
+    d = pd.read_csv(only, dtype={c: str for c in TEXT})
+    assert d["depth"].dtype == object and (d["depth"] == "true").all()
