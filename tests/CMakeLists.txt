@@ -13,6 +13,7 @@ endif()
 
 # Plugins: loader errors and the out-of-tree example (tests/plugins/CMakeLists.txt).
 add_subdirectory(plugins)
+add_subdirectory(compare)
 
 # libFuzzer target over spec parsing (clang only; see tests/fuzz/CMakeLists.txt).
 if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/fuzz/CMakeLists.txt)

@@ -4,6 +4,7 @@
 //   vsrun merge RESULTS [--force]        (shards -> the files of an unsharded run)
 //   vsrun slurm SPEC --tasks N [--submit] (a Slurm job array + a merge job)
 //   vsrun report RESULTS_ROOT [-o FILE]   (ROOT/REPRODUCTION.md from expectations.csv files)
+//   vsrun compare A B | A --controllers x,y (two laws, episode by episode)
 // Exit codes: 0 done; 1 the run failed; 2 usage or spec error (nothing written);
 // 3 done, but an expectation failed; 130 interrupted (nothing written).
 #include <unistd.h>
@@ -64,6 +65,7 @@ int main(int argc, char** argv) {
   const vs::cli::Subcommand merge_cmd = vs::cli::add_merge_command(app);
   const vs::cli::Subcommand slurm_cmd = vs::cli::add_slurm_command(app);
   const vs::cli::Subcommand report_cmd = vs::cli::add_report_command(app);
+  const vs::cli::Subcommand compare_cmd = vs::cli::add_compare_command(app);
 
   try {
     app.parse(argc, argv);
@@ -87,6 +89,7 @@ int main(int argc, char** argv) {
   if (merge_cmd.app->parsed()) return merge_cmd.run();
   if (slurm_cmd.app->parsed()) return slurm_cmd.run();
   if (report_cmd.app->parsed()) return report_cmd.run();
+  if (compare_cmd.app->parsed()) return compare_cmd.run();
   if (validate->parsed()) return vs::cli::validate_specs(validate_specs, args);
   if (specs.empty()) {
     std::cerr << "vsrun: no spec given (try vsrun --help)\n";

@@ -15,5 +15,6 @@ struct Subcommand {
 Subcommand add_merge_command(CLI::App& parent);
 Subcommand add_slurm_command(CLI::App& parent);
 Subcommand add_report_command(CLI::App& parent);  // cli/vsrun/report.cpp
+Subcommand add_compare_command(CLI::App& parent);  // cli/vsrun/compare.cpp
 
 }  // namespace vs::cli

@@ -1,0 +1,241 @@
+// vsrun compare A B | A --controllers x,y: two control laws episode by episode, paired by grid
+// cell and trial (same seeds, same noise draws), written as compare.csv, a one-page
+// compare.md and a figure (cli/vsplot_lib/compare.py).
+//   exit 0 written; 1 could not write; 2 usage error, missing controller or grids that do not
+//   pair (nothing written).
+#include <sys/wait.h>
+
+#include <cstdio>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <iostream>
+#include <sstream>
+#include <string>
+
+#include "compare/paired_comparison.h"
+#include "spec/spec_yaml.h"
+#include "subcommands.h"
+
+namespace fs = std::filesystem;
+
+namespace vs::cli {
+namespace {
+
+struct CompareArgs {
+  std::vector<std::string> folders;  // one or two results folders
+  std::string controllers;           // "x,y"
+  std::string out;
+  bool no_plots = false;
+  bool force = false;
+};
+
+bool read_table(const std::string& folder, EpisodeTable* t, std::string* err) {
+  const fs::path p = fs::path(folder) / "episodes.csv";
+  std::ifstream in(p, std::ios::binary);
+  if (!in) {
+    *err = p.string() + ": cannot read (expected a results folder with episodes.csv)";
+    return false;
+  }
+  std::ostringstream text;
+  text << in.rdbuf();
+  return parse_episode_table(text.str(), p.string(), t, err);
+}
+
+std::string num(double v) { return spec::format_number(v); }
+
+std::string p_text(double p) {
+  char buf[32];
+  std::snprintf(buf, sizeof buf, p > 0 && p < 1e-4 ? "%.1e" : "%.4g", p);
+  return buf;
+}
+
+std::string csv_of(const std::vector<Comparison>& pairs) {
+  std::ostringstream os;
+  const std::vector<MetricDifference>& m0 = pairs.front().cells.front().metrics;
+  os << "a,b,task,magnitude,depth,sigma_px,n,success_rate_a,success_rate_b,d_success_rate";
+  for (const MetricDifference& m : m0)
+    os << ",mean_" << m.metric << "_a,mean_" << m.metric << "_b,d_mean_" << m.metric;
+  os << ",a_only_success,b_only_success,mcnemar_p,wilcoxon_n,wilcoxon_w_plus,wilcoxon_p\n";
+  for (const Comparison& c : pairs)
+    for (const CellComparison& x : c.cells) {
+      os << c.label_a << ',' << c.label_b << ',' << x.task << ',' << num(x.magnitude) << ','
+         << x.depth << ',' << num(x.sigma_px) << ',' << x.n << ',' << num(x.success_a) << ','
+         << num(x.success_b) << ',' << num(x.success_b - x.success_a);
+      for (const MetricDifference& m : x.metrics)
+        os << ',' << num(m.mean_a) << ',' << num(m.mean_b) << ',' << num(m.mean_b - m.mean_a);
+      if (x.tested)
+        os << ',' << x.a_only << ',' << x.b_only << ',' << num(x.mcnemar_p) << ','
+           << x.iterations_test.n << ',' << num(x.iterations_test.w_plus) << ','
+           << num(x.iterations_test.p);
+      else
+        os << ",,,,,,";
+      os << '\n';
+    }
+  return os.str();
+}
+
+std::string md_of(const std::vector<Comparison>& pairs, const std::string& what) {
+  std::ostringstream os;
+  os << "# Comparison: " << what << "\n\n"
+     << "Episodes paired by grid cell and trial (same seeds, so the same noise draws). "
+        "Differences are B - A. On noisy cells: McNemar's exact test on success (discordant "
+        "pairs), Wilcoxon's signed-rank test on iterations (exact); p < 0.05 is marked *.\n\n";
+  for (const Comparison& c : pairs) {
+    int cells = 0, noisy = 0, better = 0, worse = 0, faster = 0, slower = 0;
+    double sa = 0, sb = 0;
+    int n = 0;
+    for (const CellComparison& x : c.cells) {
+      ++cells;
+      sa += x.success_a * x.n;
+      sb += x.success_b * x.n;
+      n += x.n;
+      if (!x.tested) continue;
+      ++noisy;
+      if (x.mcnemar_p < 0.05) (x.success_b > x.success_a ? better : worse) += 1;
+      if (x.iterations_test.p < 0.05) (x.metrics[0].mean_b < x.metrics[0].mean_a ? faster : slower) += 1;
+    }
+    os << "## A = " << c.label_a << ", B = " << c.label_b << "\n\n"
+       << "- " << n << " paired episodes in " << cells << " cells (" << noisy << " noisy)\n"
+       << "- success rate: A " << p_text(sa / n) << ", B " << p_text(sb / n) << "\n"
+       << "- noisy cells where B succeeds significantly more / less often: " << better << " / "
+       << worse << "\n"
+       << "- noisy cells where B needs significantly fewer / more iterations: " << faster
+       << " / " << slower << "\n\n";
+    // The cells that differ most: by |d success|, then |d iterations|; at most 15 (one page).
+    std::vector<const CellComparison*> order;
+    for (const CellComparison& x : c.cells) order.push_back(&x);
+    std::stable_sort(order.begin(), order.end(), [](const auto* p, const auto* q) {
+      const double ds = std::abs(p->success_b - p->success_a), dq = std::abs(q->success_b - q->success_a);
+      if (ds != dq) return ds > dq;
+      return std::abs(p->metrics[0].mean_b - p->metrics[0].mean_a) >
+             std::abs(q->metrics[0].mean_b - q->metrics[0].mean_a);
+    });
+    if (order.size() > 15) order.resize(15);
+    os << "| magnitude | depth | sigma_px | n | success A | success B | McNemar p | iterations A | "
+          "iterations B | Wilcoxon p |\n|---|---|---|---|---|---|---|---|---|---|\n";
+    for (const CellComparison* x : order) {
+      os << "| " << num(x->magnitude) << " | " << x->depth << " | " << num(x->sigma_px) << " | "
+         << x->n << " | " << p_text(x->success_a) << " | " << p_text(x->success_b) << " | "
+         << (x->tested ? p_text(x->mcnemar_p) + (x->mcnemar_p < 0.05 ? " *" : "") : "-")
+         << " | " << num(x->metrics[0].mean_a) << " | " << num(x->metrics[0].mean_b) << " | "
+         << (x->tested ? p_text(x->iterations_test.p) + (x->iterations_test.p < 0.05 ? " *" : "")
+                       : "-")
+         << " |\n";
+    }
+    os << "\nEvery cell and metric: compare.csv. Figure: figures/compare.png.\n\n";
+  }
+  return os.str();
+}
+
+bool write_file(const fs::path& p, const std::string& text) {
+  std::ofstream f(p, std::ios::binary);
+  f << text;
+  f.close();
+  return static_cast<bool>(f);
+}
+
+int run_compare(const CompareArgs& a) {
+  if (a.folders.empty() || a.folders.size() > 2) {
+    std::cerr << "vsrun compare: give two results folders, or one with --controllers x,y\n";
+    return 2;
+  }
+  std::vector<std::string> named;
+  if (!a.controllers.empty()) {
+    std::stringstream ss(a.controllers);
+    for (std::string c; std::getline(ss, c, ',');) named.push_back(c);
+    if (named.size() != 2 || named[0].empty() || named[1].empty()) {
+      std::cerr << "vsrun compare: --controllers takes two names, x,y\n";
+      return 2;
+    }
+  } else if (a.folders.size() == 1) {
+    std::cerr << "vsrun compare: one folder needs --controllers x,y\n";
+    return 2;
+  }
+  EpisodeTable ta, tb;
+  std::string err;
+  if (!read_table(a.folders[0], &ta, &err) ||
+      (a.folders.size() == 2 && !read_table(a.folders[1], &tb, &err))) {
+    std::cerr << "vsrun compare: " << err << '\n';
+    return 2;
+  }
+  const EpisodeTable& second = a.folders.size() == 2 ? tb : ta;
+  std::vector<std::pair<std::string, std::string>> pairs;
+  if (!named.empty()) {
+    pairs.emplace_back(named[0], named[1]);
+  } else {
+    const std::vector<std::string> ca = table_controllers(ta), cb = table_controllers(tb);
+    for (const std::string& c : ca)
+      if (std::find(cb.begin(), cb.end(), c) != cb.end()) pairs.emplace_back(c, c);
+    if (pairs.empty() && ca.size() == 1 && cb.size() == 1) pairs.emplace_back(ca[0], cb[0]);
+    if (pairs.empty()) {
+      std::cerr << "vsrun compare: the two folders share no controller name; say which with "
+                   "--controllers x,y (x of the first, y of the second)\n";
+      return 2;
+    }
+  }
+  std::vector<Comparison> results;
+  const std::string base_a = fs::path(a.folders[0]).lexically_normal().filename().string();
+  const std::string base_b = fs::path(a.folders.back()).lexically_normal().filename().string();
+  for (const auto& [x, y] : pairs) {
+    Comparison c;
+    if (!compare_controllers(ta, x, second, y, &c, &err)) {
+      std::cerr << "vsrun compare: " << err << '\n';
+      return 2;
+    }
+    c.label_a = a.folders.size() == 2 ? base_a + ":" + x : x;
+    c.label_b = a.folders.size() == 2 ? base_b + ":" + y : y;
+    results.push_back(std::move(c));
+  }
+  const std::string what = a.folders.size() == 2 ? base_a + " vs " + base_b
+                                                 : base_a + ": " + named[0] + " vs " + named[1];
+  fs::path out = a.out.empty() ? fs::path(a.folders[0]).lexically_normal().parent_path() /
+                                     ("compare_" + (a.folders.size() == 2
+                                                        ? base_a + "_vs_" + base_b
+                                                        : base_a + "_" + named[0] + "_vs_" + named[1]))
+                               : fs::path(a.out);
+  std::error_code ec;
+  if (fs::exists(out, ec) && !a.force) {
+    std::cerr << "vsrun compare: " << out.string() << " exists (use --force to replace it)\n";
+    return 2;
+  }
+  fs::create_directories(out / "figures", ec);
+  if (ec || !write_file(out / "compare.csv", csv_of(results)) ||
+      !write_file(out / "compare.md", md_of(results, what))) {
+    std::cerr << "vsrun compare: cannot write " << out.string() << '\n';
+    return 1;
+  }
+  std::cout << "compare: " << what << " (" << results.size() << " pair"
+            << (results.size() == 1 ? "" : "s") << ") -> " << out.string() << '\n';
+  if (a.no_plots) return 0;
+  const std::string python = std::string(VS_SOURCE_DIR) + "/.venv/bin/python";
+  if (!fs::exists(python)) {
+    std::cerr << "vsrun: warning: figure skipped (no Python environment; run ./vs setup, or "
+                 "pass --no-plots)\n";
+    return 0;
+  }
+  const std::string cmd = "PYTHONPATH='" + std::string(VS_SOURCE_DIR) + "/cli' '" + python +
+                          "' -m vsplot_lib.compare '" + out.string() + "'";
+  const int rc = std::system(cmd.c_str());
+  if (rc != 0)
+    std::cerr << "vsrun: warning: the comparison figure failed (exit " << WEXITSTATUS(rc)
+              << "); compare.csv and compare.md are complete\n";
+  return 0;
+}
+
+}  // namespace
+
+Subcommand add_compare_command(CLI::App& parent) {
+  auto args = std::make_shared<CompareArgs>();
+  CLI::App* app = parent.add_subcommand(
+      "compare", "two control laws episode by episode: vsrun compare A B, or A --controllers x,y");
+  app->add_option("folders", args->folders, "results folders (one or two)")->required();
+  app->add_option("--controllers", args->controllers,
+                  "x,y: controller x (of the first folder) against y (of the second, or the same)");
+  app->add_option("--out", args->out, "output folder (default: compare_<A>_vs_<B> beside A)");
+  app->add_flag("--no-plots", args->no_plots, "do not draw the figure");
+  app->add_flag("--force", args->force, "replace an existing output folder");
+  return {app, [args] { return run_compare(*args); }};
+}
+
+}  // namespace vs::cli

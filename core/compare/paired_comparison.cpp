@@ -1,0 +1,208 @@
+#include "compare/paired_comparison.h"
+
+#include <algorithm>
+#include <cstdlib>
+#include <map>
+#include <sstream>
+#include <tuple>
+
+namespace vs {
+namespace {
+
+// The columns that say which episode a row is, and those that are no metric.
+const char* const kKeyColumns[] = {"controller", "task", "magnitude", "depth", "sigma_px",
+                                   "trial", "seed", "outcome"};
+const char* const kNotMetrics[] = {"wall_us"};
+
+bool is_key(const std::string& c) {
+  return std::find(std::begin(kKeyColumns), std::end(kKeyColumns), c) != std::end(kKeyColumns);
+}
+
+std::vector<std::string> split(const std::string& line) {
+  std::vector<std::string> out;
+  std::string cur;
+  for (char ch : line) {
+    if (ch == ',') {
+      out.push_back(cur);
+      cur.clear();
+    } else if (ch != '\r') {
+      cur += ch;
+    }
+  }
+  out.push_back(cur);
+  return out;
+}
+
+bool number(const std::string& s, double* v) {
+  if (s.empty()) return false;
+  char* end = nullptr;
+  *v = std::strtod(s.c_str(), &end);
+  return end == s.c_str() + s.size();
+}
+
+struct Key {
+  std::string task, magnitude, depth, sigma, trial;
+  bool operator<(const Key& o) const {
+    return std::tie(task, magnitude, depth, sigma, trial) <
+           std::tie(o.task, o.magnitude, o.depth, o.sigma, o.trial);
+  }
+  std::string text() const {
+    return task + " magnitude " + magnitude + ", depth " + depth + ", sigma_px " + sigma +
+           ", trial " + trial;
+  }
+};
+
+int column(const EpisodeTable& t, const std::string& name) {
+  const auto it = std::find(t.columns.begin(), t.columns.end(), name);
+  return it == t.columns.end() ? -1 : static_cast<int>(it - t.columns.begin());
+}
+
+bool success(const std::string& outcome) { return outcome == "converged" || outcome == "steady"; }
+
+}  // namespace
+
+bool parse_episode_table(const std::string& text, const std::string& source, EpisodeTable* out,
+                         std::string* error) {
+  std::istringstream in(text);
+  std::string line;
+  out->source = source;
+  if (!std::getline(in, line)) {
+    *error = source + ": empty file (expected an episodes.csv)";
+    return false;
+  }
+  out->columns = split(line);
+  for (const char* k : kKeyColumns)
+    if (column(*out, k) < 0) {
+      *error = source + ":1: no column '" + k + "' (not an episodes.csv)";
+      return false;
+    }
+  int n = 1;
+  while (std::getline(in, line)) {
+    ++n;
+    if (line.empty()) continue;
+    std::vector<std::string> row = split(line);
+    if (row.size() != out->columns.size()) {
+      *error = source + ":" + std::to_string(n) + ": " + std::to_string(row.size()) +
+               " fields, the header has " + std::to_string(out->columns.size());
+      return false;
+    }
+    out->rows.push_back(std::move(row));
+  }
+  return true;
+}
+
+std::vector<std::string> table_controllers(const EpisodeTable& t) {
+  std::vector<std::string> names;
+  const int c = column(t, "controller");
+  for (const auto& r : t.rows)
+    if (std::find(names.begin(), names.end(), r[c]) == names.end()) names.push_back(r[c]);
+  return names;
+}
+
+bool compare_controllers(const EpisodeTable& a, const std::string& ca, const EpisodeTable& b,
+                         const std::string& cb, Comparison* out, std::string* error) {
+  // Metrics: iterations first, then every other non-key numeric column both tables have.
+  std::vector<std::string> metrics = {"iterations"};
+  for (const std::string& c : a.columns)
+    if (!is_key(c) && c != "iterations" && column(b, c) >= 0 &&
+        std::find(std::begin(kNotMetrics), std::end(kNotMetrics), c) == std::end(kNotMetrics))
+      metrics.push_back(c);
+
+  struct Side {
+    const EpisodeTable* t;
+    std::string controller;
+    std::map<Key, const std::vector<std::string>*> rows;
+    std::vector<Key> order;
+  };
+  Side sides[2] = {{&a, ca, {}, {}}, {&b, cb, {}, {}}};
+  for (Side& s : sides) {
+    const EpisodeTable& t = *s.t;
+    const int cc = column(t, "controller"), task = column(t, "task"), mag = column(t, "magnitude"),
+              dep = column(t, "depth"), sig = column(t, "sigma_px"), tr = column(t, "trial");
+    for (const auto& r : t.rows) {
+      if (r[cc] != s.controller) continue;
+      const Key k{r[task], r[mag], r[dep], r[sig], r[tr]};
+      if (!s.rows.emplace(k, &r).second) {
+        *error = t.source + ": controller '" + s.controller + "' has two episodes of " + k.text();
+        return false;
+      }
+      s.order.push_back(k);
+    }
+    if (s.rows.empty()) {
+      std::string known;
+      for (const std::string& n : table_controllers(t)) known += (known.empty() ? "" : ", ") + n;
+      *error = t.source + ": no controller '" + s.controller + "' (it has: " + known + ")";
+      return false;
+    }
+  }
+  for (int s = 0; s < 2; ++s)
+    for (const Key& k : sides[s].order)
+      if (!sides[1 - s].rows.count(k)) {
+        *error = "the grids differ: " + sides[s].t->source + " (" + sides[s].controller +
+                 ") has " + k.text() + ", " + sides[1 - s].t->source + " (" +
+                 sides[1 - s].controller + ") has not (" + std::to_string(sides[0].rows.size()) +
+                 " vs " + std::to_string(sides[1].rows.size()) + " episodes)";
+        return false;
+      }
+  const int seed_a = column(a, "seed"), seed_b = column(b, "seed");
+  for (const Key& k : sides[0].order)
+    if ((*sides[0].rows[k])[seed_a] != (*sides[1].rows[k])[seed_b]) {
+      *error = "the seeds differ at " + k.text() + " (" + (*sides[0].rows[k])[seed_a] + " vs " +
+               (*sides[1].rows[k])[seed_b] + "): not the same noise draws";
+      return false;
+    }
+
+  out->cells.clear();
+  std::map<std::tuple<std::string, std::string, std::string, std::string>, std::size_t> cell_of;
+  std::vector<std::vector<Key>> members;
+  for (const Key& k : sides[0].order) {
+    const auto id = std::make_tuple(k.task, k.magnitude, k.depth, k.sigma);
+    auto [it, fresh] = cell_of.emplace(id, members.size());
+    if (fresh) members.emplace_back();
+    members[it->second].push_back(k);
+  }
+  const int out_a = column(a, "outcome"), out_b = column(b, "outcome");
+  for (const std::vector<Key>& keys : members) {
+    CellComparison c;
+    c.task = keys[0].task;
+    c.depth = keys[0].depth;
+    number(keys[0].magnitude, &c.magnitude);
+    number(keys[0].sigma, &c.sigma_px);
+    c.n = static_cast<int>(keys.size());
+    std::vector<double> it_a, it_b;
+    for (const Key& k : keys) {
+      const bool sa = success((*sides[0].rows[k])[out_a]), sb = success((*sides[1].rows[k])[out_b]);
+      c.success_a += sa;
+      c.success_b += sb;
+      c.a_only += sa && !sb;
+      c.b_only += sb && !sa;
+    }
+    c.success_a /= c.n;
+    c.success_b /= c.n;
+    for (const std::string& m : metrics) {
+      MetricDifference d{m, 0, 0};
+      const int ma = column(a, m), mb = column(b, m);
+      int na = 0, nb = 0;
+      for (const Key& k : keys) {
+        double va = 0, vb = 0;
+        if (number((*sides[0].rows[k])[ma], &va)) d.mean_a += va, ++na;
+        if (number((*sides[1].rows[k])[mb], &vb)) d.mean_b += vb, ++nb;
+        if (m == "iterations") it_a.push_back(va), it_b.push_back(vb);
+      }
+      if (na) d.mean_a /= na;
+      if (nb) d.mean_b /= nb;
+      c.metrics.push_back(d);
+    }
+    if (c.sigma_px > 0) {
+      c.tested = true;
+      c.mcnemar_p = mcnemar_exact_p(c.a_only, c.b_only);
+      c.iterations_test = wilcoxon_signed_rank(it_b, it_a);
+    }
+    out->cells.push_back(std::move(c));
+  }
+  out->label_a = ca;
+  out->label_b = cb;
+  return true;
+}
+
+}  // namespace vs
