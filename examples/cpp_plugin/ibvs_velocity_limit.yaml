@@ -16,3 +16,16 @@ depth: [true]
 noise: {sigma_px: [0, 0.5], trials: 5}
 gains: auto
 record: [{controller: [ibvs, ibvs_vlimit], magnitude: 150, sigma_px: 0}]
+expect:
+  - id: unlimited_converges
+    claim: "Without a limit the plugin is IBVS: every episode of task 1 up to 150 deg converges"
+    where: {controller: ibvs_unlimited}
+    success_rate: {min: 1}
+  - id: limited_small_rotations
+    claim: "With the limit, rotations up to 90 deg still converge (more slowly)"
+    where: {controller: ibvs_vlimit, magnitude: {from: 30, to: 90}}
+    success_rate: {min: 1}
+  - id: limited_large_rotation_times_out
+    claim: "At 150 deg the limited retreat along the optical axis needs more than 300 iterations"
+    where: {controller: ibvs_vlimit, magnitude: 150}
+    outcome: timeout
