@@ -13,12 +13,11 @@ namespace vs {
 namespace {
 constexpr int kShift = 8;  // fillPoly sub-pixel bits: vertices at 1/256 px
 constexpr double kScale = 1 << kShift;
-constexpr int kMaxRim = 256;
 }  // namespace
 
 RenderedCamera::RenderedCamera(const Intrinsics& K, const RenderConfig& cfg)
     : K_(K), cfg_(cfg), rng_(0) {
-  cfg_.rim_vertices = std::clamp(cfg_.rim_vertices, 8, kMaxRim);
+  cfg_.rim_vertices = std::clamp(cfg_.rim_vertices, 8, kMaxRimVertices);
   cfg_.supersample = std::clamp(cfg_.supersample, 1, 16);
   const int w = std::max(K_.width_px, 1), h = std::max(K_.height_px, 1);
   image_.create(h, w, CV_8UC1);
@@ -27,12 +26,9 @@ RenderedCamera::RenderedCamera(const Intrinsics& K, const RenderConfig& cfg)
 
 void RenderedCamera::reset(std::uint64_t seed) { rng_.seed(seed); }
 
-SenseStatus RenderedCamera::measure(const Points3& P, Features* truth, Features* measured) {
-  for (int i = 0; i < kNumPoints; ++i) truth->col(i) = K_.project(P.col(i));
-  *measured = *truth;
-  if (!K_.finite()) return SenseStatus::kFeatureLost;
-  if (!(P.row(2).array() > 0).all() || !P.allFinite()) return SenseStatus::kFeatureLost;
-
+// Each dot's rim in the image and its bounding box. False when a dot cannot be seen whole: a
+// rim point behind the camera or within border_margin_px of the image edge.
+bool RenderedCamera::project_dots(const Points3& P, Dots* dots) const {
   // In-plane axes of the target plane, from the square's corners (camera frame).
   const Eigen::Vector3d e1 = (P.col(1) - P.col(0)).normalized();
   const Eigen::Vector3d n = (P.col(1) - P.col(0)).cross(P.col(3) - P.col(0)).normalized();
@@ -40,31 +36,37 @@ SenseStatus RenderedCamera::measure(const Points3& P, Features* truth, Features*
 
   const int W = K_.width_px, H = K_.height_px, m = cfg_.border_margin_px;
   const int nv = cfg_.rim_vertices;
-  std::array<Eigen::Vector2d, kMaxRim> rim[kNumPoints];
-  Eigen::Vector4d box[kNumPoints];  // u_lo, u_hi, v_lo, v_hi of each dot's rim
   for (int i = 0; i < kNumPoints; ++i) {
-    box[i] << W, -1, H, -1;
+    Eigen::Vector4d& box = dots->box[i];
+    box << W, -1, H, -1;
     for (int k = 0; k < nv; ++k) {
       const double phi = 2.0 * M_PI * k / nv;
       const Eigen::Vector3d X =
           P.col(i) + cfg_.dot_radius_m * (std::cos(phi) * e1 + std::sin(phi) * e2);
-      if (!(X.z() > 1e-9)) return SenseStatus::kFeatureLost;  // rim behind the camera
+      if (!(X.z() > 1e-9)) return false;  // rim behind the camera
       const Eigen::Vector2d px = K_.project(X);
       // Lost when any part of the dot is cut by the image edge.
       if (!(px.x() >= m && px.x() <= W - 1 - m && px.y() >= m && px.y() <= H - 1 - m))
-        return SenseStatus::kFeatureLost;
-      box[i][0] = std::min(box[i][0], px.x());
-      box[i][1] = std::max(box[i][1], px.x());
-      box[i][2] = std::min(box[i][2], px.y());
-      box[i][3] = std::max(box[i][3], px.y());
-      rim[i][k] = px;
+        return false;
+      box[0] = std::min(box[0], px.x());
+      box[1] = std::max(box[1], px.x());
+      box[2] = std::min(box[2], px.y());
+      box[3] = std::max(box[3], px.y());
+      dots->rim[i][k] = px;
     }
   }
+  return true;
+}
 
-  // Render the frame. OpenCV's anti-aliased polygon fill is accurate horizontally but
-  // quantizes vertical coverage (centroids off by up to 0.1 px in v, measured), so each dot is
-  // drawn S times larger into its own patch and area-averaged down: each pixel then holds its
-  // coverage to 1/S^2, and the centroid bias shrinks by about S.
+// Renders the frame. OpenCV's anti-aliased polygon fill is accurate horizontally but quantizes
+// vertical coverage (centroids off by up to 0.1 px in v, measured), so each dot is drawn S times
+// larger into its own patch and area-averaged down: each pixel then holds its coverage to
+// 1/S^2, and the centroid bias shrinks by about S. Returns the window around the dots, where
+// detection and sensor noise are confined (the rest of the frame is background that the
+// tracker never looks at).
+cv::Rect RenderedCamera::render_dots(const Dots& dots) {
+  const int W = K_.width_px, H = K_.height_px;
+  const int nv = cfg_.rim_vertices;
   // Only the last frame's window holds anything but background: clear just that.
   if (dirty_.area() > 0) image_(dirty_).setTo(cfg_.background_grey);
   dirty_ = cv::Rect();
@@ -72,21 +74,22 @@ SenseStatus RenderedCamera::measure(const Points3& P, Features* truth, Features*
   const cv::Scalar dot(cfg_.dot_grey);
   double u_lo = W, u_hi = -1, v_lo = H, v_hi = -1;
   for (int i = 0; i < kNumPoints; ++i) {
-    u_lo = std::min(u_lo, box[i][0]);
-    u_hi = std::max(u_hi, box[i][1]);
-    v_lo = std::min(v_lo, box[i][2]);
-    v_hi = std::max(v_hi, box[i][3]);
-    const int px0 = std::max(0, static_cast<int>(std::floor(box[i][0])) - 1);
-    const int py0 = std::max(0, static_cast<int>(std::floor(box[i][2])) - 1);
-    const int px1 = std::min(W - 1, static_cast<int>(std::ceil(box[i][1])) + 1);
-    const int py1 = std::min(H - 1, static_cast<int>(std::ceil(box[i][3])) + 1);
+    const Eigen::Vector4d& box = dots.box[i];
+    u_lo = std::min(u_lo, box[0]);
+    u_hi = std::max(u_hi, box[1]);
+    v_lo = std::min(v_lo, box[2]);
+    v_hi = std::max(v_hi, box[3]);
+    const int px0 = std::max(0, static_cast<int>(std::floor(box[0])) - 1);
+    const int py0 = std::max(0, static_cast<int>(std::floor(box[2])) - 1);
+    const int px1 = std::min(W - 1, static_cast<int>(std::ceil(box[1])) + 1);
+    const int py1 = std::min(H - 1, static_cast<int>(std::ceil(box[3])) + 1);
     const cv::Rect r(px0, py0, px1 - px0 + 1, py1 - py0 + 1);
     // Pixel (c, r) covers [c - 1/2, c + 1/2]; super-pixel C of the patch starting at px0 has
     // its centre at px0 - 1/2 + (C + 1/2)/S, so x maps to (x - px0 + 1/2) S - 1/2.
-    std::array<cv::Point, kMaxRim> pts;
+    std::array<cv::Point, kMaxRimVertices> pts;
     for (int k = 0; k < nv; ++k) {
-      const double X = (rim[i][k].x() - px0 + 0.5) * S - 0.5;
-      const double Y = (rim[i][k].y() - py0 + 0.5) * S - 0.5;
+      const double X = (dots.rim[i][k].x() - px0 + 0.5) * S - 0.5;
+      const double Y = (dots.rim[i][k].y() - py0 + 0.5) * S - 0.5;
       pts[k] = cv::Point(static_cast<int>(std::lround(X * kScale)),
                          static_cast<int>(std::lround(Y * kScale)));
     }
@@ -96,44 +99,45 @@ SenseStatus RenderedCamera::measure(const Points3& P, Features* truth, Features*
     cv::fillPoly(super_, &p, &nv, 1, dot, cv::LINE_AA, kShift);
     cv::resize(super_, patch_, r.size(), 0, 0, cv::INTER_AREA);
     cv::Mat dst = image_(r);
-    cv::max(dst, patch_, dst);  // dots never overlap unless they merge (then: lost, below)
+    cv::max(dst, patch_, dst);  // dots never overlap unless they merge (then: lost, in detect)
   }
 
-  // The window around the dots; detection and sensor noise are confined to it (the rest of
-  // the frame is background that the tracker never looks at).
   const int x0 = std::max(0, static_cast<int>(std::floor(u_lo)) - 3);
   const int y0 = std::max(0, static_cast<int>(std::floor(v_lo)) - 3);
   const int x1 = std::min(W - 1, static_cast<int>(std::ceil(u_hi)) + 3);
   const int y1 = std::min(H - 1, static_cast<int>(std::ceil(v_hi)) + 3);
   const cv::Rect win(x0, y0, x1 - x0 + 1, y1 - y0 + 1);
-  cv::Mat roi = image_(win);
   dirty_ = win;
+  return win;
+}
 
-  if (cfg_.noise_sigma_grey > 0) {
-    // Box-Muller on our own uniform draws, as in PixelNoise: the same on every platform.
-    const double s = cfg_.noise_sigma_grey;
-    for (int r = 0; r < roi.rows; ++r) {
-      std::uint8_t* row = roi.ptr<std::uint8_t>(r);
-      for (int c = 0; c < roi.cols; c += 2) {
-        const double u1 = (static_cast<double>(rng_() >> 11) + 0.5) * 0x1.0p-53;
-        const double u2 = static_cast<double>(rng_() >> 11) * 0x1.0p-53;
-        const double rad = s * std::sqrt(-2.0 * std::log(u1));
-        row[c] = cv::saturate_cast<std::uint8_t>(row[c] + rad * std::cos(2.0 * M_PI * u2));
-        if (c + 1 < roi.cols)
-          row[c + 1] = cv::saturate_cast<std::uint8_t>(row[c + 1] + rad * std::sin(2.0 * M_PI * u2));
-      }
+// Gaussian sensor noise of noise_sigma_grey per pixel of `roi`. Box-Muller on our own uniform
+// draws, as in PixelNoise: the same on every platform.
+void RenderedCamera::add_sensor_noise(cv::Mat roi) {
+  const double s = cfg_.noise_sigma_grey;
+  for (int r = 0; r < roi.rows; ++r) {
+    std::uint8_t* row = roi.ptr<std::uint8_t>(r);
+    for (int c = 0; c < roi.cols; c += 2) {
+      const double u1 = (static_cast<double>(rng_() >> 11) + 0.5) * 0x1.0p-53;
+      const double u2 = static_cast<double>(rng_() >> 11) * 0x1.0p-53;
+      const double rad = s * std::sqrt(-2.0 * std::log(u1));
+      row[c] = cv::saturate_cast<std::uint8_t>(row[c] + rad * std::cos(2.0 * M_PI * u2));
+      if (c + 1 < roi.cols)
+        row[c + 1] = cv::saturate_cast<std::uint8_t>(row[c + 1] + rad * std::sin(2.0 * M_PI * u2));
     }
   }
+}
 
+// Threshold, connected components, and the grey-weighted centroid (image pixels) of each
+// large-enough component in the window `win` of the frame. False unless exactly four.
+bool RenderedCamera::detect_dots(const cv::Rect& win, std::array<Eigen::Vector2d, kNumPoints>* found) {
+  const cv::Mat roi = image_(win);
   cv::threshold(roi, binary_, cfg_.threshold_grey, 255, cv::THRESH_BINARY);
   const int nlab = cv::connectedComponentsWithStats(binary_, labels_, stats_, centroids_, 8, CV_32S);
-
-  // Grey-weighted centroid of each large-enough component.
-  std::array<Eigen::Vector2d, kNumPoints> found;
   int nfound = 0;
   for (int l = 1; l < nlab; ++l) {
     if (stats_.at<int>(l, cv::CC_STAT_AREA) < cfg_.min_area_px) continue;
-    if (nfound == kNumPoints) return SenseStatus::kFeatureLost;  // too many blobs
+    if (nfound == kNumPoints) return false;  // too many blobs
     const int bx0 = std::max(0, stats_.at<int>(l, cv::CC_STAT_LEFT) - 1);
     const int by0 = std::max(0, stats_.at<int>(l, cv::CC_STAT_TOP) - 1);
     const int bx1 = std::min(roi.cols - 1, stats_.at<int>(l, cv::CC_STAT_LEFT) +
@@ -153,25 +157,46 @@ SenseStatus RenderedCamera::measure(const Points3& P, Features* truth, Features*
       }
     }
     if (!(m00 > 0)) continue;
-    found[nfound++] = Eigen::Vector2d(win.x + m10 / m00, win.y + m01 / m00);
+    (*found)[nfound++] = Eigen::Vector2d(win.x + m10 / m00, win.y + m01 / m00);
   }
-  if (nfound != kNumPoints) return SenseStatus::kFeatureLost;  // merged or missing dots
+  return nfound == kNumPoints;  // else merged or missing dots
+}
 
-  // Match blobs to points by nearest projected centre; a blob claimed twice means the matching
-  // is ambiguous, i.e. the tracker lost a dot.
+namespace {
+
+// Matches blobs to points by nearest projected centre; a blob claimed twice means the matching
+// is ambiguous, i.e. the tracker lost a dot.
+bool match_to_points(const std::array<Eigen::Vector2d, kNumPoints>& found, const Features& truth,
+                     Features* measured) {
   std::array<bool, kNumPoints> taken{};
   for (int i = 0; i < kNumPoints; ++i) {
     int best = -1;
     double best_d = 0;
     for (int j = 0; j < kNumPoints; ++j) {
-      const double d = (found[j] - truth->col(i)).squaredNorm();
+      const double d = (found[j] - truth.col(i)).squaredNorm();
       if (best < 0 || d < best_d) best = j, best_d = d;
     }
-    if (taken[best]) return SenseStatus::kFeatureLost;
+    if (taken[best]) return false;
     taken[best] = true;
     measured->col(i) = found[best];
   }
-  return SenseStatus::kOk;
+  return true;
+}
+
+}  // namespace
+
+SenseStatus RenderedCamera::measure(const Points3& P, Features* truth, Features* measured) {
+  for (int i = 0; i < kNumPoints; ++i) truth->col(i) = K_.project(P.col(i));
+  *measured = *truth;
+  if (!K_.finite()) return SenseStatus::kFeatureLost;
+  if (!(P.row(2).array() > 0).all() || !P.allFinite()) return SenseStatus::kFeatureLost;
+  Dots dots;
+  if (!project_dots(P, &dots)) return SenseStatus::kFeatureLost;
+  const cv::Rect win = render_dots(dots);
+  if (cfg_.noise_sigma_grey > 0) add_sensor_noise(image_(win));
+  std::array<Eigen::Vector2d, kNumPoints> found;
+  if (!detect_dots(win, &found)) return SenseStatus::kFeatureLost;
+  return match_to_points(found, *truth, measured) ? SenseStatus::kOk : SenseStatus::kFeatureLost;
 }
 
 }  // namespace vs

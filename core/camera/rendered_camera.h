@@ -20,8 +20,11 @@
 // exactly four components matched one-to-one (two dots merged, a dot too small to segment).
 #pragma once
 
+#include <array>
 #include <cstdint>
 #include <random>
+
+#include <Eigen/Core>
 
 #include <opencv2/core.hpp>
 
@@ -54,6 +57,16 @@ class RenderedCamera final : public FeatureSensor {
   const RenderConfig& config() const { return cfg_; }
 
  private:
+  static constexpr int kMaxRimVertices = 256;
+  struct Dots {  // each dot's projected rim (pixels) and its box u_lo, u_hi, v_lo, v_hi
+    std::array<Eigen::Vector2d, kMaxRimVertices> rim[kNumPoints];
+    Eigen::Vector4d box[kNumPoints];
+  };
+  bool project_dots(const Points3& P_cam, Dots* dots) const;
+  cv::Rect render_dots(const Dots& dots);
+  void add_sensor_noise(cv::Mat roi);
+  bool detect_dots(const cv::Rect& window, std::array<Eigen::Vector2d, kNumPoints>* found_px);
+
   Intrinsics K_;
   RenderConfig cfg_;
   cv::Mat image_;
