@@ -1129,19 +1129,15 @@ void read_entry(Context* ctx, const YAML::Node& n, const std::string& path, size
         ctx->error_at(join(path, "law"), unknown_value("law", e->law, controller_names()),
                       one_of(controller_names()));
       // Read over the spec-wide options later (resolve_entry_options).
-      if (const YAML::Node o = n["options"]) {
-        ctx->marks[join(path, "options")] = o.Mark();
-        ctx->entry_options[i] = o;
-      }
+      const YAML::Node o = n["options"];
+      if (o && !o.IsNull()) ctx->entry_options[i] = o;  // a null value: known() reports it
       r.known("options");  // read later
       break;
     }
     case ControllerEntry::Kind::kPlugin: {
       r.text("plugin", e->plugin, check_plugin_path, "the path of a vsbench plugin library");
-      if (const YAML::Node o = n["options"]) {
-        ctx->marks[join(path, "options")] = o.Mark();
-        read_params(ctx, o, join(path, "options"), &e->params);
-      }
+      const YAML::Node o = n["options"];
+      if (o && !o.IsNull()) read_params(ctx, o, join(path, "options"), &e->params);
       r.known("options");
       break;
     }

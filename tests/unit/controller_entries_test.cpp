@@ -128,6 +128,21 @@ TEST(ControllerEntries, SpecErrorsHaveFileLineColumn) {
   for (size_t i = 0; i < want.size(); ++i) EXPECT_EQ(r.errors[i].str(), want[i]);
 }
 
+TEST(ControllerEntries, EachBadEntryIsOneError) {
+  const ParseResult r = spec::parse_spec_string(
+      "name: e\ntask: {magnitudes: [30]}\ncontrollers:\n  - {name: x, law: ibvs, options:}\n"
+      "  - {name: y, plugin: a.so, options: [1]}\n  - [ibvs]\n",
+      "e.yaml");
+  const std::vector<std::string> want = {
+      "e.yaml:4:26: controllers[0].options: no value",
+      "e.yaml:5:38: controllers[1].options: wrong type: got a list (expected a map of option "
+      "names to numbers)",
+      "e.yaml:6:5: controllers[2]: wrong type: got a list (expected a registered law's name, "
+      "{name, law, options} or {name, plugin, options})"};
+  ASSERT_EQ(r.errors.size(), want.size()) << all_errors(r);
+  for (size_t i = 0; i < want.size(); ++i) EXPECT_EQ(r.errors[i].str(), want[i]);
+}
+
 TEST(ControllerEntries, OptionsIsValidGuardsTheFactory) {
   ControllerOptions o;
   std::string why;
