@@ -11,7 +11,9 @@
 #include <cstdlib>
 #include <filesystem>
 #include <iostream>
+#include <map>
 #include <nlohmann/json.hpp>
+#include <optional>
 #include <sstream>
 #include <thread>
 
@@ -76,17 +78,51 @@ bool parse_all(const std::vector<std::string>& paths, const RunArgs& args,
   return ok;
 }
 
+// What determines the gains tune_gains finds for entry `name` of `s`: the resolved spec
+// without the parts that only shape the grid of episodes (tuning runs its own noise-free,
+// true-depth episodes from its own displacements, so it reads neither the task, the noise, the
+// depth estimates nor the seed; if tune_gains ever takes one of them, it must stay in the key),
+// with this entry in place of the list of controllers. Everything else stays in the key, so two specs share tuned gains only when
+// their work cell, target, camera, halting rules, tuning settings and this law with its
+// options are all the same. Plugins are not keyed (their library is the caller's).
+std::optional<std::string> tuning_key(const spec::Spec& s, const std::string& name) {
+  nlohmann::json j = spec::to_json(s);
+  std::size_t index = 0;
+  while (index < s.controllers.size() && s.controllers[index].name != name) ++index;
+  if (index == s.controllers.size() || s.controllers[index].kind != spec::ControllerEntry::Kind::kLaw)
+    return std::nullopt;
+  j["tuned_entry"] = j["controllers"].at(index);
+  for (const char* grid_only : {"name", "description", "paper", "seed", "task", "depth", "noise",
+                                "record", "expect", "controllers", "telemetry"})
+    j.erase(grid_only);
+  return j.dump();
+}
+
 // Gains per controller: explicit ones from the spec, or tuned by simulation (section 3.4).
-// Controllers are tuned concurrently (each tuning is independent and deterministic).
+// Controllers are tuned concurrently (each tuning is independent and deterministic), and each
+// (law, options, work cell, tuning settings) once per vsrun: the specs of one invocation that
+// agree on everything tuning reads (tuning_key) reuse its gains.
 nlohmann::json resolve_gains(const spec::Spec& s, SweepPlan* plan, int threads) {
+  static std::map<std::string, std::array<TunedDof, 6>> tuned_before;  // run_one runs one spec at a time
   struct Job {
     std::string name;
     bool tune = false;
     std::array<TunedDof, 6> tuned{};
+    std::optional<std::string> key;
+    bool cached = false;
   };
   std::vector<Job> jobs;
-  for (const std::string& c : s.controller_names())
-    jobs.push_back({c, !(s.gains.explicit_gains.count(c) || !s.gains.automatic), {}});
+  for (const std::string& c : s.controller_names()) {
+    Job job{c, !(s.gains.explicit_gains.count(c) || !s.gains.automatic), {}, std::nullopt, false};
+    if (job.tune) job.key = tuning_key(s, c);
+    if (job.key) {
+      if (auto it = tuned_before.find(*job.key); it != tuned_before.end()) {
+        job.tuned = it->second;
+        job.cached = true;
+      }
+    }
+    jobs.push_back(std::move(job));
+  }
   GainTuning t;
   t.iterations = s.gains.auto_iterations;
   t.translation_m = s.gains.auto_translation_m;
@@ -94,7 +130,7 @@ nlohmann::json resolve_gains(const spec::Spec& s, SweepPlan* plan, int threads) 
   std::atomic<std::size_t> next{0};
   auto work = [&] {
     for (std::size_t i; (i = next.fetch_add(1)) < jobs.size();)
-      if (jobs[i].tune)
+      if (jobs[i].tune && !jobs[i].cached)
         jobs[i].tuned = tune_gains(plan->setup.controllers.at(jobs[i].name).make,
                                    plan->setup.controllers.at(jobs[i].name).options,
                                    plan->setup.episode, t);
@@ -103,6 +139,8 @@ nlohmann::json resolve_gains(const spec::Spec& s, SweepPlan* plan, int threads) 
   for (int k = 1; k < std::min<int>(threads, static_cast<int>(jobs.size())); ++k) pool.emplace_back(work);
   work();
   for (auto& th : pool) th.join();
+  for (const Job& job : jobs)
+    if (job.key && !job.cached) tuned_before[*job.key] = job.tuned;
 
   nlohmann::json j = nlohmann::json::object();
   for (const Job& job : jobs) {

@@ -38,3 +38,9 @@ add_test(NAME results_unchanged
   COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/results_unchanged.sh $<TARGET_FILE:vsrun>
           ${PROJECT_SOURCE_DIR} ${CMAKE_BINARY_DIR}/results-unchanged)
 set_tests_properties(results_unchanged PROPERTIES TIMEOUT 300)
+
+# Gains tuned once per vsrun: specs run together reuse tuned gains and give what each gives alone.
+add_test(NAME gains_tuned_once
+  COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/gains_tuned_once.sh $<TARGET_FILE:vsrun>
+          ${PROJECT_SOURCE_DIR} ${CMAKE_BINARY_DIR}/gains-tuned-once)
+set_tests_properties(gains_tuned_once PROPERTIES TIMEOUT 300)
