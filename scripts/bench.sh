@@ -4,21 +4,34 @@
 #      1 and 2 threads (bench/bench_ibvs.cpp, bench/bench_sweep.cpp);
 #   2. vsbench vs ViSP 3.5 vpServo on the same IBVS episodes, in one run (bench/visp/);
 #   3. wall time of the full simulation set specs/paper/sec4_1..sec4_8 on 1 and 2 threads.
-# usage: scripts/bench.sh [--no-visp] [--quick] [BUILD_DIR]      (default BUILD_DIR: build)
+# usage: scripts/bench.sh [--no-visp] [--quick] [--targets BASE_BUILD [--runs N] [--no-wall]] [BUILD_DIR]
+#   (default BUILD_DIR: build)
 #   --quick: benchmarks only, no paper set.
+#   --targets BASE_BUILD: instead of 1-3, print each target of the speed issue with its measured
+#     value, side by side against BASE_BUILD (a Release build of the baseline commit, e.g. from
+#     `git worktree add ../base 7272d39`): wall times as the median of --runs N (default 3) runs
+#     interleaved A, B, A, B, ... with the load average at each, and, because wall time means
+#     nothing on a loaded machine, `valgrind --tool=callgrind` instruction counts (repeatable
+#     under load) of the reduced five-controller set (--callgrind-set, below), split into gain
+#     tuning and sweep. --no-wall skips the wall-time runs (instruction counts only).
 # Installs Debian's libvisp-dev for the comparison (root or sudo; skipped with --no-visp).
 set -euo pipefail
 cd "$(dirname "$0")/.."
 ROOT=$(pwd)
-VISP=1 QUICK=0 BUILD=$ROOT/build
-for a in "$@"; do
+VISP=1 QUICK=0 BUILD=$ROOT/build BASE="" RUNS=3 WALL=1
+while [ $# -gt 0 ]; do
+  a=$1; shift
   case "$a" in
     --no-visp) VISP=0 ;;
     --quick) QUICK=1 ;;
-    -*) echo "usage: scripts/bench.sh [--no-visp] [--quick] [BUILD_DIR]" >&2; exit 2 ;;
+    --targets) BASE=${1:?--targets needs the baseline build directory}; shift ;;
+    --runs) RUNS=${1:?--runs needs a number}; shift ;;
+    --no-wall) WALL=0 ;;
+    -*) echo "usage: scripts/bench.sh [--no-visp] [--quick] [--targets BASE_BUILD [--runs N] [--no-wall]] [BUILD_DIR]" >&2; exit 2 ;;
     *) BUILD=$a ;;
   esac
 done
+[ -n "$BASE" ] && exec "$ROOT/scripts/bench_targets.sh" "$BUILD" "$BASE" "$RUNS" "$WALL"
 log() { printf '\033[1m[bench]\033[0m %s\n' "$*" >&2; }
 as_root() { if [ "$(id -u)" = 0 ]; then "$@"; elif command -v sudo >/dev/null; then sudo "$@"; else return 1; fi; }
 
