@@ -33,3 +33,12 @@ endif()
 # vsrun report: where the report goes and what it says.
 add_test(NAME vsrun_report COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/report/report.sh
          $<TARGET_FILE:vsrun> ${CMAKE_CURRENT_BINARY_DIR}/report_scratch)
+
+# Noise-free cells run trial 0 once and write it for every trial (core/sweep/sweep.cpp).
+add_test(NAME noise_free_trials COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/sweep/noise_free_trials.sh
+         $<TARGET_FILE:vsrun> ${CMAKE_CURRENT_BINARY_DIR}/noise_free_scratch)
+
+# One error for a missing, empty or duplicated controllers: key (core/spec/spec_yaml.cpp).
+add_test(NAME spec_controllers_once
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/spec_errors/controllers_once.sh
+         $<TARGET_FILE:vsrun> ${CMAKE_CURRENT_BINARY_DIR}/controllers_once_scratch)

@@ -1754,6 +1754,9 @@ void check_gains_given(Context* ctx, const Spec& s) {
 void check_controllers_run(Context* ctx, const Spec& s, const std::string& path,
                            const std::vector<std::string>& names) {
   const std::vector<std::string> entries = s.controller_names();
+  // No controllers (the key missing, empty or refused): that error is reported once, where
+  // it is; checking selections against nothing would only repeat it for every entry.
+  if (entries.empty()) return;
   for (size_t k = 0; k < names.size(); ++k) {
     if (std::find(entries.begin(), entries.end(), names[k]) != entries.end()) continue;
     std::string m = "controller '" + names[k] + "' is not in controllers";

@@ -86,6 +86,7 @@ SweepPlan make_plan(const spec::Spec& s) {
         b.make = [law = c.law](const ControllerOptions& o, std::string* why) {
           return make_controller(law, o, why);
         };
+        b.deterministic = true;
         break;
       case spec::ControllerEntry::Kind::kPlugin:
         b.law = c.plugin;
@@ -97,6 +98,7 @@ SweepPlan make_plan(const spec::Spec& s) {
   plan.setup.make_plant = [] { return std::make_unique<KinematicPlant>(); };
   plan.setup.make_sensor = [K](double sigma) { return std::make_unique<IdealCamera>(K, sigma); };
   configure_plant(s, &plan.setup);  // the work cell (plant.kind: puma560), sweep/plant_factory.h
+  plan.setup.noise_free_trials_identical = s.plant.kind == "kinematic";
 
   const std::vector<double>& mags = s.task.magnitudes.values;
   const std::vector<double>& sigmas = s.noise.sigma_px.values;
@@ -171,6 +173,49 @@ std::unique_ptr<Controller> make_bound_controller(const SweepSetup& setup, const
   return c;
 }
 
+namespace {
+
+// A trial of a noise-free cell whose result is trial 0's (SweepSetup::noise_free_trials_identical).
+struct TrialCopy {
+  std::int64_t copy, source;  // grid indices
+};
+
+// Takes out of `queue` the trials k > 0 of noise-free cells whose trial 0 runs in this run too
+// (a shard may hold a later trial without its trial 0: that one runs). A recorded trial runs,
+// so that its trajectory and live state are its own.
+bool same_cell(const Episode& first, const Episode& ep) {
+  return first.trial == 0 && first.controller == ep.controller && first.task == ep.task &&
+         first.magnitude == ep.magnitude && first.depth == ep.depth &&
+         first.sigma_px == ep.sigma_px;
+}
+
+std::vector<TrialCopy> split_identical_trials(const SweepPlan& plan,
+                                              std::vector<std::int64_t>* queue) {
+  std::vector<TrialCopy> copies;
+  if (!plan.setup.noise_free_trials_identical) return copies;
+  std::vector<char> queued(plan.episodes.size(), 0);
+  for (std::int64_t i : *queue) queued[i] = 1;
+  std::vector<std::int64_t> kept;
+  kept.reserve(queue->size());
+  for (std::int64_t i : *queue) {
+    const Episode& ep = plan.episodes[i];
+    const auto b = plan.setup.controllers.find(ep.controller);
+    // Trials are the innermost loop of the grid (make_plan): trial 0 is `trial` places back.
+    const std::int64_t source = i - ep.trial;
+    const bool copy = ep.trial > 0 && ep.sigma_px == 0.0 && !ep.record &&
+                      b != plan.setup.controllers.end() && b->second.deterministic &&
+                      source >= 0 && queued[source] && same_cell(plan.episodes[source], ep);
+    if (copy)
+      copies.push_back({i, source});
+    else
+      kept.push_back(i);
+  }
+  *queue = std::move(kept);
+  return copies;
+}
+
+}  // namespace
+
 SweepOutput run_sweep(const SweepPlan& plan, const SweepRunOptions& opts) {
   const auto t0 = std::chrono::steady_clock::now();
   SweepOutput out;
@@ -184,13 +229,19 @@ SweepOutput run_sweep(const SweepPlan& plan, const SweepRunOptions& opts) {
   queue.reserve(n);
   for (std::int64_t i = 0; i < n; ++i)
     if (!opts.select || opts.select(i)) queue.push_back(i);
+  const std::vector<TrialCopy> copies = split_identical_trials(plan, &queue);
+  const std::int64_t total = static_cast<std::int64_t>(queue.size() + copies.size());
 
   const int threads = std::max(1, std::min<int>(opts.threads, std::max<std::int64_t>(1, queue.size())));
   if (opts.observer) {
-    SweepInfo info{opts.name, opts.sha256, static_cast<std::int64_t>(queue.size()), threads};
+    SweepInfo info{opts.name, opts.sha256, total, threads};
     opts.observer->on_sweep_start(info);
   }
 
+  // Per grid index, each written by one thread and read after the join: whether the episode
+  // ran, and the iterations it simulated (its copies count them too, as if they had run).
+  std::vector<char> ran(n, 0);
+  std::vector<std::int64_t> simulated(n, 0);
   std::atomic<std::int64_t> next{0}, done{0}, iterations{0};
   std::mutex traj_mutex;
   auto worker = [&] {
@@ -215,6 +266,8 @@ SweepOutput run_sweep(const SweepPlan& plan, const SweepRunOptions& opts) {
       tobs.iterations = 0;
       EpisodeResult r = run_episode(ep, plan.setup.episode, *ctrl, *plant, *sensor, &tobs);
       out.results[ep.id] = r;
+      ran[ep.id] = 1;
+      simulated[ep.id] = tobs.iterations;
       iterations.fetch_add(tobs.iterations, std::memory_order_relaxed);
       if (ep.record) {
         std::lock_guard<std::mutex> lock(traj_mutex);
@@ -231,9 +284,21 @@ SweepOutput run_sweep(const SweepPlan& plan, const SweepRunOptions& opts) {
     for (int t = 0; t < threads; ++t) pool.emplace_back(worker);
     for (auto& th : pool) th.join();
   }
+  // The copies of noise-free trials, in grid order, once their trial 0 has run.
+  for (const TrialCopy& c : copies) {
+    if (!ran[c.source]) continue;
+    const Episode& ep = plan.episodes[c.copy];
+    EpisodeResult r = out.results[c.source];
+    r.wall_us = 0;
+    out.results[ep.id] = r;
+    ran[c.copy] = 1;
+    iterations.fetch_add(simulated[c.source], std::memory_order_relaxed);
+    const std::int64_t d = done.fetch_add(1) + 1;
+    if (opts.observer) opts.observer->on_episode_done(ep, r, d);
+  }
   out.done = done.load();
   out.iterations = iterations.load();
-  out.interrupted = out.done < static_cast<std::int64_t>(queue.size());
+  out.interrupted = out.done < total;
   out.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   if (opts.observer) opts.observer->on_sweep_end(out.done, out.wall_s, out.interrupted);
   return out;

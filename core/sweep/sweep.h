@@ -39,6 +39,9 @@ struct ControllerBinding {
   std::string law;             // the registered law, or the plugin's path (for messages)
   ControllerOptions options;   // gains: the spec's explicit ones or defaults until tuned
   ControllerMaker make;        // make_plan binds registered laws; plugins are bound by the caller
+  // A registered law is a function of its inputs; a plugin may keep state or draw random
+  // numbers of its own, so its trials always run.
+  bool deterministic = false;
 };
 
 // What the sweep needs besides the episodes: how to build the pieces each thread owns.
@@ -47,6 +50,11 @@ struct SweepSetup {
   std::map<std::string, ControllerBinding> controllers;  // per entry name
   std::function<std::unique_ptr<Plant>()> make_plant;
   std::function<std::unique_ptr<FeatureSensor>(double sigma_px)> make_sensor;
+  // Whether the trials of a noise-free cell (sigma_px = 0) are the same episode: true for the
+  // ideal camera on the kinematic plant, where the seed only drives the pixel noise. run_sweep
+  // then runs trial 0 of such a cell and writes its result for every trial (wall_us 0 for the
+  // copies, which took no time). The arm's rendered image has noise of its own: false.
+  bool noise_free_trials_identical = false;
 };
 
 // The runtime view of a spec: episodes in grid order plus the setup.
