@@ -1,4 +1,4 @@
-"""Reading a results folder through the results contract (docs/DESIGN.md, "Results") only.
+"""Reading a results folder through the results contract (docs/ARCHITECTURE.md, "Results") only.
 
 Extra columns and keys are tolerated; a missing file, a missing required column, or values
 outside the contract raise ContractError, which the command line turns into exit code 2.
@@ -12,11 +12,13 @@ from dataclasses import dataclass, field
 import numpy as np
 import pandas as pd
 
-from . import style
+from . import metrics, style
 
-EPISODE_COLUMNS = ["controller", "task", "magnitude", "depth", "sigma_px", "trial", "seed",
-                   "outcome", "iterations", "final_error_px", "max_feature_radius_px",
-                   "max_camera_distance_m", "max_camera_rotation_deg", "wall_us"]
+# Required: the identification columns, the paper's figure metrics and the wall time; the other
+# metrics of the table (metrics.py) are checked to be numeric when present.
+EPISODE_COLUMNS = (["controller", "task", "magnitude", "depth", "sigma_px", "trial", "seed",
+                    "outcome"]
+                   + [m.name for m in metrics.ALL if m.figure or m.name == "wall_us"])
 SUMMARY_KEYS = ["controller", "task", "magnitude", "depth", "sigma_px", "n", "success_rate"]
 MANIFEST_KEYS = ["name", "spec", "spec_sha256", "version", "gains", "threads", "episodes",
                  "wall_s"]
@@ -128,8 +130,8 @@ def load_episodes(folder):
     _require_columns(df, EPISODE_COLUMNS, path)
     if df.empty:
         raise ContractError(f"{path}: no episodes")
-    _require_numeric(df, ["magnitude", "sigma_px", "trial", "iterations"]
-                     + [m for m in style.METRIC_NAMES if m != "iterations"], path)
+    _require_numeric(df, ["magnitude", "sigma_px", "trial"]
+                     + [m.name for m in metrics.ALL if m.name in df.columns], path)
     bad = sorted(set(df["outcome"].astype(str)) - set(style.OUTCOMES))
     if bad:
         raise ContractError(f"{path}: unknown outcome(s) {', '.join(bad)} "

@@ -7,15 +7,12 @@ stable hash of the name (not from their position in a run), so they too stay con
 
 import zlib
 
+from . import metrics
+
 # The five metrics of the paper's section 3.2, in the paper's order of presentation, with the
-# axis label (units in parentheses) used on every figure.
-METRICS = [
-    ("final_error_px", "Remaining pixel error (px)", "remaining pixel error"),
-    ("iterations", "Iterations", "iterations until convergence or failure"),
-    ("max_feature_radius_px", "Max. feature excursion (px)", "maximum feature point excursion"),
-    ("max_camera_distance_m", "Max. camera translation (m)", "maximum camera translation"),
-    ("max_camera_rotation_deg", "Max. camera rotation (deg)", "maximum camera rotation"),
-]
+# axis label (units in parentheses) used on every figure: the rows of the metric table with a
+# figure position (metrics.py).
+METRICS = [(m.name, m.label, m.text) for m in metrics.FIGURES]
 METRIC_NAMES = [m[0] for m in METRICS]
 # The metrics of the default figure set (vsplot --all draws every one): the remaining pixel
 # error decides success and is the paper's first figure of every section.

@@ -20,12 +20,9 @@ std::vector<spec::EpisodeRow> episode_rows(const SweepPlan& plan,
     if (results) {
       const EpisodeResult& x = (*results)[i];
       r.outcome = outcome_name(x.outcome);
-      r.iterations = x.iterations;
-      r.final_error_px = x.final_error_px;
-      r.max_feature_radius_px = x.max_feature_radius_px;
-      r.max_camera_distance_m = x.max_camera_distance_m;
-      r.max_camera_rotation_deg = x.max_camera_rotation_deg;
-      r.final_true_error_px = x.final_true_error_px;
+#define VS_METRIC(cxx_type, name, unit, accumulate, summary) r.name = static_cast<double>(x.name);
+#include "episode/metric_table.inc"
+#undef VS_METRIC
     } else {
       r.outcome = "converged";
     }

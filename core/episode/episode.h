@@ -8,6 +8,7 @@
 #include "control/controller.h"
 #include "control/depth_estimate.h"
 #include "episode/halt_rules.h"
+#include "episode/metrics.h"
 #include "episode/outcome.h"
 #include "plant/plant.h"
 #include "scene/target.h"
@@ -49,15 +50,14 @@ struct IterationState {
   JointVector joints_rad;
 };
 
+// How the episode ended, and one field per metric of episode/metrics.csv (iterations,
+// final_error_px, max_feature_radius_px, max_camera_distance_m, max_camera_rotation_deg, wall_us,
+// final_true_error_px, ...: the table says what each one is and how it is accumulated).
 struct EpisodeResult {
   Outcome outcome = Outcome::kNumerical;
-  int iterations = 0;                 // commands issued before halting
-  double final_error_px = 0;          // mean point error of the measured features at the halt
-  double final_true_error_px = 0;     // same, of the exact (noise-free) features
-  double max_feature_radius_px = 0;   // max over iterations and points of |s_i - pp|
-  double max_camera_distance_m = 0;   // max over iterations of |t_goal_cam|
-  double max_camera_rotation_deg = 0; // max over iterations of the axis-angle magnitude
-  std::int64_t wall_us = 0;
+#define VS_METRIC(cxx_type, name, unit, accumulate, summary) cxx_type name = 0;
+#include "episode/metric_table.inc"
+#undef VS_METRIC
 };
 
 class EpisodeObserver {

@@ -1,5 +1,6 @@
 #include <chrono>
 #include <cmath>
+#include <optional>
 
 #include "episode/episode.h"
 #include "episode/halting.h"
@@ -57,6 +58,13 @@ EpisodeResult run_episode(const Episode& ep, const EpisodeSetup& setup, Controll
   const Depths z_initial = points_in_camera(P_goal, T_initial).row(2).transpose();
   const double d_initial = plane_distance(setup.target, T_initial);
 
+  const Eigen::Vector2d principal_point(sensor.intrinsics().u0_px, sensor.intrinsics().v0_px);
+  std::optional<MetricSample> previous;  // the last sample accumulated
+  auto record = [&](const MetricSample& sample) {
+    accumulate_metrics(sample, previous ? &*previous : nullptr, &res);
+    previous = sample;
+  };
+
   IterationState st;
   st.episode = &ep;
   st.goal_px = goal.px;
@@ -70,9 +78,9 @@ EpisodeResult run_episode(const Episode& ep, const EpisodeSetup& setup, Controll
     // failure rules this one holds at the initial pose too: such a start cannot be servoed.
     if ((P_cam.row(2).array() <= 0.0).any()) {
       res.iterations = k;
-      res.max_camera_distance_m = std::max(res.max_camera_distance_m, T.t.norm());
-      res.max_camera_rotation_deg =
-          std::max(res.max_camera_rotation_deg, rotation_angle(T.R) * 180.0 / M_PI);
+      MetricSample unimaged;
+      unimaged.T_goal_cam = T;
+      record(unimaged);
       return finish(Outcome::kDepth);
     }
     Features truth, measured;
@@ -87,24 +95,21 @@ EpisodeResult run_episode(const Episode& ep, const EpisodeSetup& setup, Controll
     const double err = mean_error_px(measured, goal.px);
     st.mean_error_px = err;
 
-    // Metrics include the initial pose (section 3.2: "at each iteration").
+    // Metrics include the initial pose (section 3.2: "at each iteration"); results files never
+    // see NaN or infinity.
     const bool finite = T.R.allFinite() && T.t.allFinite() && truth.allFinite() &&
                         (sensed != SenseStatus::kOk || measured.allFinite());
-    if (finite) {
-      if (sensed == SenseStatus::kOk) {
-        res.max_feature_radius_px = std::max(
-            res.max_feature_radius_px,
-            (measured.colwise() - Eigen::Vector2d(sensor.intrinsics().u0_px,
-                                                  sensor.intrinsics().v0_px)).colwise().norm().maxCoeff());
-      }
-      res.max_camera_distance_m = std::max(res.max_camera_distance_m, T.t.norm());
-      res.max_camera_rotation_deg =
-          std::max(res.max_camera_rotation_deg, rotation_angle(T.R) * 180.0 / M_PI);
-    }
     res.iterations = k;
-    if (finite) {  // results files never see NaN or infinity
-      res.final_error_px = err;
-      res.final_true_error_px = mean_error_px(truth, goal.px);
+    if (finite) {
+      MetricSample sample;
+      sample.T_goal_cam = T;
+      sample.imaged = true;
+      sample.features_found = sensed == SenseStatus::kOk;
+      sample.measured_px = measured;
+      sample.true_px = truth;
+      sample.goal_px = goal.px;
+      sample.principal_point_px = principal_point;
+      record(sample);
     }
 
     auto halt = [&](Outcome o) {

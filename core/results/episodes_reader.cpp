@@ -1,6 +1,7 @@
 #include "results/episodes_reader.h"
 
 #include <charconv>
+#include <cstdint>
 #include <map>
 #include <string_view>
 #include <tuple>
@@ -52,13 +53,14 @@ bool read_episodes_csv(const std::string& text, const std::string& source,
                   e.id);
   std::vector<char> seen(plan.size(), 0);
 
-  enum Col { kController, kTask, kMagnitude, kDepth, kSigma, kTrial, kSeed, kOutcome,
-             kIterations, kFinalError, kMaxRadius, kMaxDistance, kMaxRotation, kWallUs,
-             kFinalTrueError, kNumCols };
-  static const char* const kNames[kNumCols] = {
-      "controller", "task", "magnitude", "depth", "sigma_px", "trial", "seed", "outcome",
-      "iterations", "final_error_px", "max_feature_radius_px", "max_camera_distance_m",
-      "max_camera_rotation_deg", "wall_us", "final_true_error_px"};
+  // The identification columns and the outcome, then the metrics in table order.
+  enum Col { kController, kTask, kMagnitude, kDepth, kSigma, kTrial, kSeed, kOutcome, kNumIdCols };
+  static const char* const kIdNames[kNumIdCols] = {
+      "controller", "task", "magnitude", "depth", "sigma_px", "trial", "seed", "outcome"};
+  constexpr int kNumCols = kNumIdCols + kNumMetrics;
+  auto column_name = [](int c) -> const char* {
+    return c < kNumIdCols ? kIdNames[c] : metric_table()[c - kNumIdCols].name;
+  };
   int pos[kNumCols];
 
   std::string_view all(text);
@@ -83,15 +85,15 @@ bool read_episodes_csv(const std::string& text, const std::string& source,
       for (int c = 0; c < kNumCols; ++c) {
         pos[c] = -1;
         for (std::size_t k = 0; k < cols.size(); ++k)
-          if (cols[k] == kNames[c]) pos[c] = static_cast<int>(k);
-        if (pos[c] < 0) return fail(std::string("no column '") + kNames[c] + "' in the header");
+          if (cols[k] == column_name(c)) pos[c] = static_cast<int>(k);
+        if (pos[c] < 0) return fail(std::string("no column '") + column_name(c) + "' in the header");
       }
       continue;
     }
     if (cols.size() != width)
       return fail("expected " + std::to_string(width) + " columns, found " +
                   std::to_string(cols.size()));
-    auto col = [&](Col c) { return cols[pos[c]]; };
+    auto col = [&](int c) { return cols[pos[c]]; };
 
     Key key;
     std::get<0>(key) = std::string(col(kController));
@@ -119,17 +121,16 @@ bool read_episodes_csv(const std::string& text, const std::string& source,
     row.id = ep.id;
     EpisodeResult& r = row.result;
     if (!parse_outcome(std::string(col(kOutcome)), &r.outcome)) return fail("bad outcome");
-    if (!to_int(col(kIterations), &r.iterations)) return fail("bad iterations");
-    if (!to_double(col(kFinalError), &r.final_error_px)) return fail("bad final_error_px");
-    if (!to_double(col(kMaxRadius), &r.max_feature_radius_px))
-      return fail("bad max_feature_radius_px");
-    if (!to_double(col(kMaxDistance), &r.max_camera_distance_m))
-      return fail("bad max_camera_distance_m");
-    if (!to_double(col(kMaxRotation), &r.max_camera_rotation_deg))
-      return fail("bad max_camera_rotation_deg");
-    if (!to_int(col(kWallUs), &r.wall_us)) return fail("bad wall_us");
-    if (!to_double(col(kFinalTrueError), &r.final_true_error_px))
-      return fail("bad final_true_error_px");
+    for (const MetricInfo& m : metric_table()) {
+      const std::string_view text = col(kNumIdCols + static_cast<int>(m.id));
+      double v = 0;
+      std::int64_t count = 0;
+      if (m.type == MetricType::kReal ? !to_double(text, &v) : !to_int(text, &count))
+        return fail(std::string("bad ") + m.name);
+      if (m.type == MetricType::kInt && (count < INT32_MIN || count > INT32_MAX))
+        return fail(std::string("bad ") + m.name);
+      set_metric_value(&r, m.id, m.type == MetricType::kReal ? v : static_cast<double>(count));
+    }
     rows->push_back(row);
   }
   if (line_no == 0) return fail("empty file (no header)");

@@ -29,6 +29,33 @@ bool write_all(int fd, const std::string& s) {
   }
   return true;
 }
+
+// Bumped whenever the record line changes (a metric added to episode/metrics.csv changes it):
+// a journal of another version is refused and the sweep starts over.
+constexpr int kJournalVersion = 2;
+
+// One record line: id, outcome, every metric; anything else (a torn or foreign line) is false.
+bool parse_record(const std::string& line, long long* id, EpisodeResult* r) {
+  const char* p = line.c_str();
+  char* end = nullptr;
+  errno = 0;
+  *id = std::strtoll(p, &end, 10);
+  if (end == p || errno != 0 || *end != ' ') return false;
+  p = end;
+  const long outcome = std::strtol(p, &end, 10);
+  if (end == p || outcome < 0 || outcome >= kNumOutcomes) return false;
+  r->outcome = static_cast<Outcome>(outcome);
+  p = end;
+  for (const MetricInfo& m : metric_table()) {
+    if (*p != ' ') return false;
+    const double v = std::strtod(p, &end);
+    if (end == p) return false;
+    set_metric_value(r, m.id, v);
+    p = end;
+  }
+  return *p == '\0';
+}
+
 }  // namespace
 
 bool read_regular_file(const std::string& path, std::string* out, std::string* error) {
@@ -91,7 +118,7 @@ std::unique_ptr<Journal> Journal::create(const std::string& path, const std::str
     return nullptr;
   }
   std::unique_ptr<Journal> j(new Journal(fd));
-  if (!write_all(fd, "vsbench-journal 1 " + sha256 + " " + std::to_string(episodes) + "\n")) {
+  if (!write_all(fd, "vsbench-journal " + std::to_string(kJournalVersion) + " " + sha256 + " " + std::to_string(episodes) + "\n")) {
     *error = "cannot write the journal " + path + ": " + std::strerror(errno);
     return nullptr;
   }
@@ -127,15 +154,16 @@ Journal::~Journal() {
 }
 
 void Journal::append(std::int64_t id, const EpisodeResult& r) {
-  char buf[512];
-  const int n = std::snprintf(buf, sizeof buf, "%lld %d %d %a %a %a %a %a %a %lld\n",
-                              static_cast<long long>(id), static_cast<int>(r.outcome), r.iterations,
-                              r.final_error_px, r.final_true_error_px, r.max_feature_radius_px,
-                              r.max_camera_distance_m, r.max_camera_rotation_deg, 0.0,
-                              static_cast<long long>(r.wall_us));
+  std::string line = std::to_string(id) + ' ' + std::to_string(static_cast<int>(r.outcome));
+  for (const MetricInfo& m : metric_table()) {
+    char buf[64];
+    std::snprintf(buf, sizeof buf, " %a", metric_value(r, m.id));
+    line += buf;
+  }
+  line += '\n';
   std::lock_guard<std::mutex> lock(mu_);
   if (fd_ < 0) return;
-  if (!write_all(fd_, std::string(buf, static_cast<std::size_t>(n)))) {
+  if (!write_all(fd_, line)) {
     // Disk full or I/O error: stop journaling, so that a torn line can only be the last one
     // (which load() ignores). The episodes not journaled are rerun by --resume.
     ::close(fd_);
@@ -166,8 +194,14 @@ bool Journal::load(const std::string& path, const std::string& sha256, std::int6
   int version = 0;
   long long n = -1;
   hs >> magic >> version >> sha >> n;
-  if (magic != "vsbench-journal" || version != 1) {
+  if (magic != "vsbench-journal") {
     *error = path + " is not a vsbench journal";
+    return false;
+  }
+  if (version != kJournalVersion) {
+    *error = "the journal " + path + " has format " + std::to_string(version) + ", this vsrun " +
+             "writes " + std::to_string(kJournalVersion) +
+             ": rerun without --resume (and with --force) to start over";
     return false;
   }
   if (sha != sha256 || n != episodes) {
@@ -179,24 +213,9 @@ bool Journal::load(const std::string& path, const std::string& sha256, std::int6
   std::string line;
   while (std::getline(f, line)) {
     if (f.eof()) break;  // a last line without '\n' was torn by a crash: ignore it
-    long long id, wall;
-    int outcome, iterations;
-    double a, b, c, d, e, unused;
-    int used = 0;  // the whole line must be one record, nothing before or after
-    if (std::sscanf(line.c_str(), "%lld %d %d %la %la %la %la %la %la %lld%n", &id, &outcome,
-                    &iterations, &a, &b, &c, &d, &e, &unused, &wall, &used) != 10 ||
-        used != static_cast<int>(line.size()))
-      continue;
-    if (id < 0 || id >= episodes || outcome < 0 || outcome >= kNumOutcomes) continue;
     EpisodeResult r;
-    r.outcome = static_cast<Outcome>(outcome);
-    r.iterations = iterations;
-    r.final_error_px = a;
-    r.final_true_error_px = b;
-    r.max_feature_radius_px = c;
-    r.max_camera_distance_m = d;
-    r.max_camera_rotation_deg = e;
-    r.wall_us = wall;
+    long long id;
+    if (!parse_record(line, &id, &r) || id < 0 || id >= episodes) continue;
     (*done)[id] = r;
   }
   return true;

@@ -2,8 +2,9 @@
 // results folder, so an interrupted sweep (SIGINT, SIGTERM, SIGKILL, power loss) can be resumed
 // with `vsrun --resume` and finish with the same results as a run that never stopped.
 //
-// Format: a header line "vsbench-journal 1 <spec sha256> <episodes>", then one line per
-// episode: "<id> <outcome> <iterations> <metrics as hex floats...> <wall_us>". Lines are
+// Format: a header line "vsbench-journal 2 <spec sha256> <episodes>", then one line per
+// episode: "<id> <outcome> <metric>..." with every metric of episode/metrics.csv, in table
+// order, as a hex float (exact, the counts too). Lines are
 // written with one write(2) each on an O_APPEND descriptor (a crash leaves at most one torn
 // last line, which load() ignores) and fdatasync'ed at most every `sync_interval_s` seconds.
 #pragma once

@@ -5,22 +5,14 @@
 
 namespace vs {
 
-const std::vector<MetricDef>& metric_defs() {
-  static const std::vector<MetricDef> defs = {
-      {"iterations", [](const EpisodeResult& r) { return static_cast<double>(r.iterations); }},
-      {"final_error_px", [](const EpisodeResult& r) { return r.final_error_px; }},
-      {"max_feature_radius_px", [](const EpisodeResult& r) { return r.max_feature_radius_px; }},
-      {"max_camera_distance_m", [](const EpisodeResult& r) { return r.max_camera_distance_m; }},
-      {"max_camera_rotation_deg", [](const EpisodeResult& r) { return r.max_camera_rotation_deg; }},
-      {"final_true_error_px", [](const EpisodeResult& r) { return r.final_true_error_px; }},
-  };
-  return defs;
+const std::string& episodes_header() {
+  static const std::string header = [] {
+    std::string h = "controller,task,magnitude,depth,sigma_px,trial,seed,outcome";
+    for (const MetricInfo& m : metric_table()) h += std::string(",") + m.name;
+    return h;
+  }();
+  return header;
 }
-
-const char* const kEpisodesHeader =
-    "controller,task,magnitude,depth,sigma_px,trial,seed,outcome,iterations,final_error_px,"
-    "max_feature_radius_px,max_camera_distance_m,max_camera_rotation_deg,wall_us,"
-    "final_true_error_px";
 
 std::string fmt(double v) {
   if (!std::isfinite(v)) return std::isnan(v) ? "nan" : (v > 0 ? "inf" : "-inf");
@@ -33,26 +25,27 @@ std::string fmt(double v) {
 void write_episodes_csv(std::ostream& os, const std::vector<Episode>& episodes,
                         const std::vector<EpisodeResult>& results,
                         const std::function<bool(std::int64_t)>& include) {
-  os << kEpisodesHeader << '\n';
+  os << episodes_header() << '\n';
   for (std::size_t i = 0; i < episodes.size(); ++i) {
     if (include && !include(static_cast<std::int64_t>(i))) continue;
     const Episode& e = episodes[i];
     const EpisodeResult& r = results[i];
     os << e.controller << ',' << e.task << ',' << fmt(e.magnitude) << ',' << depth_name(e.depth)
        << ',' << fmt(e.sigma_px) << ',' << e.trial << ',' << e.seed << ','
-       << outcome_name(r.outcome) << ',' << r.iterations << ',' << fmt(r.final_error_px) << ','
-       << fmt(r.max_feature_radius_px) << ',' << fmt(r.max_camera_distance_m) << ','
-       << fmt(r.max_camera_rotation_deg) << ',' << r.wall_us << ',' << fmt(r.final_true_error_px)
-       << '\n';
+       << outcome_name(r.outcome);
+    for (const MetricInfo& m : metric_table()) os << ',' << format_metric(r, m);
+    os << '\n';
   }
 }
 
 void write_summary_csv(std::ostream& os, const std::vector<Episode>& episodes,
                        const std::vector<EpisodeResult>& results,
                        const std::function<bool(std::int64_t)>& include) {
-  const auto& metrics = metric_defs();
+  std::vector<Metric> metrics;  // the summarised ones, in table order
+  for (const MetricInfo& m : metric_table())
+    if (m.summary == Summary::kMeanStd) metrics.push_back(m.id);
   os << "controller,task,magnitude,depth,sigma_px,n,success_rate";
-  for (const auto& m : metrics) os << ",mean_" << m.name << ",std_" << m.name;
+  for (Metric m : metrics) os << ",mean_" << metric_info(m).name << ",std_" << metric_info(m).name;
   for (int o = 0; o < kNumOutcomes; ++o) os << ",n_" << outcome_name(static_cast<Outcome>(o));
   os << '\n';
 
@@ -79,12 +72,13 @@ void write_summary_csv(std::ostream& os, const std::vector<Episode>& episodes,
       os << first.controller << ',' << first.task << ',' << fmt(first.magnitude) << ','
          << depth_name(first.depth) << ',' << fmt(first.sigma_px) << ',' << cell.size() << ','
          << fmt(successes / n);
-      for (const auto& m : metrics) {
+      for (Metric m : metrics) {
         double sum = 0;
-        for (std::size_t k : cell) sum += m.get(results[k]);
+        for (std::size_t k : cell) sum += metric_value(results[k], m);
         const double mean = sum / n;
         double ss = 0;
-        for (std::size_t k : cell) ss += (m.get(results[k]) - mean) * (m.get(results[k]) - mean);
+        for (std::size_t k : cell)
+          ss += (metric_value(results[k], m) - mean) * (metric_value(results[k], m) - mean);
         const double sd = cell.size() > 1 ? std::sqrt(ss / (n - 1)) : 0.0;
         os << ',' << fmt(mean) << ',' << fmt(sd);
       }
@@ -93,6 +87,12 @@ void write_summary_csv(std::ostream& os, const std::vector<Episode>& episodes,
     }
     i = j;
   }
+}
+
+std::string format_metric(const EpisodeResult& r, const MetricInfo& m) {
+  const double v = metric_value(r, m.id);
+  if (m.type == MetricType::kReal) return fmt(v);
+  return std::to_string(static_cast<std::int64_t>(v));
 }
 
 std::string trajectory_filename(const Episode& ep) {

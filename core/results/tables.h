@@ -15,18 +15,16 @@
 
 namespace vs {
 
-// The metrics of section 3.2 (+ the noise-free final error), in column order.
-struct MetricDef {
-  const char* name;
-  double (*get)(const EpisodeResult&);
-};
-const std::vector<MetricDef>& metric_defs();
-
-extern const char* const kEpisodesHeader;
+// The episodes.csv header: the identification columns, the outcome, then one column per metric
+// of episode/metrics.csv in table order.
+const std::string& episodes_header();
 
 // Formats a double the same way everywhere (shortest round-trip form), so files are
 // byte-identical for identical numbers.
 std::string fmt(double v);
+
+// One metric of `r` as episodes.csv writes it: fmt() for reals, decimal digits for counts.
+std::string format_metric(const EpisodeResult& r, const MetricInfo& m);
 
 // Writes one CSV row per episode for which `include(index)` is true, in grid order.
 void write_episodes_csv(std::ostream& os, const std::vector<Episode>& episodes,

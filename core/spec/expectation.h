@@ -46,8 +46,8 @@ struct Expectation {
   // kMetric with mean = false: bounds every selected value must respect; with mean = true:
   // bounds on the mean over the selection. Bounds are inclusive; at least one is set.
   std::optional<double> min, max;
-  std::string metric;  // kMetric: iterations, final_error_px, max_feature_radius_px,
-                       // max_camera_distance_m, max_camera_rotation_deg, final_true_error_px
+  std::string metric;  // kMetric: a summarised metric of episode/metrics.csv
+                       // (expectation_metric_names(): iterations, final_error_px, ...)
   bool mean = false;
 
   std::string status = "expected";  // expected | known_difference (evaluated, never fails)

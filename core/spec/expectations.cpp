@@ -155,19 +155,24 @@ bool ValueFilter::matches(double v) const {
 }
 
 const std::vector<std::string>& expectation_metric_names() {
-  static const std::vector<std::string> names = {
-      "iterations",           "final_error_px",          "max_feature_radius_px",
-      "max_camera_distance_m", "max_camera_rotation_deg", "final_true_error_px"};
+  static const std::vector<std::string> names = [] {
+    std::vector<std::string> n;
+    for (const MetricInfo& m : metric_table())
+      if (m.summary == Summary::kMeanStd) n.push_back(m.name);
+    return n;
+  }();
   return names;
 }
 
 double EpisodeRow::metric(const std::string& name) const {
-  if (name == "iterations") return iterations;
-  if (name == "final_error_px") return final_error_px;
-  if (name == "max_feature_radius_px") return max_feature_radius_px;
-  if (name == "max_camera_distance_m") return max_camera_distance_m;
-  if (name == "max_camera_rotation_deg") return max_camera_rotation_deg;
-  if (name == "final_true_error_px") return final_true_error_px;
+  const MetricInfo* m = find_metric(name);
+  if (!m || m->summary != Summary::kMeanStd) return std::numeric_limits<double>::quiet_NaN();
+  switch (m->id) {
+#define VS_METRIC(cxx_type, name, unit, accumulate, summary) \
+  case Metric::name: return name;
+#include "episode/metric_table.inc"
+#undef VS_METRIC
+  }
   return std::numeric_limits<double>::quiet_NaN();
 }
 

@@ -1,16 +1,17 @@
-// Evaluating a spec's `expect:` on the finished results (issue 7): after the sweep, on plain
-// rows, never inside the episode loop.
+// Evaluating a spec's `expect:` on the finished results: after the sweep, on plain rows, never
+// inside the episode loop.
 #pragma once
 
 #include <string>
 #include <vector>
 
+#include "episode/metrics.h"
 #include "spec/expectation.h"
 
 namespace vs::spec {
 
 // One episode as the evaluator sees it: the identification columns and metrics of a row of
-// episodes.csv (DESIGN.md, "Results"). The caller fills it from EpisodeResult or the CSV.
+// episodes.csv (docs/ARCHITECTURE.md, "Results"). The caller fills it from EpisodeResult or the CSV.
 struct EpisodeRow {
   std::string controller;  // registry name
   std::string task;        // task kind name
@@ -19,12 +20,10 @@ struct EpisodeRow {
   double sigma_px = 0;
   int trial = 0;
   std::string outcome;     // outcome name (episode/outcome.h)
-  double iterations = 0;
-  double final_error_px = 0;
-  double max_feature_radius_px = 0;
-  double max_camera_distance_m = 0;
-  double max_camera_rotation_deg = 0;
-  double final_true_error_px = 0;
+  // One field per metric of episode/metrics.csv (iterations, final_error_px, ...).
+#define VS_METRIC(cxx_type, name, unit, accumulate, summary) double name = 0;
+#include "episode/metric_table.inc"
+#undef VS_METRIC
   // The metric called `name` (expectation_metric_names()); NaN for an unknown name.
   double metric(const std::string& name) const;
 };

@@ -171,7 +171,7 @@ bool merge_shards_impl(const std::string& results_folder, MergedFiles* out, std:
       return fail(s.label + ": manifest counts " + m.value("episodes", nlohmann::json()).dump() +
                   " episodes, its slice has " + std::to_string(owned));
     const std::size_t eol = s.episodes.find('\n');
-    if (s.episodes.compare(0, eol, kEpisodesHeader) != 0)
+    if (s.episodes.compare(0, eol, episodes_header()) != 0)
       return fail(s.label + "/episodes.csv: header differs from this vsrun's columns");
     std::vector<EpisodeRow> rows;
     std::string err;

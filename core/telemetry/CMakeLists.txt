@@ -1,5 +1,7 @@
 # vstelemetry: the LCM publisher, and the LCM types generated at build time (never committed).
 file(GLOB VS_LCMTYPES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/lcmtypes/*.lcm)
+# episode_t.lcm is written from lcmtypes/episode_t.lcm.in and the metric table (core/episode/metrics.cmake).
+list(APPEND VS_LCMTYPES ${VS_GENERATED_DIR}/lcmtypes/episode_t.lcm)
 set(VS_LCM_CPP_DIR ${CMAKE_CURRENT_BINARY_DIR}/lcmgen/cpp)
 set(VS_LCM_JAVA_DIR ${CMAKE_CURRENT_BINARY_DIR}/lcmgen/java)
 set(VS_LCM_HEADERS)

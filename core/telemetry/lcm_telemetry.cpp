@@ -359,13 +359,9 @@ class LcmTelemetry final : public SweepObserver {
     m.seed = static_cast<std::int64_t>(r.ep.seed);
     m.recorded = r.ep.record;
     m.outcome = outcome_name(r.result.outcome);
-    m.iterations = r.result.iterations;
-    m.final_error_px = r.result.final_error_px;
-    m.final_true_error_px = r.result.final_true_error_px;
-    m.max_feature_radius_px = r.result.max_feature_radius_px;
-    m.max_camera_distance_m = r.result.max_camera_distance_m;
-    m.max_camera_rotation_deg = r.result.max_camera_rotation_deg;
-    m.wall_us = r.result.wall_us;
+#define VS_METRIC(cxx_type, name, unit, accumulate, summary) m.name = r.result.name;
+#include "episode/metric_table.inc"
+#undef VS_METRIC
     lcm_->publish(channels_.episode, &m);
   }
 

@@ -245,7 +245,10 @@ TEST(EpisodesReader, RejectsBadRows) {
   EXPECT_NE(err_of(header + replace_col(row0, 9, "0.5x")).find("bad final_error_px"), std::string::npos);
   EXPECT_NE(err_of(header + replace_col(row0, 7, "won")).find("bad outcome"), std::string::npos);
   EXPECT_NE(err_of(header + row0.substr(0, row0.size() - 1)).find("not terminated"), std::string::npos);
-  EXPECT_NE(err_of(header + "ibvs,1\n").find("x.csv:2: expected 15 columns"), std::string::npos);
+  // The identification columns and the outcome (8), then one column per metric.
+  EXPECT_NE(err_of(header + "ibvs,1\n")
+                .find("x.csv:2: expected " + std::to_string(8 + kNumMetrics) + " columns"),
+            std::string::npos);
   EXPECT_NE(err_of("controller,task\n").find("no column 'magnitude'"), std::string::npos);
   EXPECT_NE(err_of("").find("empty"), std::string::npos);
 }

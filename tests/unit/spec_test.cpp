@@ -577,9 +577,10 @@ TEST(SpecExpect, ParsesEveryConditionKindAndRoundTrips) {
 }
 
 TEST(SpecExpect, BadExpectationsAreRefusedWithPositions) {
-  const std::string metrics =
-      "one of: iterations, final_error_px, max_feature_radius_px, max_camera_distance_m, "
-      "max_camera_rotation_deg, final_true_error_px";
+  // The summarised metrics of episode/metrics.csv, in table order.
+  std::string metrics = "one of: ";
+  for (const std::string& m : expectation_metric_names())
+    metrics += (metrics.size() > 8 ? ", " : "") + m;
   expect_errors(
       "expect_bad.yaml",
       {{5, 5, "expect[0]", "the expectation has no condition",
