@@ -39,7 +39,6 @@ const MetricInfo* find_metric(std::string_view name) {
 // The samples of the kFinal, kMax and kSum metrics ("at each iteration", section 3.2; the
 // initial pose counts).
 std::optional<double> metric_sample(Metric m, const MetricSample& now, const MetricSample* previous) {
-  (void)previous;
   switch (m) {
     case Metric::final_error_px:
       if (!now.imaged) return std::nullopt;
@@ -54,6 +53,12 @@ std::optional<double> metric_sample(Metric m, const MetricSample& now, const Met
       return now.T_goal_cam.t.norm();
     case Metric::max_camera_rotation_deg:
       return rotation_angle(now.T_goal_cam.R) * 180.0 / M_PI;
+    case Metric::camera_path_length_m:  // the step since the previous sample
+      if (!previous) return std::nullopt;
+      return (now.T_goal_cam.t - previous->T_goal_cam.t).norm();
+    case Metric::feature_path_length_px:  // of the exact projections: noise is not motion
+      if (!now.imaged || !previous || !previous->imaged) return std::nullopt;
+      return (now.true_px - previous->true_px).colwise().norm().sum();
     case Metric::iterations:
     case Metric::wall_us:
       break;  // set by the loop
