@@ -96,7 +96,7 @@ case "$cmd" in
   test)
     setup
     (cd "$BUILD" && ctest --output-on-failure -j"$JOBS" "$@")
-    # Sanitizer step (issue 9): unit tests + a subset of the spec/CLI tests + a bounded fuzz run
+    # Sanitizer step: unit tests + a subset of the spec/CLI tests + a bounded fuzz run
     # under ASan/UBSan, in build-asan. On in CI; elsewhere with VS_SANITIZE=1; off with =0.
     if [ "${VS_SANITIZE:-$([ "${CI:-}" = true ] && echo 1 || echo 0)}" = 1 ]; then
       log "sanitizer step (scripts/sanitize.sh; VS_SANITIZE=0 skips it)"

@@ -1,4 +1,4 @@
-// Cost of one servo iteration on the simulated PUMA 560 (issue 4 target: < 0.5 ms): the plant
+// Cost of one servo iteration on the simulated PUMA 560 (target: < 0.5 ms): the plant
 // alone (twist -> DLS joint rates -> 33 ODE steps at 1 kHz -> read back), the rendered camera
 // alone (render 4 dots into 640x480, segment, centroids), and a whole IBVS iteration on the arm.
 #include <benchmark/benchmark.h>

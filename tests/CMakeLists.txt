@@ -3,7 +3,7 @@ file(GLOB VS_UNIT_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/unit/*_t
 add_executable(vs_unit_tests ${VS_UNIT_SOURCES})
 target_link_libraries(vs_unit_tests PRIVATE vscore GTest::gtest_main)
 target_compile_definitions(vs_unit_tests PRIVATE
-  VS_SOURCE_DIR="${PROJECT_SOURCE_DIR}" VS_SHARED_DIR="${PROJECT_SOURCE_DIR}/../shared")
+  VS_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 gtest_discover_tests(vs_unit_tests DISCOVERY_TIMEOUT 60)
 
 # Spec-driven tests: each tests/specs/*.yaml is run through the real vsrun binary.

@@ -1,7 +1,7 @@
 """vsplot: figures of the paper's kinds (Gans, Hutchinson & Corke, IJRR 2003, section 4) and a
 one-page README.md for a vsbench results folder.
 
-It reads only the results contract of docs/DESIGN.md ("Results"): episodes.csv, summary.csv,
+It reads only the results contract of docs/ARCHITECTURE.md ("Results"): episodes.csv, summary.csv,
 trajectories/*.csv and manifest.json. Modules:
 
 - contract: loading and validating a results folder (ContractError -> exit code 2)

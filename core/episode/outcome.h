@@ -1,4 +1,4 @@
-// How an episode ends. The words are part of the results contract (DESIGN.md).
+// How an episode ends. The words are part of the results contract (docs/ARCHITECTURE.md).
 #pragma once
 
 #include <string>

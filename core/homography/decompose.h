@@ -43,7 +43,7 @@ struct HomographyDecomposition {
 bool decompose_homography(const Eigen::Matrix3d& H, const Eigen::Vector3d& fallback_normal,
                           HomographyDecomposition* out);
 
-// The rule of DESIGN.md: keep the solutions that put every goal point in front of the goal
+// The rule (docs/CONTROLLERS.md): keep the solutions that put every goal point in front of the goal
 // camera (n^T m*_i > 0, since Z*_i = d / (n^T m*_i) with d > 0) and in front of the current
 // camera (Z_i = d_cur / (n_c^T m_i) > 0 with n_c = R n and d_cur / d = 1 - n^T t / d); among
 // those, pick the one whose normal is closest (largest n . n_ref) to `n_ref`. If no solution

@@ -1,4 +1,4 @@
-// The homography study (issue 3, item 4): how well each estimation method recovers the true
+// The homography study: how well each estimation method recovers the true
 // motion from the 4 noisy points, pose by pose, noise level by noise level.
 //
 // For each pose (camera pose in the goal frame), sigma and trial, the true current features

@@ -18,7 +18,7 @@ struct EpisodeRow {
 };
 
 // Parses episodes.csv text. Columns are found by name in the header (further columns may
-// follow, DESIGN.md "Results"). Each row is matched to the episode of `plan` with the same
+// follow, docs/ARCHITECTURE.md "Results"). Each row is matched to the episode of `plan` with the same
 // (controller, magnitude, depth, sigma_px, trial); its task and seed must equal the plan's.
 // Rows come back in file order. Returns false with "<source>:<line>: what is wrong" on the first
 // malformed row, unknown episode, mismatched task/seed or repeated episode.

@@ -1,6 +1,6 @@
-// The results contract (DESIGN.md "Results"): episodes.csv, summary.csv and trajectory files.
-// Column names and outcome words are read by other tools (vsplot, expectations): change them
-// only together with DESIGN.md.
+// The results contract (docs/ARCHITECTURE.md, "Results"): episodes.csv, summary.csv and
+// trajectory files. Column names and outcome words are read by other tools (vsplot,
+// expectations): change them only together with docs/ARCHITECTURE.md.
 #pragma once
 
 #include <cstdint>

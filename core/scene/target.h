@@ -8,7 +8,7 @@
 namespace vs {
 
 struct Target {
-  double half_size_m = 0.1;  // corners at (+-half, +-half); see DESIGN.md on the paper's 0.1 m
+  double half_size_m = 0.1;  // corners at (+-half, +-half); docs/SIMULATION.md on the paper's 0.1 m
   double depth_m = 1.4;      // distance of the plane from the goal camera, along its optical axis
 
   // Corners in the goal frame, in image order: top-left, top-right, bottom-right, bottom-left

@@ -1,4 +1,4 @@
-// A spec's `expect:` entries: what the finished results must show (issue 7). Parsed and
+// A spec's `expect:` entries: what the finished results must show. Parsed and
 // validated by spec/spec_yaml.cpp with the rest of the spec; evaluated after the sweep by
 // spec/expectations.h, never inside the episode loop.
 #pragma once

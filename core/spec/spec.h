@@ -32,7 +32,7 @@ struct CameraSpec {
 };
 
 struct TargetSpec {
-  double half_size_m = 0.1;  // corners at +-half_size_m (see DESIGN.md on the paper's 0.1 m)
+  double half_size_m = 0.1;  // corners at +-half_size_m (docs/SIMULATION.md on the paper's 0.1 m)
   double depth_m = 1.4;      // plane distance from the goal camera
 };
 

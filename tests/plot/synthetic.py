@@ -1,4 +1,4 @@
-"""A synthetic results folder written to the results contract (docs/DESIGN.md, "Results").
+"""A synthetic results folder written to the results contract (docs/ARCHITECTURE.md, "Results").
 
 Failures are placed deterministically so the tests can check how they are drawn:
 - ibvs: every episode with magnitude >= FAIL_ALL_FROM fails (outcome "retreat");

@@ -1,4 +1,4 @@
-# HVS and KD on task 3 (sections 4.3, 4.7), reduced noise-free grid (issue 3 item 6).
+# HVS and KD on task 3 (sections 4.3, 4.7), reduced noise-free grid.
 name: hvs_kd_task3_findings
 paper: "4.3, 4.7"
 task: {kind: camera_y_rotation, magnitudes: {from: 10, to: 80, step: 10}}

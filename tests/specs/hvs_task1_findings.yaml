@@ -1,4 +1,4 @@
-# HVS on task 1 (sections 4.1, 4.5), reduced noise-free grid, every depth mode (issue 3 item 6).
+# HVS on task 1 (sections 4.1, 4.5), reduced noise-free grid, every depth mode.
 name: hvs_task1_findings
 paper: "4.1, 4.5"
 task: {kind: optical_axis_rotation, magnitudes: {from: 30, to: 210, step: 30}}

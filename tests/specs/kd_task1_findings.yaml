@@ -1,4 +1,4 @@
-# KD on task 1 (sections 4.1, 4.5), reduced noise-free grid, every depth mode (issue 3 item 6).
+# KD on task 1 (sections 4.1, 4.5), reduced noise-free grid, every depth mode.
 name: kd_task1_findings
 paper: "4.1, 4.5"
 task: {kind: optical_axis_rotation, magnitudes: [30, 90, 150, 170, 180, 190, 210]}

@@ -1,4 +1,4 @@
-# 2.5D against IBVS on task 1 (section 4.5.2), reduced noise-free grid (issue 3 item 6): 2.5D
+# 2.5D against IBVS on task 1 (section 4.5.2), reduced noise-free grid: 2.5D
 # translates only in the image plane (|tz| < 1e-9 m is a unit test; here the distance), far less
 # than IBVS retreats.
 name: two_half_d_task1_findings

@@ -628,7 +628,7 @@ std::vector<std::vector<std::string>> read_csv(const std::string& path) {
 double num(const std::string& s) { return std::strtod(s.c_str(), nullptr); }
 
 TEST(TelemetryMulticast, RealVsrunMatchesEpisodesCsvAndTrajectory) {
-  if (!file_exists(VS_VSRUN)) GTEST_SKIP() << VS_VSRUN << " not built";
+  ASSERT_TRUE(file_exists(VS_VSRUN)) << VS_VSRUN << " not built (vs_telemetry_tests depends on it)";
   const std::string name = "tele_e2e_" + std::to_string(getpid());
   const std::string spec = write_small_spec(name), out = temp_path("results");
   const std::string log = temp_path("vsrun.lcmlog");
@@ -753,7 +753,7 @@ TEST(TelemetryNoRoute, OneWarningSaysHowToFixItAndTheSweepRuns) {
 // vsrun with no multicast route, and with a URL that cannot work: one warning line each, exit 0,
 // and a complete results folder.
 TEST(TelemetryNoRoute, VsrunWarnsOnceAndWritesCompleteResults) {
-  if (!file_exists(VS_VSRUN)) GTEST_SKIP() << VS_VSRUN << " not built";
+  ASSERT_TRUE(file_exists(VS_VSRUN)) << VS_VSRUN << " not built (vs_telemetry_tests depends on it)";
   const std::string name = "tele_noroute_" + std::to_string(getpid());
   const std::string spec = write_small_spec(name), out = temp_path("results_noroute");
   for (const std::string set : {"telemetry.enabled=true", "telemetry.url=udpm://not-an-address:1"}) {

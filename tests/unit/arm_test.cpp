@@ -94,9 +94,10 @@ class ConstantTwist final : public Controller {
 // ---------------------------------------------------------------------------------------------
 // Reference data and kinematics
 
-TEST(Puma560Reference, MatchesSharedJson) {
-  std::ifstream f(VS_SHARED_DIR "/reference/puma560.json");
-  if (!f) GTEST_SKIP() << "shared reference file not present";
+// tests/data/puma560.json: the Robotics Toolbox's PUMA 560 (tests/data/README.md).
+TEST(Puma560Reference, MatchesToolboxJson) {
+  std::ifstream f(VS_SOURCE_DIR "/tests/data/puma560.json");
+  ASSERT_TRUE(f) << VS_SOURCE_DIR "/tests/data/puma560.json is missing";
   const nlohmann::json j = nlohmann::json::parse(f);
   ASSERT_EQ(j["links"].size(), 6u);
   for (int i = 0; i < 6; ++i) {

@@ -1,4 +1,4 @@
-// No crash anywhere on the grid (issue 9): every registered controller, with each homography
+// No crash anywhere on the grid: every registered controller, with each homography
 // method, is driven through the real sweep (run_sweep, several threads) from many initial
 // poses -- random ones and hostile ones: the target plane edge-on, its points nearly collinear
 // in the image, 180 deg rotations (where theta*u and the homography decomposition are

@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# I/O faults (issue 9): an unwritable output folder, a full one, a results folder that exists
+# I/O faults: an unwritable output folder, a full one, a results folder that exists
 # without --force, a spec on a missing path. Each gives a clear message and the documented exit
 # code (2: refused before running, nothing written; 1: the run failed), and leaves nothing
 # partial behind: no results folder, no staging folder (.<name>.tmp-<pid>).

@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# Interrupted sweeps resume (issue 9): a real vsrun killed with SIGKILL halfway, then run with
+# Interrupted sweeps resume: a real vsrun killed with SIGKILL halfway, then run with
 # --resume, gives the uninterrupted run's files byte for byte except wall times (episodes.csv
 # column 14, wall_us); SIGINT and SIGTERM exit 130 and leave neither a results folder nor a
 # staging folder; resuming with a changed spec is refused with a clear message and exit 2.
