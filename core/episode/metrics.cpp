@@ -5,6 +5,7 @@
 #include <type_traits>
 
 #include "episode/episode.h"
+#include "geometry/angles.h"
 
 namespace vs {
 
@@ -52,7 +53,7 @@ std::optional<double> metric_sample(Metric m, const MetricSample& now, const Met
     case Metric::max_camera_distance_m:
       return now.T_goal_cam.t.norm();
     case Metric::max_camera_rotation_deg:
-      return rotation_angle(now.T_goal_cam.R) * 180.0 / M_PI;
+      return deg_from_rad(rotation_angle(now.T_goal_cam.R));
     case Metric::camera_path_length_m:  // the step since the previous sample
       if (!previous) return std::nullopt;
       return (now.T_goal_cam.t - previous->T_goal_cam.t).norm();

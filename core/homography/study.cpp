@@ -6,6 +6,7 @@
 #include <limits>
 
 #include "camera/features.h"
+#include "geometry/angles.h"
 #include "camera/pixel_noise.h"
 
 namespace vs {
@@ -21,14 +22,14 @@ std::uint64_t splitmix64(std::uint64_t x) {
 
 double angle_deg(const Eigen::Vector3d& a, const Eigen::Vector3d& b) {
   // atan2 form: accurate for small and large angles alike.
-  return std::atan2(a.cross(b).norm(), a.dot(b)) * 180.0 / M_PI;
+  return deg_from_rad(std::atan2(a.cross(b).norm(), a.dot(b)));
 }
 
 // Angle of R_a R_b^T from the chordal distance |R_a - R_b|_F = 2 sqrt(2) sin(theta/2): unlike
 // acos((trace - 1)/2) it resolves angles down to round-off.
 double rotation_error_deg(const Eigen::Matrix3d& Ra, const Eigen::Matrix3d& Rb) {
   const double s = std::min(1.0, (Ra - Rb).norm() / (2.0 * std::sqrt(2.0)));
-  return 2.0 * std::asin(s) * 180.0 / M_PI;
+  return deg_from_rad(2.0 * std::asin(s));
 }
 
 }  // namespace

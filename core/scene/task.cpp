@@ -2,6 +2,8 @@
 
 #include <cmath>
 
+#include "geometry/angles.h"
+
 namespace vs {
 
 const char* task_name(TaskKind k) {
@@ -27,24 +29,23 @@ bool parse_task_kind(const std::string& s, TaskKind* out) {
 }
 
 Pose initial_camera_pose(const Task& task, double magnitude, const Target& target) {
-  constexpr double kDeg = M_PI / 180.0;
   Pose T;
   switch (task.kind) {
     case TaskKind::kOpticalAxisRotation:
-      T.R = rotation(Eigen::Vector3d::UnitZ(), magnitude * kDeg);
+      T.R = rotation(Eigen::Vector3d::UnitZ(), rad_from_deg(magnitude));
       break;
     case TaskKind::kOpticalAxisTranslation:
       T.t = Eigen::Vector3d(0, 0, magnitude);
       break;
     case TaskKind::kCameraYRotation:
-      T.R = rotation(Eigen::Vector3d::UnitY(), magnitude * kDeg);
+      T.R = rotation(Eigen::Vector3d::UnitY(), rad_from_deg(magnitude));
       break;
     case TaskKind::kFeatureRotation: {
       // Target rotated by Rf about its centre c: P' = c + Rf (P - c). The camera pose that
       // sees the unrotated target as the camera at the goal sees P' is T = {Rf^T, c - Rf^T c}.
       const Eigen::Vector3d axis =
           task.feature_axis == 'x' ? Eigen::Vector3d::UnitX() : Eigen::Vector3d::UnitY();
-      const Eigen::Matrix3d Rf = rotation(axis, magnitude * kDeg);
+      const Eigen::Matrix3d Rf = rotation(axis, rad_from_deg(magnitude));
       const Eigen::Vector3d c(0, 0, target.depth_m);
       T.R = Rf.transpose();
       T.t = c - Rf.transpose() * c;

@@ -7,13 +7,12 @@
 #include <set>
 
 #include "episode/outcome.h"
+#include "spec/grid_value.h"
 #include "spec/spec_yaml.h"
 
 namespace vs::spec {
 
 namespace {
-
-bool near(double a, double b) { return std::abs(a - b) <= 1e-9 * std::max(1.0, std::abs(b)); }
 
 template <class T> bool in_list(const std::vector<T>& list, const T& v) {
   return list.empty() || std::find(list.begin(), list.end(), v) != list.end();
@@ -147,10 +146,10 @@ void evaluate_metric(const Expectation& e, const std::vector<const EpisodeRow*>&
 }  // namespace
 
 bool ValueFilter::matches(double v) const {
-  if (is_range) return (v >= from || near(v, from)) && (v <= to || near(v, to));
+  if (is_range) return (v >= from || same_grid_value(v, from)) && (v <= to || same_grid_value(v, to));
   if (values.empty()) return true;
   for (double x : values)
-    if (near(v, x)) return true;
+    if (same_grid_value(v, x)) return true;
   return false;
 }
 

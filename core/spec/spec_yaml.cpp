@@ -26,8 +26,10 @@
 
 #include "control/controller.h"
 #include "episode/outcome.h"
+#include "geometry/angles.h"
 #include "plant/puma560_model.h"
 #include "spec/did_you_mean.h"
+#include "spec/grid_value.h"
 
 namespace vs::spec {
 
@@ -1496,7 +1498,7 @@ Json write_custom(const std::vector<Expectation>& v) {
 
 bool on_grid(const std::vector<double>& grid, double v) {
   for (double g : grid)
-    if (std::abs(g - v) <= 1e-9 * std::max(1.0, std::abs(g))) return true;
+    if (same_grid_value(v, g)) return true;
   return false;
 }
 
@@ -1593,15 +1595,15 @@ void check_work_cell_settings(Context* ctx, const Spec& s) {
                   " physics steps per frame", "at most 100000");
   const JointVector lo = puma560::joint_lower_rad(), hi = puma560::joint_upper_rad();
   for (int i = 0; i < 6; ++i) {
-    const double q = p.goal_joints_deg[i] * M_PI / 180.0;
+    const double q = rad_from_deg(p.goal_joints_deg[i]);  // as the plant converts it
     if (q <= lo[i] + p.joint_limit_margin_rad || q >= hi[i] - p.joint_limit_margin_rad) {
       ctx->error_at(ctx->present(index("plant.goal_joints_deg", i))
                         ? index("plant.goal_joints_deg", i) : "plant.goal_joints_deg",
                     "joint " + std::to_string(i + 1) + " at " +
                     format_number(p.goal_joints_deg[i]) + " deg is not inside its limits",
-                    format_number(std::round(lo[i] * 180.0 / M_PI)) + " < q" +
+                    format_number(std::round(deg_from_rad(lo[i]))) + " < q" +
                     std::to_string(i + 1) + " < " +
-                    format_number(std::round(hi[i] * 180.0 / M_PI)) +
+                    format_number(std::round(deg_from_rad(hi[i]))) +
                     " deg, clear of joint_limit_margin_rad");
     }
   }

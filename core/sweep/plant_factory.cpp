@@ -2,6 +2,7 @@
 
 #include <cmath>
 
+#include "geometry/angles.h"
 #include "plant/kinematic_plant.h"
 #include "sweep/sweep.h"
 
@@ -9,11 +10,11 @@ namespace vs {
 
 namespace {
 
-constexpr double kDeg = M_PI / 180.0;
 
 Pose pose_of(const spec::RigidSpec& r) {
   Pose T;
-  const Eigen::Vector3d w(r.theta_u_deg[0] * kDeg, r.theta_u_deg[1] * kDeg, r.theta_u_deg[2] * kDeg);
+  const Eigen::Vector3d w(rad_from_deg(r.theta_u_deg[0]), rad_from_deg(r.theta_u_deg[1]),
+                          rad_from_deg(r.theta_u_deg[2]));
   if (w.norm() > 0) T.R = rotation(w, w.norm());
   T.t = Eigen::Vector3d(r.translation_m[0], r.translation_m[1], r.translation_m[2]);
   return T;
@@ -34,7 +35,7 @@ Puma560Config puma560_config_of(const spec::Spec& s) {
   c.motor_inertia = p.motor_inertia;
   c.friction = p.friction;
   c.joint_limit_margin_rad = p.joint_limit_margin_rad;
-  for (int i = 0; i < 6; ++i) c.q_goal_rad[i] = p.goal_joints_deg[i] * kDeg;
+  for (int i = 0; i < 6; ++i) c.q_goal_rad[i] = rad_from_deg(p.goal_joints_deg[i]);
   c.T_flange_cam = pose_of(p.hand_eye);
   c.T_flange_cam_believed = c.T_flange_cam * pose_of(p.calibration_error.hand_eye);
   return c;

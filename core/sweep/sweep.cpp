@@ -7,8 +7,10 @@
 #include <stdexcept>
 #include <thread>
 
+#include "geometry/angles.h"
 #include "plant/kinematic_plant.h"
 #include "sweep/plant_factory.h"
+#include "spec/grid_value.h"
 #include "sweep/seeding.h"
 
 namespace vs {
@@ -33,7 +35,8 @@ Target target_of(const spec::Spec& s) {
 namespace {
 
 bool near_any(const std::vector<double>& vals, double x) {
-  return std::any_of(vals.begin(), vals.end(), [&](double v) { return std::abs(v - x) < 1e-9; });
+  return std::any_of(vals.begin(), vals.end(),
+                     [&](double v) { return spec::same_grid_value(v, x); });
 }
 
 bool selected(const spec::EpisodeSelector& sel, const Episode& ep) {
@@ -57,10 +60,9 @@ Task task_of(const spec::Spec& s) {
   Task t;
   t.kind = s.task.kind;
   t.feature_axis = s.task.feature_axis;
-  constexpr double kDeg = M_PI / 180.0;
   for (int i = 0; i < 3; ++i) {
     t.pose_translation_m(i) = s.task.pose_translation_m[i];
-    t.pose_theta_u_rad(i) = s.task.pose_theta_u_deg[i] * kDeg;
+    t.pose_theta_u_rad(i) = rad_from_deg(s.task.pose_theta_u_deg[i]);
   }
   return t;
 }
