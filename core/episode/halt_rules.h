@@ -25,8 +25,9 @@ struct HaltRules {
   double retreat_m = 10.0;      // camera distance from the goal
   double excursion_px = 3000.0; // feature distance from the principal point
   // Whether the failure rules (retreat, depth, excursion) also apply to the initial pose.
-  // Default false: task 3 at 80 deg starts with features ~4400 px out, and the paper reports
-  // those episodes as servoed (Fig. 14), so it cannot have applied the rule before moving.
+  // Default false: task 3 at 80 deg starts with the target centre 4424 px and its farthest
+  // feature 7549 px from the principal point (4056 px at 75 deg), and the paper reports those
+  // episodes as servoed (Fig. 14), so it cannot have applied the rule before moving.
   bool check_initial = false;
 };
 

@@ -25,7 +25,9 @@ struct Task {
   // kFeatureRotation: the in-plane axis, 'x' or 'y' of the goal frame.
   char feature_axis = 'y';
   // kPose: the initial camera pose in the goal frame, as translation (m) and theta*u (rad);
-  // the magnitude m gives the pose exp(m * log(pose)) -- 1 is the pose itself.
+  // the magnitude m scales each separately: R = rot(m theta u), t = m t -- 1 is the pose
+  // itself. (Not exp(m log T), whose translation would bend with the rotation: the scaled
+  // poses' camera centres lie on the straight line from the goal, as SPEC.md promises.)
   Eigen::Vector3d pose_translation_m = Eigen::Vector3d::Zero();
   Eigen::Vector3d pose_theta_u_rad = Eigen::Vector3d::Zero();
 };

@@ -1,6 +1,8 @@
 // Per-episode noise seeds. An episode's noise depends on (spec seed, magnitude, depth mode,
 // sigma, trial) only: not on the controller, so every controller is compared on the same noise
-// draws (common random numbers), and not on thread count or shard.
+// draws (common random numbers), and not on thread count or shard. The task is left out on
+// purpose (docs/SIMULATION.md, "Noise"): a spec has one task, and specs wanting independent
+// draws give different seeds.
 #pragma once
 
 #include <cmath>

@@ -116,7 +116,7 @@ TEST(Episode, Excursion) {
 }
 
 TEST(Episode, FailureRulesSkipTheInitialPoseUnlessAsked) {
-  // Task 3 at 80 deg starts with features ~4400 px out (section 3.1).
+  // Task 3 at 80 deg starts with its farthest feature 7549 px out (section 3.1).
   ConstantTwist c(Twist{});
   Task t;
   t.kind = TaskKind::kCameraYRotation;
