@@ -2,6 +2,11 @@
 // fixed-size LDLT are exact for full column rank and cost a fraction of an SVD; when A^T A is
 // badly conditioned (near the IBVS retreat singularity) we fall back to Eigen's complete
 // orthogonal decomposition, which gives the minimum-norm least-squares solution, i.e. A^+ b.
+// The normal equations square the condition number (PC&SH's J_xy: ~400, so ~1e-11 relative
+// instead of ~1e-14), but they keep the symmetry of a start exactly where an orthogonal
+// factorization does not: A^T b of an error orthogonal to A's columns by symmetry cancels to
+// exactly zero. Measured for each law in docs/CONTROLLERS.md ("Least squares") and
+// docs/PERFORMANCE.md; tests/unit/least_squares_test.cpp holds both properties.
 #pragma once
 
 #include <Eigen/Cholesky>
