@@ -1,6 +1,7 @@
+add_subdirectory(python_bridge)  # Python control laws (python: entries), linked by vsrun only
 file(GLOB VSRUN_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/vsrun/*.cpp)
 add_executable(vsrun ${VSRUN_SOURCES})
-target_link_libraries(vsrun PRIVATE vscore CLI11::CLI11 ${CMAKE_DL_LIBS})
+target_link_libraries(vsrun PRIVATE vscore vspython CLI11::CLI11 ${CMAKE_DL_LIBS})
 target_compile_definitions(vsrun PRIVATE VS_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 if(TARGET vstelemetry)
   target_link_libraries(vsrun PRIVATE vstelemetry)

@@ -14,6 +14,7 @@
 #include <map>
 #include <nlohmann/json.hpp>
 #include <optional>
+#include <mutex>
 #include <sstream>
 #include <thread>
 
@@ -21,6 +22,7 @@
 #include "external_laws.h"
 #include "homography_study.h"
 #include "progress.h"
+#include "python_laws.h"
 #include "results/journal.h"
 #include "results/results_dir.h"
 #include "results/tables.h"
@@ -70,6 +72,13 @@ bool parse_all(const std::vector<std::string>& paths, const RunArgs& args,
     const std::vector<std::string> empty = empty_selections(*r.spec, make_plan(*r.spec));
     for (const auto& e : empty) std::cerr << e << '\n';
     if (!empty.empty()) {
+      ok = false;
+      continue;
+    }
+    // A Python law whose class cannot be imported is a spec error, found before running.
+    const std::vector<std::string> laws = check_python_laws(*r.spec);
+    for (const auto& e : laws) std::cerr << e << '\n';
+    if (!laws.empty()) {
       ok = false;
       continue;
     }
@@ -128,17 +137,26 @@ nlohmann::json resolve_gains(const spec::Spec& s, SweepPlan* plan, int threads) 
   t.translation_m = s.gains.auto_translation_m;
   t.rotation_deg = s.gains.auto_rotation_deg;
   std::atomic<std::size_t> next{0};
+  std::mutex failure_mutex;
+  std::atomic<bool> failed{false};
+  std::exception_ptr failure;  // a law that throws while tuned (run_sweep's rule)
   auto work = [&] {
-    for (std::size_t i; (i = next.fetch_add(1)) < jobs.size();)
-      if (jobs[i].tune && !jobs[i].cached)
-        jobs[i].tuned = tune_gains(plan->setup.controllers.at(jobs[i].name).make,
-                                   plan->setup.controllers.at(jobs[i].name).options,
-                                   plan->setup.episode, t);
+    try {
+      for (std::size_t i; !failed && (i = next.fetch_add(1)) < jobs.size();)
+        if (jobs[i].tune && !jobs[i].cached)
+          jobs[i].tuned = tune_gains(plan->setup.controllers.at(jobs[i].name).make,
+                                     plan->setup.controllers.at(jobs[i].name).options,
+                                     plan->setup.episode, t);
+    } catch (...) {
+      std::lock_guard<std::mutex> lock(failure_mutex);
+      if (!failed.exchange(true)) failure = std::current_exception();
+    }
   };
   std::vector<std::thread> pool;
   for (int k = 1; k < std::min<int>(threads, static_cast<int>(jobs.size())); ++k) pool.emplace_back(work);
   work();
   for (auto& th : pool) th.join();
+  if (failure) std::rethrow_exception(failure);
   for (const Job& job : jobs)
     if (job.key && !job.cached) tuned_before[*job.key] = job.tuned;
 
@@ -356,6 +374,7 @@ int run_one(const spec::Spec& s, const RunArgs& args) {
 
   SweepPlan plan = make_plan(s);
   bind_external_laws(s, &plan);
+  bind_python_laws(s, &plan);
   const std::string resolved = spec::to_yaml_string(s);
   const std::string sha = sha256_hex(resolved);
   const Shard& shard = args.shard;
@@ -386,8 +405,21 @@ int run_one(const spec::Spec& s, const RunArgs& args) {
     return 1;
   }
 
+  // A controller that throws (a bug in a law from outside the core) ends the run with nothing
+  // written: no results and no journal to resume from; run_specs reports it (exit 1).
+  auto discard_journal = [&] {
+    journal.reset();
+    std::error_code ec;
+    fs::remove(paths.journal, ec);
+  };
   const auto t0 = std::chrono::steady_clock::now();
-  nlohmann::json gains = resolve_gains(s, &plan, args.threads);
+  nlohmann::json gains;
+  try {
+    gains = resolve_gains(s, &plan, args.threads);
+  } catch (...) {
+    discard_journal();
+    throw;
+  }
   const double tuning_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
 
   FanOut fan;
@@ -414,7 +446,14 @@ int run_one(const spec::Spec& s, const RunArgs& args) {
   ro.name = s.name;
   ro.sha256 = sha;
   ro.select = [&](std::int64_t i) { return shard.owns(i) && !journaled.count(i); };
-  SweepOutput out = run_sweep(plan, ro);
+  SweepOutput out;
+  try {
+    out = run_sweep(plan, ro);
+  } catch (...) {
+    lcm.reset();
+    discard_journal();
+    throw;
+  }
   lcm.reset();  // flush telemetry
   journal->sync();
   if (out.interrupted) {
@@ -490,7 +529,13 @@ int run_specs(const std::vector<std::string>& paths, const RunArgs& args) {
   }
   int worst = 0;
   for (const spec::Spec& s : specs) {
-    const int rc = run_one(s, args);
+    int rc;
+    try {
+      rc = run_one(s, args);
+    } catch (const std::exception& e) {
+      std::cerr << "vsrun: " << s.name << ": run stopped, no results written:\n" << e.what() << '\n';
+      return 1;
+    }
     if (rc == 130 || rc == 2) return rc;
     worst = std::max(worst, rc);
   }

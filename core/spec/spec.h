@@ -64,11 +64,12 @@ struct GainsSpec {
 using ControllerSpec = LawOptions;
 
 // One entry of `controllers:`. Written as a registered law's name ("ibvs": name and law
-// alike) or as a map {name, law, options} (a variant of a built-in law) or {name, plugin,
-// options} (a law built outside vsbench, docs/EXTENDING.md). The name is what episodes.csv,
+// alike) or as a map {name, law, options} (a variant of a built-in law), {name, plugin,
+// options} (a law built outside vsbench) or {name, python, options} (a class in Python;
+// docs/EXTENDING.md). The name is what episodes.csv,
 // summary.csv, figures, expectations, record selectors, gains, telemetry and --set see.
 struct ControllerEntry {
-  enum class Kind { kLaw, kPlugin };
+  enum class Kind { kLaw, kPlugin, kPython };
   ControllerEntry() = default;
   // A registered law by its name (`controllers: [ibvs]`).
   ControllerEntry(const char* registered) : name(registered), law(registered) {}
@@ -83,6 +84,10 @@ struct ControllerEntry {
   ControllerSpec options;
   std::vector<std::string> own_options;
   std::map<std::string, double> params;  // kPlugin: the entry's `options:`, numbers by key
+  // kPython: "path/to/file.py:Class" (relative: to the spec) or "package.module:Class", as
+  // written; its `options:` as JSON text (any YAML values), handed to the class as a dict.
+  std::string python;
+  std::string python_options = "{}";
   // Where the entry is written, for errors found when its law is loaded (spec_yaml.h).
   std::string source_file;
   int source_line = 0, source_column = 0;

@@ -1058,7 +1058,8 @@ void read_custom(Context* ctx, const YAML::Node& n, const std::string& path,
 // --- controllers: each entry a registered name or a map naming its law.
 
 const char* kEntryExpected =
-    "a registered law's name, {name, law, options} or {name, plugin, options}";
+    "a registered law's name, {name, law, options}, {name, plugin, options} or "
+    "{name, python, options}";
 
 // The entry's kind, from the key that names its law. Each kind of law outside the core has
 // its key here and its reading in read_entry_law.
@@ -1067,10 +1068,81 @@ struct EntryKind {
   ControllerEntry::Kind kind;
 };
 const EntryKind kEntryKinds[] = {{"law", ControllerEntry::Kind::kLaw},
-                                 {"plugin", ControllerEntry::Kind::kPlugin}};
+                                 {"plugin", ControllerEntry::Kind::kPlugin},
+                                 {"python", ControllerEntry::Kind::kPython}};
 
 std::string check_plugin_path(const std::string& s) {
   return s.empty() ? "the path is empty" : "";
+}
+
+// "file.py:Class" or "package.module:Class": the class itself is found by vsrun, which
+// imports it before anything runs (cli/vsrun/python_laws.h).
+std::string check_python_target(const std::string& s) {
+  const size_t colon = s.rfind(':');
+  if (colon == std::string::npos || colon == 0 || colon + 1 == s.size())
+    return "'" + s + "' names no class";
+  return "";
+}
+
+// A Python law's options: any YAML values, as JSON (plain scalars typed as YAML 1.2's core
+// schema reads them: null, true/false, integers, finite numbers; everything else a string).
+bool yaml_to_json(Context* ctx, const YAML::Node& n, const std::string& path, Json* out) {
+  ctx->marks[path] = n.Mark();
+  if (n.IsMap()) {
+    *out = Json::object();
+    bool ok = true;
+    for (auto it = n.begin(); it != n.end(); ++it) {
+      if (!it->first.IsScalar()) {
+        ctx->error(path, it->first.Mark(), "a key must be a plain word", "an option name");
+        ok = false;
+        continue;
+      }
+      const std::string& k = it->first.Scalar();
+      if (out->contains(k)) {
+        ctx->error(join(path, k), it->first.Mark(), "duplicate key '" + k + "'", "each key once");
+        ok = false;
+        continue;
+      }
+      ok = yaml_to_json(ctx, it->second, join(path, k), &(*out)[k]) && ok;
+    }
+    return ok;
+  }
+  if (n.IsSequence()) {
+    *out = Json::array();
+    bool ok = true;
+    for (size_t i = 0; i < n.size(); ++i) {
+      out->push_back(Json());
+      ok = yaml_to_json(ctx, n[i], index(path, i), &out->back()) && ok;
+    }
+    return ok;
+  }
+  if (!n.IsScalar() || (!is_quoted(n) && (n.Scalar() == "null" || n.Scalar() == "~"))) {
+    *out = nullptr;
+    return true;
+  }
+  const std::string& t = n.Scalar();
+  if (!valid_utf8(t)) {
+    ctx->error(path, n.Mark(), "not valid UTF-8", "text");
+    return false;
+  }
+  long long i;
+  double d;
+  if (is_quoted(n)) {
+    *out = t;
+  } else if (t == "true" || t == "false") {
+    *out = t == "true";
+  } else if (YAML::convert<long long>::decode(n, i)) {
+    *out = i;
+  } else if (YAML::convert<double>::decode(n, d)) {
+    if (!std::isfinite(d)) {
+      ctx->error(path, n.Mark(), "numbers must be finite", "a finite number");
+      return false;
+    }
+    *out = d;
+  } else {
+    *out = t;
+  }
+  return true;
 }
 
 // A plugin's options: a map of numbers, handed to the plugin as ControllerOptions::params.
@@ -1116,11 +1188,12 @@ void read_entry(Context* ctx, const YAML::Node& n, const std::string& path, size
     if (n[k.key]) given.push_back(&k);
   if (given.empty())
     return ctx->error(path, n.Mark(), "the entry names no law",
-                      "law: one of " + list_names(controller_names()) + ", or plugin: path");
+                      "law: one of " + list_names(controller_names()) +
+                          ", plugin: path, or python: \"file.py:Class\"");
   if (given.size() > 1)
     return ctx->error(join(path, given[1]->key), n[given[1]->key].Mark(),
                       std::string("a second law ('") + given[0]->key + "' is already given)",
-                      "one of law:, plugin:");
+                      "one of law:, plugin:, python:");
   e->kind = given[0]->kind;
   Reader r(ctx, n, path);
   r.text("name", e->name, check_name, "a name of letters, digits, '_', '.' or '-'", true);
@@ -1140,6 +1213,17 @@ void read_entry(Context* ctx, const YAML::Node& n, const std::string& path, size
       r.text("plugin", e->plugin, check_plugin_path, "the path of a vsbench plugin library");
       const YAML::Node o = n["options"];
       if (o && !o.IsNull()) read_params(ctx, o, join(path, "options"), &e->params);
+      r.known("options");
+      break;
+    }
+    case ControllerEntry::Kind::kPython: {
+      r.text("python", e->python, check_python_target,
+             "\"path/to/file.py:Class\" or \"package.module:Class\"");
+      if (const YAML::Node o = n["options"]) {
+        Json j;
+        if (!o.IsMap()) ctx->error(join(path, "options"), o.Mark(), got(o), "a map of options");
+        else if (yaml_to_json(ctx, o, join(path, "options"), &j)) e->python_options = j.dump();
+      }
       r.known("options");
       break;
     }
@@ -1313,6 +1397,10 @@ Json write_custom(const std::vector<ControllerEntry>& v) {
       case ControllerEntry::Kind::kPlugin:
         m["plugin"] = e.plugin;
         if (!e.params.empty()) m["options"] = e.params;
+        break;
+      case ControllerEntry::Kind::kPython:
+        m["python"] = e.python;
+        if (e.python_options != "{}") m["options"] = Json::parse(e.python_options);
         break;
     }
     j.push_back(std::move(m));

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <exception>
 #include <mutex>
 #include <stdexcept>
 #include <thread>
@@ -89,6 +90,9 @@ SweepPlan make_plan(const spec::Spec& s) {
           return make_controller(law, o, why);
         };
         b.deterministic = true;
+        break;
+      case spec::ControllerEntry::Kind::kPython:  // vsrun binds it (cli/vsrun/python_laws.h)
+        b.law = c.python;
         break;
       case spec::ControllerEntry::Kind::kPlugin:
         b.law = c.plugin;
@@ -246,7 +250,11 @@ SweepOutput run_sweep(const SweepPlan& plan, const SweepRunOptions& opts) {
   std::vector<std::int64_t> simulated(n, 0);
   std::atomic<std::int64_t> next{0}, done{0}, iterations{0};
   std::mutex traj_mutex;
-  auto worker = [&] {
+  // A controller that throws (a law from outside the core with a bug) stops every thread; the
+  // first exception is rethrown once they have all stopped.
+  std::atomic<bool> failed{false};
+  std::exception_ptr failure;
+  auto run_episodes = [&] {
     // Each thread owns its controllers, plant and sensors: no shared mutable state in the loop.
     std::map<std::string, std::unique_ptr<Controller>> controllers;
     std::unique_ptr<Plant> plant = plan.setup.make_plant();
@@ -254,6 +262,7 @@ SweepOutput run_sweep(const SweepPlan& plan, const SweepRunOptions& opts) {
     ThreadObserver tobs;
     for (;;) {
       if (opts.stop && opts.stop->load(std::memory_order_relaxed)) return;
+      if (failed.load(std::memory_order_relaxed)) return;
       const std::int64_t k = next.fetch_add(1);
       if (k >= static_cast<std::int64_t>(queue.size())) return;
       const Episode& ep = plan.episodes[queue[k]];
@@ -279,6 +288,14 @@ SweepOutput run_sweep(const SweepPlan& plan, const SweepRunOptions& opts) {
       if (opts.observer) opts.observer->on_episode_done(ep, r, d);
     }
   };
+  auto worker = [&] {
+    try {
+      run_episodes();
+    } catch (...) {
+      std::lock_guard<std::mutex> lock(traj_mutex);
+      if (!failed.exchange(true)) failure = std::current_exception();
+    }
+  };
   if (threads == 1) {
     worker();
   } else {
@@ -286,6 +303,7 @@ SweepOutput run_sweep(const SweepPlan& plan, const SweepRunOptions& opts) {
     for (int t = 0; t < threads; ++t) pool.emplace_back(worker);
     for (auto& th : pool) th.join();
   }
+  if (failure) std::rethrow_exception(failure);
   // The copies of noise-free trials, in grid order, once their trial 0 has run.
   for (const TrialCopy& c : copies) {
     if (!ran[c.source]) continue;

@@ -92,6 +92,7 @@ struct SweepRunOptions {
   std::function<bool(std::int64_t index)> select;
 };
 
+// Throws the first exception a controller threw (after every thread has stopped).
 SweepOutput run_sweep(const SweepPlan& plan, const SweepRunOptions& opts);
 
 // The controller of entry `name`, built by its binding. Throws when the entry is missing or

@@ -9,8 +9,16 @@ A control law in Python is a class with __init__(options), reset(goal), command(
 """
 
 from .law import Goal, Intrinsics, Numerical, Observation, Options
-from .results import OUTCOMES, Results, load
 from .runner import RunError, SpecError, run, validate, vsrun_path
+
+
+def __getattr__(name):
+    # pandas is imported on first use of the results API, not by vsrun's embedded
+    # interpreter, which imports vsbench only for the law's types.
+    if name in ("OUTCOMES", "Results", "load"):
+        from . import results
+        return getattr(results, name)
+    raise AttributeError(f"module 'vsbench' has no attribute {name!r}")
 
 __all__ = ["run", "load", "validate", "Results", "Numerical", "SpecError", "RunError",
            "Goal", "Observation", "Options", "Intrinsics", "OUTCOMES", "vsrun_path"]

@@ -9,9 +9,9 @@ files (`python: "file.py:Class"`), not from the calling interpreter's memory.
 import json
 import os
 import subprocess
+import sys
 import tempfile
 
-from .results import load
 
 _PACKAGE_DIR = os.path.dirname(os.path.abspath(__file__))
 _REPO = os.path.dirname(os.path.dirname(_PACKAGE_DIR))
@@ -65,6 +65,13 @@ class _SpecFile:
             os.remove(self.temp)
 
 
+def _child_env():
+    """vsrun's environment: its Python laws run with this interpreter's packages."""
+    env = dict(os.environ)
+    env.setdefault("VSBENCH_PYTHON", sys.executable)
+    return env
+
+
 def _overrides(values):
     args = []
     for key, value in (values or {}).items():
@@ -87,7 +94,7 @@ def validate(spec, set=None):
     messages if it is wrong. Returns the number of episodes its grid has."""
     with _SpecFile(spec) as sf:
         proc = subprocess.run([vsrun_path(), "validate", sf.path, *_overrides(set)],
-                              capture_output=True, text=True)
+                              capture_output=True, text=True, env=_child_env())
         if proc.returncode != 0:
             _fail(proc, sf)
         # "<path>: ok (N episodes)"
@@ -118,13 +125,15 @@ def run(spec, out="results", set=None, threads=None, force=False, plots=False,
     if shard is not None:
         args += ["--shard", str(shard)]
     with _SpecFile(spec) as sf:
-        proc = subprocess.run(args + [sf.path] + _overrides(set), capture_output=True, text=True)
+        proc = subprocess.run(args + [sf.path] + _overrides(set), capture_output=True, text=True,
+                              env=_child_env())
         if proc.returncode not in (0, 3):
             _fail(proc, sf)
     # vsrun's last word on a run: "<name>: N episodes, S successful, in T s -> <folder>"
     lines = [l for l in proc.stdout.splitlines() if " episodes, " in l and " -> " in l]
     if not lines:
         raise RunError(f"vsrun said nothing about where it wrote the results:\n{proc.stdout}")
+    from .results import load
     results = load(lines[-1].rsplit(" -> ", 1)[1].strip())
     results.returncode = proc.returncode
     results.log = proc.stdout

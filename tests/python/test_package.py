@@ -1,6 +1,7 @@
 """vsbench.run / load / validate against the vsrun of this build."""
 
 import os
+import subprocess
 
 import numpy as np
 import pandas as pd
@@ -85,3 +86,10 @@ def test_load_refuses_non_results(tmp_path):
         "ibvs,t,30,true,0,0,1,exploded,3\n")
     with pytest.raises(ValueError, match="exploded"):
         vsbench.load(tmp_path)
+def test_notebook_example_runs(tmp_path):
+    env = dict(os.environ, MPLBACKEND="Agg")
+    p = subprocess.run([os.sys.executable, os.path.join(REPO, "examples", "python", "notebook.py"),
+                        "--quick", "--out", str(tmp_path)], capture_output=True, text=True,
+                       env=env, cwd=tmp_path)
+    assert p.returncode == 0, p.stderr
+    assert "success rate" in p.stdout

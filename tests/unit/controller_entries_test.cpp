@@ -120,9 +120,9 @@ TEST(ControllerEntries, SpecErrorsHaveFileLineColumn) {
       path + ":9:51: controllers[5].options.angle_points: the two points are the same "
              "(expected two different points in 0..3)",
       path + ":10:5: controllers[6]: the entry names no law (expected law: one of ibvs, hvs, "
-             "2.5d, kd, pcsh, or plugin: path)",
+             "2.5d, kd, pcsh, plugin: path, or python: \"file.py:Class\")",
       path + ":11:34: controllers[7].plugin: a second law ('law' is already given) (expected "
-             "one of law:, plugin:)",
+             "one of law:, plugin:, python:)",
   };
   ASSERT_EQ(r.errors.size(), want.size()) << all_errors(r);
   for (size_t i = 0; i < want.size(); ++i) EXPECT_EQ(r.errors[i].str(), want[i]);

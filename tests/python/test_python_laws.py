@@ -1,0 +1,211 @@
+"""Python laws (`python:` entries) run by vsrun: outcomes, errors, threads, shards, resume."""
+
+import os
+import shutil
+import signal
+import subprocess
+import time
+
+import numpy as np
+import pandas as pd
+import pytest
+
+import vsbench
+from conftest import REPO
+
+LAWS = os.path.join(os.path.dirname(os.path.abspath(__file__)), "laws")
+MEAN_IBVS = os.path.join(REPO, "examples", "python", "mean_ibvs.py")
+
+
+def write_spec(folder, name, controllers, extra=""):
+    """A task-1 spec with these `controllers:` lines (YAML text), in folder/<name>.yaml."""
+    text = (f"name: {name}\n"
+            "task: {kind: optical_axis_rotation, magnitudes: [30, 90, 150, 190]}\n"
+            "controllers:\n" + "".join(f"  - {c}\n" for c in controllers) +
+            "depth: [true]\n"
+            "noise: {sigma_px: [0, 0.5], trials: 3}\n"
+            "telemetry: {enabled: false}\n" + extra)
+    path = os.path.join(folder, name + ".yaml")
+    with open(path, "w") as f:
+        f.write(text)
+    return path
+
+
+def faulty(fault, **more):
+    opts = ", ".join([f"fault: {fault}"] + [f"{k}: {v}" for k, v in more.items()])
+    return "{name: law, python: \"" + os.path.join(LAWS, "faulty.py") + ":Faulty\", options: {" + opts + "}}"
+
+
+def episodes_but_wall(path):
+    df = pd.read_csv(path, dtype=str)
+    return df.drop(columns=["wall_us"])
+
+
+def nothing_written(out):
+    return not os.path.exists(out) or not [f for f in os.listdir(out)]
+
+
+def compare_mean_laws(tmp_path, vsrun):
+    """The numpy law of examples/ against ibvs with interaction: mean on a task-1 grid with
+    noise and the three depth modes, gains tuned for each by simulation. Returns the two
+    episode tables, aligned by cell and trial."""
+    spec = tmp_path / "mean.yaml"
+    spec.write_text(
+        "name: mean\n"
+        "task: {kind: optical_axis_rotation, magnitudes: {from: 30, to: 210, step: 30}}\n"
+        "controllers:\n"
+        "  - {name: builtin, law: ibvs, options: {interaction: mean}}\n"
+        f"  - {{name: numpy, python: \"{MEAN_IBVS}:MeanIbvs\"}}\n"
+        "depth: [true, goal, initial]\n"
+        "noise: {sigma_px: [0, 0.4, 0.8], trials: 4}\n"
+        "telemetry: {enabled: false}\n")
+    p = vsrun(spec, "--out", tmp_path / "out", "--no-plots", "-q", "--threads", 2)
+    assert p.returncode == 0, p.stderr
+    res = vsbench.load(tmp_path / "out" / "mean")
+    g = res.manifest["gains"]
+    assert np.allclose(g["builtin"]["gains"], g["numpy"]["gains"], rtol=0, atol=1e-12)
+    ep = res.episodes
+    key = ["magnitude", "depth", "sigma_px", "trial"]
+    a = ep[ep.controller == "builtin"].set_index(key).sort_index()
+    b = ep[ep.controller == "numpy"].set_index(key).sort_index()
+    assert len(a) == len(b) == 7 * 3 * 3 * 4 and (a["seed"] == b["seed"]).all()
+    return a, b
+
+
+def test_mean_ibvs_in_numpy_matches_builtin_mean(tmp_path, vsrun):
+    """With true depth: the same outcome in every episode, the same iteration count in at
+    least 99% of them (floating-point order may flip a borderline halt).
+
+    With goal or initial depth the two agree only up to the conditioning of L: at multiples
+    of 90 deg the mean interaction matrix is nearly singular, the built-in law's normal
+    equations (core/control/least_squares.h) and numpy's SVD then differ by ~1e-7 in the
+    first twist, and the noisy, wrong-depth dynamics amplify that (docs/EXTENDING.md gives
+    the numbers). There the outcomes must still agree in 99% of the episodes."""
+    a, b = compare_mean_laws(tmp_path, vsrun)
+    true = a.index.get_level_values("depth") == "true"
+    same_outcome = a["outcome"] == b["outcome"]
+    same_iterations = a["iterations"] == b["iterations"]
+    print(f"true depth: {int((~same_outcome[true]).sum())} outcomes and "
+          f"{int((~same_iterations[true]).sum())} iteration counts differ of {int(true.sum())}; "
+          f"goal/initial: {int((~same_outcome[~true]).sum())} and "
+          f"{int((~same_iterations[~true]).sum())} of {int((~true).sum())}")
+    assert same_outcome[true].all(), pd.concat([a.outcome, b.outcome], axis=1)[true & ~same_outcome]
+    assert same_iterations[true].mean() >= 0.99
+    assert same_outcome[~true].mean() >= 0.99
+    both = true & a["outcome"].isin(["converged", "steady"]).to_numpy() & same_iterations
+    assert np.allclose(a.loc[both, "final_error_px"], b.loc[both, "final_error_px"], rtol=1e-6, atol=1e-9)
+
+
+def test_same_bytes_on_any_thread_count_shards_and_merge(tmp_path, vsrun):
+    spec = write_spec(tmp_path, "threads", ["ibvs", f"{{name: mean, python: \"{MEAN_IBVS}:MeanIbvs\"}}"],
+                      "gains: {auto: false, ibvs: 0.1, mean: [0.12, 0.12, 0.1, 0.1, 0.1, 0.1]}\n")
+    runs = {}
+    for threads in (1, 2, 3):
+        out = tmp_path / f"t{threads}"
+        p = vsrun(spec, "--out", out, "--no-plots", "-q", "--threads", threads)
+        assert p.returncode == 0, p.stderr
+        runs[threads] = episodes_but_wall(out / "threads" / "episodes.csv")
+    pd.testing.assert_frame_equal(runs[1], runs[2])
+    pd.testing.assert_frame_equal(runs[1], runs[3])
+    out = tmp_path / "sharded"
+    for k in (1, 2):
+        p = vsrun(spec, "--out", out, "--no-plots", "-q", "--threads", 2, "--shard", f"{k}/2")
+        assert p.returncode == 0, p.stderr
+    p = vsrun("merge", out / "threads")
+    assert p.returncode == 0, p.stderr
+    pd.testing.assert_frame_equal(runs[1], episodes_but_wall(out / "threads" / "episodes.csv"))
+
+
+def test_resume_after_interrupt(tmp_path, vsrun):
+    """SIGINT halfway (exit 130, journal kept), then --resume: the same episodes as one run."""
+    slow = f"{{name: slow, python: \"{os.path.join(LAWS, 'faulty.py')}:Faulty\", options: {{fault: none, after: 1000000, sleep_s: 0.0001}}}}"
+    spec = write_spec(tmp_path, "resume", ["ibvs", slow], "gains: {auto: false, ibvs: 0.1, slow: 0.1}\n")
+    p = vsrun(spec, "--out", tmp_path / "whole", "--no-plots", "-q", "--threads", 2)
+    assert p.returncode == 0, p.stderr
+    out = tmp_path / "parts"
+    proc = subprocess.Popen([vsbench.vsrun_path(), spec, "--out", out, "--no-plots", "-q",
+                             "--threads", "2"], stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
+    journal = out / ".resume.journal"
+    deadline = time.time() + 60
+    while time.time() < deadline and proc.poll() is None:
+        if journal.exists() and journal.read_text().count("\n") > 10:
+            break
+        time.sleep(0.01)
+    proc.send_signal(signal.SIGINT)
+    _, err = proc.communicate(timeout=60)
+    assert proc.returncode == 130, err
+    p = vsrun(spec, "--out", out, "--no-plots", "-q", "--threads", 2, "--resume")
+    assert p.returncode == 0, p.stderr
+    pd.testing.assert_frame_equal(episodes_but_wall(tmp_path / "whole" / "resume" / "episodes.csv"),
+                                  episodes_but_wall(out / "resume" / "episodes.csv"))
+
+
+@pytest.mark.parametrize("fault", ["none_return", "numerical"])
+def test_none_or_numerical_is_outcome_numerical(tmp_path, vsrun, fault):
+    spec = write_spec(tmp_path, "num", [faulty(fault, after=3)], "gains: {auto: false, law: 0.1}\n")
+    p = vsrun(spec, "--out", tmp_path / "out", "--no-plots", "-q", "--threads", 2)
+    assert p.returncode == 0, p.stderr
+    ep = vsbench.load(tmp_path / "out" / "num").episodes
+    assert (ep["outcome"] == "numerical").all() and (ep["iterations"] == 3).all()
+
+
+@pytest.mark.parametrize("fault,words", [
+    ("raise", ["command(obs, goal) raised", "Traceback", "faulty.py\", line", "in helper",
+               "ValueError: a bug at iteration 2"]),
+    ("init", ["__init__(options) raised", "RuntimeError: broken constructor"]),
+    ("reset", ["reset(goal) raised", "KeyError: 'missing key'"]),
+    ("shape", ["returned ndarray of shape (5,)", "expected 6 numbers"]),
+    ("text", ["returned str", "expected 6 numbers"]),
+    ("nan", ["non-finite twist", "at iteration 2"]),
+])
+@pytest.mark.parametrize("threads", [1, 2])
+def test_law_bug_stops_the_run(tmp_path, vsrun, fault, words, threads):
+    spec = write_spec(tmp_path, "bug", ["ibvs", faulty(fault)], "gains: {auto: false, ibvs: 0.1, law: 0.1}\n")
+    out = tmp_path / "out"
+    p = vsrun(spec, "--out", out, "--no-plots", "-q", "--threads", threads)
+    assert p.returncode == 1, p.stderr
+    # The entry's position in the spec: controllers[1] is line 5, its map starts at column 5.
+    assert f"{spec}:5:5: controller 'law' (python: " in p.stderr, p.stderr
+    for w in words:
+        assert w in p.stderr, p.stderr
+    assert nothing_written(out), os.listdir(out)
+
+
+def test_gain_tuning_with_a_bug_stops_the_run(tmp_path, vsrun):
+    spec = write_spec(tmp_path, "tune", ["ibvs", faulty("raise")])
+    out = tmp_path / "out"
+    p = vsrun(spec, "--out", out, "--no-plots", "-q", "--threads", 2)
+    assert p.returncode == 1 and "ValueError: a bug" in p.stderr, p.stderr
+    assert nothing_written(out)
+
+
+@pytest.mark.parametrize("target,message", [
+    ("nowhere.py:Law", "no such file"),
+    (os.path.join(LAWS, "faulty.py") + ":Nope", "has no class 'Nope' (it has: Faulty, Params)"),
+    ("laws.faulty:Nope", "has no class 'Nope'"),
+    ("no_such_package.mod:Law", "ModuleNotFoundError"),
+    ("faulty", "'faulty' names no class"),
+])
+def test_bad_python_entry_is_a_spec_error(tmp_path, vsrun, target, message):
+    shutil.copytree(LAWS, tmp_path / "laws")
+    spec = write_spec(tmp_path, "bad", ["ibvs", "{name: law, python: \"" + target + "\"}"])
+    p = vsrun(spec, "--out", tmp_path / "out", "--no-plots", "-q")
+    assert p.returncode == 2, p.stderr
+    assert f"{spec}:5:" in p.stderr and "python" in p.stderr and message in p.stderr, p.stderr
+    assert nothing_written(tmp_path / "out")
+    v = vsrun("validate", spec)
+    assert v.returncode == 2 and message in v.stderr
+
+
+def test_params_and_module_form_relative_to_the_spec(tmp_path, vsrun):
+    shutil.copytree(LAWS, tmp_path / "laws")
+    entries = ["{name: a, python: \"laws/faulty.py:Params\", options: {beta: 0.5, name: x, list: [1, 2]}}",
+               "{name: b, python: \"laws.faulty:Params\", options: {beta: 0.5, name: x, list: [1, 2]}}"]
+    spec = write_spec(tmp_path, "params", entries, "gains: {auto: false, a: 0.1, b: 0.1}\n")
+    p = vsrun(spec, "--out", tmp_path / "out", "--no-plots", "-q", cwd="/")
+    assert p.returncode == 0, p.stderr
+    res = vsbench.load(tmp_path / "out" / "params")
+    assert set(res.episodes["controller"]) == {"a", "b"}
+    # The resolved spec keeps each entry as written.
+    text = (tmp_path / "out" / "params" / "resolved_spec.yaml").read_text()
+    assert "laws/faulty.py:Params" in text and "laws.faulty:Params" in text and "beta" in text
