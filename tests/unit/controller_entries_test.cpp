@@ -138,7 +138,7 @@ TEST(ControllerEntries, EachBadEntryIsOneError) {
       "e.yaml:5:38: controllers[1].options: wrong type: got a list (expected a map of option "
       "names to numbers)",
       "e.yaml:6:5: controllers[2]: wrong type: got a list (expected a registered law's name, "
-      "{name, law, options} or {name, plugin, options})"};
+      "{name, law, options}, {name, plugin, options} or {name, python, options})"};
   ASSERT_EQ(r.errors.size(), want.size()) << all_errors(r);
   for (size_t i = 0; i < want.size(); ++i) EXPECT_EQ(r.errors[i].str(), want[i]);
 }
