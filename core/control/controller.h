@@ -10,6 +10,7 @@
 
 #include "camera/features.h"
 #include "camera/pinhole.h"
+#include "control/depth_estimate.h"
 #include "control/law_options.h"
 #include "control/twist.h"
 
@@ -23,12 +24,14 @@ struct Goal {
   double distance_m = 1.4;                                  // d*: goal camera to the plane
 };
 
-// What the controller is given at one iteration.
+// What the controller is given at one iteration. The depth estimates of each mode are in
+// control/depth_estimate.h.
 struct Observation {
   Features px;      // measured features s (pixels, noisy)
-  Depths z_hat_m;   // depth estimate of each point (DepthMode), metres
-  double d_hat_m;   // plane-distance estimate d^ (DepthMode), metres
+  Depths z_hat_m;   // depth estimate of each point, metres (the Z of eq. 6)
+  double d_hat_m;   // estimate d^ of the goal camera's distance d* to the plane, metres
   int iteration;    // 0 at the initial pose
+  DepthMode depth = DepthMode::kTrue;  // the mode z_hat_m and d_hat_m come from
 };
 
 enum class CommandStatus {

@@ -3,7 +3,9 @@
 //
 // The decomposition (homography/decompose.h) gives R = R_cur_goal and t/d*, the current
 // camera centre in the goal frame over the goal plane distance. Eq. (4) with the goal as the
-// origin: P = [T, theta u] with T = d^ t (d^ = Observation::d_hat_m, the estimate of d*).
+// origin: P = [T, theta u] with T = d^ t, d^ = Observation::d_hat_m, "an estimate of d" where d
+// in eq. (2) belongs to the goal view: d* in the true and goal modes, d0 in the initial mode
+// (control/depth_estimate.h).
 // The twist is in the current camera frame, so:
 //   v = -Gamma_v (R T)              camera-frame velocity whose goal-frame image is
 //                                   R^T v = -Gamma_v T: the camera centre moves on a straight

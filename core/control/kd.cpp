@@ -1,17 +1,20 @@
 // The method of Deguchi (KD), section 2.5, eqs. (12)-(13).
 //
 // Translation from the homography (eq. 12): T = d^ t, t = t/d* the current camera centre in the
-// goal frame (homography/decompose.h), d^ = Observation::d_hat_m (the estimate of d*), turned
+// goal frame (homography/decompose.h), d^ = Observation::d_hat_m, "an estimate of the distance
+// from the camera goal position to the plane" (d* in the true and goal modes), turned
 // into the camera frame as in HVS:
 //   v = -Gamma_v (R T),   R = R_cur_goal.
 // Rotation from the image (eq. 13): the rotation that makes the features move as -Gamma e once
 // the feature motion caused by v is accounted for,
 //   w = -Gamma_w (J_w^+ e) - J_w^+ (J_v v),       e = s - s* (normalized, 8-vector),
-// J_v, J_w the translational and rotational columns of the stacked interaction matrix (6). The
-// depths in J_v are those of eq. (10)'s model, Z_i = d^ rho_i / (n^T m*_i) with
-// rho_i = (H m*_i)_z from the Euclidean homography: "continuous depth estimation is no longer
-// required since d^ is a constant" (2.5). As v is also proportional to d^, d^ cancels in J_v v:
-// KD's rotation does not depend on the depth estimate at all, only its translation speed does.
+// J_v, J_w the translational and rotational columns of the stacked interaction matrix (6),
+// "J_w and J_v the same as eq. (10)", i.e. "the translational and rotational portions of the
+// standard image Jacobian (6)". J_v's depths are therefore the depth mode's estimate of each
+// point, Observation::z_hat_m (option jv_depth: "estimate", the default). With jv_depth:
+// "homography" they are eq. (10)'s model Z_i = d^ rho_i / (n^T m*_i), rho_i = (H m*_i)_z from
+// the Euclidean homography, exact when d^ = d*; as v is also proportional to d^, d^ then
+// cancels in J_v v and KD's rotation no longer depends on the depth mode.
 #include <cmath>
 #include <memory>
 
@@ -27,7 +30,7 @@ namespace {
 class Kd final : public PlanarController {
  public:
   Kd(const ControllerOptions& o, const HomographyTracker& tracker)
-      : PlanarController(o, tracker) {}
+      : PlanarController(o, tracker), jv_from_homography_(o.jv_depth == "homography") {}
 
   CommandStatus command(const Observation& obs, const Goal&, Twist* out) override {
     NormalizedPoints xy;
@@ -37,11 +40,12 @@ class Kd final : public PlanarController {
 
     out->v = -gains_.head<3>().cwiseProduct(mo.R * (obs.d_hat_m * mo.t_over_d));  // eq. (12)
 
-    Depths Z;
-    for (int i = 0; i < kNumPoints; ++i) {
-      const Eigen::Vector3d ms = xy_goal_.col(i).homogeneous();
-      Z(i) = obs.d_hat_m * H.row(2).dot(ms) / mo.n.dot(ms);
-    }
+    Depths Z = obs.z_hat_m;
+    if (jv_from_homography_)
+      for (int i = 0; i < kNumPoints; ++i) {
+        const Eigen::Vector3d ms = xy_goal_.col(i).homogeneous();
+        Z(i) = obs.d_hat_m * H.row(2).dot(ms) / mo.n.dot(ms);
+      }
     if (!(Z.array() > 0).all() || !Z.allFinite()) return CommandStatus::kNumerical;
     const StackedInteraction L = stacked_interaction(xy, Z);
     const Eigen::Matrix<double, 2 * kNumPoints, 3> Jv = L.leftCols<3>(), Jw = L.rightCols<3>();
@@ -52,6 +56,9 @@ class Kd final : public PlanarController {
     out->w = -gains_.tail<3>().cwiseProduct(w_e) - w_v;  // eq. (13)
     return out->finite() ? CommandStatus::kOk : CommandStatus::kNumerical;
   }
+
+ private:
+  bool jv_from_homography_;
 };
 
 }  // namespace

@@ -61,16 +61,34 @@ std::optional<OptionProblem> HomographyOptions::problem() const {
 }
 bool HomographyOptions::IsValid(std::string* why) const { return report(problem(), why); }
 
+const std::vector<std::string>& TwoHalfDOptions::constant_depths() {
+  static const std::vector<std::string> w = {"point", "distance"};
+  return w;
+}
 const std::vector<std::string>& TwoHalfDOptions::keys() {
-  static const std::vector<std::string> k = {"reference_point"};
+  static const std::vector<std::string> k = {"reference_point", "constant_depth"};
   return k;
 }
 std::optional<OptionProblem> TwoHalfDOptions::problem() const {
-  if (is_point(reference_point)) return std::nullopt;
-  return OptionProblem{"reference_point", std::to_string(reference_point) + " is out of range",
-                       "an integer in " + kPointRange};
+  if (!is_point(reference_point))
+    return OptionProblem{"reference_point", std::to_string(reference_point) + " is out of range",
+                         "an integer in " + kPointRange};
+  return choice("constant_depth", constant_depth, constant_depths());
 }
 bool TwoHalfDOptions::IsValid(std::string* why) const { return report(problem(), why); }
+
+const std::vector<std::string>& KdOptions::jv_depths() {
+  static const std::vector<std::string> w = {"estimate", "homography"};
+  return w;
+}
+const std::vector<std::string>& KdOptions::keys() {
+  static const std::vector<std::string> k = {"jv_depth"};
+  return k;
+}
+std::optional<OptionProblem> KdOptions::problem() const {
+  return choice("jv_depth", jv_depth, jv_depths());
+}
+bool KdOptions::IsValid(std::string* why) const { return report(problem(), why); }
 
 const std::vector<std::string>& PcshOptions::keys() {
   static const std::vector<std::string> k = {"angle_points"};

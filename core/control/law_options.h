@@ -51,7 +51,26 @@ struct HomographyOptions {
 // 2.5D (Malis, eqs. 8-11): the image point whose coordinates and log-depth ratio are servoed.
 struct TwoHalfDOptions {
   int reference_point = 0;  // 0..3
+  // The constant depth modes (goal, initial): what the constant replaces in eq. (11). "point"
+  // (the paper's reading, docs/SIMULATION.md): the product d^* rho, the depth of the reference
+  // point, becomes that point's constant depth estimate; "distance": d^* becomes the mode's
+  // plane distance and rho is still measured (then `goal` equals `true`).
+  std::string constant_depth = "point";
 
+  static const std::vector<std::string>& constant_depths();
+  static const std::vector<std::string>& keys();
+  std::optional<OptionProblem> problem() const;
+  bool IsValid(std::string* why) const;
+};
+
+// KD (Deguchi, eqs. 12-13): the depths of J_v in eq. (13).
+struct KdOptions {
+  // "estimate" (the paper's reading: J_v is the translational part of eq. 6): the depth mode's
+  // estimate of each point; "homography": d^ rho_i / (n^T m*_i) from the homography, with
+  // which d^ cancels in J_v v and the rotation no longer depends on the depth mode.
+  std::string jv_depth = "estimate";
+
+  static const std::vector<std::string>& jv_depths();
   static const std::vector<std::string>& keys();
   std::optional<OptionProblem> problem() const;
   bool IsValid(std::string* why) const;
@@ -68,6 +87,6 @@ struct PcshOptions {
 
 // Every built-in law's options together: what the spec's `options:` holds (each law reads its
 // own part).
-struct LawOptions : IbvsOptions, HomographyOptions, TwoHalfDOptions, PcshOptions {};
+struct LawOptions : IbvsOptions, HomographyOptions, TwoHalfDOptions, KdOptions, PcshOptions {};
 
 }  // namespace vs

@@ -10,7 +10,7 @@ namespace vs {
   X("ibvs", make_ibvs, IbvsOptions)                                \
   X("hvs", make_hvs, HomographyOptions)                            \
   X("2.5d", make_two_half_d, HomographyOptions, TwoHalfDOptions)   \
-  X("kd", make_kd, HomographyOptions)                              \
+  X("kd", make_kd, HomographyOptions, KdOptions)                   \
   X("pcsh", make_pcsh, PcshOptions)
 
 #define VS_DECLARE(name, fn, ...) std::unique_ptr<Controller> fn(const ControllerOptions&);

@@ -16,10 +16,15 @@
 //   v = -Gamma_v (Z^ A^-1 e_v) - Z^ A^-1 L_vw w,      Z^ = d^* rho / (n^T m*).
 // For equal gains this is exactly -Gamma J~^-1 e of eq. (10). Z^ is eq. (11)'s d^* rho, the
 // depth of the reference point (the extra 1/(n^T m*) is 1 for the paper's fronto-parallel goal
-// and makes Z^ exact for any goal normal). d^* = Observation::d_hat_m, the estimate of the goal
-// distance d*: with depth mode "goal" (d^ = d*) Z^ is the true depth -- the "embedded depth
-// estimation" of section 2.4; "initial" scales it by d_initial/d*, and "true" (d^ = the current
-// plane distance, DepthMode) by d_cur/d*. See docs/CONTROLLERS.md.
+// and makes Z^ exact for any goal normal); d^* = Observation::d_hat_m.
+// Depth modes (control/depth_estimate.h): `true` gives d^* = d*, so Z^ = d* rho / (n^T m*) is
+// the exact depth through the measured rho (the "embedded depth estimation" of section 2.4).
+// A constant mode is a constant depth estimate: with option constant_depth "point" (default)
+// Z^ is the constant estimate of the reference point (Z* for `goal`, Z0 for `initial`). The
+// paper finds that "the use of constant depth ... causes it to fail about 20 deg sooner" than
+// true depth (4.7) and that 2.5D is "markedly better when using true depth" (4.0): that needs
+// a goal mode different from true, which d^* = d* times the measured rho could not be. With
+// constant_depth "distance" Z^ = d^ rho / (n^T m*), d^ the mode's plane distance (d* or d0).
 #include <cmath>
 #include <memory>
 
@@ -33,7 +38,8 @@ namespace {
 class TwoHalfD final : public PlanarController {
  public:
   TwoHalfD(const ControllerOptions& o, const HomographyTracker& tracker)
-      : PlanarController(o, tracker), ref_(o.reference_point) {}
+      : PlanarController(o, tracker), ref_(o.reference_point),
+        constant_point_(o.constant_depth == "point") {}
 
   CommandStatus command(const Observation& obs, const Goal&, Twist* out) override {
     NormalizedPoints xy;
@@ -49,7 +55,9 @@ class TwoHalfD final : public PlanarController {
     const double x = m.x(), y = m.y();
     const Eigen::Vector3d e_v(x - ms.x(), y - ms.y(), std::log(rho));  // eq. (8)
     const Eigen::Vector3d e_w = theta_u(mo.R.transpose());
-    const double Z = obs.d_hat_m * rho / nms;  // d^* rho of eq. (11)
+    const bool constant = obs.depth != DepthMode::kTrue && constant_point_;
+    const double Z = constant ? obs.z_hat_m(ref_) : obs.d_hat_m * rho / nms;  // d^* rho, eq. (11)
+    if (!(Z > 0)) return CommandStatus::kNumerical;
 
     Eigen::Matrix3d Ainv, Lvw;
     Ainv << -1, 0, -x, 0, -1, -y, 0, 0, -1;
@@ -62,6 +70,7 @@ class TwoHalfD final : public PlanarController {
 
  private:
   int ref_;
+  bool constant_point_;
 };
 
 }  // namespace

@@ -55,8 +55,9 @@ EpisodeResult run_episode(const Episode& ep, const EpisodeSetup& setup, Controll
   if (placed != StepStatus::kOk) return finish(Outcome::kNumerical);
 
   const Pose T_initial = plant.camera();
-  const Depths z_initial = points_in_camera(P_goal, T_initial).row(2).transpose();
-  const double d_initial = plane_distance(setup.target, T_initial);
+  const DepthEstimate depth(ep.depth, goal.z_m, goal.distance_m,
+                            points_in_camera(P_goal, T_initial).row(2).transpose(),
+                            plane_distance(setup.target, T_initial));
 
   const Eigen::Vector2d principal_point(sensor.intrinsics().u0_px, sensor.intrinsics().v0_px);
   std::optional<MetricSample> previous;  // the last sample accumulated
@@ -123,23 +124,11 @@ EpisodeResult run_episode(const Episode& ep, const EpisodeSetup& setup, Controll
                                sensor.intrinsics()))
       return halt(*o);
 
-    // Depth estimates (section 3.3).
     obs.px = measured;
     obs.iteration = k;
-    switch (ep.depth) {
-      case DepthMode::kTrue:
-        obs.z_hat_m = P_cam.row(2).transpose();
-        obs.d_hat_m = plane_distance(setup.target, T);
-        break;
-      case DepthMode::kGoal:
-        obs.z_hat_m = goal.z_m;
-        obs.d_hat_m = goal.distance_m;
-        break;
-      case DepthMode::kInitial:
-        obs.z_hat_m = z_initial;
-        obs.d_hat_m = d_initial;
-        break;
-    }
+    obs.depth = depth.mode();
+    obs.z_hat_m = depth.z_hat_m(P_cam.row(2).transpose());  // section 3.3 (control/depth_estimate.h)
+    obs.d_hat_m = depth.d_hat_m();
 
     Twist tw;
     if (controller.command(obs, goal, &tw) != CommandStatus::kOk || !tw.finite())

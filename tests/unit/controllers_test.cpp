@@ -203,16 +203,25 @@ TEST(ControllerPaper, KdZeroesCameraYRotationUpToAbout70Degrees) {
       const EpisodeResult r = run("kd", task_pose(TaskKind::kCameraYRotation, mag), d);
       EXPECT_EQ(r.outcome, Outcome::kConverged) << describe("kd", mag, d, r);
     }
-  for (double mag : {75.0, 80.0}) {
-    const EpisodeResult r = run("kd", task_pose(TaskKind::kCameraYRotation, mag), DepthMode::kTrue);
-    std::printf("kd task3 %s\n", describe("kd", mag, DepthMode::kTrue, r).c_str());
-  }
+  // "Up to almost 75 deg": at 75 and 80 deg the farthest feature starts 4056 and 7549 px from the
+  // principal point (the start is exempt from the 3000 px rule, halt.check_initial), and one
+  // command cannot bring it back inside: excursion after one iteration, in every depth mode (the
+  // camera does not translate on this task, so KD's commands do not depend on the depth mode).
+  for (double mag : {75.0, 80.0})
+    for (DepthMode d : kDepths) {
+      const EpisodeResult r = run("kd", task_pose(TaskKind::kCameraYRotation, mag), d);
+      EXPECT_EQ(r.outcome, Outcome::kExcursion) << describe("kd", mag, d, r);
+      EXPECT_EQ(r.iterations, 1) << describe("kd", mag, d, r);
+      EXPECT_NEAR(r.max_feature_radius_px, mag == 75.0 ? 4056 : 7549, 1.0) << describe("kd", mag, d, r);
+    }
 }
 
 TEST(ControllerPaper, PcshOutcomeClassesOverOpticalAxisRotation) {
-  // 4.5: "HVS and PC&SH are able to zero the error for the entire range of rotation". PC&SH's
-  // xy partition is badly conditioned for this small target, so round-off can decide single
-  // runs on symmetric starts: judge the outcome class over the range, not run by run.
+  // 4.5: "HVS and PC&SH are able to zero the error for the entire range of rotation" and 4.5.2:
+  // "HVS, KD and PC&SH experience zero motion". PC&SH's xy partition is badly conditioned for
+  // this small target, so round-off could decide single runs on symmetric starts: the outcome
+  // class is judged over the range, with the thresholds of tests/specs/pcsh_task1_outcomes.yaml
+  // (every run a success, camera distance below 1e-6 m; measured 39/39 and ~1e-15 m).
   int runs = 0, success = 0, converged = 0;
   double max_dist = 0;
   for (double mag = 30; mag <= 210; mag += 15)
@@ -226,8 +235,8 @@ TEST(ControllerPaper, PcshOutcomeClassesOverOpticalAxisRotation) {
     }
   std::printf("pcsh task1: %d/%d success (%d converged), max camera distance %.3g m\n", success,
               runs, converged, max_dist);
-  EXPECT_GE(success, runs * 9 / 10);
-  EXPECT_LT(max_dist, 0.1);  // no retreat: Tz comes from the area, which a rotation keeps
+  EXPECT_EQ(success, runs);
+  EXPECT_LT(max_dist, 1e-6);  // no retreat: Tz comes from the area, which a rotation keeps
 }
 
 }  // namespace
