@@ -168,7 +168,8 @@ TEST(ControllerEntries, OptionsIsValidGuardsTheFactory) {
   EXPECT_EQ(make_controller("ibsv", ControllerOptions(), &why), nullptr);
   EXPECT_EQ(why, "'ibsv' is not a registered law");
   EXPECT_EQ(controller_option_keys("2.5d"),
-            (std::vector<std::string>{"homography", "first_normal", "reference_point"}));
+            (std::vector<std::string>{"homography", "first_normal", "reference_point",
+                                      "constant_depth"}));
 }
 
 // episodes.csv of a sweep, wall_us blanked, as rows.
