@@ -7,7 +7,8 @@ include(CMakePackageConfigHelpers)
 
 set(VS_PUBLIC_HEADERS
   control/controller.h control/plugin.h control/law_options.h control/twist.h
-  control/interaction_matrix.h control/least_squares.h camera/features.h camera/pinhole.h)
+  control/depth_estimate.h control/interaction_matrix.h control/least_squares.h camera/features.h
+  camera/pinhole.h)
 foreach(h ${VS_PUBLIC_HEADERS})
   get_filename_component(d ${h} DIRECTORY)
   install(FILES ${PROJECT_SOURCE_DIR}/core/${h}
