@@ -1,5 +1,6 @@
 #include "expect_io.h"
 
+#include <iostream>
 #include <sstream>
 
 namespace vs::cli {
@@ -107,6 +108,23 @@ std::vector<std::vector<std::string>> parse_csv(const std::string& text) {
     rows.push_back(row);
   }
   return rows;
+}
+
+int report_verdicts(const std::string& study, const std::vector<spec::Verdict>& verdicts) {
+  int failed = 0, known = 0, passed = 0;
+  for (const auto& v : verdicts) {
+    if (v.fails_run()) ++failed;
+    else if (v.result == spec::Verdict::Result::kKnownDifference) ++known;
+    else if (v.result == spec::Verdict::Result::kPass) ++passed;
+  }
+  if (!verdicts.empty())
+    std::cout << study << ": expectations: " << passed << " pass, " << failed << " fail, " << known
+              << " known differences\n";
+  for (const auto& v : verdicts)
+    if (v.fails_run())
+      std::cout << "  FAIL " << v.id << (v.paper.empty() ? "" : " (" + v.paper + ")") << ": "
+                << v.claim << " -- measured " << v.measured << "\n";
+  return failed;
 }
 
 }  // namespace vs::cli

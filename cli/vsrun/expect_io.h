@@ -22,6 +22,10 @@ std::vector<std::string> empty_selections(const spec::Spec& s, const SweepPlan& 
 std::string expectations_csv(const std::vector<spec::Expectation>& expectations,
                              const std::vector<spec::Verdict>& verdicts);
 
+// On stdout: "<study>: expectations: P pass, F fail, K known differences" and one FAIL line per
+// failed expectation (nothing without verdicts). Returns the number that fail the run.
+int report_verdicts(const std::string& study, const std::vector<spec::Verdict>& verdicts);
+
 // RFC 4180 CSV, for reading expectations.csv back.
 std::vector<std::vector<std::string>> parse_csv(const std::string& text);
 

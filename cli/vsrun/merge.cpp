@@ -95,19 +95,7 @@ int run_merge(const MergeArgs& a) {
   }
   std::cout << files.name << ": merged " << files.shards << " shards, " << files.episodes
             << " episodes -> " << a.folder << "\n";
-  int failed = 0, known = 0, passed = 0;
-  for (const auto& v : verdicts) {
-    if (v.fails_run()) ++failed;
-    else if (v.result == spec::Verdict::Result::kKnownDifference) ++known;
-    else if (v.result == spec::Verdict::Result::kPass) ++passed;
-  }
-  if (!verdicts.empty())
-    std::cout << files.name << ": expectations: " << passed << " pass, " << failed << " fail, "
-              << known << " known differences\n";
-  for (const auto& v : verdicts)
-    if (v.fails_run())
-      std::cout << "  FAIL " << v.id << (v.paper.empty() ? "" : " (" + v.paper + ")") << ": "
-                << v.claim << " -- measured " << v.measured << "\n";
+  const int failed = report_verdicts(files.name, verdicts);
   std::cout.flush();
   if (!a.no_plots) draw_plots(a.folder);
   return failed ? 3 : 0;

@@ -340,19 +340,7 @@ int report_run(const spec::Spec& s, const SweepPlan& plan, const SweepOutput& ou
   std::cout << s.name << (shard.whole() ? "" : " shard " + shard.folder()) << ": " << n_owned
             << " episodes, " << successes << " successful, in " << out.wall_s << " s -> "
             << destination << "\n";
-  int failed = 0, known = 0, passed = 0;
-  for (const auto& v : verdicts) {
-    if (v.fails_run()) ++failed;
-    else if (v.result == spec::Verdict::Result::kKnownDifference) ++known;
-    else if (v.result == spec::Verdict::Result::kPass) ++passed;
-  }
-  if (!verdicts.empty())
-    std::cout << s.name << ": expectations: " << passed << " pass, " << failed << " fail, " << known
-              << " known differences\n";
-  for (const auto& v : verdicts)
-    if (v.fails_run())
-      std::cout << "  FAIL " << v.id << (v.paper.empty() ? "" : " (" + v.paper + ")") << ": "
-                << v.claim << " -- measured " << v.measured << "\n";
+  const int failed = report_verdicts(s.name, verdicts);
   std::cout.flush();
   return failed ? 3 : 0;
 }
