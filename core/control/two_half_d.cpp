@@ -13,11 +13,17 @@
 // Control (eqs. 10-11), the gain on each Cartesian DOF and the coupling term compensated with
 // the rotation actually commanded:
 //   w = -Gamma_w e_w
-//   v = -Gamma_v (Z^ A^-1 e_v) - Z^ A^-1 L_vw w,      Z^ = d^* rho / (n^T m*).
+//   v = -Gamma_v (Z^ A^-1 e_v) - Z^ A^-1 L_vw w,      Z^ = d^* rho / (n*^T m*).
 // For equal gains this is exactly -Gamma J~^-1 e of eq. (10). Z^ is eq. (11)'s d^* rho, the
-// depth of the reference point (the extra 1/(n^T m*) is 1 for the paper's fronto-parallel goal
-// and makes Z^ exact for any goal normal); d^* = Observation::d_hat_m.
-// Depth modes (control/depth_estimate.h): `true` gives d^* = d*, so Z^ = d* rho / (n^T m*) is
+// depth of the reference point; d^* = Observation::d_hat_m. The extra 1/(n*^T m*) is 1 for the
+// paper's fronto-parallel goal and makes Z^ exact for any goal normal; it takes the goal's known
+// normal n* (Goal::normal_goal), a constant of the goal image, not the decomposition's n: when
+// t/d is at noise level (a rotation about the optical axis seen through pixel noise) that n is
+// unobservable, and the tracker's choice can lie almost in the image plane, where n^T m* -> 0
+// would turn the depth into thousands of metres or a negative number. rho itself stays sound
+// then: eq. (9) is a ratio of two projections on the same n, and for a homography that maps m*
+// onto m it equals (H m*)_z whatever solution was chosen.
+// Depth modes (control/depth_estimate.h): `true` gives d^* = d*, so Z^ = d* rho / (n*^T m*) is
 // the exact depth through the measured rho (the "embedded depth estimation" of section 2.4).
 // A constant mode is a constant depth estimate: with option constant_depth "point" (default)
 // Z^ is the constant estimate of the reference point (Z* for `goal`, Z0 for `initial`). The
@@ -41,6 +47,11 @@ class TwoHalfD final : public PlanarController {
       : PlanarController(o, tracker), ref_(o.reference_point),
         constant_point_(o.constant_depth == "point") {}
 
+  void reset(const Goal& goal) override {
+    PlanarController::reset(goal);
+    nms_goal_ = goal.normal_goal.normalized().dot(xy_goal_.col(ref_).homogeneous());
+  }
+
   CommandStatus command(const Observation& obs, const Goal&, Twist* out) override {
     NormalizedPoints xy;
     Eigen::Matrix3d H;
@@ -50,13 +61,13 @@ class TwoHalfD final : public PlanarController {
     const Eigen::Vector3d m = xy.col(ref_).homogeneous(), ms = xy_goal_.col(ref_).homogeneous();
     const double nms = mo.n.dot(ms), nm = (mo.R * mo.n).dot(m);
     const double rho = H.determinant() * nms / nm;  // eq. (9)
-    if (!(rho > 0) || !(nms > 0) || !std::isfinite(rho)) return CommandStatus::kNumerical;
+    if (!(rho > 0) || !std::isfinite(rho) || !(nms_goal_ > 0)) return CommandStatus::kNumerical;
 
     const double x = m.x(), y = m.y();
     const Eigen::Vector3d e_v(x - ms.x(), y - ms.y(), std::log(rho));  // eq. (8)
     const Eigen::Vector3d e_w = theta_u(mo.R.transpose());
     const bool constant = obs.depth != DepthMode::kTrue && constant_point_;
-    const double Z = constant ? obs.z_hat_m(ref_) : obs.d_hat_m * rho / nms;  // d^* rho, eq. (11)
+    const double Z = constant ? obs.z_hat_m(ref_) : obs.d_hat_m * rho / nms_goal_;  // d^* rho, eq. (11)
     if (!(Z > 0)) return CommandStatus::kNumerical;
 
     Eigen::Matrix3d Ainv, Lvw;
@@ -71,6 +82,7 @@ class TwoHalfD final : public PlanarController {
  private:
   int ref_;
   bool constant_point_;
+  double nms_goal_ = 1;  // n*^T m* of the reference point, goal normal (set by reset)
 };
 
 }  // namespace

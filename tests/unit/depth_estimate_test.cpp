@@ -12,6 +12,7 @@
 #include <memory>
 #include <string>
 
+#include "camera/pixel_noise.h"
 #include "camera/sensor.h"
 #include "control/controller.h"
 #include "control/depth_estimate.h"
@@ -311,6 +312,60 @@ TEST(DepthEstimateLaw, TwoHalfDModesDifferOnTask3At50Degrees) {
   EXPECT_NE(g.max_camera_distance_m, t.max_camera_distance_m);
   EXPECT_NE(i.max_camera_distance_m, t.max_camera_distance_m);
   EXPECT_NE(i.max_camera_distance_m, g.max_camera_distance_m);
+}
+
+TEST(DepthEstimateLaw, TwoHalfDDepthIgnoresTheUnobservableNormalOfAPureRotation) {
+  // Task 1 at 120 deg, camera held still, 0.8 px of noise: t/d is at noise level, so the
+  // normal of the decomposition is unobservable and the tracker's choice (closest to the
+  // previous iteration's) wanders, at times almost into the image plane. Eq. (11)'s d^* rho
+  // must stay the reference point's depth, here exactly 1.4 m: rho of eq. (9) is a ratio of
+  // two projections on the same normal, and Z* = d^* / (n*^T m*) takes the goal's known normal.
+  // v is linear in the depth and nothing else in the command depends on it, so against the
+  // goal mode (constant Z* = 1.4 m, the exact depth of a pure rotation), fed the same frames,
+  // the true mode's v is the goal mode's times Z^ / 1.4 = rho, which the noise keeps within a
+  // few per cent of 1 (largest deviation over these 3000 frames: 5.2 %; with the
+  // decomposition's normal in Z* = d^* / (n^T m*) it reaches 20 times the depth).
+  const Pose T = task_pose(TaskKind::kOpticalAxisRotation, 120);
+  ControllerOptions opt;
+  opt.gains = Gains::Constant(kGain);
+  const std::unique_ptr<Controller> ct = make_controller("2.5d", opt), cg = make_controller("2.5d", opt);
+  ASSERT_NE(ct, nullptr);
+  ASSERT_NE(cg, nullptr);
+  const Goal g = goal_of();
+  const Points3 P = points_in_camera(Target().points_goal(), T);
+  Features truth;
+  for (int i = 0; i < kNumPoints; ++i) truth.col(i) = Intrinsics().project(P.col(i));
+  ct->reset(g);
+  cg->reset(g);
+  PixelNoise noise(0.8, 2003);
+  int not_ok = 0;
+  double worst = 0;
+  for (int k = 0; k < 3000; ++k) {
+    Observation obs;
+    obs.px = truth;
+    noise.apply(obs.px);
+    obs.z_hat_m = depths_at(T);
+    obs.d_hat_m = g.distance_m;
+    obs.iteration = k;
+    Observation og = obs;
+    og.depth = DepthMode::kGoal;
+    og.z_hat_m = g.z_m;
+    Twist tt, tg;
+    const CommandStatus st = ct->command(obs, g, &tt);
+    ASSERT_EQ(cg->command(og, g, &tg), CommandStatus::kOk) << "frame " << k;
+    if (st != CommandStatus::kOk) {
+      ++not_ok;
+      continue;
+    }
+    EXPECT_NEAR((tt.w - tg.w).norm(), 0.0, 1e-12);
+    const double scale = tt.v.dot(tg.v) / tg.v.squaredNorm();  // Z^ / 1.4
+    EXPECT_NEAR((tt.v - scale * tg.v).norm(), 0.0, 1e-9 * tg.v.norm()) << "frame " << k;
+    worst = std::max(worst, std::abs(scale - 1));
+  }
+  std::printf("2.5d held at 120 deg, 0.8 px: %d of 3000 commands numerical, largest |Z^/1.4 - 1| %.3g\n",
+              not_ok, worst);
+  EXPECT_EQ(not_ok, 0);
+  EXPECT_LT(worst, 0.1);
 }
 
 }  // namespace
