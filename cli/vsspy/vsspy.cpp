@@ -1,5 +1,6 @@
 // vsspy: watches a sweep's telemetry (docs/TELEMETRY.md): a progress bar with done/total and
-// ETA, the episode being streamed with its mean pixel error, and the outcomes per controller.
+// ETA, the episode being streamed with its mean pixel error and its error curve so far (a
+// sparkline), the outcomes per controller, and what was dropped on the way.
 //   vsspy [--url URL] [--prefix P] [--count N] [--timeout S] [--plain]
 //   vsspy --log FILE            (an lcm-logger file, path or file:///path)
 // Redraws in place on a terminal, prints plain lines otherwise. Exits when the sweep ends,
@@ -23,6 +24,7 @@
 
 #include "episode/outcome.h"
 #include "vsbench/episode_t.hpp"
+#include "vsbench/episodes_t.hpp"
 #include "vsbench/progress_t.hpp"
 #include "vsbench/state_t.hpp"
 #include "vsbench/sweep_t.hpp"
@@ -59,10 +61,10 @@ class Spy {
       vsbench::progress_t m;
       if (m.decode(data, 0, size) < 0) return bad();
       on_progress(m);
-    } else if (channel == prefix_ + "VS_EPISODE") {
-      vsbench::episode_t m;
+    } else if (channel == prefix_ + "VS_EPISODES") {
+      vsbench::episodes_t m;
       if (m.decode(data, 0, size) < 0) return bad();
-      on_episode(m);
+      on_batch(m);
     } else if (channel == prefix_ + "VS_STATE") {
       vsbench::state_t m;
       if (m.decode(data, 0, size) < 0) return bad();
@@ -85,7 +87,8 @@ class Spy {
     if (!force && now - last_draw_ < std::chrono::milliseconds(100)) return;
     last_draw_ = now;
     std::ostringstream o;
-    o << header() << "\n" << bar_line() << "\n" << state_line() << "\n";
+    o << header() << "\n" << bar_line() << "\n" << state_line() << "\n" << curve_line() << "\n"
+      << dropped_line() << "\n";
     for (const auto& line : table_lines()) o << line << "\n";
     const std::string text = o.str();
     // Move up over the previous frame and clear to the end of the screen.
@@ -101,10 +104,12 @@ class Spy {
     if (!tty_) {
       for (const auto& line : table_lines()) std::printf("%s\n", line.c_str());
     }
-    std::printf("totals: done=%lld total=%lld episodes=%lld states=%lld progress=%lld "
-                "sweep_start=%lld sweep_end=%lld undecodable=%lld\n",
-                (long long)done_, (long long)total_, (long long)n_episode_, (long long)n_state_,
-                (long long)n_progress_, (long long)n_start_, (long long)n_end_, (long long)n_bad_);
+    if (!tty_) std::printf("%s\n", dropped_line().c_str());
+    std::printf("totals: done=%lld total=%lld episodes=%lld batches=%lld states=%lld "
+                "progress=%lld sweep_start=%lld sweep_end=%lld undecodable=%lld\n",
+                (long long)done_, (long long)total_, (long long)n_episode_, (long long)n_batch_,
+                (long long)n_state_, (long long)n_progress_, (long long)n_start_, (long long)n_end_,
+                (long long)n_bad_);
     std::fflush(stdout);
   }
 
@@ -151,6 +156,8 @@ class Spy {
     elapsed_s_ = m.elapsed_s;
     eta_s_ = m.eta_s;
     rate_ = m.episodes_per_s;
+    publisher_dropped_ = m.messages_dropped;
+    not_streamed_ = m.episodes_not_streamed;
     if (m.num_outcomes == vs::kNumOutcomes) {
       // The publisher's tallies are complete even if we missed VS_EPISODE messages.
       progress_tally_.clear();
@@ -158,6 +165,27 @@ class Spy {
         progress_tally_.emplace_back(m.controllers[c], m.controller_outcome_counts[c]);
     }
     plain(bar_line());
+  }
+
+  void on_batch(const vsbench::episodes_t& m) {
+    ++n_batch_;
+    // Batches are numbered and carry the running row count: what we have not seen of it was
+    // lost between the publisher and us.
+    episodes_sent_ = std::max(episodes_sent_, m.episodes_sent);
+    sweep_rows_ += m.num_episodes;
+    for (const auto& e : m.episodes) on_episode(e);
+  }
+
+  // What the sweep sent that we never saw (network), what the publisher dropped itself
+  // (queue full: progress_t.messages_dropped), and the episodes the state rate limit skipped.
+  std::int64_t lost() const { return std::max<std::int64_t>(0, episodes_sent_ - sweep_rows_); }
+  std::string dropped_line() const {
+    char b[256];
+    std::snprintf(b, sizeof b,
+                  "dropped: %lld episodes lost on the network, %lld messages dropped by the "
+                  "publisher, %lld episodes not streamed (rate limit)",
+                  (long long)lost(), (long long)publisher_dropped_, (long long)not_streamed_);
+    return b;
   }
 
   void on_episode(const vsbench::episode_t& m) {
@@ -185,9 +213,12 @@ class Spy {
   void on_state(const vsbench::state_t& m) {
     ++n_state_;
     const bool new_episode = !have_state_ || m.episode_id != state_.episode_id;
+    if (new_episode) curve_.clear();
+    curve_.push_back(m.mean_error_px);
     state_ = m;
     have_state_ = true;
     if (new_episode || m.last) plain(state_line());
+    if (m.last) plain(curve_line());
   }
 
   void reset() {
@@ -196,7 +227,9 @@ class Spy {
     episode_tally_.clear();
     controller_order_.clear();
     have_state_ = false;
+    curve_.clear();
     ended_ = false;
+    sweep_rows_ = episodes_sent_ = publisher_dropped_ = not_streamed_ = 0;
   }
 
   std::string header() const {
@@ -230,6 +263,34 @@ class Spy {
                   state_.magnitude, state_.depth.c_str(), state_.sigma_px, state_.trial,
                   state_.iteration, state_.mean_error_px, state_.last ? "  (halted)" : "");
     return b;
+  }
+
+  // The streamed episode's mean pixel error per iteration so far, as a sparkline on a log
+  // scale (servo errors fall by decades), resampled to at most kWidth columns over the whole
+  // episode.
+  std::string curve_line() const {
+    if (curve_.empty()) return "error: (no VS_STATE yet)";
+    constexpr int kWidth = 60;
+    static const char* kBars[] = {"\u2581", "\u2582", "\u2583", "\u2584",
+                                  "\u2585", "\u2586", "\u2587", "\u2588"};
+    const int n = static_cast<int>(curve_.size());
+    const int w = std::min(n, kWidth);
+    auto lg = [](double e) { return std::log10(std::max(e, 1e-6)); };
+    double lo = lg(curve_[0]), hi = lo;
+    for (double e : curve_) {
+      lo = std::min(lo, lg(e));
+      hi = std::max(hi, lg(e));
+    }
+    std::string bars;
+    for (int c = 0; c < w; ++c) {
+      const double e = curve_[static_cast<std::size_t>(c) * (n - 1) / std::max(w - 1, 1)];
+      const double f = hi > lo ? (lg(e) - lo) / (hi - lo) : 0.0;
+      bars += kBars[std::clamp(static_cast<int>(std::lround(f * 7)), 0, 7)];
+    }
+    char b[160];
+    std::snprintf(b, sizeof b, " %.3g -> %.3g px over %d iterations (log scale)", curve_.front(),
+                  curve_.back(), n - 1);
+    return "error: " + bars + b;
   }
 
   // Outcome counts per controller: the publisher's (VS_PROGRESS) when we have them, else
@@ -290,8 +351,11 @@ class Spy {
   std::vector<std::string> controller_order_;
   vsbench::state_t state_;
   bool have_state_ = false;
+  std::vector<double> curve_;  // mean_error_px of the streamed episode, per iteration
+  // This sweep's rows received, and what the publisher says it sent and dropped.
+  std::int64_t sweep_rows_ = 0, episodes_sent_ = 0, publisher_dropped_ = 0, not_streamed_ = 0;
 
-  std::int64_t messages_ = 0, n_episode_ = 0, n_state_ = 0, n_progress_ = 0, n_start_ = 0,
+  std::int64_t messages_ = 0, n_episode_ = 0, n_batch_ = 0, n_state_ = 0, n_progress_ = 0, n_start_ = 0,
                n_end_ = 0, n_bad_ = 0;
   std::chrono::steady_clock::time_point last_draw_{};
   int drawn_lines_ = 0;
@@ -366,14 +430,14 @@ int main(int argc, char** argv) {
     return 1;
   }
   Receiver rx{&spy};
-  for (const char* ch : {"VS_SWEEP", "VS_PROGRESS", "VS_EPISODE", "VS_STATE"})
+  for (const char* ch : {"VS_SWEEP", "VS_PROGRESS", "VS_EPISODES", "VS_STATE"})
     lcm.subscribe(prefix + ch, &Receiver::on_message, &rx);
   std::signal(SIGINT, on_signal);
   std::signal(SIGTERM, on_signal);
   const auto t0 = std::chrono::steady_clock::now();
   if (plain || !::isatty(STDOUT_FILENO)) {
     // Subscribed: a script (or a test) may start the sweep once it sees this line.
-    std::printf("vsspy: listening on %s, channels %sVS_SWEEP|VS_PROGRESS|VS_EPISODE|VS_STATE\n",
+    std::printf("vsspy: listening on %s, channels %sVS_SWEEP|VS_PROGRESS|VS_EPISODES|VS_STATE\n",
                 url.c_str(), prefix.c_str());
     std::fflush(stdout);
   }

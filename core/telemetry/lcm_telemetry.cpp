@@ -25,6 +25,7 @@
 
 #include "telemetry/publisher_parts.h"
 #include "vsbench/episode_t.hpp"
+#include "vsbench/episodes_t.hpp"
 #include "vsbench/progress_t.hpp"
 #include "vsbench/state_t.hpp"
 #include "vsbench/sweep_t.hpp"
@@ -217,8 +218,9 @@ class LcmTelemetry final : public SweepObserver {
  private:
   static constexpr std::size_t kStateQueue = 8192;    // > one episode of 1000 iterations x 8
   static constexpr std::size_t kEpisodeQueue = 16384;
-  static constexpr double kMaxSendHz = 5000;
-  static constexpr auto kSendInterval = std::chrono::microseconds(200);  // 1 / kMaxSendHz
+  static constexpr int kBatchRows = 128;  // episodes_t rows: <= 128 x ~300 bytes, one datagram
+  static constexpr auto kSendGap = std::chrono::microseconds(200);
+  static constexpr auto kBatchGap = std::chrono::microseconds(1000);
   static constexpr auto kFlushLimit = std::chrono::milliseconds(500);
   using Counts = std::array<std::int64_t, kNumOutcomes>;
 
@@ -274,20 +276,21 @@ class LcmTelemetry final : public SweepObserver {
     return done_;
   }
 
-  // Sends what is queued, alternating episodes and states, for at most `slice` (so that progress
-  // still goes out while the workers outpace the network). Returns true when both queues are
-  // empty.
+  // Sends what is queued, alternating a batch of episodes and a state, for at most `slice` (so
+  // that progress still goes out while the workers outpace the network). Returns true when both
+  // queues are empty.
   bool drain(Clock::duration slice) {
     const auto until = Clock::now() + slice;
     for (;;) {
       bool any = false;
-      if (episodes_.try_pop(&ep_rec_)) {
-        pace();
-        publish_episode(ep_rec_);
+      if (fill_batch()) {
+        pace(kBatchGap);
+        lcm_->publish(channels_.episode, &batch_msg_);
+        ++batches_sent_;
         any = true;
       }
       if (states_.try_pop(&st_rec_)) {
-        pace();
+        pace(kSendGap);
         publish_state(st_rec_);
         ++states_sent_;
         any = true;
@@ -297,17 +300,40 @@ class LcmTelemetry final : public SweepObserver {
     }
   }
 
+  // Moves up to kBatchRows queued episodes into batch_msg_ (its rows keep their strings'
+  // capacity from one batch to the next). False when none are queued.
+  bool fill_batch() {
+    vsbench::episodes_t& m = batch_msg_;
+    int n = 0;
+    while (n < kBatchRows && episodes_.try_pop(&ep_rec_)) {
+      if (static_cast<int>(m.episodes.size()) <= n) m.episodes.emplace_back();
+      fill_episode(m.episodes[n], ep_rec_);
+      ++n;
+    }
+    if (n == 0) return false;
+    m.episodes.resize(n);
+    m.num_episodes = n;
+    episodes_sent_ += n;
+    m.utime = now_utime();
+    m.sweep_id = sweep_id_;
+    m.batch = batches_sent_;
+    m.episodes_sent = episodes_sent_;
+    return true;
+  }
+
   // LCM 1.3's UDP receivers (lcm-logger, lcm-spy, vsspy) lose messages that arrive back to
   // back: measured here, 200 messages sent without a pause arrive as about 70, and 5000 sent
-  // one every ~100 us all arrive. So on udpm:// the publisher keeps to kMaxSendHz (this
-  // thread sleeps; the workers never do). A sweep finishing episodes faster than that fills
-  // the queue and drops VS_EPISODE messages, counted in progress_t; the tallies in
-  // progress_t stay complete.
-  void pace() {
+  // one every ~100 us all arrive. So on udpm:// the publisher leaves a gap before each message
+  // (this thread sleeps; the workers never do): kSendGap before a state, kBatchGap before a
+  // batch of episodes (up to ~40 kB, which a receiver takes longer to read). Episodes go in
+  // batches so that a sweep finishing 100,000 episodes a second needs ~800 messages a second,
+  // not 100,000. A sweep outpacing even that fills the queue and drops episodes, counted in
+  // progress_t; the tallies in progress_t stay complete.
+  void pace(Clock::duration gap) {
     if (!paced_) return;
     const auto now = Clock::now();
-    next_send_ = std::max(next_send_ + kSendInterval, now);
     if (next_send_ > now) std::this_thread::sleep_until(next_send_);
+    next_send_ = std::max(next_send_, now) + gap;
   }
 
   template <class Msg>
@@ -350,8 +376,7 @@ class LcmTelemetry final : public SweepObserver {
     lcm_->publish(channels_.state, &m);
   }
 
-  void publish_episode(const EpisodeRecord& r) {
-    vsbench::episode_t& m = episode_msg_;
+  void fill_episode(vsbench::episode_t& m, const EpisodeRecord& r) {
     m.utime = r.utime;
     m.sweep_id = sweep_id_;
     fill_id(m, r.ep);
@@ -362,7 +387,6 @@ class LcmTelemetry final : public SweepObserver {
 #define VS_METRIC(cxx_type, name, unit, accumulate, summary) m.name = r.result.name;
 #include "episode/metric_table.inc"
 #undef VS_METRIC
-    lcm_->publish(channels_.episode, &m);
   }
 
   void publish_progress(bool final = false) {
@@ -454,8 +478,8 @@ class LcmTelemetry final : public SweepObserver {
   StateRecord st_rec_;
   EpisodeRecord ep_rec_;
   vsbench::state_t state_msg_;
-  vsbench::episode_t episode_msg_;
-  std::int64_t states_sent_ = 0;
+  vsbench::episodes_t batch_msg_;
+  std::int64_t states_sent_ = 0, batches_sent_ = 0, episodes_sent_ = 0;
   const bool paced_ = config_.url.rfind("udpm://", 0) == 0 || config_.url.empty();
   Clock::time_point next_send_{};
 };

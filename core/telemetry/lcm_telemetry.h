@@ -6,7 +6,8 @@
 //
 // Channels (each prefixed with channel_prefix):
 //   VS_SWEEP     vsbench.sweep_t     at the start and at the end of the sweep
-//   VS_EPISODE   vsbench.episode_t   after every episode (the episodes.csv row)
+//   VS_EPISODES  vsbench.episodes_t  the finished episodes (episodes.csv rows), in batches of
+//                                    up to 128, when a batch is full or every 20 ms
 //   VS_PROGRESS  vsbench.progress_t  at most ~10 Hz while episodes finish, and once at the end
 //   VS_STATE     vsbench.state_t     every iteration of the streamed episodes
 #pragma once
@@ -53,7 +54,7 @@ inline TelemetryConfig config_from_spec(const spec::TelemetrySpec& s) {
 struct TelemetryChannels {
   std::string state, episode, progress, sweep;
   explicit TelemetryChannels(const std::string& prefix)
-      : state(prefix + "VS_STATE"), episode(prefix + "VS_EPISODE"),
+      : state(prefix + "VS_STATE"), episode(prefix + "VS_EPISODES"),
         progress(prefix + "VS_PROGRESS"), sweep(prefix + "VS_SWEEP") {}
 };
 

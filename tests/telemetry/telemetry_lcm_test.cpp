@@ -24,6 +24,7 @@
 
 #include "telemetry/lcm_telemetry.h"
 #include "vsbench/episode_t.hpp"
+#include "vsbench/episodes_t.hpp"
 #include "vsbench/progress_t.hpp"
 #include "vsbench/state_t.hpp"
 #include "vsbench/sweep_t.hpp"
@@ -121,7 +122,8 @@ void run_fake_sweep(SweepObserver& obs, std::int64_t n, std::int64_t recorded_id
 struct Received {
   std::vector<std::string> channel_order;
   std::vector<vsbench::sweep_t> sweeps;
-  std::vector<vsbench::episode_t> episodes;
+  std::vector<vsbench::episode_t> episodes;  // the rows of every batch, in the order received
+  std::vector<vsbench::episodes_t> batches;
   std::vector<vsbench::progress_t> progress;
   std::vector<vsbench::state_t> states;
   int other = 0;
@@ -141,7 +143,10 @@ Received read_log(const std::string& path, const std::string& prefix) {
       vec.push_back(m);
     };
     if (ev->channel == ch.sweep) dec(r.sweeps);
-    else if (ev->channel == ch.episode) dec(r.episodes);
+    else if (ev->channel == ch.episode) {
+      dec(r.batches);
+      for (const auto& e : r.batches.back().episodes) r.episodes.push_back(e);
+    }
     else if (ev->channel == ch.progress) dec(r.progress);
     else if (ev->channel == ch.state) dec(r.states);
     else ++r.other;
@@ -183,7 +188,19 @@ void expect_complete_sweep(const Received& r, std::int64_t n, std::int64_t recor
   EXPECT_GT(sid, 0);
   EXPECT_EQ(end.sweep_id, sid);
 
-  // One VS_EPISODE per episode, equal to the row.
+  // Every episode in exactly one batch, equal to the row; batches numbered 0, 1, ... in
+  // order, each with the running count of rows and at most 128 rows.
+  std::int64_t rows = 0;
+  for (std::size_t b = 0; b < r.batches.size(); ++b) {
+    const vsbench::episodes_t& m = r.batches[b];
+    EXPECT_EQ(m.sweep_id, sid);
+    EXPECT_EQ(m.batch, static_cast<std::int64_t>(b));
+    EXPECT_GE(m.num_episodes, 1);
+    EXPECT_LE(m.num_episodes, 128);
+    EXPECT_EQ(m.num_episodes, static_cast<std::int32_t>(m.episodes.size()));
+    rows += m.num_episodes;
+    EXPECT_EQ(m.episodes_sent, rows);
+  }
   ASSERT_EQ(r.episodes.size(), static_cast<std::size_t>(n));
   std::map<std::int64_t, const vsbench::episode_t*> by_id;
   std::vector<bool> done_seen(n + 1, false);
@@ -351,7 +368,7 @@ TEST(TelemetryLocal, RateLimitSkipsWholeEpisodesAndCountsThem) {
   for (const auto& [id, count] : per_episode) EXPECT_EQ(count, iterations_of(id) + 1) << id;
   EXPECT_EQ(r.progress.back().episodes_not_streamed,
             40 - static_cast<std::int64_t>(per_episode.size()));
-  EXPECT_EQ(r.episodes.size(), 40u);  // VS_EPISODE is never rate-limited
+  EXPECT_EQ(r.episodes.size(), 40u);  // VS_EPISODES is never rate-limited
   std::remove(path.c_str());
 }
 
@@ -545,12 +562,22 @@ TEST(TelemetryMulticast, LoggerAndVsspyInOtherProcessesReceiveEverything) {
 
   const std::string live = slurp(spy_out);
   const int states = iterations_of(3) + 1;
-  const std::string want = "totals: done=40 total=40 episodes=40 states=" +
+  const std::string want = "totals: done=40 total=40 episodes=40 batches=" +
+                           std::to_string(r.batches.size()) + " states=" +
                            std::to_string(states) + " progress=" +
                            std::to_string(r.progress.size()) +
                            " sweep_start=1 sweep_end=1 undecodable=0";
   EXPECT_EQ(totals_line(live), want) << live;
   EXPECT_NE(live.find("vsspy: sweep ended"), std::string::npos) << live;
+  EXPECT_NE(live.find("dropped: 0 episodes lost on the network, 0 messages dropped by the "
+                      "publisher, 0 episodes not streamed"), std::string::npos) << live;
+  // The streamed episode's error curve: one bar per iteration (the fake episode's error falls
+  // as 100 / (1 + k), so the first bar is the highest and the last the lowest).
+  const auto curve_at = live.find("error: \u2588");
+  ASSERT_NE(curve_at, std::string::npos) << live;
+  const std::string curve = live.substr(curve_at + 7, live.find(' ', curve_at + 7) - curve_at - 7);
+  EXPECT_EQ(curve.size(), 3u * static_cast<std::size_t>(states)) << curve;  // 3 UTF-8 bytes each
+  EXPECT_EQ(curve.substr(curve.size() - 3), "\u2581") << curve;
 
   // The same totals from the recording.
   const std::string replay_out = temp_path("replay.txt");
@@ -732,6 +759,49 @@ TEST(TelemetryMulticast, RealVsrunMatchesEpisodesCsvAndTrajectory) {
     }
   }
   std::remove(log.c_str());
+}
+
+// A fast real sweep (10,800 short episodes on two threads: tens of thousands a second on an
+// idle machine) loses no episode on the loopback: vsspy in another process counts the rows of
+// every VS_EPISODES batch, and they are the rows of episodes.csv.
+TEST(TelemetryMulticast, FastSweepLosesNoEpisode) {
+  ASSERT_TRUE(file_exists(VS_VSRUN)) << VS_VSRUN << " not built (vs_telemetry_tests depends on it)";
+  const std::string name = "tele_fast_" + std::to_string(getpid());
+  const std::string spec = temp_path(name + ".yaml"), out = temp_path("results_fast");
+  {
+    std::ofstream f(spec);
+    f << "name: " << name << "\n"
+         "task:\n  kind: optical_axis_rotation\n  magnitudes: {from: 10, to: 90, step: 10}\n"
+         "controllers: [ibvs, pcsh]\ndepth: [true]\n"
+         "noise:\n  sigma_px: [0.2, 0.5]\n  trials: 300\n";
+  }
+  const std::int64_t n = 2 * 9 * 2 * 300;
+  const std::string spy_out = temp_path("spy_fast.txt");
+  Child spy{spawn({VS_VSSPY, "--url", kMulticastUrl, "--plain", "--timeout", "60"}, spy_out)};
+  for (int i = 0; i < 200 && slurp(spy_out).find("listening") == std::string::npos; ++i)
+    std::this_thread::sleep_for(std::chrono::milliseconds(25));
+  const std::string err = temp_path("vsrun_fast.err");
+  const pid_t run = fork();
+  if (run == 0) {
+    FILE* e = std::fopen(err.c_str(), "w");
+    if (e) dup2(fileno(e), STDERR_FILENO);
+    execl(VS_VSRUN, VS_VSRUN, spec.c_str(), "--out", out.c_str(), "--threads", "2", "--quiet",
+          "--no-plots", "--force", static_cast<char*>(nullptr));
+    _exit(127);
+  }
+  ASSERT_EQ(wait_exit(run), 0) << slurp(err);
+  EXPECT_EQ(spy.wait(), 0) << slurp(spy_out);  // exits by itself at the sweep's end
+  EXPECT_EQ(static_cast<std::int64_t>(read_csv(out + "/" + name + "/episodes.csv").size()), n + 1);
+  const std::string live = slurp(spy_out);
+  const std::string totals = totals_line(live);
+  EXPECT_EQ(totals.substr(0, totals.find(" batches=")),
+            "totals: done=" + std::to_string(n) + " total=" + std::to_string(n) +
+                " episodes=" + std::to_string(n)) << live;
+  EXPECT_NE(live.find("dropped: 0 episodes lost on the network, 0 messages dropped by the "
+                      "publisher"), std::string::npos) << live;
+  std::printf("%s\n", totals.c_str());
+  std::remove(spec.c_str());
+  std::remove(spy_out.c_str());
 }
 
 // --- No multicast route (a namespace with loopback only, as on a fresh machine). ---
