@@ -6,7 +6,8 @@
 //   vsrun report RESULTS_ROOT [-o FILE]   (ROOT/REPRODUCTION.md from expectations.csv files)
 //   vsrun compare A B | A --controllers x,y (two laws, episode by episode)
 // Exit codes: 0 done; 1 the run failed; 2 usage or spec error (nothing written);
-// 3 done, but an expectation failed; 130 interrupted (nothing written).
+// 3 done, but an expectation failed; 130 interrupted by SIGINT, 143 by SIGTERM (nothing
+// written, or the results written and the figures not: FIGURES_INCOMPLETE.txt).
 #include <unistd.h>
 
 #include <CLI/CLI.hpp>
@@ -22,7 +23,15 @@
 
 namespace {
 std::atomic<bool> g_stop{false};
-extern "C" void on_signal(int) { g_stop.store(true); }
+std::atomic<int> g_signal{0};
+extern "C" void on_signal(int sig) {
+  g_signal.store(sig);
+  g_stop.store(true);
+}
+// 130 after SIGINT, 143 after SIGTERM (128 + the signal, as a shell reports it).
+int interrupted_exit(int rc) {
+  return rc == 130 && g_signal.load() == SIGTERM ? 128 + SIGTERM : rc;
+}
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -62,7 +71,7 @@ int main(int argc, char** argv) {
   validate->add_option("specs", validate_specs, "spec files")->required()->check(CLI::ExistingFile);
   validate->add_option("--set", args.overrides, "override a spec field: key.path=value");
 
-  const vs::cli::Subcommand merge_cmd = vs::cli::add_merge_command(app);
+  const vs::cli::Subcommand merge_cmd = vs::cli::add_merge_command(app, &g_stop);
   const vs::cli::Subcommand slurm_cmd = vs::cli::add_slurm_command(app);
   const vs::cli::Subcommand report_cmd = vs::cli::add_report_command(app);
   const vs::cli::Subcommand compare_cmd = vs::cli::add_compare_command(app);
@@ -86,7 +95,12 @@ int main(int argc, char** argv) {
       return 2;
     }
   }
-  if (merge_cmd.app->parsed()) return merge_cmd.run();
+  // Interrupts are honoured anywhere (tuning, an episode, writing, figures): the flag is
+  // checked by the sweep, every episode iteration and the gain tuning.
+  std::signal(SIGINT, on_signal);
+  std::signal(SIGTERM, on_signal);
+  args.stop = &g_stop;
+  if (merge_cmd.app->parsed()) return interrupted_exit(merge_cmd.run());
   if (slurm_cmd.app->parsed()) return slurm_cmd.run();
   if (report_cmd.app->parsed()) return report_cmd.run();
   if (compare_cmd.app->parsed()) return compare_cmd.run();
@@ -96,9 +110,6 @@ int main(int argc, char** argv) {
     return 2;
   }
 
-  std::signal(SIGINT, on_signal);
-  std::signal(SIGTERM, on_signal);
-  args.stop = &g_stop;
   args.progress = !args.quiet && ::isatty(STDERR_FILENO);
-  return vs::cli::run_specs(specs, args);
+  return interrupted_exit(vs::cli::run_specs(specs, args));
 }

@@ -12,6 +12,7 @@
 #include <string>
 
 #include "expect_io.h"
+#include "figures.h"
 #include "results/results_dir.h"
 #include "subcommands.h"
 #include "sweep/merge.h"
@@ -27,24 +28,8 @@ struct MergeArgs {
   std::string folder;
   bool force = false;
   bool no_plots = false;
+  const std::atomic<bool>* stop = nullptr;
 };
-
-// Figures, as after an unsharded run (run.cpp draws them the same way).
-void draw_plots(const std::string& folder) {
-  const char* env = std::getenv("VSPLOT");
-  const std::string vsplot = env ? env : std::string(VS_SOURCE_DIR) + "/cli/vsplot";
-  const std::string python = std::string(VS_SOURCE_DIR) + "/.venv/bin/python";
-  if (!fs::exists(vsplot) || !fs::exists(python)) {
-    std::cerr << "vsrun: warning: figures skipped (vsplot or its Python environment not found; "
-                 "run ./vs setup, or pass --no-plots)\n";
-    return;
-  }
-  const std::string cmd = "'" + python + "' '" + vsplot + "' '" + folder + "'";
-  const int rc = std::system(cmd.c_str());
-  if (rc != 0)
-    std::cerr << "vsrun: warning: vsplot failed (exit " << WEXITSTATUS(rc)
-              << "); the merged results are complete without figures\n";
-}
 
 int run_merge(const MergeArgs& a) {
   // results/<name>: its last part is one study's name, never `.` or `..` (merge replaces the
@@ -97,14 +82,15 @@ int run_merge(const MergeArgs& a) {
             << " episodes -> " << a.folder << "\n";
   const int failed = report_verdicts(files.name, verdicts);
   std::cout.flush();
-  if (!a.no_plots) draw_plots(a.folder);
+  if (!a.no_plots && draw_figures(a.folder, false, a.stop) == FiguresDrawn::kInterrupted) return 130;
   return failed ? 3 : 0;
 }
 
 }  // namespace
 
-Subcommand add_merge_command(CLI::App& parent) {
+Subcommand add_merge_command(CLI::App& parent, const std::atomic<bool>* stop) {
   auto args = std::make_shared<MergeArgs>();
+  args->stop = stop;
   CLI::App* app = parent.add_subcommand(
       "merge", "merge the shards in RESULTS/shards/K-of-N/ into RESULTS/ (as an unsharded run)");
   app->add_option("results", args->folder, "the sweep's results folder, e.g. results/<name>")

@@ -20,6 +20,7 @@
 
 #include "expect_io.h"
 #include "external_laws.h"
+#include "figures.h"
 #include "homography_study.h"
 #include "progress.h"
 #include "python_laws.h"
@@ -111,7 +112,10 @@ std::optional<std::string> tuning_key(const spec::Spec& s, const std::string& na
 // Controllers are tuned concurrently (each tuning is independent and deterministic), and each
 // (law, options, work cell, tuning settings) once per vsrun: the specs of one invocation that
 // agree on everything tuning reads (tuning_key) reuse its gains.
-nlohmann::json resolve_gains(const spec::Spec& s, SweepPlan* plan, int threads) {
+// When `stop` is set meanwhile, tuning stops at once and the gains mean nothing (the run
+// then ends: nothing tuned is kept).
+nlohmann::json resolve_gains(const spec::Spec& s, SweepPlan* plan, int threads,
+                             const std::atomic<bool>* stop) {
   static std::map<std::string, std::array<TunedDof, 6>> tuned_before;  // run_one runs one spec at a time
   struct Job {
     std::string name;
@@ -136,6 +140,7 @@ nlohmann::json resolve_gains(const spec::Spec& s, SweepPlan* plan, int threads) 
   t.iterations = s.gains.auto_iterations;
   t.translation_m = s.gains.auto_translation_m;
   t.rotation_deg = s.gains.auto_rotation_deg;
+  t.cancel = stop;
   std::atomic<std::size_t> next{0};
   std::mutex failure_mutex;
   std::atomic<bool> failed{false};
@@ -181,23 +186,7 @@ nlohmann::json resolve_gains(const spec::Spec& s, SweepPlan* plan, int threads) 
   return j;
 }
 
-void draw_plots(const std::string& folder, const RunArgs& args) {
-  if (args.no_plots) return;
-  const char* env = std::getenv("VSPLOT");
-  std::string vsplot = env ? env : std::string(VS_SOURCE_DIR) + "/cli/vsplot";
-  std::string python = std::string(VS_SOURCE_DIR) + "/.venv/bin/python";
-  if (!fs::exists(vsplot) || !fs::exists(python)) {
-    std::cerr << "vsrun: warning: figures skipped (vsplot or its Python environment not found; "
-                 "run ./vs setup, or pass --no-plots)\n";
-    return;
-  }
-  const std::string cmd =
-      "'" + python + "' '" + vsplot + "' '" + folder + "'" + (args.quiet ? " -q" : "");
-  const int rc = std::system(cmd.c_str());
-  if (rc != 0)
-    std::cerr << "vsrun: warning: vsplot failed (exit " << WEXITSTATUS(rc)
-              << "); the results are complete without figures\n";
-}
+bool interrupted(const RunArgs& args) { return args.stop && args.stop->load(); }
 
 // Where a study's files go: results/<name>/ (or, sharded, results/<name>/shards/K-of-N/), and
 // beside it in the results root its journal and lock.
@@ -394,7 +383,8 @@ int run_one(const spec::Spec& s, const RunArgs& args) {
   }
 
   // A controller that throws (a bug in a law from outside the core) ends the run with nothing
-  // written: no results and no journal to resume from; run_specs reports it (exit 1).
+  // written: no results and no journal to resume from; run_specs reports it (exit 1). Out of
+  // memory keeps the journal: the episodes it holds are sound.
   auto discard_journal = [&] {
     journal.reset();
     std::error_code ec;
@@ -403,12 +393,18 @@ int run_one(const spec::Spec& s, const RunArgs& args) {
   const auto t0 = std::chrono::steady_clock::now();
   nlohmann::json gains;
   try {
-    gains = resolve_gains(s, &plan, args.threads);
+    gains = resolve_gains(s, &plan, args.threads, args.stop);
+  } catch (const std::bad_alloc&) {
+    throw;  // out of memory: the journal stays for --resume
   } catch (...) {
     discard_journal();
     throw;
   }
   const double tuning_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  if (interrupted(args)) {
+    std::cerr << "vsrun: interrupted while tuning the gains; no results written\n";
+    return 130;
+  }
 
   FanOut fan;
   ProgressBar bar;
@@ -437,6 +433,9 @@ int run_one(const spec::Spec& s, const RunArgs& args) {
   SweepOutput out;
   try {
     out = run_sweep(plan, ro);
+  } catch (const std::bad_alloc&) {
+    lcm.reset();
+    throw;  // out of memory: the journal stays for --resume
   } catch (...) {
     lcm.reset();
     discard_journal();
@@ -475,6 +474,11 @@ int run_one(const spec::Spec& s, const RunArgs& args) {
                    out.iterations > 0 ? 1e6 * out.wall_s * threads / out.iterations : 0.0}};
   ok = ok && dir.write("manifest.json", m.dump(2) + "\n");
   ok = ok && dir.write("resolved_spec.yaml", resolved);
+  if (ok && interrupted(args)) {  // nothing is committed once an interrupt has come
+    std::cerr << "vsrun: interrupted while writing the results; none written. Finish with: "
+              << "vsrun --resume (same spec and options)\n";
+    return 130;
+  }
   if (!ok || !dir.commit()) {
     std::cerr << "vsrun: " << dir.error() << '\n';
     return 1;
@@ -484,7 +488,9 @@ int run_one(const spec::Spec& s, const RunArgs& args) {
   fs::remove(paths.journal, ec);
 
   const int rc = report_run(s, plan, out, shard, dir.destination(), verdicts);
-  if (shard.whole()) draw_plots(dir.destination(), args);
+  if (shard.whole() && !args.no_plots &&
+      draw_figures(dir.destination(), args.quiet, args.stop) == FiguresDrawn::kInterrupted)
+    return 130;
   return rc;
 }
 
@@ -517,9 +523,13 @@ int run_specs(const std::vector<std::string>& paths, const RunArgs& args) {
   }
   int worst = 0;
   for (const spec::Spec& s : specs) {
-    int rc;
+    int rc = 0;
     try {
       rc = run_one(s, args);
+    } catch (const std::bad_alloc&) {
+      // Staging is removed as run_one unwinds; the journal stays for --resume.
+      std::cerr << "vsrun: " << s.name << ": out of memory; no results written\n";
+      return 1;
     } catch (const std::exception& e) {
       std::cerr << "vsrun: " << s.name << ": run stopped, no results written:\n" << e.what() << '\n';
       return 1;

@@ -3,6 +3,7 @@
 #pragma once
 
 #include <CLI/CLI.hpp>
+#include <atomic>
 #include <functional>
 
 namespace vs::cli {
@@ -12,7 +13,7 @@ struct Subcommand {
   std::function<int()> run;  // the exit code: 0 done, 1 failed, 2 usage/consistency error
 };
 
-Subcommand add_merge_command(CLI::App& parent);
+Subcommand add_merge_command(CLI::App& parent, const std::atomic<bool>* stop);  // SIGINT/SIGTERM
 Subcommand add_slurm_command(CLI::App& parent);
 Subcommand add_report_command(CLI::App& parent);  // cli/vsrun/report.cpp
 Subcommand add_compare_command(CLI::App& parent);  // cli/vsrun/compare.cpp

@@ -1,6 +1,7 @@
 // One episode: a controller servoing from one initial pose to the goal, and its result.
 #pragma once
 
+#include <atomic>
 #include <cstdint>
 #include <string>
 
@@ -34,6 +35,9 @@ struct Episode {
 struct EpisodeSetup {
   Target target;
   HaltRules halt;
+  // Checked once an iteration: when set (by whoever runs the episode, e.g. on SIGINT), the
+  // episode stops at once and its result means nothing; the caller discards it.
+  const std::atomic<bool>* cancel = nullptr;
 };
 
 // What observers see at each iteration (after measuring, before commanding).

@@ -73,6 +73,7 @@ EpisodeResult run_episode(const Episode& ep, const EpisodeSetup& setup, Controll
 
   Observation obs;
   for (int k = 0;; ++k) {
+    if (setup.cancel && setup.cancel->load(std::memory_order_relaxed)) return finish(Outcome::kNumerical);
     const Pose T = plant.camera();
     const Points3 P_cam = points_in_camera(P_goal, T);
     // A point at or behind the camera has no image: end before projecting it. Unlike the other

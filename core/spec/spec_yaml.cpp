@@ -70,6 +70,16 @@ using Json = nlohmann::ordered_json;
 constexpr int kMaxGridValues = 1000000;
 constexpr int kMaxEpisodes = 10000000;  // controllers x magnitudes x depth x sigma x trials
 constexpr std::size_t kMaxNameLength = 100;  // the study name (results/<name>/)
+// What any input costs is bounded by these (docs/SPEC.md, "Limits"): the spec's size, the
+// YAML nodes it expands to (aliases count each time they are used), their nesting, the errors
+// reported, the iterations an episode or the gain tuning may run, and the trajectory rows kept.
+constexpr std::size_t kMaxSpecBytes = 4u << 20;
+constexpr std::size_t kMaxNodes = 200000;
+constexpr int kMaxNesting = 64;
+constexpr std::size_t kMaxErrors = 50;
+constexpr int kMaxIterations = 100000;
+constexpr int kMaxTuningIterations = 10000;
+constexpr double kMaxRecordedRows = 2000000;
 
 // ------------------------------------------------------------------------------------------
 // Where errors go, and where each path was in the YAML.
@@ -756,7 +766,7 @@ template <class A> void visit(A& a, NoiseSpec& n) {
 }
 
 template <class A> void visit(A& a, AutoGainsView& g) {
-  a.number("iterations", g.g->auto_iterations, ge(1));
+  a.number("iterations", g.g->auto_iterations, in(1, kMaxTuningIterations));
   a.number("translation_m", g.g->auto_translation_m, gt(0));
   a.number("rotation_deg", g.g->auto_rotation_deg, gt(0));
 }
@@ -784,7 +794,7 @@ template <class A> void visit(A& a, HaltRules& h) {
   a.pick("steady_rule", h.steady_rule, kSteadyRules);
   a.number("steady_px", h.steady_px, ge(0));  // 0 turns the steady-state rule off
   a.number("steady_window", h.steady_window, in(1, 64));
-  a.number("max_iterations", h.max_iterations, ge(1));
+  a.number("max_iterations", h.max_iterations, in(1, kMaxIterations));
   a.number("retreat_m", h.retreat_m, gt(0));
   a.number("excursion_px", h.excursion_px, gt(0));
   a.flag("check_initial", h.check_initial);
@@ -944,14 +954,20 @@ bool read_grid(Context* ctx, const YAML::Node& n, const std::string& path, Grid*
     }
     std::vector<double> values;
     bool ok = true;
+    std::set<double> seen;
     for (size_t i = 0; i < n.size(); ++i) {
       double v;
       const YAML::Node e = n[i];
       ctx->marks[index(path, i)] = e.Mark();
-      if (read_number(ctx, e, index(path, i), &v, b))
-        values.push_back(v);
-      else
+      if (!read_number(ctx, e, index(path, i), &v, b)) {
         ok = false;
+      } else if (!seen.insert(v).second) {
+        // A value twice would run (and count) its episodes twice.
+        ctx->error(index(path, i), e.Mark(), "duplicate value " + format_number(v), "each value once");
+        ok = false;
+      } else {
+        values.push_back(v);
+      }
     }
     if (ok) out->values = values;
     return ok;
@@ -1925,6 +1941,32 @@ void check_record_selections(Context* ctx, const Spec& s) {
   }
 }
 
+// Trajectories are kept in memory until the results are written: what the record entries may
+// select is bounded. Counted per entry (an episode two entries select counts twice), each
+// episode as max_iterations + 1 rows.
+void check_recorded_rows(Context* ctx, const Spec& s) {
+  auto matching = [](const auto& wanted, const auto& grid) -> double {
+    if (wanted.empty()) return static_cast<double>(std::max<size_t>(1, grid.size()));
+    double n = 0;
+    for (const auto& w : wanted) n += std::count(grid.begin(), grid.end(), w) > 0;
+    return n;
+  };
+  double rows = 0;
+  for (const EpisodeSelector& r : s.record) {
+    double trials = 0;
+    for (int t : r.trial) trials += t < s.noise.trials;
+    if (r.trial.empty()) trials = s.noise.trials;
+    rows += matching(r.controller, s.controllers) * matching(r.magnitude, s.task.magnitudes.values) *
+            matching(r.depth, s.depth) * matching(r.sigma_px, s.noise.sigma_px.values) * trials *
+            (static_cast<double>(s.halt.max_iterations) + 1);
+  }
+  if (rows > kMaxRecordedRows)
+    ctx->error_at("record", "the recorded episodes may keep " + format_number(rows) +
+                                " trajectory rows (episodes x (halt.max_iterations + 1))",
+                  "at most " + format_number(kMaxRecordedRows) +
+                      " (record fewer episodes, or lower halt.max_iterations)");
+}
+
 void validate(Context* ctx, Spec* s) {
   resolve_entry_options(ctx, s);
   validate_plant(ctx, s);
@@ -1935,6 +1977,7 @@ void validate(Context* ctx, Spec* s) {
   check_gains_given(ctx, *s);
   check_expectation_selections(ctx, *s);
   check_record_selections(ctx, *s);
+  check_recorded_rows(ctx, *s);
 }
 
 // ------------------------------------------------------------------------------------------
@@ -2175,6 +2218,117 @@ void sort_errors(std::vector<SpecError>* errors) {
   });
 }
 
+// The first kMaxErrors errors, then one saying how many more there were.
+void limit_errors(std::vector<SpecError>* errors, const std::string& filename) {
+  if (errors->size() <= kMaxErrors) return;
+  const std::size_t more = errors->size() - kMaxErrors;
+  errors->resize(kMaxErrors);
+  SpecError e;
+  e.file = filename;
+  e.message = "... and " + std::to_string(more) + " more errors";
+  errors->push_back(std::move(e));
+}
+
+// 1-based line and column of byte `at` of `text`.
+YAML::Mark mark_at(const std::string& text, std::size_t at) {
+  YAML::Mark m;
+  m.pos = static_cast<int>(at);
+  m.line = static_cast<int>(std::count(text.begin(), text.begin() + at, '\n'));
+  const std::size_t bol = text.rfind('\n', at == 0 ? 0 : at - 1);
+  m.column = static_cast<int>(at - (bol == std::string::npos || at == 0 ? 0 : bol + 1));
+  return m;
+}
+
+// What is refused before YAML sees the text: too large, or not text (a NUL byte).
+bool check_input(Context* ctx, const std::string& text) {
+  if (text.size() > kMaxSpecBytes) {
+    ctx->error("", YAML::Mark::null_mark(),
+               "the spec is larger than " + std::to_string(kMaxSpecBytes >> 20) + " MiB",
+               "a spec of at most " + std::to_string(kMaxSpecBytes) + " bytes");
+    return false;
+  }
+  const std::size_t nul = text.find('\0');
+  if (nul != std::string::npos) {
+    ctx->error("", mark_at(text, nul), "a NUL byte (not a text file?)", "a YAML text file");
+    return false;
+  }
+  // Flow nesting ([ and { outside quotes and comments) deeper than kMaxNesting: refused with its
+  // position before the parser recurses into it. Block nesting is checked after loading.
+  int depth = 0;
+  char quote = 0;
+  bool comment = false;
+  for (std::size_t i = 0; i < text.size(); ++i) {
+    const char c = text[i];
+    if (c == '\n') comment = false;
+    if (comment) continue;
+    if (quote) {
+      if (c == '\\' && quote == '"') ++i;
+      else if (c == quote) quote = 0;
+      continue;
+    }
+    if (c == '#' && (i == 0 || std::isspace(static_cast<unsigned char>(text[i - 1])))) comment = true;
+    else if (c == '"' || c == '\'') quote = c;
+    else if (c == '[' || c == '{') {
+      if (++depth > kMaxNesting) {
+        ctx->error("", mark_at(text, i), "nesting deeper than " + std::to_string(kMaxNesting) + " levels",
+                   "at most " + std::to_string(kMaxNesting) + " levels of lists and maps");
+        return false;
+      }
+    } else if (c == ']' || c == '}') {
+      depth = std::max(0, depth - 1);
+    }
+  }
+  return true;
+}
+
+// The spec is one YAML document: a second one would be silently ignored.
+bool load_one_document(Context* ctx, const std::string& text, YAML::Node* root) {
+  try {
+    std::vector<YAML::Node> docs = YAML::LoadAll(text);
+    if (docs.size() > 1) {
+      ctx->error("", docs[1].Mark(), "a second YAML document", "one document (no '---' after the spec)");
+      return false;
+    }
+    *root = docs.empty() ? YAML::Node() : docs[0];
+    return true;
+  } catch (const YAML::ParserException& ex) {
+    ctx->error("", ex.mark, "YAML syntax error: " + ex.msg);
+    return false;
+  }
+}
+
+// The nodes the spec expands to, each alias counted every time it is used (so that a few
+// anchors cannot make the reader visit millions of nodes), and their nesting.
+bool check_expansion(Context* ctx, const YAML::Node& root) {
+  std::size_t nodes = 0;
+  struct Walk {
+    Context* ctx;
+    std::size_t* nodes;
+    bool operator()(const YAML::Node& n, int depth) const {
+      if (++*nodes > kMaxNodes) {
+        ctx->error("", n.Mark(), "the spec expands to more than " + std::to_string(kMaxNodes) +
+                                     " YAML nodes (aliases count each time they are used)",
+                   "at most " + std::to_string(kMaxNodes) + " nodes");
+        return false;
+      }
+      if (depth > kMaxNesting) {
+        ctx->error("", n.Mark(), "nesting deeper than " + std::to_string(kMaxNesting) + " levels",
+                   "at most " + std::to_string(kMaxNesting) + " levels of lists and maps");
+        return false;
+      }
+      if (n.IsSequence()) {
+        for (const YAML::Node& e : n)
+          if (!(*this)(e, depth + 1)) return false;
+      } else if (n.IsMap()) {
+        for (auto it = n.begin(); it != n.end(); ++it)
+          if (!(*this)(it->first, depth + 1) || !(*this)(it->second, depth + 1)) return false;
+      }
+      return true;
+    }
+  };
+  return Walk{ctx, &nodes}(root, 0);
+}
+
 }  // namespace
 
 ParseResult parse_spec_string(const std::string& yaml_text, const std::string& filename,
@@ -2184,10 +2338,8 @@ ParseResult parse_spec_string(const std::string& yaml_text, const std::string& f
   ctx.file = filename;
   try {
     YAML::Node root;
-    try {
-      root = YAML::Load(yaml_text);
-    } catch (const YAML::ParserException& ex) {
-      ctx.error("", ex.mark, "YAML syntax error: " + ex.msg);
+    if (!check_input(&ctx, yaml_text) || !load_one_document(&ctx, yaml_text, &root) ||
+        !check_expansion(&ctx, root)) {
       result.errors = ctx.errors;
       return result;
     }
@@ -2204,6 +2356,7 @@ ParseResult parse_spec_string(const std::string& yaml_text, const std::string& f
       validate(&ctx, &spec);
     }
     sort_errors(&ctx.errors);
+    limit_errors(&ctx.errors, filename);
     result.errors = ctx.errors;
     if (result.errors.empty()) result.spec = spec;
   } catch (const std::exception& ex) {
@@ -2229,9 +2382,11 @@ ParseResult parse_spec_file(const std::string& path, const std::vector<std::stri
     r.errors.push_back(e);
     return r;
   }
-  std::ostringstream text;
-  text << in.rdbuf();
-  return parse_spec_string(text.str(), path, overrides);
+  // At most one byte more than a spec may have (/dev/zero is not read for ever).
+  std::string text(kMaxSpecBytes + 1, '\0');
+  in.read(text.data(), static_cast<std::streamsize>(text.size()));
+  text.resize(static_cast<std::size_t>(in.gcount()));
+  return parse_spec_string(text, path, overrides);
 }
 
 nlohmann::json to_json(const Spec& spec) {

@@ -33,7 +33,8 @@ class SingleDof final : public Controller {
 
 // Iterations to converge with gain `g` on DOF `j` alone, or -1.
 int iterations_for(const ControllerMaker& make, const ControllerOptions& base,
-                   const EpisodeSetup& setup, int j, double g, const Pose& start, int limit) {
+                   const EpisodeSetup& setup, int j, double g, const Pose& start, int limit,
+                   const std::atomic<bool>* cancel) {
   ControllerOptions o = base;
   o.gains.setZero();
   o.gains(j) = g;  // the other gains zero too, so no DOF is driven by its own error
@@ -41,6 +42,7 @@ int iterations_for(const ControllerMaker& make, const ControllerOptions& base,
   if (!inner) return -1;
   SingleDof ctrl(std::move(inner), j);
   EpisodeSetup s = setup;
+  s.cancel = cancel;
   s.halt.max_iterations = limit;
   s.halt.steady_window = 0;  // only success or the limit
   s.halt.converged_on = HaltRules::ErrorNorm::kMean;
@@ -60,7 +62,8 @@ std::array<TunedDof, 6> tune_gains(const ControllerMaker& controller, const Cont
   std::array<TunedDof, 6> out{};
   const int target = tuning.iterations;
   const int limit = 20 * target;
-  for (int j = 0; j < 6; ++j) {
+  auto cancelled = [&] { return tuning.cancel && tuning.cancel->load(std::memory_order_relaxed); };
+  for (int j = 0; j < 6 && !cancelled(); ++j) {
     Eigen::Vector3d v = Eigen::Vector3d::Zero(), w = Eigen::Vector3d::Zero();
     if (j < 3) v(j) = tuning.translation_m;
     else w(j - 3) = tuning.rotation_deg * M_PI / 180.0;
@@ -73,8 +76,8 @@ std::array<TunedDof, 6> tune_gains(const ControllerMaker& controller, const Cont
     int hi_iters = -1;
     double best_any = 0;
     int best_any_iters = -1;
-    for (double g = 1e-3; g <= 2.0; g *= 1.25) {
-      const int it = iterations_for(controller, base, setup, j, g, start, limit);
+    for (double g = 1e-3; g <= 2.0 && !cancelled(); g *= 1.25) {
+      const int it = iterations_for(controller, base, setup, j, g, start, limit, tuning.cancel);
       if (it >= 0 && (best_any_iters < 0 || std::abs(it - target) < std::abs(best_any_iters - target))) {
         best_any = g;
         best_any_iters = it;
@@ -90,9 +93,9 @@ std::array<TunedDof, 6> tune_gains(const ControllerMaker& controller, const Cont
       out[j] = {best_any, best_any_iters};
       continue;
     }
-    for (int b = 0; b < 30 && hi - lo > 1e-6 * hi; ++b) {
+    for (int b = 0; b < 30 && hi - lo > 1e-6 * hi && !cancelled(); ++b) {
       const double mid = 0.5 * (lo + hi);
-      const int it = iterations_for(controller, base, setup, j, mid, start, limit);
+      const int it = iterations_for(controller, base, setup, j, mid, start, limit, tuning.cancel);
       if (it >= 0 && it <= target) {
         hi = mid;
         hi_iters = it;

@@ -11,6 +11,7 @@
 // done by simulation on the ideal camera with true depth and no noise, per controller.
 #pragma once
 
+#include <atomic>
 #include <string>
 
 #include "control/controller.h"
@@ -22,6 +23,8 @@ struct GainTuning {
   int iterations = 30;
   double translation_m = 0.1;
   double rotation_deg = 10.0;
+  // When set, tuning stops at once (the gains returned then mean nothing).
+  const std::atomic<bool>* cancel = nullptr;
 };
 
 struct TunedDof {

@@ -250,19 +250,22 @@ SweepOutput run_sweep(const SweepPlan& plan, const SweepRunOptions& opts) {
   std::vector<std::int64_t> simulated(n, 0);
   std::atomic<std::int64_t> next{0}, done{0}, iterations{0};
   std::mutex traj_mutex;
-  // A controller that throws (a law from outside the core with a bug) stops every thread; the
-  // first exception is rethrown once they have all stopped.
+  // An episode stops within an iteration of opts.stop; one that was stopped is discarded.
+  EpisodeSetup setup = plan.setup.episode;
+  setup.cancel = opts.stop;
+  auto stopped = [&] { return opts.stop && opts.stop->load(std::memory_order_relaxed); };
+  // The first exception of a worker (std::bad_alloc) stops the others and is rethrown.
   std::atomic<bool> failed{false};
   std::exception_ptr failure;
-  auto run_episodes = [&] {
+  std::mutex failure_mutex;
+  auto worker_loop = [&] {
     // Each thread owns its controllers, plant and sensors: no shared mutable state in the loop.
     std::map<std::string, std::unique_ptr<Controller>> controllers;
     std::unique_ptr<Plant> plant = plan.setup.make_plant();
     std::map<double, std::unique_ptr<FeatureSensor>> sensors;
     ThreadObserver tobs;
     for (;;) {
-      if (opts.stop && opts.stop->load(std::memory_order_relaxed)) return;
-      if (failed.load(std::memory_order_relaxed)) return;
+      if (stopped() || failed.load()) return;
       const std::int64_t k = next.fetch_add(1);
       if (k >= static_cast<std::int64_t>(queue.size())) return;
       const Episode& ep = plan.episodes[queue[k]];
@@ -275,7 +278,8 @@ SweepOutput run_sweep(const SweepPlan& plan, const SweepRunOptions& opts) {
       tobs.sink = ep.record ? &traj : nullptr;
       tobs.forward = opts.observer ? opts.observer->episode_observer(ep) : nullptr;
       tobs.iterations = 0;
-      EpisodeResult r = run_episode(ep, plan.setup.episode, *ctrl, *plant, *sensor, &tobs);
+      EpisodeResult r = run_episode(ep, setup, *ctrl, *plant, *sensor, &tobs);
+      if (stopped()) return;
       out.results[ep.id] = r;
       ran[ep.id] = 1;
       simulated[ep.id] = tobs.iterations;
@@ -290,10 +294,11 @@ SweepOutput run_sweep(const SweepPlan& plan, const SweepRunOptions& opts) {
   };
   auto worker = [&] {
     try {
-      run_episodes();
+      worker_loop();
     } catch (...) {
-      std::lock_guard<std::mutex> lock(traj_mutex);
-      if (!failed.exchange(true)) failure = std::current_exception();
+      std::lock_guard<std::mutex> lock(failure_mutex);
+      if (!failure) failure = std::current_exception();
+      failed.store(true);
     }
   };
   if (threads == 1) {

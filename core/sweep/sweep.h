@@ -84,7 +84,9 @@ struct SweepOutput {
 
 struct SweepRunOptions {
   int threads = 1;
-  const std::atomic<bool>* stop = nullptr;   // set (e.g. by SIGINT) to stop taking episodes
+  // Set (e.g. on SIGINT) to stop: no episode is started, and the running ones stop within an
+  // iteration and are discarded (out.interrupted).
+  const std::atomic<bool>* stop = nullptr;
   SweepObserver* observer = nullptr;
   std::string name;
   std::string sha256;
@@ -92,7 +94,8 @@ struct SweepRunOptions {
   std::function<bool(std::int64_t index)> select;
 };
 
-// Throws the first exception a controller threw (after every thread has stopped).
+// Throws the first exception a worker threw (a controller's, std::bad_alloc) after every thread
+// has stopped.
 SweepOutput run_sweep(const SweepPlan& plan, const SweepRunOptions& opts);
 
 // The controller of entry `name`, built by its binding. Throws when the entry is missing or

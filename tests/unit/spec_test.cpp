@@ -315,7 +315,7 @@ TEST(SpecBad, OutOfRangeValues) {
   expect_errors("halt_ranges.yaml",
                 {{5, 17, "halt.converged_px", "0 is out of range", "a number > 0"},
                  {6, 18, "halt.steady_window", "65 is out of range", "an integer in 1..64"},
-                 {7, 19, "halt.max_iterations", "0 is out of range", "an integer >= 1"}});
+                 {7, 19, "halt.max_iterations", "0 is out of range", "an integer in 1..100000"}});
   expect_errors("options_points.yaml",
                 {{5, 20, "options.reference_point", "4 is out of range", "an integer in 0..3"},
                  {6, 17, "options.angle_points", "the two points are the same",
@@ -370,7 +370,7 @@ TEST(SpecBad, KindSpecificKeysAndImpossibleMagnitudes) {
 
 TEST(SpecBad, Gains) {
   expect_errors("gains_shape.yaml",
-                {{5, 22, "gains.auto.iterations", "0 is out of range", "an integer >= 1"},
+                {{5, 22, "gains.auto.iterations", "0 is out of range", "an integer in 1..10000"},
                  {6, 9, "gains.ibvs", "wrong length: got 3 values",
                   "6 gains >= 0 [Tx, Ty, Tz, wx, wy, wz], or one gain for all"},
                  {7, 3, "gains.ibsv", "unknown key 'ibsv', did you mean 'ibvs'?",

@@ -112,12 +112,13 @@ grep -q "\"resumed_episodes\": $n" "$S/kill/long/manifest.json" || fail "manifes
 [ -z "$(ls -A "$S/kill" | grep -v -x -e long -e long.stdout -e long.stderr)" ] ||
   fail "left behind after resuming: $(ls -A "$S/kill")"
 
-# SIGINT and SIGTERM: exit 130, a message, no results folder, no staging folder; the journal
-# stays for --resume, which then finishes with the same results.
+# SIGINT and SIGTERM: exit 130 and 143 (128 + the signal), a message, no results folder, no
+# staging folder; the journal stays for --resume, which then finishes with the same results.
 for sig in INT TERM; do
   mkdir -p "$S/$sig"
   interrupt "$S/$sig" $sig
-  [ $RC = 130 ] || fail "SIG$sig: exit $RC, want 130"
+  want=130; [ $sig = TERM ] && want=143
+  [ $RC = $want ] || fail "SIG$sig: exit $RC, want $want"
   grep -q "interrupted after" "$S/$sig.stderr" || fail "SIG$sig: no message: $(cat "$S/$sig.stderr")"
   [ ! -e "$S/$sig/long" ] || fail "SIG$sig left a results folder"
   [ -z "$(find "$S/$sig" -maxdepth 1 -name '.long.tmp-*')" ] || fail "SIG$sig left a staging folder"
