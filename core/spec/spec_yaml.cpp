@@ -1855,6 +1855,47 @@ void check_gains_given(Context* ctx, const Spec& s) {
                     "gains." + c + ": [6 gains], or auto");
 }
 
+// A camera that never moves is "steady" at once and counts as a success: gains of zero for a
+// degree of freedom the task displaces, and intrinsics that put every feature within a pixel
+// of the principal point, would make every episode a "success" of a camera that did nothing.
+void check_task_can_move(Context* ctx, const Spec& s) {
+  bool any_motion = false;
+  for (double m : s.task.magnitudes.values) any_motion = any_motion || m != 0;
+  if (!any_motion) return;
+  std::array<bool, 6> needed{};  // (Tx, Ty, Tz, wx, wy, wz)
+  switch (s.task.kind) {
+    case TaskKind::kOpticalAxisRotation: needed[5] = true; break;
+    case TaskKind::kOpticalAxisTranslation: needed[2] = true; break;
+    case TaskKind::kCameraYRotation: needed[4] = true; break;
+    case TaskKind::kFeatureRotation: needed[s.task.feature_axis == 'x' ? 3 : 4] = true; break;
+    case TaskKind::kPose:
+      for (int i = 0; i < 3; ++i) {
+        needed[i] = s.task.pose_translation_m[i] != 0;
+        needed[3 + i] = s.task.pose_theta_u_deg[i] != 0;
+      }
+      break;
+  }
+  static const char* kDof[6] = {"Tx", "Ty", "Tz", "wx", "wy", "wz"};
+  for (const auto& [name, g] : s.gains.explicit_gains)
+    for (int k = 0; k < 6; ++k)
+      if (needed[k] && g[k] == 0) {
+        const std::string path = index(join("gains", name), k);
+        ctx->error_at(ctx->present(path) ? path : join("gains", name),
+                      "the gain of " + std::string(kDof[k]) + " is 0, and the task needs " + kDof[k] +
+                          ": the camera would never move, and 'steady' would count as success",
+                      "a gain > 0 for every degree of freedom the task displaces");
+        break;
+      }
+  // The goal image's features are half_size_m * focal_px / depth_m from the principal point.
+  const double offset_px = s.target.half_size_m * s.camera.focal_px() / s.target.depth_m;
+  if (!(offset_px >= 1.0))
+    ctx->error_at(ctx->present("camera.focal_length_m") ? "camera.focal_length_m" : "camera",
+                  "the target's corners are " + format_number(offset_px) +
+                      " px from the principal point at the goal: every feature is (nearly) 0 px",
+                  "a camera and target with features at least 1 px apart (focal_length_m / "
+                  "pixel_size_m * target.half_size_m / target.depth_m >= 1)");
+}
+
 // What a selection (an expectation's where, a record entry) names must be what the spec runs:
 // a selection that matches no episode is an error of the spec, found before anything runs.
 // `path` is the selection's key, e.g. "expect[0].where" or "record[1]".
@@ -1956,7 +1997,7 @@ void check_recorded_rows(Context* ctx, const Spec& s) {
     double trials = 0;
     for (int t : r.trial) trials += t < s.noise.trials;
     if (r.trial.empty()) trials = s.noise.trials;
-    rows += matching(r.controller, s.controllers) * matching(r.magnitude, s.task.magnitudes.values) *
+    rows += matching(r.controller, s.controller_names()) * matching(r.magnitude, s.task.magnitudes.values) *
             matching(r.depth, s.depth) * matching(r.sigma_px, s.noise.sigma_px.values) * trials *
             (static_cast<double>(s.halt.max_iterations) + 1);
   }
@@ -1975,6 +2016,7 @@ void validate(Context* ctx, Spec* s) {
   check_image_size(ctx, *s);
   validate_controllers(ctx, s);
   check_gains_given(ctx, *s);
+  check_task_can_move(ctx, *s);
   check_expectation_selections(ctx, *s);
   check_record_selections(ctx, *s);
   check_recorded_rows(ctx, *s);
@@ -2053,6 +2095,12 @@ bool split_key_path(Context* ctx, const std::string& path_text,
       if (idx.empty() || end == idx.c_str() || std::string(end) != "]" || v < 0) {
         override_error(ctx, path_text, "bad list index in '" + path_text + "'",
                        "key[N] with N >= 0");
+        return false;
+      }
+      if (v > kMaxGridValues) {  // no list in a spec is longer
+        override_error(ctx, path_text, "list index " + idx.substr(0, idx.size() - 1) + " in '" +
+                       path_text + "' is past the end of any list",
+                       "an index into an existing list");
         return false;
       }
       seg.index = static_cast<int>(v);

@@ -23,7 +23,7 @@ printf '%s\nhalt: {max_iterations: 2000000000, converged_px: 1e-300, steady_px: 
 grep -q "iters.yaml:6:24: halt.max_iterations" err.txt; check "... with file:line:column" 0 $?
 printf '%s\nhalt: {max_iterations: 100000, converged_px: 1e-300, steady_px: 0}\nnoise: {sigma_px: [0, 1], trials: 10}\nrecord: [{trial: [0, 1, 2, 3, 4, 5, 6, 7, 8, 9]}]\n' "$HEAD" > rows.yaml
 "$VSRUN" validate rows.yaml 2>err.txt >/dev/null; check "4M recorded rows refused" 2 $?
-grep -q "rows.yaml:8:.*record: the recorded episodes may keep 4000040 trajectory rows" err.txt; check "... says how many ($(cat err.txt))" 0 $?
+grep -q "rows.yaml:8:.*record: the recorded episodes may keep 4000040 trajectory rows" err.txt; rc=$?; check "... says how many ($(cat err.txt))" 0 $rc
 printf '%s\ngains: {auto: {iterations: 2000000000}}\n' "$(echo "$HEAD" | grep -v gains)" > tune_big.yaml
 "$VSRUN" validate tune_big.yaml 2>/dev/null >/dev/null; check "gains.auto.iterations 2e9 refused" 2 $?
 # Within the limits but more than the memory allowed: exit 1, no staging folder, no results.
@@ -97,7 +97,7 @@ grep -q "and 950 more errors" err.txt; check "... the count says 950 more" 0 $?
 # 11. A value twice in a grid is a spec error (an unsharded run counted it twice).
 printf 'name: dup\ntask: {kind: optical_axis_rotation, magnitudes: [30, 30, 60]}\ncontrollers: [ibvs]\n' > dup.yaml
 "$VSRUN" validate dup.yaml 2>err.txt >/dev/null; check "duplicate magnitude refused" 2 $?
-grep -q "dup.yaml:2:49: task.magnitudes\[1\]: duplicate value 30" err.txt; check "... at the second one ($(cat err.txt))" 0 $?
+grep -q "dup.yaml:2:54: task.magnitudes\[1\]: duplicate value 30" err.txt; rc=$?; check "... at the second one ($(cat err.txt))" 0 $rc
 printf 'name: dup\ntask: {kind: optical_axis_rotation, magnitudes: [30]}\ncontrollers: [ibvs]\nnoise: {sigma_px: [0, 0.5, 0.5]}\n' > dup2.yaml
 "$VSRUN" validate dup2.yaml 2>/dev/null >/dev/null; check "duplicate sigma refused" 2 $?
 exit $fail

@@ -1,0 +1,34 @@
+#!/usr/bin/env bash
+# Specs that used to give a wrong answer instead of an error: a camera that cannot move (zero
+# gains for the DOF the task displaces, or intrinsics that put every feature at 0 px) reported
+# 100% "success"; a huge --set index said "wrong type".
+#   wrong_answers.sh VSRUN TESTS_SPECS_DIR SCRATCH
+set -u
+VSRUN=$1; S=$3
+rm -rf "$S"; mkdir -p "$S"; cd "$S"
+fail=0
+check() { # description expected actual
+  if [ "$2" != "$3" ]; then echo "FAIL: $1: expected $2, got $3"; fail=1; else echo "ok: $1"; fi
+}
+
+# 14. Zero gains for the DOF the task needs.
+cat > zero.yaml <<'Y'
+name: zero
+task: {kind: optical_axis_rotation, magnitudes: [30, 60]}
+controllers: [ibvs]
+gains: {auto: false, ibvs: [0.1, 0.1, 0.1, 0.1, 0.1, 0]}
+Y
+"$VSRUN" validate zero.yaml 2>err.txt >/dev/null; check "zero wz gain for a rotation about the optical axis" 2 $?
+grep -q "zero.yaml:4:.*gains.ibvs\[5\]: the gain of wz is 0" err.txt; rc=$?; check "... named at the gain ($(cat err.txt))" 0 $rc
+sed 's/0.1, 0.1, 0.1, 0.1, 0.1, 0\]/0, 0, 0, 0, 0, 0.1]/' zero.yaml > other_zero.yaml
+"$VSRUN" validate other_zero.yaml >/dev/null 2>&1; check "zero gains for DOFs the task does not displace are fine" 0 $?
+# A focal length that makes every feature 0 px.
+printf 'name: tiny\ntask: {kind: optical_axis_rotation, magnitudes: [30]}\ncontrollers: [ibvs]\ncamera: {focal_length_m: 1e-308}\n' > tiny.yaml
+"$VSRUN" validate tiny.yaml 2>err.txt >/dev/null; check "focal length 1e-308" 2 $?
+grep -q "tiny.yaml:4:26: camera.focal_length_m: the target's corners are" err.txt; rc=$?; check "... named ($(cat err.txt))" 0 $rc
+
+# 15. A --set index past any list says so (not "wrong type").
+printf 'name: setidx\ntask: {kind: optical_axis_rotation, magnitudes: [30]}\ncontrollers: [ibvs]\nrecord: [{controller: ibvs}]\n' > setidx.yaml
+"$VSRUN" validate setidx.yaml --set 'record[999999999999]=1' 2>err.txt >/dev/null; check "--set record[999999999999]" 2 $?
+grep -q "wrong type" err.txt; rc=$?; check "... not 'wrong type' ($(cat err.txt))" 1 $rc
+exit $fail
