@@ -23,6 +23,26 @@ foreach(lcm_file ${VS_LCMTYPES})
 endforeach()
 add_custom_target(vs_lcmtypes_cpp DEPENDS ${VS_LCM_HEADERS})
 
+# Python types for the vsbench package (vsbench.telemetry): generated here, then copied into
+# python/vsbench/lcmtypes/ (git-ignored), where the package -- installed editable into .venv by
+# ./vs -- imports them as vsbench.lcmtypes.vsbench.<type>. One lcm-gen call for all types, as
+# it writes the package's __init__.py.
+set(VS_LCM_PY_DIR ${CMAKE_CURRENT_BINARY_DIR}/lcmgen/python)
+set(VS_LCM_PY_PACKAGE ${PROJECT_SOURCE_DIR}/python/vsbench/lcmtypes)
+set(VS_LCM_PY)
+foreach(lcm_file ${VS_LCMTYPES})
+  get_filename_component(type ${lcm_file} NAME_WE)
+  list(APPEND VS_LCM_PY ${VS_LCM_PY_DIR}/vsbench/lcmtypes/vsbench/${type}.py)
+endforeach()
+add_custom_command(
+  OUTPUT ${VS_LCM_PY} ${VS_LCM_PY_PACKAGE}/vsbench/__init__.py
+  COMMAND ${CMAKE_COMMAND} -E rm -rf ${VS_LCM_PY_DIR} ${VS_LCM_PY_PACKAGE}
+  COMMAND ${LCM_GEN} --python --ppath ${VS_LCM_PY_DIR} --package-prefix vsbench.lcmtypes ${VS_LCMTYPES}
+  COMMAND ${CMAKE_COMMAND} -E copy_directory ${VS_LCM_PY_DIR}/vsbench/lcmtypes ${VS_LCM_PY_PACKAGE}
+  DEPENDS ${VS_LCMTYPES}
+  COMMENT "lcm-gen Python types -> python/vsbench/lcmtypes")
+add_custom_target(vs_lcmtypes_python ALL DEPENDS ${VS_LCM_PY} ${VS_LCM_PY_PACKAGE}/vsbench/__init__.py)
+
 # Header-only target for the generated C++ types (vsspy and the tests decode with them).
 add_library(vs_lcmtypes INTERFACE)
 add_dependencies(vs_lcmtypes vs_lcmtypes_cpp)
@@ -69,4 +89,13 @@ if(VS_TELEMETRY_TEST_SOURCES AND TARGET GTest::gtest_main)
     COMMAND sh ${VS_TELEMETRY_TEST_DIR}/in_netns.sh noroute $<TARGET_FILE:vs_telemetry_tests>
             --gtest_filter=TelemetryNoRoute.*)
   set_tests_properties(telemetry.multicast telemetry.no_route PROPERTIES SKIP_RETURN_CODE 77)
+  # The example Python listener over multicast, with the generated Python types (the venv of
+  # ./vs; not registered without it).
+  set(VS_TELEMETRY_PYTHON ${PROJECT_SOURCE_DIR}/.venv/bin/python)
+  if(EXISTS ${VS_TELEMETRY_PYTHON})
+    add_test(NAME telemetry.python_listener
+      COMMAND sh ${VS_TELEMETRY_TEST_DIR}/in_netns.sh route sh ${VS_TELEMETRY_TEST_DIR}/python_listener.sh
+              ${VS_TELEMETRY_PYTHON} $<TARGET_FILE:vsrun> ${PROJECT_SOURCE_DIR})
+    set_tests_properties(telemetry.python_listener PROPERTIES SKIP_RETURN_CODE 77)
+  endif()
 endif()
