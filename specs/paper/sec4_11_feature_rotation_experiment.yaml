@@ -77,4 +77,4 @@ expect:
     min: 150
     max: 200
     status: known_difference
-    reason: the paper does not give the experiments' gains; vsbench tunes them by the simulations' rule (each DOF alone in ~30 iterations, section 3.4), so episodes take 10-70 iterations
+    reason: the paper does not give the experiments' gains; vsbench tunes them by the simulations' rule (each DOF alone in ~30 iterations, section 3.4), so over 10-40 deg the episodes take 11-56 iterations (PC&SH up to 115)

@@ -99,7 +99,7 @@ expect:
     metric: final_error_px
     mean: {min: 157}
     status: known_difference
-    reason: "In vsbench noise rescues KD at 180 deg: without noise the error is purely radial and J_w^+ sees no rotation in it (steady at 158 px after 5 iterations); any noise breaks that symmetry and KD turns and converges (98-99 of 100 runs at sigma 0.4-0.8, mean final error 1.7-4 px, excursion 82 px). The paper's growth of the error with noise needs a KD that diverges once it turns, which eq. 13 with the gains of section 3.4 does not."
+    reason: "In vsbench noise rescues KD at 180 deg: without noise the error is purely radial and J_w^+ sees no rotation in it (steady at 158 px after 5 iterations); any noise breaks that symmetry and KD turns and converges (all 100 runs at each sigma of 0.4-0.8 end converged or steady, mean final error 0.85-4.0 px, excursion at most 83 px). The paper's growth of the error with noise needs a KD that diverges once it turns, which eq. 13 with the gains of section 3.4 does not."
   - id: kd_iterations_12x_with_noise
     paper: "4.1.2"
     claim: "KD shows an extreme increase in iterations with noise, about twelve times as many under high noise (mean over 30-150 deg at sigma 0.8 at least 8 x the 60 of sigma 0)"
@@ -107,7 +107,7 @@ expect:
     metric: iterations
     mean: {min: 480}
     status: known_difference
-    reason: "Impossible under the halting rule: 300 iterations is the timeout, so a mean of 12 x 60 iterations cannot occur (the paper's own ceiling). vsbench's KD needs 68 iterations at sigma 0.8 (about 60 without noise): with 4 points the DLT interpolates the noisy points exactly and the rotation KD takes from it is barely disturbed at this noise."
+    reason: "Impossible under the halting rule: 300 iterations is the timeout, so a mean of 12 x 60 iterations cannot occur (the paper's own ceiling). vsbench's KD needs 66 iterations at sigma 0.8 (59 without noise): with 4 points the DLT interpolates the noisy points exactly and the rotation KD takes from it is barely disturbed at this noise."
   - id: 2.5d_zeroes_low_noise
     paper: "4.1.1"
     claim: "2.5D zeroes the error for all rotations under low noise"
@@ -126,7 +126,7 @@ expect:
     metric: iterations
     mean: {min: 225}
     status: known_difference
-    reason: "vsbench's 2.5D needs 72 iterations there (1.6x): like KD it takes its rotation from a 4-point homography that fits the noisy points exactly, and eq. 11's translation is driven by one image point and log rho, both nearly noise-proof at 0.8 px. The paper's strong noise dependence of the homography methods is not reproduced (see kd_iterations_12x_with_noise)."
+    reason: "vsbench's 2.5D needs 77 iterations there (1.7x): like KD it takes its rotation from a 4-point homography that fits the noisy points exactly, and eq. 11's translation is driven by one image point and log rho, both nearly noise-proof at 0.8 px. The paper's strong noise dependence of the homography methods is not reproduced (see kd_iterations_12x_with_noise)."
   - id: 2.5d_excursion_grows
     paper: "4.1.3"
     claim: "2.5D's maximum feature excursion increases steadily with the rotation (no noise: under 90 px at 30 deg ...)"

@@ -18,7 +18,7 @@ expect:
   - id: no_stability_issues
     paper: "4.2"
     claim: "there are no stability issues for translation along the optical axis (every system succeeds without noise)"
-    where: {sigma_px: 0}
+    where: {controller: [ibvs, hvs, 2.5d, kd, pcsh], sigma_px: 0}
     outcome: converged
   - id: iterations_grow_with_distance_near
     paper: "4.2.2"
@@ -32,14 +32,28 @@ expect:
     where: {controller: [ibvs, hvs, kd, 2.5d], sigma_px: 0, magnitude: [-1, 1]}
     metric: iterations
     min: 50
+  - id: hvs_kd_iterations_symmetric
+    paper: "4.2.2"
+    claim: "the iterations of HVS and KD are symmetric for positive and negative translations (without noise, +1 m within 20 % of the 70 of -1 m)"
+    where: {controller: [hvs, kd], sigma_px: 0, magnitude: 1}
+    metric: iterations
+    max: 84
   - id: iterations_symmetric
     paper: "4.2.2"
-    claim: "the iterations of IBVS, HVS, KD and 2.5D are symmetric for positive and negative translations (without noise, +1 m within 20 % of the 58 (2.5D 53) of -1 m)"
-    where: {controller: [ibvs, hvs, kd], sigma_px: 0, magnitude: 1}
+    claim: "(... and those of IBVS: +1 m within 20 % of the 58 of -1 m)"
+    where: {controller: ibvs, sigma_px: 0, magnitude: 1}
     metric: iterations
     max: 70
     status: known_difference
-    reason: "With true depth the translational gain of these laws scales with the current depth (IBVS: L^+ ~ Z, so Z_{k+1} - Z* = (Z_k - Z*)(1 - gamma Z_k/Z*); HVS/KD/2.5D: T = d^ t/d*): a camera 0.4 m from the target moves 3.5 times slower than one 2.4 m away. vsbench needs 90 iterations from +1 m and 58 from -1 m. With a constant depth the symmetry holds (4.6: goal depth 68 vs 67). The paper does not say which depth its noise sections used; true depth is the reading that reproduces its 4.1 (IBVS's retreat failure at ~165 deg)."
+    reason: "With true depth IBVS's translational gain scales with the current depth (L^+ ~ Z, so Z_{k+1} - Z* = (Z_k - Z*)(1 - gamma Z_k/Z*)): a camera 0.4 m from the target moves 3.5 times slower than one 2.4 m away, and IBVS needs 90 iterations from +1 m against 58 from -1 m. HVS and KD scale t/d* by d^ = d*, a constant, and are symmetric (70 and 70, above). With a constant depth IBVS is symmetric too (4.6, goal depth: 54.1 and 54.5 iterations on average over the retreats and the advances). The paper does not say which depth its noise sections used; true depth is the reading that reproduces its 4.1 (IBVS's retreat failure at ~165 deg)."
+  - id: 2.5d_iterations_symmetric
+    paper: "4.2.2"
+    claim: "(... and those of 2.5D: +1 m within 20 % of the 64 of -1 m)"
+    where: {controller: 2.5d, sigma_px: 0, magnitude: 1}
+    metric: iterations
+    max: 77
+    status: known_difference
+    reason: "vsbench's 2.5D needs 79 iterations from +1 m against 64 from -1 m (23 % more). Its depth error is log rho (eq. 8) and its depth estimate the exact d* rho, so the depth converges geometrically in log Z: from +1 m (Z0 = 0.4 m, |log Z0/Z*| = 1.25) it has more than twice as far to go as from -1 m (2.4 m, 0.54). A faithful consequence of eq. 8, which the paper's 'symmetric' does not resolve at this scale."
   - id: pcsh_retreat_slower
     paper: "4.2.2"
     claim: "PC&SH alone is non-symmetric: negative translations (camera retreats) need more iterations (no noise: retreat mean above 57, ...)"
@@ -65,7 +79,7 @@ expect:
     metric: iterations
     mean: {min: 224}
     status: known_difference
-    reason: "vsbench's KD needs 60 iterations at sigma 0.8 (54 without noise, means over the whole range), fewer than IBVS (107). KD's translation is R d^ t/d* from a 4-point DLT that fits the noisy points exactly, and on this task the translation is large against the noise; the paper's 'translation of the homography is affected by noise worse than the rotation' does not show at 0.8 px on a 79 px target in vsbench. Among vsbench's laws PC&SH is the noise-sensitive one (about 240 iterations)."
+    reason: "vsbench's KD needs 57 iterations at sigma 0.8 (54 without noise, means over the whole range), fewer than IBVS (108). KD's translation is R d^ t/d* from a 4-point DLT that fits the noisy points exactly, and on this task the translation is large against the noise; the paper's 'translation of the homography is affected by noise worse than the rotation' does not show at 0.8 px on a 79 px target in vsbench. Among vsbench's laws PC&SH is the noise-sensitive one (about 240 iterations)."
   - id: hvs_least_affected
     paper: "4.2.2"
     claim: "HVS seems the least affected by noise (mean iterations at sigma 0.8 at most IBVS's 112)"
@@ -73,7 +87,7 @@ expect:
     metric: iterations
     mean: {max: 112}
     status: known_difference
-    reason: "vsbench's HVS needs 155 iterations at sigma 0.8 (26 % of runs from +0.5..+1 m time out): with true depth its translation scales with d^, so the 4-point homography's noise in t/d* near the goal keeps the mean error around the 1 px threshold. 2.5D and KD (about 60) are vsbench's least affected."
+    reason: "vsbench's HVS needs 152 iterations at sigma 0.8 (276 of 2100 runs time out; 155-199 iterations from +0.1..+1 m, 101-148 from -1..-0.1 m), where KD needs 57 and 2.5D 65, vsbench's least affected. KD's translation is HVS's (d^ t/d* with d^ = d*, eqs. 4 and 12), so the difference is the rotation: HVS takes it from the noisy 4-point homography alone (theta u of R), KD from the image error (eq. 13), and 2.5D, which takes the same theta u, compensates its motion of the reference point in its translation (eq. 11's -J_v^-1 J_w). Near the goal HVS's noisy rotations keep the measured error around the 1 px threshold."
   - id: error_flat_hvs
     paper: "4.2.1"
     claim: "remaining pixel error: HVS shows no real correlation to noise or distance (mean at most 2 px at every noise level)"

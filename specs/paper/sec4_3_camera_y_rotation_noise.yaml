@@ -29,7 +29,7 @@ expect:
     metric: iterations
     mean: {min: 100}
     status: known_difference
-    reason: "Contradicts the paper's own gain rule (3.4: each DOF zeroes its error in about 30 iterations): a 10 deg rotation about y is a single-DOF-like start, and vsbench's auto-tuned IBVS needs 31 iterations without noise and 72 at sigma 0.8 (mean 50)."
+    reason: "Contradicts the paper's own gain rule (3.4: each DOF zeroes its error in about 30 iterations): a 10 deg rotation about y is a single-DOF-like start, and vsbench's auto-tuned IBVS needs 31 iterations without noise, 33 at sigma 0.4 and 72 at sigma 0.8 (40 over all noise levels)."
   - id: hvs_converges_without_noise
     paper: "4.3"
     claim: "HVS performs well for large motions: no relation of its error to the angle (it zeroes the error over the range without noise)"
@@ -59,7 +59,7 @@ expect:
     metric: final_error_px
     mean: {max: 6}
     status: known_difference
-    reason: "vsbench's 2.5D fails at 75 and 80 deg by feature excursion after its first iteration (starts at 4056 and 7549 px, beyond the 3000 px rule); see sec4_7 2.5d_stable_over_range."
+    reason: "vsbench's 2.5D fails at 75 and 80 deg by feature excursion after its first iteration (starts at 4056 and 7549 px, beyond the 3000 px rule); over 55-70 deg its mean error is 0.89-0.90 px at the halt, as the paper says. See sec4_7 2.5d_stable_over_range."
   - id: kd_zeroes_to_70
     paper: "4.3.1"
     claim: "KD zeroes the error for the longest range, up to almost 75 deg, with no visible correlation with noise"

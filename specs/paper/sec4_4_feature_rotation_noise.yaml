@@ -26,7 +26,7 @@ expect:
     metric: final_error_px
     mean: {max: 0.4}
     status: known_difference
-    reason: "Impossible under the halting rule the paper states (3.2): servoing stops at the first iteration whose mean error is below 1 px, and with gains that zero a DOF in ~30 iterations the error falls by ~10 % per iteration, so the error at the halt is ~0.85-1 px (vsbench: 0.87 px mean). A 0.4 px error means the paper kept servoing below 1 px."
+    reason: "Impossible under the halting rule the paper states (3.2): servoing stops at the first iteration whose mean error is below 1 px, and with gains that zero a DOF in ~30 iterations the error falls by ~10 % per iteration, so the error at the halt is ~0.8-1 px (vsbench: 0.80 px mean). A 0.4 px error means the paper kept servoing below 1 px."
   - id: hvs_error_above_one
     paper: "4.4.1"
     claim: "HVS has a remaining error slightly above 1 px even without noise"
@@ -66,7 +66,7 @@ expect:
     metric: final_error_px
     mean: {max: 0.6}
     status: known_difference
-    reason: "Impossible under the stated halting rule, as for IBVS above (vsbench: 0.87 px mean at the halt)."
+    reason: "Impossible under the stated halting rule, as for IBVS above (vsbench: 0.89 px mean at the halt)."
   - id: pcsh_error_grows_with_rotation_10
     paper: "4.4.1"
     claim: "PC&SH has a strong positive correlation of the error with the feature rotation, as the polygon is altered (no noise: converged at 10 deg ...)"

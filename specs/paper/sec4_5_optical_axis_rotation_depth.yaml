@@ -141,4 +141,4 @@ expect:
     metric: max_camera_distance_m
     min: 0.06
     status: known_difference
-    reason: "On task 1 the camera stays at the goal distance, so the true, goal and initial depths are the same number and vsbench's three 2.5D runs are identical (0.055 m at 90 deg). The paper's difference implies its 2.5D used a per-point depth that differs between the modes even for a pure optical-axis rotation; docs/CONTROLLERS.md records vsbench's reading of d^* in eq. 11."
+    reason: "On task 1 the camera stays at the goal distance, so the reference point's depth now, at the goal and at the start are all 1.4 m: the true mode's d* rho (rho = 1) and the constant modes' Z* and Z0 (docs/SIMULATION.md, Depth estimates) are the same number, and vsbench's three 2.5D runs are identical (0.055 m at 90 deg, 0.159 m at 180). The paper's difference implies a 2.5D whose depth differs between the modes even for a pure optical-axis rotation, which no reading of eq. 11 with these modes gives."

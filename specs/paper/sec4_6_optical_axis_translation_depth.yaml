@@ -46,7 +46,7 @@ expect:
     metric: iterations
     mean: {min: 73}
     status: known_difference
-    reason: "The paper's explanation has the sign of the effect reversed. In IBVS the translation rows of L^+ scale with the depth estimate (v ~ Z^), and HVS/KD/2.5D scale t/d* by d^: a larger depth estimate is a larger translational gain. The initial depth is larger than the goal depth only for retreat starts, and there vsbench is faster with it (38 iterations on average against 49 with true depth); it is slower, by the paper's factor of about two, only for advances, where the initial depth is smaller (110 against 64)."
+    reason: "The paper's explanation has the sign of the effect reversed. In IBVS the translation rows of L^+ scale with the depth estimate (v ~ Z^), HVS and KD scale t/d* by d^ (d0 in the initial mode) and 2.5D's translation by its reference point's depth estimate (Z0): a larger depth estimate is a larger translational gain. The initial depth is larger than the goal depth only for retreat starts, and there vsbench is faster with it (39.5 iterations on average over the four laws against 53.4 with true depth); it is slower, by the paper's factor of about two, only for advances, where the initial depth is smaller (110.8 against 59.2)."
   - id: pcsh_immune_to_depth_retreat
     paper: "4.6.2"
     claim: "PC&SH does not use the depth for Tz and is immune to the choice: at -1 m all three modes need the same iterations (within 70-85; IBVS's modes spread over 39-67)"

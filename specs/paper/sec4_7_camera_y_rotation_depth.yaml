@@ -108,14 +108,19 @@ expect:
     where: {controller: 2.5d, depth: true}
     outcome: success
     status: known_difference
-    reason: "vsbench's 2.5D converges up to 70 deg and fails at 75 and 80 deg by feature excursion after one iteration: the features start at 4056 px and 7549 px from the principal point (beyond the 3000 px rule, which the paper cannot have applied to the initial pose) and 2.5D's first step, which translates to keep the reference point on its straight line, moves a point that is still beyond 3000 px. With the rule raised to 1e5 px 2.5D converges at 75 deg (88 iterations) but still diverges at 80 deg; the paper does not say how it treated starts beyond its own 3000 px rule."
+    reason: "vsbench's 2.5D converges up to 70 deg and fails at 75 and 80 deg by feature excursion after one iteration: the features start at 4056 px and 7549 px from the principal point (beyond the 3000 px rule, which the paper cannot have applied to the initial pose) and 2.5D's first step, which translates to keep the reference point on its straight line, moves a point that is still beyond 3000 px. With the rule raised to 1e5 px 2.5D converges at 75 and 80 deg (84 and 88 iterations); the paper does not say how it treated starts beyond its own 3000 px rule."
+  - id: 2.5d_goal_fails_sooner
+    paper: "4.7"
+    claim: "constant depth makes 2.5D fail about 20 deg sooner (goal depth: it fails at 60-70 deg)"
+    where: {controller: 2.5d, depth: goal, magnitude: {from: 60, to: 70}}
+    outcome: failure
   - id: 2.5d_constant_fails_sooner
     paper: "4.7"
-    claim: "constant depth makes 2.5D fail about 20 deg sooner (it fails at 60-70 deg)"
-    where: {controller: 2.5d, depth: [goal, initial], magnitude: {from: 60, to: 70}}
+    claim: "(... and with the initial depth)"
+    where: {controller: 2.5d, depth: initial, magnitude: {from: 60, to: 70}}
     outcome: failure
     status: known_difference
-    reason: "With vsbench's reading of d^* in eq. 11 (docs/CONTROLLERS.md) 2.5D's depth is d^* rho, and on a pure rotation the true, goal and initial plane distances are all 1.4 m: the three modes give the same runs (converged to 70 deg). The paper's difference needs a 2.5D whose depth differs between the modes on this task."
+    reason: "With the initial depth vsbench's 2.5D converges up to 70 deg (131-201 iterations over 60-70 deg) and fails at 75 and 80 deg like the true depth (excursion: those starts lie beyond the 3000 px rule). Its depth estimate is the reference point's initial depth Z0 (the camera turned by the angle at the goal position: 1.4 cos(angle) -/+ 0.1 sin(angle) m, 0.61-0.79 m at 60 deg), which lies below the true depth as the camera turns back to 1.4 m, and so only slows the translation (38-201 iterations over 10-70 deg against 38-80 with true depth); the goal depth Z* = 1.4 m lies above it at the start, about twice the true depth at 60 deg, and the goal-depth runs fail after 1-3 iterations from 55 deg on (above)."
   - id: 2.5d_goal_excursion_spike
     paper: "4.7.3"
     claim: "with goal depth 2.5D's maximum feature excursion has an enormous spike around 50 deg"
@@ -123,7 +128,7 @@ expect:
     metric: max_feature_radius_px
     min: 2500
     status: known_difference
-    reason: "Same cause as above: the goal-depth run is the true-depth run (1081 px at 50 deg, the initial feature radius)."
+    reason: "vsbench's goal-depth 2.5D does rise sharply here: 1669 px at 50 deg against 1081 px (the initial feature radius) with true and initial depth, and from 55 deg on the goal-depth runs fail (excursion at 55-65 deg, 3416-9547 px; depth at 70-80). What vsbench shows is a rise into failure, not a spike that falls back: the runs that would make it come back down are halted by the 3000 px rule."
   - id: 2.5d_true_translation_below_2m
     paper: "4.7.4"
     claim: "with true depth 2.5D's translation becomes irregular after 50 deg but remains below 2 m"

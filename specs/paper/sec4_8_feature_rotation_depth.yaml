@@ -79,15 +79,13 @@ expect:
     metric: final_error_px
     mean: {min: 10}
     status: known_difference
-    reason: "Under vsbench's reading of eq. 11 (d^* = d_hat, docs/CONTROLLERS.md) the goal mode gives 2.5D its exact depth d* rho and converges everywhere in 29-31 iterations; only the initial depth fails, at 80 deg (timeout at 6 px). The true mode rescales the translation by the current plane distance over d* (cos(angle) at the start). vsbench's goal-depth 2.5D is the paper's true-depth 2.5D."
+    reason: "vsbench's 2.5D converges over 10-80 deg in every mode (mean error 0.96 px over 65-80 deg): 1-34 iterations with the goal depth, 2-39 with the initial depth, 2-31 with true depth, excursion at most 90 px. On this task the camera circles the target at 1.4 m, so the reference point's constant depth differs from its true depth only by the tilt of the target, at most 0.1 sin(angle) m (7 % at 80 deg); in eq. 11 the depth only scales the translation, and the rotation (theta u of the homography's R) does not depend on it, so a constant depth slows 2.5D a little and cannot make it fail here. The paper's failures need a 2.5D whose rotation or depth is much further off."
   - id: 2.5d_true_excursion_constant
     paper: "4.8.3"
     claim: "2.5D has a constant maximum excursion when true depth is used (at most 100 px over the range)"
     where: {controller: 2.5d, depth: true}
     metric: max_feature_radius_px
     max: 100
-    status: known_difference
-    reason: "vsbench's true-depth 2.5D scales its translation by d_cur/d* (cos(angle) at the start), so it lags and the features spread (79 px at 10 deg to 587 px at 80 deg); its goal-depth 2.5D, which has the exact depth under vsbench's reading of eq. 11, stays at 79-86 px, the paper's constant."
   - id: pcsh_true_around_ten
     paper: "4.8.1"
     claim: "PC&SH reduces the error to around ten pixels (at most 15 px) for all rotations if true depth is used"
@@ -129,4 +127,4 @@ expect:
     metric: final_error_px
     mean: {min: 100}
     status: known_difference
-    reason: "vsbench's KD zeroes the error over 10-80 deg with true and goal depth (the initial depth times out at 80 deg only). Not the gain placement or the depths in J_v: gains on both terms of eq. 13, z_hat depths and no compensation all converge (docs/CONTROLLERS.md). The paper's 'extremely large camera rotations during the early stages' points at a wrong first-iteration homography decomposition; vsbench's rule (the normal closest to the goal optical axis) picks the true solution on this fronto-parallel target, so the rotation of eq. 13 is right from the first iteration."
+    reason: "vsbench's KD reaches the goal, or a steady error of a few pixels, over 10-80 deg in every mode (mean error 1.1 px over 45-80 deg): with true depth it ends steady at 1.4-3.2 px at 30-45 deg and converges elsewhere, with the goal depth it converges everywhere, with the initial depth it ends steady at 35, 75 and 80 deg (1.3-4.1 px). Not the depths in J_v: with option jv_depth: homography (J_v at d^ rho_i / n^T m*_i) KD also converges or ends steady everywhere but one timeout (initial depth). The paper's 'extremely large camera rotations during the early stages' points at a wrong first-iteration homography decomposition; vsbench's rule (the normal closest to the goal optical axis) picks the true solution on this fronto-parallel target, so the rotation of eq. 13 is right from the first iteration."
