@@ -10,8 +10,8 @@ failing angle on task 1 and its retreat at 150 deg (true depth), and how many fi
 A finding "holds" when its check passes, whatever the spec's `status` says: every
 `status: known_difference` is run as `expected` (reason removed) in a temporary copy.
 Bounded to finish in minutes on two loaded cores: the noise specs run with `noise.trials`
-reduced (default 3 instead of 100) and the `*_refined` specs and the homography study are left
-out, so the counts are of this reduced set and can differ from the full report by the findings
+reduced (default 3 instead of 100) and the `*_refined` controller entries (refined homography)
+and the homography study are left out, so the counts are of this reduced set and can differ from the full report by the findings
 that sit near a threshold. The experiments' specs (work cell) are included.
 
     scripts/gain_sensitivity.py [--vsrun build/cli/vsrun] [--trials 3] [--threads 2]
@@ -53,6 +53,12 @@ def all_expected(text):
     return "\n".join(out) + "\n"
 
 
+def without_refined_entries(text):
+    """The spec without its `*_refined` controller entries (one line each, `- {name: ..._refined, ...}`)."""
+    return "\n".join(l for l in text.splitlines()
+                     if not re.match(r"\s*- \{name: \S+_refined,", l)) + "\n"
+
+
 def run(vsrun, spec, out, sets, threads):
     cmd = [vsrun, spec, "--out", out, "--force", "--no-plots", "--no-telemetry", "--quiet",
            "--threads", str(threads)]
@@ -83,10 +89,8 @@ def main():
     stems = []
     for spec in sorted(glob.glob(os.path.join(ROOT, "specs", "paper", "sec*.yaml"))):
         stem = os.path.basename(spec)[:-5]
-        if stem.endswith("_refined"):
-            continue
         with open(spec) as f:
-            text = all_expected(f.read())
+            text = without_refined_entries(all_expected(f.read()))
         with open(os.path.join(specs_dir, stem + ".yaml"), "w") as f:
             f.write(text)
         stems.append(stem)

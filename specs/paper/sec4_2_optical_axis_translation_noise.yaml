@@ -6,7 +6,20 @@ seed: 2003
 task:
   kind: optical_axis_translation
   magnitudes: {from: -1.0, to: 1.0, step: 0.1}
-controllers: [ibvs, hvs, 2.5d, kd, pcsh]
+controllers:
+  - ibvs
+  - hvs
+  - 2.5d
+  - kd
+  - pcsh
+  # The homography laws again on the refined homography (DLT + Levenberg-Marquardt on the
+  # symmetric transfer error), side by side with the paper's linear DLT on the same noise draws.
+  # On the paper's 4-point target the DLT already interpolates the noisy points, so refined
+  # returns the DLT result (docs/CONTROLLERS.md): every episode of a variant ends as the law's
+  # (same outcome and iterations; the metrics agree to about 1e-12 relative).
+  - {name: hvs_refined, law: hvs, options: {homography: refined}}
+  - {name: 2.5d_refined, law: 2.5d, options: {homography: refined}}
+  - {name: kd_refined, law: kd, options: {homography: refined}}
 depth: [true]
 noise:
   sigma_px: {from: 0.0, to: 0.8, step: 0.1}

@@ -3,15 +3,16 @@
 # tuned for an earlier spec when everything tuning reads agrees) give the same tuned gains and the
 # same episode table (but wall_us) as each spec run alone (which tunes from scratch). The set mixes
 # specs that share tuned gains (sections 4.1, 4.2, 4.5: same camera, target, options, halting
-# rules) with one that must not (4.1 refined: homography: refined).
+# rules) with entries that must not (4.1's hvs_refined, 2.5d_refined, kd_refined: homography:
+# refined, tuned on their own options).
 #
 #   gains_tuned_once.sh VSRUN SOURCE_DIR OUT_DIR          exit 0: identical; 1: not
 set -u
 vsrun=$1 src=$2 out=$3
 status=0
 rm -rf "$out" && mkdir -p "$out/together" "$out/alone" || exit 1
-specs=(sec4_1_optical_axis_rotation_noise sec4_1_optical_axis_rotation_noise_refined
-       sec4_2_optical_axis_translation_noise sec4_5_optical_axis_rotation_depth)
+specs=(sec4_1_optical_axis_rotation_noise sec4_2_optical_axis_translation_noise
+       sec4_5_optical_axis_rotation_depth)
 paths=()
 for s in "${specs[@]}"; do paths+=("$src/specs/paper/$s.yaml"); done
 sets=(--set 'expect=[]' --set 'task.magnitudes=[0.1,0.5]' --set 'noise.trials=1' --set 'noise.sigma_px=[0,0.5]')
@@ -36,7 +37,11 @@ for s in "${specs[@]}"; do
   [[ $(gains "$out/together/$s/manifest.json") == "$(gains "$out/alone/$s/manifest.json")" ]] ||
     { echo "gains_tuned_once: $s: tuned gains differ when run with the other specs" >&2; status=1; }
 done
-# The refined spec's options differ, so its gains must not all be those of the linear one.
-[[ $(gains "$out/together/${specs[0]}/manifest.json") != "$(gains "$out/together/${specs[1]}/manifest.json")" ]] ||
+# The refined entries' options differ, so their gains must not all be those of the linear laws.
+entry_gains() {
+  python3 -c 'import json,sys; g = json.load(open(sys.argv[1]))["gains"]; print(json.dumps([g[k] for k in sys.argv[2:]], sort_keys=True))' "$@"
+}
+m=$out/together/${specs[0]}/manifest.json
+[[ $(entry_gains "$m" hvs 2.5d kd) != "$(entry_gains "$m" hvs_refined 2.5d_refined kd_refined)" ]] ||
   echo "gains_tuned_once: note: refined and linear homography tuned to the same gains" >&2
 exit $status
