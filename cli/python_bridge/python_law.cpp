@@ -232,6 +232,17 @@ std::string check_law(const LawSource& src) {
   }
 }
 
+std::string source_file(const LawSource& src) {
+  if (!ready(nullptr)) return "";
+  Gil gil;
+  try {
+    return py::module_::import("vsbench._bridge").attr("source_file")(src.target, src.base_dir)
+        .cast<std::string>();
+  } catch (py::error_already_set&) {
+    return "";
+  }
+}
+
 std::unique_ptr<Controller> make_law(const LawSource& src, const ControllerOptions& o) {
   std::string why;
   if (!ready(&why)) throw LawError(src.where + ": " + why);

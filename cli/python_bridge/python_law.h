@@ -38,6 +38,10 @@ class LawError : public std::runtime_error {
 // vsrun reports it as a spec error (exit 2) before any episode runs.
 std::string check_law(const LawSource& src);
 
+// The file of the module that defines the entry's class (a Python source file), "" if the class
+// cannot be imported or its module has no file. Its bytes go into the spec's hash.
+std::string source_file(const LawSource& src);
+
 // A controller calling a new instance of the class (`__init__(options)`). Throws LawError if
 // the constructor raises. Thread-safe (takes the GIL).
 std::unique_ptr<Controller> make_law(const LawSource& src, const ControllerOptions& o);

@@ -3,12 +3,15 @@
 #include <dlfcn.h>
 
 #include <filesystem>
+#include <fstream>
+#include <sstream>
 #include <map>
 #include <memory>
 #include <mutex>
 #include <stdexcept>
 
 #include "control/plugin.h"
+#include "results/results_dir.h"
 
 namespace fs = std::filesystem;
 
@@ -19,6 +22,8 @@ std::mutex g_mutex;
 // (spec name, entry name) -> the loaded plugin. Libraries are never unloaded: controllers
 // built from them live until the sweep ends, and the process ends soon after.
 std::map<std::pair<std::string, std::string>, const vsbench_plugin*> g_plugins;
+// (spec name, entry name) -> the library's code: its path and sha256, taken when it was loaded.
+std::map<std::pair<std::string, std::string>, LawCode> g_code;
 
 std::string where(const spec::ControllerEntry& e, std::size_t i, const char* key) {
   std::string s = e.source_file;
@@ -90,8 +95,12 @@ bool load_external_laws(const spec::Spec& s, const std::string& spec_path,
                         "' refuses its options: " + why);
       continue;
     }
+    std::ifstream f(path, std::ios::binary);
+    std::ostringstream bytes;
+    bytes << f.rdbuf();
     std::lock_guard<std::mutex> lock(g_mutex);
     g_plugins[{s.name, e.name}] = p;
+    g_code[{s.name, e.name}] = LawCode{e.name, path, sha256_hex(bytes.str())};
   }
   return errors->size() == before;
 }
@@ -111,6 +120,14 @@ void bind_external_laws(const spec::Spec& s, SweepPlan* plan) {
       return create(p, o, why);
     };
   }
+}
+
+std::vector<LawCode> plugin_law_code(const spec::Spec& s) {
+  std::vector<LawCode> code;
+  std::lock_guard<std::mutex> lock(g_mutex);
+  for (const spec::ControllerEntry& e : s.controllers)
+    if (e.kind == spec::ControllerEntry::Kind::kPlugin) code.push_back(g_code.at({s.name, e.name}));
+  return code;
 }
 
 }  // namespace vs::cli

@@ -5,6 +5,7 @@
 #include <string>
 #include <vector>
 
+#include "results/manifest.h"
 #include "spec/spec.h"
 #include "sweep/sweep.h"
 
@@ -22,5 +23,9 @@ bool load_external_laws(const spec::Spec& s, const std::string& spec_path,
 // Gives each such entry of `plan` (made from `s`) its ControllerMaker; load_external_laws(s)
 // must have succeeded.
 void bind_external_laws(const spec::Spec& s, SweepPlan* plan);
+
+// The code of each `plugin:` entry of `s` (the bytes of its shared library, as loaded), for the
+// spec's hash; load_external_laws(s) must have succeeded.
+std::vector<LawCode> plugin_law_code(const spec::Spec& s);
 
 }  // namespace vs::cli

@@ -12,6 +12,7 @@
 #include <sstream>
 
 #include "homography/study.h"
+#include "results/manifest.h"
 #include "results/results_dir.h"
 #include "results/tables.h"
 #include "spec/spec_yaml.h"
@@ -115,17 +116,18 @@ int run_homography_study_spec(const spec::Spec& s, const RunArgs& args) {
   }
 
   const std::string resolved = spec::to_yaml_string(s);
-  nlohmann::json m;
-  m["name"] = s.name;
-  m["version"] = VS_VERSION;
-  m["study"] = "homography";
-  m["spec"] = spec::to_json(s);
-  m["spec_sha256"] = sha256_hex(resolved);
-  m["calls"] = rows.size();
-  m["wall_s"] = wall;
+  Manifest m;
+  m.name = s.name;
+  m.version = VS_VERSION;
+  m.study = "homography";
+  m.spec = spec::to_json(s);
+  m.spec_sha256 = spec_hash(resolved, {});
+  m.calls = static_cast<std::int64_t>(rows.size());
+  m.wall_s = wall;
   bool ok = dir.write("homography.csv", h.str()) && dir.write("summary.csv", sum.str()) &&
-            dir.write("manifest.json", m.dump(2) + "\n") &&
             dir.write("resolved_spec.yaml", resolved);
+  m.files = dir.written();
+  ok = ok && dir.write("manifest.json", manifest_json(m));
   if (!ok || !dir.commit()) {
     std::cerr << "vsrun: " << dir.error() << '\n';
     return 1;

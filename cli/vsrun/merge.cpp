@@ -13,6 +13,8 @@
 
 #include "expect_io.h"
 #include "figures.h"
+#include "results/journal.h"
+#include "results/manifest.h"
 #include "results/results_dir.h"
 #include "subcommands.h"
 #include "sweep/merge.h"
@@ -53,9 +55,10 @@ int run_merge(const MergeArgs& a) {
   // nothing to merge, and that is not an error.
   std::error_code ec;
   if (!fs::exists(fs::path(a.folder) / "shards", ec) && fs::exists(fs::path(a.folder) / "manifest.json", ec)) {
-    std::ifstream f(fs::path(a.folder) / "manifest.json");
-    const nlohmann::json m = nlohmann::json::parse(f, nullptr, false);
-    if (m.is_object() && !m.contains("shard") && m.contains("spec_sha256")) {
+    std::string text, why;
+    Manifest m;
+    if (read_regular_file((fs::path(a.folder) / "manifest.json").string(), &text, &why) &&
+        read_manifest(text, a.folder + "/manifest.json", &m, &why) && !m.shard) {
       std::cout << a.folder << ": an unsharded run (1 shard), nothing to merge\n";
       return 0;
     }

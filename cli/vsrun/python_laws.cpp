@@ -1,8 +1,11 @@
 #include "python_laws.h"
 
 #include <filesystem>
+#include <fstream>
+#include <sstream>
 
 #include "python_law.h"
+#include "results/results_dir.h"
 
 namespace fs = std::filesystem;
 
@@ -55,6 +58,21 @@ void bind_python_laws(const spec::Spec& s, SweepPlan* plan) {
       return python::make_law(src, o);  // a law that fails throws python::LawError
     };
   }
+}
+
+std::vector<LawCode> python_law_code(const spec::Spec& s) {
+  std::vector<LawCode> code;
+  for (const spec::ControllerEntry& e : s.controllers) {
+    if (!is_python(e)) continue;
+    LawCode c{e.name, python::source_file(source_of(e)), ""};
+    std::ifstream f(c.file, std::ios::binary);
+    std::ostringstream bytes;
+    if (!c.file.empty() && f) bytes << f.rdbuf();
+    // A class whose module has no file (built into the interpreter): its name is all there is.
+    c.sha256 = sha256_hex(c.file.empty() ? "python " + e.python : bytes.str());
+    code.push_back(std::move(c));
+  }
+  return code;
 }
 
 }  // namespace vs::cli

@@ -6,6 +6,7 @@
 #include <string>
 #include <vector>
 
+#include "results/manifest.h"
 #include "spec/spec.h"
 #include "sweep/sweep.h"
 
@@ -17,5 +18,9 @@ std::vector<std::string> check_python_laws(const spec::Spec& s);
 
 // Binds each `python:` entry of `s` in plan->setup.controllers to its class.
 void bind_python_laws(const spec::Spec& s, SweepPlan* plan);
+
+// The code of each `python:` entry of `s` (the file of the module defining its class), for the
+// spec's hash; check_python_laws(s) must have succeeded.
+std::vector<LawCode> python_law_code(const spec::Spec& s);
 
 }  // namespace vs::cli

@@ -25,6 +25,7 @@
 #include "progress.h"
 #include "python_laws.h"
 #include "results/journal.h"
+#include "results/manifest.h"
 #include "results/results_dir.h"
 #include "results/tables.h"
 #include "spec/spec_yaml.h"
@@ -209,14 +210,16 @@ StudyPaths study_paths(const spec::Spec& s, const RunArgs& args) {
   return p;
 }
 
-// The spec_sha256 of the finished results in `folder`, "" if there are none (or unreadable).
-std::string finished_spec_sha(const std::string& folder) {
-  std::string text, err;
-  if (!read_regular_file((fs::path(folder) / "manifest.json").string(), &text, &err)) return "";
-  const nlohmann::json m = nlohmann::json::parse(text, nullptr, false);
-  return m.is_object() && m.contains("spec_sha256") && m["spec_sha256"].is_string()
-             ? m["spec_sha256"].get<std::string>()
-             : "";
+// The spec_sha256 of the finished results in `folder`: "" if there are none, nullopt (with
+// `why`) if its manifest.json cannot be read.
+std::optional<std::string> finished_spec_sha(const std::string& folder, std::string* why) {
+  const std::string path = (fs::path(folder) / "manifest.json").string();
+  struct stat st {};
+  if (::lstat(path.c_str(), &st) != 0) return std::string();
+  std::string text;
+  Manifest m;
+  if (!read_regular_file(path, &text, why) || !read_manifest(text, path, &m, why)) return std::nullopt;
+  return m.spec_sha256;
 }
 
 // Resume: episodes already in the journal are not run again. Recorded episodes are always
@@ -241,7 +244,13 @@ int open_journal(const spec::Spec& s, const RunArgs& args, const StudyPaths& pat
     return 2;
   }
   const std::string dest = (fs::path(paths.root) / paths.folder).string();
-  const std::string finished = finished_spec_sha(dest);
+  std::string why;
+  const std::optional<std::string> read_back = finished_spec_sha(dest, &why);
+  if (!read_back && !args.force) {
+    std::cerr << "vsrun: --resume: " << why << " (use --force to replace the results)\n";
+    return 2;
+  }
+  const std::string finished = read_back.value_or("");
   if (!finished.empty() && finished != sha && !args.force) {
     std::cerr << "vsrun: --resume: " << dest << " holds finished results of another spec (sha256 "
               << finished.substr(0, 12) << "..., this spec is " << sha.substr(0, 12)
@@ -353,7 +362,9 @@ int run_one(const spec::Spec& s, const RunArgs& args) {
   bind_external_laws(s, &plan);
   bind_python_laws(s, &plan);
   const std::string resolved = spec::to_yaml_string(s);
-  const std::string sha = sha256_hex(resolved);
+  std::vector<LawCode> law_code = plugin_law_code(s);
+  for (LawCode& c : python_law_code(s)) law_code.push_back(std::move(c));
+  const std::string sha = spec_hash(resolved, law_code);
   const Shard& shard = args.shard;
   const std::int64_t n_all = static_cast<std::int64_t>(plan.episodes.size());
   std::int64_t n_owned = 0;
@@ -455,25 +466,24 @@ int run_one(const spec::Spec& s, const RunArgs& args) {
   bool ok = write_sweep_files(dir, s, plan, out, shard, &verdicts);
 
   const int threads = std::min<int>(args.threads, std::max<std::int64_t>(1, n_owned));
-  nlohmann::json m;
-  m["name"] = s.name;
-  m["version"] = VS_VERSION;
-  m["spec"] = spec::to_json(s);
-  m["spec_sha256"] = sha;
-  m["gains"] = gains;
-  m["threads"] = threads;
-  m["episodes"] = n_owned;
-  m["iterations"] = out.iterations;
-  m["resumed_episodes"] = journaled.size();
-  m["wall_s"] = out.wall_s;
-  if (!shard.whole()) m["shard"] = {{"index", shard.index}, {"count", shard.count}, {"grid_episodes", n_all}};
-  m["timings"] = {{"gain_tuning_s", tuning_s},
-                  {"sweep_s", out.wall_s},
-                  {"episodes_per_s", out.wall_s > 0 ? out.done / out.wall_s : 0.0},
-                  {"us_per_iteration_per_thread",
-                   out.iterations > 0 ? 1e6 * out.wall_s * threads / out.iterations : 0.0}};
-  ok = ok && dir.write("manifest.json", m.dump(2) + "\n");
+  Manifest m;
+  m.name = s.name;
+  m.version = VS_VERSION;
+  m.spec = spec::to_json(s);
+  m.spec_sha256 = sha;
+  m.law_code = law_code;
+  m.gains = gains;
+  m.threads = threads;
+  m.episodes = n_owned;
+  m.iterations = out.iterations;
+  m.resumed_episodes = static_cast<std::int64_t>(journaled.size());
+  m.wall_s = out.wall_s;
+  if (!shard.whole()) m.shard = Manifest::Shard{shard.index, shard.count, n_all};
+  m.timings = {tuning_s, out.wall_s, out.wall_s > 0 ? out.done / out.wall_s : 0.0,
+               out.iterations > 0 ? 1e6 * out.wall_s * threads / out.iterations : 0.0};
   ok = ok && dir.write("resolved_spec.yaml", resolved);
+  m.files = dir.written();  // every file but the manifest itself
+  ok = ok && dir.write("manifest.json", manifest_json(m));
   if (ok && interrupted(args)) {  // nothing is committed once an interrupt has come
     std::cerr << "vsrun: interrupted while writing the results; none written. Finish with: "
               << "vsrun --resume (same spec and options)\n";

@@ -113,7 +113,9 @@ bool ResultsDir::write(const std::string& relpath, const std::string& content) {
     error_ = "cannot create " + p.parent_path().string() + ": " + ec.message();
     return false;
   }
-  return write_new_file(p.string(), content, &error_);
+  if (!write_new_file(p.string(), content, &error_)) return false;
+  written_[relpath] = sha256_hex(content);
+  return true;
 }
 
 bool ResultsDir::commit() {

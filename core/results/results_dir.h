@@ -6,6 +6,7 @@
 // file that is a link is an error, never a target to write through.
 #pragma once
 
+#include <map>
 #include <string>
 #include <vector>
 
@@ -28,11 +29,14 @@ class ResultsDir {
 
   // Writes `content` to staging/relpath (creating subfolders); false + error() on failure.
   bool write(const std::string& relpath, const std::string& content);
+  // The sha256 of every file written so far, by relpath (what the manifest records).
+  const std::map<std::string, std::string>& written() const { return written_; }
   // Moves the staging folder into place (replacing an existing one when forced).
   bool commit();
 
  private:
   std::string dest_, staging_, error_;
+  std::map<std::string, std::string> written_;
   bool force_ = false, committed_ = false;
 };
 

@@ -7,9 +7,7 @@
 #include <cerrno>
 #include <cstring>
 #include <filesystem>
-#include <fstream>
 #include <map>
-#include <nlohmann/json.hpp>
 #include <regex>
 #include <set>
 #include <sstream>
@@ -41,32 +39,24 @@ std::string join(const std::vector<std::string>& v, std::size_t max_items = 8) {
   return s;
 }
 
+// A message for merge to report; the functions below return "" when all is well.
+using Problem = std::string;
+
 struct ShardFiles {
   Shard shard;
   std::string label;  // "shards/K-of-N"
   fs::path dir;
-  nlohmann::json manifest;
+  Manifest manifest;
   std::string resolved;
   std::string episodes;
 };
 
-}  // namespace
-
-namespace {
-
-bool merge_shards_impl(const std::string& results_folder, MergedFiles* out, std::string* error) {
-  const fs::path root(results_folder);
-  const fs::path shards_dir = root / "shards";
-  auto fail = [&](const std::string& msg) {
-    *error = "merge " + root.string() + ": " + msg;
-    return false;
-  };
+// Which shard folders results/<name>/shards/ holds: all K of one N, or why not. Hidden entries
+// are the staging folders of shards still running (results/results_dir.h), not shards yet.
+Problem find_shard_count(const fs::path& shards_dir, int* n_shards) {
   std::error_code ec;
   if (!fs::is_directory(shards_dir, ec))
-    return fail("no shards/ folder (run `vsrun SPEC --shard K/N` for every K first)");
-
-  // Which shard folders are there. Hidden entries are the staging folders of shards still
-  // running (results/results_dir.h), which are not shards yet.
+    return "no shards/ folder (run `vsrun SPEC --shard K/N` for every K first)";
   static const std::regex kShardName("([0-9]+)-of-([0-9]+)");
   std::map<int, std::set<int>> by_count;  // N -> {K}
   for (const auto& entry : fs::directory_iterator(shards_dir, ec)) {
@@ -74,195 +64,267 @@ bool merge_shards_impl(const std::string& results_folder, MergedFiles* out, std:
     if (f.empty() || f[0] == '.') continue;
     std::smatch m;
     if (!entry.is_directory() || !std::regex_match(f, m, kShardName))
-      return fail("shards/" + f + " is not a shard folder (expected K-of-N)");
+      return "shards/" + f + " is not a shard folder (expected K-of-N)";
+    if (m[1].length() > 7 || m[2].length() > 7) return "shards/" + f + ": not a valid shard";
     const long k = std::stol(m[1]), n = std::stol(m[2]);
     if (k < 1 || n < 1 || k > n || n > 1000000)
-      return fail("shards/" + f + ": not a valid shard (need 1 <= K <= N)");
+      return "shards/" + f + ": not a valid shard (need 1 <= K <= N)";
     by_count[static_cast<int>(n)].insert(static_cast<int>(k));
   }
-  if (ec) return fail("cannot list shards/: " + ec.message());
-  if (by_count.empty()) return fail("shards/ holds no finished shard");
+  if (ec) return "cannot list shards/: " + ec.message();
+  if (by_count.empty()) return "shards/ holds no finished shard";
   if (by_count.size() > 1) {
     std::vector<std::string> counts;
     for (const auto& [n, ks] : by_count)
       counts.push_back("N=" + std::to_string(n) + " (" + std::to_string(ks.size()) + " shards)");
-    return fail("shards of more than one sharding: " + join(counts) +
-                "; remove the folders of the one you do not want");
+    return "shards of more than one sharding: " + join(counts) +
+           "; remove the folders of the one you do not want";
   }
-  const int n_shards = by_count.begin()->first;
+  *n_shards = by_count.begin()->first;
   const std::set<int>& present = by_count.begin()->second;
   std::vector<std::string> missing;
-  for (int k = 1; k <= n_shards; ++k)
-    if (!present.count(k)) missing.push_back(std::to_string(k) + "-of-" + std::to_string(n_shards));
+  for (int k = 1; k <= *n_shards; ++k)
+    if (!present.count(k)) missing.push_back(std::to_string(k) + "-of-" + std::to_string(*n_shards));
   if (!missing.empty())
-    return fail("missing " + std::to_string(missing.size()) + " of " + std::to_string(n_shards) +
-                " shards: " + join(missing) + " (still running, failed, or not started?)");
+    return "missing " + std::to_string(missing.size()) + " of " + std::to_string(*n_shards) +
+           " shards: " + join(missing) + " (still running, failed, or not started?)";
+  return "";
+}
 
-  // Read every shard's files and check that they belong together.
-  std::vector<ShardFiles> shards;
-  for (int k = 1; k <= n_shards; ++k) {
-    ShardFiles s;
-    s.shard.index = k;
-    s.shard.count = n_shards;
-    s.label = "shards/" + s.shard.folder();
-    s.dir = shards_dir / s.shard.folder();
-    std::string text;
-    if (!read_file(s.dir / "manifest.json", &text))
-      return fail(s.label + ": no manifest.json (not a finished shard)");
-    s.manifest = nlohmann::json::parse(text, nullptr, false);
-    if (s.manifest.is_discarded() || !s.manifest.is_object())
-      return fail(s.label + "/manifest.json: not valid JSON");
-    if (!read_file(s.dir / "resolved_spec.yaml", &s.resolved))
-      return fail(s.label + ": no resolved_spec.yaml");
-    if (!read_file(s.dir / "episodes.csv", &s.episodes)) return fail(s.label + ": no episodes.csv");
-    const nlohmann::json& sh = s.manifest.value("shard", nlohmann::json());
-    if (!sh.is_object() || sh.value("index", -1) != k || sh.value("count", -1) != n_shards)
-      return fail(s.label + ": its manifest says " +
-                  (sh.is_object() ? "shard " + sh.value("index", nlohmann::json()).dump() + " of " +
-                                        sh.value("count", nlohmann::json()).dump()
-                                  : std::string("it is not a shard")) +
-                  " (a duplicated or misplaced shard folder?)");
-    const std::string sha = s.manifest.value("spec_sha256", "");
-    if (sha256_hex(s.resolved) != sha)
-      return fail(s.label + ": resolved_spec.yaml does not match the manifest's spec_sha256");
-    shards.push_back(std::move(s));
+// The files of a shard folder other than manifest.json, by relative path.
+std::set<std::string> files_in(const fs::path& dir) {
+  std::set<std::string> found;
+  std::error_code ec;
+  for (auto it = fs::recursive_directory_iterator(dir, ec); !ec && it != fs::end(it); it.increment(ec)) {
+    if (it->is_directory(ec)) continue;
+    const std::string rel = fs::relative(it->path(), dir, ec).generic_string();
+    if (rel != "manifest.json") found.insert(rel);
   }
+  return found;
+}
+
+// Every file the shard's manifest lists is there with the sha256 it was written with, and the
+// shard folder holds no file the shard did not write: an edited outcome, iteration count or
+// trajectory, or a file from another run, is found here.
+Problem check_shard_files(const ShardFiles& s) {
+  const std::set<std::string> found = files_in(s.dir);
+  std::vector<std::string> missing, unlisted;
+  for (const auto& [rel, sha] : s.manifest.files) {
+    if (!found.count(rel)) {
+      missing.push_back(rel);
+      continue;
+    }
+    std::string actual, why;
+    if (!sha256_of_file((s.dir / rel).string(), &actual, &why)) return s.label + ": " + why;
+    if (actual != sha)
+      return s.label + "/" + rel + " is not the file that shard wrote (its sha256 " +
+             actual.substr(0, 12) + "... differs from the manifest's " + sha.substr(0, 12) +
+             "...): edited or replaced; rerun the shard";
+  }
+  for (const std::string& rel : found)
+    if (!s.manifest.files.count(rel)) unlisted.push_back(rel);
+  if (!missing.empty())
+    return s.label + ": missing " + join(missing) + " (listed in its manifest.json)";
+  if (!unlisted.empty())
+    return s.label + ": files its manifest.json does not list: " + join(unlisted) +
+           " (not written by that shard; remove them)";
+  return "";
+}
+
+// Reads shards/K-of-N/ and checks it on its own: a readable manifest naming this K and N, a
+// resolved spec matching its hash, and every file as the shard wrote it.
+Problem read_shard(const fs::path& shards_dir, int k, int n_shards, ShardFiles* s) {
+  s->shard.index = k;
+  s->shard.count = n_shards;
+  s->label = "shards/" + s->shard.folder();
+  s->dir = shards_dir / s->shard.folder();
+  std::string text, why;
+  if (!read_file(s->dir / "manifest.json", &text))
+    return s->label + ": no manifest.json (not a finished shard)";
+  if (!read_manifest(text, s->label + "/manifest.json", &s->manifest, &why)) return why;
+  const std::optional<Manifest::Shard>& sh = s->manifest.shard;
+  if (!sh || sh->index != k || sh->count != n_shards)
+    return s->label + ": its manifest says " +
+           (sh ? "shard " + std::to_string(sh->index) + " of " + std::to_string(sh->count)
+               : std::string("it is not a shard")) +
+           " (a duplicated or misplaced shard folder?)";
+  if (!read_file(s->dir / "resolved_spec.yaml", &s->resolved))
+    return s->label + ": no resolved_spec.yaml";
+  if (spec_hash(s->resolved, s->manifest.law_code) != s->manifest.spec_sha256)
+    return s->label + ": resolved_spec.yaml does not match the manifest's spec_sha256";
+  if (const Problem p = check_shard_files(*s); !p.empty()) return p;
+  if (!read_file(s->dir / "episodes.csv", &s->episodes)) return s->label + ": no episodes.csv";
+  return "";
+}
+
+// The shards are of one spec (the same hash: resolved spec and law code), one vsrun, one set of
+// tuned gains.
+Problem check_same_sweep(const std::vector<ShardFiles>& shards) {
   const ShardFiles& first = shards.front();
+  const Manifest& f = first.manifest;
   for (const ShardFiles& s : shards) {
-    if (s.manifest.value("spec_sha256", "") != first.manifest.value("spec_sha256", ""))
-      return fail(s.label + " is from a different spec than " + first.label + " (spec_sha256 " +
-                  s.manifest.value("spec_sha256", "").substr(0, 12) + "... vs " +
-                  first.manifest.value("spec_sha256", "").substr(0, 12) +
-                  "...): a foreign shard; rerun it with the same spec");
-    if (s.manifest.value("version", "") != first.manifest.value("version", ""))
-      return fail(s.label + " was written by vsrun " + s.manifest.value("version", "?") + ", " +
-                  first.label + " by " + first.manifest.value("version", "?"));
-    if (s.manifest.value("gains", nlohmann::json()) != first.manifest.value("gains", nlohmann::json()))
-      return fail(s.label + " tuned other gains than " + first.label);
+    const Manifest& m = s.manifest;
+    if (m.spec_sha256 != f.spec_sha256)
+      return s.label + " is from a different spec than " + first.label + " (spec_sha256 " +
+             m.spec_sha256.substr(0, 12) + "... vs " + f.spec_sha256.substr(0, 12) +
+             "...): a foreign shard; rerun it with the same spec" +
+             (m.law_code.empty() && f.law_code.empty() ? "" : " and the same law code");
+    if (m.version != f.version)
+      return s.label + " was written by vsrun " + m.version + ", " + first.label + " by " + f.version;
+    if (m.gains != f.gains) return s.label + " tuned other gains than " + first.label;
   }
+  return "";
+}
 
-  // The grid, from the resolved spec (it reads back to the same spec, spec/spec_yaml.h).
+// The spec the shards ran, read back from the first shard's resolved_spec.yaml (it reads back to
+// the same spec, spec/spec_yaml.h).
+Problem read_spec(const ShardFiles& first, spec::Spec* out) {
   spec::ParseResult parsed = spec::parse_spec_string(first.resolved, first.label + "/resolved_spec.yaml");
   if (!parsed.spec) {
     std::string msg = first.label + "/resolved_spec.yaml does not parse";
     if (!parsed.errors.empty()) msg += ": " + parsed.errors.front().str();
-    return fail(msg);
+    return msg;
   }
   if (spec::to_yaml_string(*parsed.spec) != first.resolved)
-    return fail(first.label + "/resolved_spec.yaml was written by another vsrun version "
-                              "(it does not resolve to itself)");
-  const SweepPlan plan = make_plan(*parsed.spec);
+    return first.label + "/resolved_spec.yaml was written by another vsrun version "
+                         "(it does not resolve to itself)";
+  *out = *parsed.spec;
+  return "";
+}
+
+// One shard's episodes.csv into `results`: exactly the episodes of its slice, none twice.
+Problem collect_episodes(const ShardFiles& s, const SweepPlan& plan,
+                         std::vector<EpisodeResult>* results, std::vector<char>* have) {
+  const std::int64_t n_all = static_cast<std::int64_t>(plan.episodes.size());
+  const int n_shards = s.shard.count;
+  if (!s.manifest.shard || s.manifest.shard->grid_episodes != n_all)
+    return s.label + ": grid of " +
+           std::to_string(s.manifest.shard ? s.manifest.shard->grid_episodes : -1) +
+           " episodes, the spec's has " + std::to_string(n_all);
+  std::int64_t owned = 0;
+  for (std::int64_t i = 0; i < n_all; ++i) owned += s.shard.owns(i);
+  if (s.manifest.episodes != owned)
+    return s.label + ": manifest counts " + std::to_string(s.manifest.episodes) +
+           " episodes, its slice has " + std::to_string(owned);
+  const std::size_t eol = s.episodes.find('\n');
+  if (s.episodes.compare(0, eol, episodes_header()) != 0)
+    return s.label + "/episodes.csv: header differs from this vsrun's columns";
+  std::vector<EpisodeRow> rows;
+  std::string err;
+  if (!read_episodes_csv(s.episodes, s.label + "/episodes.csv", plan.episodes, &rows, &err)) return err;
+  for (const EpisodeRow& r : rows) {
+    if (!s.shard.owns(r.id))
+      return s.label + "/episodes.csv holds episode " + std::to_string(r.id) +
+             ", which belongs to shard " + std::to_string(r.id % n_shards + 1) + " of " +
+             std::to_string(n_shards);
+    if ((*have)[r.id]) return "episode " + std::to_string(r.id) + " is in two shards";
+    (*have)[r.id] = 1;
+    (*results)[r.id] = r.result;
+  }
+  if (static_cast<std::int64_t>(rows.size()) != owned)
+    return s.label + "/episodes.csv has " + std::to_string(rows.size()) + " of its " +
+           std::to_string(owned) + " episodes";
+  return "";
+}
+
+// One shard's trajectories: exactly the recorded episodes of its slice, each to be copied.
+Problem collect_trajectories(const ShardFiles& s, const SweepPlan& plan,
+                             std::vector<MergedFiles::Copy>* copies) {
+  std::set<std::string> expected, found;
+  for (std::int64_t i = 0; i < static_cast<std::int64_t>(plan.episodes.size()); ++i)
+    if (s.shard.owns(i) && plan.episodes[i].record)
+      expected.insert(trajectory_filename(plan.episodes[i]));
+  for (const auto& [rel, sha] : s.manifest.files)
+    if (rel.rfind("trajectories/", 0) == 0) found.insert(rel.substr(13));
+  std::vector<std::string> lacking, extra;
+  std::set_difference(expected.begin(), expected.end(), found.begin(), found.end(),
+                      std::back_inserter(lacking));
+  std::set_difference(found.begin(), found.end(), expected.begin(), expected.end(),
+                      std::back_inserter(extra));
+  if (!lacking.empty()) return s.label + ": missing trajectories " + join(lacking);
+  if (!extra.empty()) return s.label + ": trajectories the spec does not record: " + join(extra);
+  for (const std::string& f : expected) {
+    const std::string rel = "trajectories/" + f;
+    copies->push_back({rel, (s.dir / rel).string(), s.manifest.files.at(rel)});
+  }
+  return "";
+}
+
+// The manifest an unsharded run writes (cli/vsrun/run.cpp): the shards' common fields, counts
+// summed. Wall times of shards that ran side by side: wall_s is the longest shard, the rates add
+// up, and us_per_iteration_per_thread is over all the shards' thread-seconds. `files` is filled
+// in by write_merged.
+Manifest merged_manifest(const std::vector<ShardFiles>& shards, std::int64_t n_all) {
+  Manifest m = shards.front().manifest;
+  m.shard.reset();
+  m.files.clear();
+  m.episodes = n_all;
+  m.iterations = m.resumed_episodes = 0;
+  m.threads = 1;
+  m.wall_s = 0;
+  double tuning_s = 0, episodes_per_s = 0, thread_seconds = 0;
+  for (const ShardFiles& s : shards) {
+    const Manifest& sm = s.manifest;
+    m.iterations += sm.iterations;
+    m.resumed_episodes += sm.resumed_episodes;
+    m.threads = std::max(m.threads, sm.threads);
+    m.wall_s = std::max(m.wall_s, sm.wall_s);
+    tuning_s = std::max(tuning_s, sm.timings.gain_tuning_s);
+    episodes_per_s += sm.timings.episodes_per_s;
+    thread_seconds += sm.wall_s * sm.threads;
+  }
+  m.timings = {tuning_s, m.wall_s, episodes_per_s,
+               m.iterations > 0 ? 1e6 * thread_seconds / m.iterations : 0.0};
+  return m;
+}
+
+Problem merge(const fs::path& root, MergedFiles* out) {
+  const fs::path shards_dir = root / "shards";
+  int n_shards = 0;
+  if (const Problem p = find_shard_count(shards_dir, &n_shards); !p.empty()) return p;
+
+  std::vector<ShardFiles> shards(n_shards);
+  for (int k = 1; k <= n_shards; ++k)
+    if (const Problem p = read_shard(shards_dir, k, n_shards, &shards[k - 1]); !p.empty()) return p;
+  if (const Problem p = check_same_sweep(shards); !p.empty()) return p;
+
+  spec::Spec spec;
+  if (const Problem p = read_spec(shards.front(), &spec); !p.empty()) return p;
+  const SweepPlan plan = make_plan(spec);
   const std::int64_t n_all = static_cast<std::int64_t>(plan.episodes.size());
 
   std::vector<EpisodeResult> results(n_all);
   std::vector<char> have(n_all, 0);
-  std::int64_t iterations = 0, resumed = 0;
-  int threads = 1;
-  double wall_s = 0, tuning_s = 0, episodes_per_s = 0, thread_seconds = 0;
   for (const ShardFiles& s : shards) {
-    const nlohmann::json& m = s.manifest;
-    const std::int64_t grid = m["shard"].value("grid_episodes", std::int64_t{-1});
-    if (grid != n_all)
-      return fail(s.label + ": grid of " + std::to_string(grid) + " episodes, the spec's has " +
-                  std::to_string(n_all));
-    std::int64_t owned = 0;
-    for (std::int64_t i = 0; i < n_all; ++i) owned += s.shard.owns(i);
-    if (m.value("episodes", std::int64_t{-1}) != owned)
-      return fail(s.label + ": manifest counts " + m.value("episodes", nlohmann::json()).dump() +
-                  " episodes, its slice has " + std::to_string(owned));
-    const std::size_t eol = s.episodes.find('\n');
-    if (s.episodes.compare(0, eol, episodes_header()) != 0)
-      return fail(s.label + "/episodes.csv: header differs from this vsrun's columns");
-    std::vector<EpisodeRow> rows;
-    std::string err;
-    if (!read_episodes_csv(s.episodes, s.label + "/episodes.csv", plan.episodes, &rows, &err))
-      return fail(err);
-    for (const EpisodeRow& r : rows) {
-      if (!s.shard.owns(r.id))
-        return fail(s.label + "/episodes.csv holds episode " + std::to_string(r.id) +
-                    ", which belongs to shard " + std::to_string(r.id % n_shards + 1) + " of " +
-                    std::to_string(n_shards));
-      if (have[r.id]) return fail("episode " + std::to_string(r.id) + " is in two shards");
-      have[r.id] = 1;
-      results[r.id] = r.result;
-    }
-    if (static_cast<std::int64_t>(rows.size()) != owned)
-      return fail(s.label + "/episodes.csv has " + std::to_string(rows.size()) + " of its " +
-                  std::to_string(owned) + " episodes");
-
-    // Trajectories: exactly the recorded episodes of this slice.
-    std::set<std::string> expected, found;
-    for (std::int64_t i = 0; i < n_all; ++i)
-      if (s.shard.owns(i) && plan.episodes[i].record)
-        expected.insert(trajectory_filename(plan.episodes[i]));
-    const fs::path tdir = s.dir / "trajectories";
-    if (fs::is_directory(tdir, ec))
-      for (const auto& e : fs::directory_iterator(tdir, ec)) found.insert(e.path().filename().string());
-    std::vector<std::string> lacking, extra;
-    std::set_difference(expected.begin(), expected.end(), found.begin(), found.end(),
-                        std::back_inserter(lacking));
-    std::set_difference(found.begin(), found.end(), expected.begin(), expected.end(),
-                        std::back_inserter(extra));
-    if (!lacking.empty()) return fail(s.label + ": missing trajectories " + join(lacking));
-    if (!extra.empty()) return fail(s.label + ": trajectories the spec does not record: " + join(extra));
-    for (const std::string& f : expected)
-      out->copies.emplace_back("trajectories/" + f, (tdir / f).string());
-
-    iterations += m.value("iterations", std::int64_t{0});
-    resumed += m.value("resumed_episodes", std::int64_t{0});
-    const int t = m.value("threads", 1);
-    threads = std::max(threads, t);
-    const nlohmann::json& tm = m.value("timings", nlohmann::json::object());
-    wall_s = std::max(wall_s, m.value("wall_s", 0.0));
-    tuning_s = std::max(tuning_s, tm.value("gain_tuning_s", 0.0));
-    episodes_per_s += tm.value("episodes_per_s", 0.0);
-    thread_seconds += m.value("wall_s", 0.0) * t;
+    if (const Problem p = collect_episodes(s, plan, &results, &have); !p.empty()) return p;
+    if (const Problem p = collect_trajectories(s, plan, &out->copies); !p.empty()) return p;
   }
-  std::sort(out->copies.begin(), out->copies.end());
+  std::sort(out->copies.begin(), out->copies.end(),
+            [](const MergedFiles::Copy& a, const MergedFiles::Copy& b) { return a.relpath < b.relpath; });
 
   std::ostringstream eps, sum;
   write_episodes_csv(eps, plan.episodes, results, nullptr);
   write_summary_csv(sum, plan.episodes, results, nullptr);
-
-  // The manifest an unsharded run writes (cli/vsrun/run.cpp): the shards' common fields, counts
-  // summed. Wall times of shards that ran side by side: wall_s is the longest shard, the rates
-  // add up, and us_per_iteration_per_thread is over all the shards' thread-seconds.
-  nlohmann::json m = first.manifest;
-  m.erase("shard");
-  m["episodes"] = n_all;
-  m["iterations"] = iterations;
-  m["resumed_episodes"] = resumed;
-  m["threads"] = threads;
-  m["wall_s"] = wall_s;
-  m["timings"] = {{"gain_tuning_s", tuning_s},
-                  {"sweep_s", wall_s},
-                  {"episodes_per_s", episodes_per_s},
-                  {"us_per_iteration_per_thread",
-                   iterations > 0 ? 1e6 * thread_seconds / iterations : 0.0}};
-
-  out->spec = *parsed.spec;
+  out->manifest = merged_manifest(shards, n_all);
+  out->spec = spec;
   out->results = std::move(results);
-  out->name = m.value("name", "");
-  out->spec_sha256 = m.value("spec_sha256", "");
+  out->name = out->manifest.name;
+  out->spec_sha256 = out->manifest.spec_sha256;
   out->shards = n_shards;
   out->episodes = n_all;
   out->contents = {{"episodes.csv", eps.str()},
                    {"summary.csv", sum.str()},
-                   {"resolved_spec.yaml", first.resolved},
-                   {"manifest.json", m.dump(2) + "\n"}};
-  return true;
+                   {"resolved_spec.yaml", shards.front().resolved}};
+  return "";
 }
 
 }  // namespace
 
 bool merge_shards(const std::string& results_folder, MergedFiles* out, std::string* error) {
   *out = MergedFiles();
-  try {
-    if (merge_shards_impl(results_folder, out, error)) return true;
-  } catch (const nlohmann::json::exception& e) {
-    // A field of a shard's manifest.json with the wrong type (hand-edited or foreign file).
-    *error = "merge " + results_folder + ": a shard's manifest.json is malformed: " + e.what();
-  }
+  const Problem p = merge(fs::path(results_folder), out);
+  if (p.empty()) return true;
+  *error = "merge " + results_folder + ": " + p;
   *out = MergedFiles();
   return false;
 }
@@ -374,16 +436,21 @@ bool write_merged(const std::string& results_folder, const MergedFiles& files, b
     }
   } cleanup{staging};
 
+  Manifest manifest = files.manifest;
   for (const auto& [rel, content] : files.contents) {
     const fs::path p = staging / rel;
     fs::create_directories(p.parent_path(), ec);
     if (!write_new_file(p.string(), content, error)) return false;
+    manifest.files[rel] = sha256_hex(content);
   }
-  for (const auto& [rel, src] : files.copies) {
-    const fs::path p = staging / rel;
+  for (const MergedFiles::Copy& c : files.copies) {
+    const fs::path p = staging / c.relpath;
     fs::create_directories(p.parent_path(), ec);
-    if (!link_or_copy(src, p, error)) return false;
+    if (!link_or_copy(c.source, p, error)) return false;
+    manifest.files[c.relpath] = c.sha256;  // checked against the file by merge_shards
   }
+  if (!write_new_file((staging / "manifest.json").string(), manifest_json(manifest), error))
+    return false;
   if (!link_tree(dest / "shards", staging / "shards", error)) return false;
 
   if (!commit_folder(staging.string(), dest.string(), true, error)) return false;

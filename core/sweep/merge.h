@@ -13,6 +13,7 @@
 #include <vector>
 
 #include "episode/episode.h"
+#include "results/manifest.h"
 #include "spec/spec.h"
 
 namespace vs {
@@ -22,11 +23,16 @@ struct MergedFiles {
   std::string spec_sha256;
   int shards = 0;            // N
   std::int64_t episodes = 0;
-  // Files to write, relative to results/<name>/: episodes.csv, summary.csv, manifest.json,
-  // resolved_spec.yaml.
+  // Files to write, relative to results/<name>/: episodes.csv, summary.csv, resolved_spec.yaml
+  // (and what the caller adds, expectations.csv).
   std::vector<std::pair<std::string, std::string>> contents;  // relpath, bytes
   // Trajectory files, byte-for-byte copies of the owning shard's file.
-  std::vector<std::pair<std::string, std::string>> copies;    // relpath, source path
+  struct Copy {
+    std::string relpath, source, sha256;
+  };
+  std::vector<Copy> copies;
+  // The merged folder's manifest, but its `files`: write_merged lists every file it writes.
+  Manifest manifest;
   // The spec and every episode's result in grid order, for what the caller adds (the
   // expectations of spec.expect are judged on the whole grid: cli/vsrun/merge.cpp).
   spec::Spec spec;
@@ -34,10 +40,11 @@ struct MergedFiles {
 };
 
 // Reads results/<name>/shards/K-of-N/ and checks that they are all the shards of one sweep:
-// one N, every K in 1..N exactly once, each shard's manifest naming its own K and N, one spec
-// (same spec_sha256, which is the sha256 of each shard's resolved_spec.yaml), one vsrun version,
-// the same tuned gains, each shard holding exactly the episodes and trajectories its slice owns.
-// Returns false with a message naming the shard and what is wrong.
+// one N, every K in 1..N exactly once, each shard's manifest (results/manifest.h) naming its own
+// K and N and listing every file in its folder with the sha256 that file still has, one spec
+// (the same spec_sha256, which is spec_hash of each shard's resolved_spec.yaml and law code),
+// one vsrun version, the same tuned gains, each shard holding exactly the episodes and
+// trajectories its slice owns. Returns false with a message naming the shard and what is wrong.
 bool merge_shards(const std::string& results_folder, MergedFiles* out, std::string* error);
 
 // Writes `files` into results_folder atomically: everything is staged in a sibling folder

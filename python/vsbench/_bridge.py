@@ -74,6 +74,14 @@ def load_class(target, base_dir):
     return cls
 
 
+def source_file(target, base_dir):
+    """The file of the module that defines the class of `target` ("" if it has none): its bytes
+    are part of the spec's hash (core/results/manifest.h)."""
+    cls = load_class(target, base_dir)
+    path = getattr(sys.modules.get(cls.__module__), "__file__", None)
+    return os.path.realpath(path) if path else ""
+
+
 def make_options(gains, focal_px, u0_px, v0_px, params_json):
     """What the class's __init__ gets (C++ calls the class itself, so that a traceback from
     __init__ starts in the law)."""

@@ -116,6 +116,28 @@ def test_same_bytes_on_any_thread_count_shards_and_merge(tmp_path, vsrun):
     pd.testing.assert_frame_equal(runs[1], episodes_but_wall(out / "threads" / "episodes.csv"))
 
 
+def test_law_source_is_part_of_the_spec(tmp_path, vsrun):
+    """The source of a Python law is in the spec's hash: a shard run with an edited law file is
+    another spec (merge refuses it), and the manifest names the file and its sha256."""
+    law = tmp_path / "law.py"
+    shutil.copy(MEAN_IBVS, law)
+    spec = write_spec(tmp_path, "code", [f"{{name: mean, python: \"{law}:MeanIbvs\"}}"],
+                      "gains: {auto: false, mean: 0.1}\n")
+    out = tmp_path / "sharded"
+    p = vsrun(spec, "--out", out, "--no-plots", "-q", "--shard", "1/2")
+    assert p.returncode == 0, p.stderr
+    manifest = (out / "code" / "shards" / "1-of-2" / "manifest.json").read_text()
+    assert str(law.resolve()) in manifest and '"law_code"' in manifest
+    law.write_text(law.read_text() + "\n# the same law, other bytes\n")
+    p = vsrun(spec, "--out", out, "--no-plots", "-q", "--shard", "2/2")
+    assert p.returncode == 0, p.stderr
+    p = vsrun("merge", out / "code", "--no-plots")
+    assert p.returncode == 2, p.stderr
+    assert "shards/2-of-2 is from a different spec than shards/1-of-2" in p.stderr
+    assert "the same law code" in p.stderr
+    assert sorted(os.listdir(out / "code")) == ["shards"]
+
+
 def test_resume_after_interrupt(tmp_path, vsrun):
     """SIGINT halfway (exit 130, journal kept), then --resume: the same episodes as one run."""
     slow = f"{{name: slow, python: \"{os.path.join(LAWS, 'faulty.py')}:Faulty\", options: {{fault: none, after: 1000000, sleep_s: 0.0001}}}}"

@@ -14,6 +14,7 @@
 #include <sstream>
 
 #include "results/episodes_reader.h"
+#include "results/manifest.h"
 #include "results/results_dir.h"
 #include "results/tables.h"
 #include "spec/spec_yaml.h"
@@ -108,22 +109,33 @@ void write_shard(const fs::path& folder, const Shard& sh, const Truth& t,
     write_trajectory_csv(os, traj);
     spit(d / "trajectories" / trajectory_filename(t.plan.episodes[id]), os.str());
   }
-  nlohmann::json m;
-  m["name"] = t.spec.name;
-  m["version"] = "test";
-  m["spec"] = spec::to_json(t.spec);
-  m["spec_sha256"] = sha_override.empty() ? t.sha : sha_override;
-  m["gains"] = {{"ibvs", {{"source", "explicit"}}}};
-  m["threads"] = 1;
-  m["episodes"] = n;
-  m["iterations"] = iters;
-  m["resumed_episodes"] = 0;
-  m["wall_s"] = 0.5;
-  m["shard"] = {{"index", sh.index}, {"count", sh.count}, {"grid_episodes", t.plan.episodes.size()}};
-  m["timings"] = {{"gain_tuning_s", 0.0}, {"sweep_s", 0.5}, {"episodes_per_s", 2.0},
-                  {"us_per_iteration_per_thread", 1.0}};
-  spit(d / "manifest.json", m.dump(2) + "\n");
   spit(d / "resolved_spec.yaml", t.resolved);
+  Manifest m;
+  m.name = t.spec.name;
+  m.version = "test";
+  m.spec = spec::to_json(t.spec);
+  m.spec_sha256 = sha_override.empty() ? t.sha : sha_override;
+  m.gains = {{"ibvs", {{"source", "explicit"}}}};
+  m.threads = 1;
+  m.episodes = n;
+  m.iterations = iters;
+  m.wall_s = 0.5;
+  m.shard = Manifest::Shard{sh.index, sh.count, static_cast<std::int64_t>(t.plan.episodes.size())};
+  m.timings = {0.0, 0.5, 2.0, 1.0};
+  for (const auto& e : fs::recursive_directory_iterator(d))
+    if (e.is_regular_file()) m.files[fs::relative(e.path(), d).generic_string()] = sha256_hex(slurp(e.path()));
+  spit(d / "manifest.json", manifest_json(m));
+}
+
+// After a test edits a shard's file on purpose: the manifest lists the files as they are now,
+// so that the checks behind the hashes are reached.
+void rehash(const fs::path& d) {
+  auto man = nlohmann::json::parse(slurp(d / "manifest.json"));
+  man["files"] = nlohmann::json::object();
+  for (const auto& e : fs::recursive_directory_iterator(d))
+    if (e.is_regular_file() && e.path().filename() != "manifest.json")
+      man["files"][fs::relative(e.path(), d).generic_string()] = sha256_hex(slurp(e.path()));
+  spit(d / "manifest.json", man.dump(2) + "\n");
 }
 
 class MergeTest : public ::testing::Test {
@@ -270,19 +282,19 @@ TEST_F(MergeTest, ShardsMergeToTheWholeRunsFiles) {
     EXPECT_EQ(*content(m, "episodes.csv"), t.episodes_csv);
     EXPECT_EQ(*content(m, "summary.csv"), t.summary_csv);
     EXPECT_EQ(*content(m, "resolved_spec.yaml"), t.resolved);
-    const auto man = nlohmann::json::parse(*content(m, "manifest.json"));
-    EXPECT_FALSE(man.contains("shard"));
-    EXPECT_EQ(man["episodes"], grid);
+    const Manifest& man = m.manifest;
+    EXPECT_FALSE(man.shard);
+    EXPECT_EQ(man.episodes, grid);
     std::int64_t iters = 0;
     for (const auto& r : t.out.results) iters += r.iterations + 1;
-    EXPECT_EQ(man["iterations"], iters);
-    EXPECT_EQ(man["spec_sha256"], t.sha);
-    EXPECT_DOUBLE_EQ(man["timings"]["episodes_per_s"].get<double>(), 2.0 * n);  // rates add up
+    EXPECT_EQ(man.iterations, iters);
+    EXPECT_EQ(man.spec_sha256, t.sha);
+    EXPECT_DOUBLE_EQ(man.timings.episodes_per_s, 2.0 * n);  // rates add up
     // Every recorded episode's trajectory, from the shard that ran it.
     ASSERT_EQ(m.copies.size(), t.out.trajectories.size());
-    for (const auto& [rel, src] : m.copies) {
-      EXPECT_EQ(rel.rfind("trajectories/", 0), 0u);
-      EXPECT_TRUE(fs::exists(src)) << src;
+    for (const MergedFiles::Copy& c : m.copies) {
+      EXPECT_EQ(c.relpath.rfind("trajectories/", 0), 0u);
+      EXPECT_TRUE(fs::exists(c.source)) << c.source;
     }
   }
 }
@@ -327,7 +339,7 @@ TEST_F(MergeTest, AFailedWriteLeavesTheFolderAsItWas) {
   MergedFiles m;
   std::string err;
   ASSERT_TRUE(merge_shards(folder_.string(), &m, &err)) << err;
-  m.copies.emplace_back("trajectories/gone.csv", (root_ / "does-not-exist.csv").string());
+  m.copies.push_back({"trajectories/gone.csv", (root_ / "does-not-exist.csv").string(), std::string(64, '0')});
   EXPECT_FALSE(write_merged(folder_.string(), m, false, &err));
   EXPECT_FALSE(fs::exists(folder_ / "episodes.csv"));
   EXPECT_FALSE(fs::exists(folder_ / "manifest.json"));
@@ -381,8 +393,85 @@ TEST_F(MergeTest, ForeignShard) {
   auto man = nlohmann::json::parse(slurp(folder_ / "shards" / "2-of-3" / "manifest.json"));
   man["spec_sha256"] = sha256_hex(resolved);
   spit(folder_ / "shards" / "2-of-3" / "manifest.json", man.dump(2));
+  rehash(folder_ / "shards" / "2-of-3");
   const std::string err = merge_error();
   EXPECT_NE(err.find("shards/2-of-3 is from a different spec than shards/1-of-3"), std::string::npos) << err;
+}
+
+// What the shard's manifest records: the sha256 of every file it wrote. An edit a reader could
+// not otherwise see (an outcome, an iteration count, a trajectory value) is refused.
+TEST_F(MergeTest, EditedFilesAreRefused) {
+  const fs::path d = folder_ / "shards" / "1-of-2";
+  auto edited = [&](const fs::path& f, const std::string& from, const std::string& to) {
+    fs::remove_all(folder_ / "shards");
+    write_all(2);
+    std::string text = slurp(f);
+    const std::size_t at = text.find(from, text.find('\n'));
+    ASSERT_NE(at, std::string::npos) << from;
+    text.replace(at, from.size(), to);
+    spit(f, text);
+    const std::string err = merge_error();
+    EXPECT_NE(err.find("shards/1-of-2/" + fs::relative(f, d).generic_string() +
+                       " is not the file that shard wrote"), std::string::npos) << err;
+  };
+  edited(d / "episodes.csv", ",converged,", ",numerical,");  // an outcome
+  const Truth& t = truth();
+  const std::string iters = "," + std::to_string(t.out.results[0].iterations) + ",";
+  edited(d / "episodes.csv", iters, "," + std::to_string(t.out.results[0].iterations + 1) + ",");
+  for (const auto& [id, traj] : t.out.trajectories)
+    if (Shard{1, 2}.owns(id)) {
+      edited(d / "trajectories" / trajectory_filename(t.plan.episodes[id]), "\n1,", "\n1,0");
+      break;
+    }
+}
+
+// The spec hash covers the code of laws from outside the core: the same resolved spec with other
+// law code is another spec, and a manifest whose law code does not give its hash is refused.
+TEST_F(MergeTest, LawCodeIsPartOfTheSpec) {
+  write_all(2);
+  const fs::path d = folder_ / "shards" / "2-of-2";
+  auto man = nlohmann::json::parse(slurp(d / "manifest.json"));
+  man["law_code"] = {{{"entry", "ibvs"}, {"file", "law.py"}, {"sha256", std::string(64, 'b')}}};
+  spit(d / "manifest.json", man.dump(2));
+  EXPECT_NE(merge_error().find("shards/2-of-2: resolved_spec.yaml does not match the manifest's spec_sha256"),
+            std::string::npos);
+  man["spec_sha256"] = spec_hash(truth().resolved, {{"ibvs", "law.py", std::string(64, 'b')}});
+  spit(d / "manifest.json", man.dump(2));
+  const std::string err = merge_error();
+  EXPECT_NE(err.find("is from a different spec than shards/1-of-2"), std::string::npos) << err;
+  EXPECT_NE(err.find("and the same law code"), std::string::npos) << err;
+  EXPECT_NE(spec_hash("x", {}), spec_hash("x", {{"a", "f", std::string(64, 'b')}}));
+  EXPECT_EQ(spec_hash("x", {}), sha256_hex("x"));
+}
+
+TEST(Manifest, RoundTripsAndRefusesOtherVersions) {
+  Manifest m;
+  m.name = "n";
+  m.version = "1.0";
+  m.spec = {{"name", "n"}};
+  m.spec_sha256 = std::string(64, 'c');
+  m.law_code = {{"e", "f.py", std::string(64, 'd')}};
+  m.episodes = 12;
+  m.iterations = 345;
+  m.threads = 3;
+  m.shard = Manifest::Shard{2, 3, 36};
+  m.timings = {1.5, 2.5, 3.5, 4.5};
+  m.files = {{"episodes.csv", std::string(64, 'e')}};
+  Manifest back;
+  std::string err;
+  ASSERT_TRUE(read_manifest(manifest_json(m), "m.json", &back, &err)) << err;
+  EXPECT_EQ(manifest_json(back), manifest_json(m));
+  auto j = nlohmann::json::parse(manifest_json(m));
+  j["manifest_version"] = 2;
+  EXPECT_FALSE(read_manifest(j.dump(), "m.json", &back, &err));
+  EXPECT_NE(err.find("m.json: manifest_version 2, this vsrun reads 1"), std::string::npos) << err;
+  j.erase("manifest_version");
+  EXPECT_FALSE(read_manifest(j.dump(), "m.json", &back, &err));
+  EXPECT_NE(err.find("no manifest_version"), std::string::npos) << err;
+  j = nlohmann::json::parse(manifest_json(m));
+  j["files"]["episodes.csv"] = "short";
+  EXPECT_FALSE(read_manifest(j.dump(), "m.json", &back, &err));
+  EXPECT_NE(err.find("malformed"), std::string::npos) << err;
 }
 
 TEST_F(MergeTest, DuplicatedShardFolder) {
@@ -408,6 +497,9 @@ TEST_F(MergeTest, IncompleteShard) {
   text.erase(text.rfind('\n', text.size() - 2) + 1);  // drop the last row
   spit(e, text);
   std::string err = merge_error();
+  EXPECT_NE(err.find("shards/2-of-2/episodes.csv is not the file that shard wrote"), std::string::npos) << err;
+  rehash(e.parent_path());
+  err = merge_error();
   EXPECT_NE(err.find("shards/2-of-2/episodes.csv has 11 of its 12 episodes"), std::string::npos) << err;
   fs::remove(folder_ / "shards" / "1-of-2" / "manifest.json");
   err = merge_error();
@@ -421,10 +513,19 @@ TEST_F(MergeTest, MissingOrExtraTrajectory) {
   const Shard owner{static_cast<int>(id % 2) + 1, 2};
   const fs::path f = folder_ / "shards" / owner.folder() / "trajectories" / trajectory_filename(t.plan.episodes[id]);
   ASSERT_TRUE(fs::exists(f));
+  const std::string bytes = slurp(f);
   fs::remove(f);
+  std::string err = merge_error();
+  EXPECT_NE(err.find(owner.folder() + ": missing trajectories/" + f.filename().string() +
+                     " (listed in its manifest.json)"), std::string::npos) << err;
+  rehash(f.parent_path().parent_path());  // a manifest that does not list it either
   EXPECT_NE(merge_error().find("missing trajectories " + f.filename().string()), std::string::npos);
-  spit(f, "x");
+  spit(f, bytes);
   spit(f.parent_path() / "stray.csv", "x");
+  err = merge_error();
+  EXPECT_NE(err.find("files its manifest.json does not list: "), std::string::npos) << err;
+  EXPECT_NE(err.find("trajectories/stray.csv"), std::string::npos) << err;
+  rehash(f.parent_path().parent_path());
   EXPECT_NE(merge_error().find("trajectories the spec does not record: stray.csv"), std::string::npos);
 }
 

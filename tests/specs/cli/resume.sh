@@ -51,7 +51,8 @@ echo "resume: $GRID episodes ($TRIALS trials) per run"
 
 episodes_in() { [ -f "$1" ] && echo $(($(wc -l < "$1") - 1)) || echo 0; }  # JOURNAL
 
-# Same results except wall_us (column 14 of episodes.csv) and, in the manifest, the timings,
+# Same results except wall_us (column 14 of episodes.csv) and, in the manifest, episodes.csv's
+# sha256 (it covers wall_us), the timings,
 # resumed_episodes and iterations (the servo iterations this process ran: fewer on a resume).
 same_results() {  # A B
   local a=$1 b=$2 f ok=0
@@ -62,7 +63,7 @@ same_results() {  # A B
   [ "$(wc -l < "$a/episodes.csv")" = $((GRID + 1)) ] || { echo "  $a/episodes.csv has $(wc -l < "$a/episodes.csv") lines"; ok=1; }
   cmp -s <(cut -d, -f1-13,15- "$a/episodes.csv") <(cut -d, -f1-13,15- "$b/episodes.csv") ||
     { echo "  episodes.csv differs:"; diff <(cut -d, -f1-13,15- "$a/episodes.csv") <(cut -d, -f1-13,15- "$b/episodes.csv") | head -5; ok=1; }
-  local strip=(-e '/"wall_s":/d' -e '/"timings": {/,/}/d' -e '/"resumed_episodes":/d' -e '/"iterations":/d')
+  local strip=(-e '/"episodes.csv": "/d' -e '/"wall_s":/d' -e '/"timings": {/,/}/d' -e '/"resumed_episodes":/d' -e '/"iterations":/d')
   cmp -s <(sed "${strip[@]}" "$a/manifest.json") <(sed "${strip[@]}" "$b/manifest.json") ||
     { echo "  manifest.json differs:"; diff <(sed "${strip[@]}" "$a/manifest.json") <(sed "${strip[@]}" "$b/manifest.json") | head -10; ok=1; }
   diff -r "$a/trajectories" "$b/trajectories" >/dev/null || { echo "  trajectories differ"; ok=1; }

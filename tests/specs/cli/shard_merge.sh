@@ -42,7 +42,8 @@ expect:
 YAML
 GRID=48
 
-# Same results except wall_us (column 14 of episodes.csv) and the manifest's wall_s/timings.
+# Same results except wall_us (column 14 of episodes.csv) and the manifest's wall_s/timings and
+# episodes.csv sha256 (it covers wall_us; the file itself is compared without it).
 same_results() {  # WHOLE MERGED
   local a=$1 b=$2 f ok=0
   for f in summary.csv resolved_spec.yaml expectations.csv; do
@@ -51,7 +52,7 @@ same_results() {  # WHOLE MERGED
   [ "$(head -1 "$a/episodes.csv" | cut -d, -f14)" = wall_us ] || { echo "  wall_us is not column 14"; ok=1; }
   cmp -s <(cut -d, -f1-13,15- "$a/episodes.csv") <(cut -d, -f1-13,15- "$b/episodes.csv") ||
     { echo "  episodes.csv differs:"; diff <(cut -d, -f1-13,15- "$a/episodes.csv") <(cut -d, -f1-13,15- "$b/episodes.csv") | head -5; ok=1; }
-  local strip=(-e '/"wall_s":/d' -e '/"timings": {/,/}/d')
+  local strip=(-e '/"episodes.csv": "/d' -e '/"wall_s":/d' -e '/"timings": {/,/}/d')
   cmp -s <(sed "${strip[@]}" "$a/manifest.json") <(sed "${strip[@]}" "$b/manifest.json") ||
     { echo "  manifest.json differs:"; diff <(sed "${strip[@]}" "$a/manifest.json") <(sed "${strip[@]}" "$b/manifest.json") | head -10; ok=1; }
   diff -r "$a/trajectories" "$b/trajectories" >/dev/null || { echo "  trajectories differ"; ok=1; }

@@ -155,7 +155,7 @@ a=$S/local/e2e b=$S/results/e2e
 same_results() {
 for f in summary.csv resolved_spec.yaml; do cmp -s "$a/$f" "$b/$f" || fail "$f differs"; done
 cmp -s <(cut -d, -f1-13,15- "$a/episodes.csv") <(cut -d, -f1-13,15- "$b/episodes.csv") || fail "episodes.csv differs (beyond wall_us)"
-strip=(-e '/"wall_s":/d' -e '/"timings": {/,/}/d')
+strip=(-e '/"episodes.csv": "/d' -e '/"wall_s":/d' -e '/"timings": {/,/}/d')
 cmp -s <(sed "${strip[@]}" "$a/manifest.json") <(sed "${strip[@]}" "$b/manifest.json") ||
   { fail "manifest.json differs"; diff <(sed "${strip[@]}" "$a/manifest.json") <(sed "${strip[@]}" "$b/manifest.json") | head; }
 diff -r "$a/trajectories" "$b/trajectories" >/dev/null || fail "trajectories differ"
