@@ -7,6 +7,8 @@
 
 #include <cstdio>
 #include <cstdlib>
+#include <cerrno>
+#include <cstring>
 #include <filesystem>
 #include <fstream>
 #include <iostream>
@@ -200,9 +202,11 @@ int run_compare(const CompareArgs& a) {
     return 2;
   }
   fs::create_directories(out / "figures", ec);
+  errno = 0;
   if (ec || !write_file(out / "compare.csv", csv_of(results)) ||
       !write_file(out / "compare.md", md_of(results, what))) {
-    std::cerr << "vsrun compare: cannot write " << out.string() << '\n';
+    std::cerr << "vsrun compare: cannot write " << out.string() << ": "
+              << (ec ? ec.message() : errno ? std::strerror(errno) : "unknown error") << '\n';
     return 1;
   }
   std::cout << "compare: " << what << " (" << results.size() << " pair"

@@ -4,6 +4,8 @@
 // RESULTS_ROOT/REPRODUCTION.md unless -o says otherwise (scripts/reproduce.sh writes the
 // repository's docs/REPRODUCTION.md with -o); the report names the command that made it.
 #include <algorithm>
+#include <cerrno>
+#include <cstring>
 #include <filesystem>
 #include <fstream>
 #include <iostream>
@@ -156,10 +158,13 @@ int run_report(const std::string& root, const std::string& output_opt) {
   if (output.empty() || output == "-") {
     std::cout << out.str();
   } else {
+    errno = 0;
     std::ofstream f(output, std::ios::binary);
     f << out.str();
+    f.flush();
     if (!f) {
-      std::cerr << "vsrun report: cannot write " << output << '\n';
+      std::cerr << "vsrun report: cannot write " << output << ": "
+                << (errno ? std::strerror(errno) : "unknown error") << '\n';
       return 1;
     }
     std::cout << "wrote " << output << " (" << all << " findings from " << folders.size()

@@ -63,7 +63,9 @@ bool write_text(const fs::path& p, const std::string& text, bool executable) {
     const ssize_t n = ::write(fd, q, left);
     if (n < 0 && errno == EINTR) continue;
     if (n <= 0) {
+      const int e = n < 0 ? errno : ENOSPC;
       ::close(fd);
+      errno = e;
       return false;
     }
     q += n;
@@ -176,7 +178,8 @@ int run_slurm(const SlurmArgs& a) {
   const fs::path array_path = dir / "array.sbatch", merge_path = dir / "merge.sbatch";
   if (!write_text(spec_copy, spec::to_yaml_string(s), false) ||
       !write_text(array_path, array, true) || !write_text(merge_path, merge, true)) {
-    std::cerr << "vsrun: cannot write the job scripts in " << dir.string() << '\n';
+    std::cerr << "vsrun: cannot write the job scripts in " << dir.string() << ": "
+              << std::strerror(errno) << '\n';
     return 1;
   }
 

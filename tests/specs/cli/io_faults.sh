@@ -112,7 +112,7 @@ fi
 # folder, no staging folder. The journal stays, and once there is room --resume finishes with
 # the results of a run that never failed (a journal line torn by ENOSPC must not be misread).
 if [ $HAVE_MOUNT = 1 ]; then
-  expect 1 "cannot write" "full output folder" -- "$S/io.yaml" --out "$MNT" --threads 2
+  expect 1 "cannot write .*: No space left on device" "full output folder" -- "$S/io.yaml" --out "$MNT" --threads 2
   [ ! -e "$MNT/io" ] || fail "full output folder: a results folder was committed"
   [ -z "$(find "$MNT" -maxdepth 1 -name '.io.tmp-*')" ] || fail "full output folder: staging left behind"
   only "$MNT" "full output folder" .io.journal
@@ -124,6 +124,14 @@ if [ $HAVE_MOUNT = 1 ]; then
   only "$MNT" "after the resume" io
   umount "$MNT"
 fi
+
+# --- A report onto a full device says why it could not write (no mount needed: /dev/full).
+printf 'name: rep\ntask: {magnitudes: [30]}\ncontrollers: [ibvs]\ngains: {ibvs: 0.1}\nexpect: [{id: e, claim: c, outcome: converged}]\n' > "$S/rep.yaml"
+V "$S/rep.yaml" --out "$S/rep" >/dev/null 2>&1 || fail "a run for the report"
+"$VSRUN" report "$S/rep" --output /dev/full >/dev/null 2>"$S/rep.err"; rc=$?
+[ $rc = 1 ] || fail "report onto /dev/full: exit $rc, expected 1"
+grep -q "cannot write /dev/full: No space left on device" "$S/rep.err" ||
+  fail "report onto /dev/full does not say why: $(cat "$S/rep.err")"
 
 if [ $fails -gt 0 ]; then echo "$fails failure(s)"; exit 1; fi
 echo "io_faults: all checks passed"
