@@ -6,7 +6,7 @@ include(GNUInstallDirs)
 include(CMakePackageConfigHelpers)
 
 set(VS_PUBLIC_HEADERS
-  control/controller.h control/plugin.h control/law_options.h control/twist.h
+  control/controller.h control/plugin.h control/law_options.h geometry/twist.h
   control/depth_estimate.h control/interaction_matrix.h control/least_squares.h camera/features.h
   camera/pinhole.h)
 foreach(h ${VS_PUBLIC_HEADERS})

@@ -12,7 +12,7 @@
 #include "camera/pinhole.h"
 #include "control/depth_estimate.h"
 #include "control/law_options.h"
-#include "control/twist.h"
+#include "geometry/twist.h"
 
 namespace vs {
 
@@ -38,6 +38,9 @@ enum class CommandStatus {
   kOk,
   kNumerical,  // degenerate input (singular system, collinear points, NaN): ends the episode
 };
+
+// Diagonal 6x6 gain matrix Gamma, ordered (Tx, Ty, Tz, wx, wy, wz) as in the paper.
+using Gains = Eigen::Matrix<double, 6, 1>;
 
 // What a controller is built from: the gains and intrinsics every law gets, each built-in
 // law's own options (control/law_options.h; a law reads its own and ignores the others), and

@@ -3,8 +3,8 @@
 
 #include <Eigen/Core>
 
-#include "control/twist.h"
 #include "geometry/pose.h"
+#include "geometry/twist.h"
 
 namespace vs {
 

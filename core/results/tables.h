@@ -11,7 +11,7 @@
 #include <vector>
 
 #include "episode/episode.h"
-#include "sweep/sweep.h"
+#include "episode/trajectory.h"
 
 namespace vs {
 

@@ -14,25 +14,12 @@
 #include "camera/sensor.h"
 #include "control/controller.h"
 #include "episode/episode.h"
+#include "episode/trajectory.h"
 #include "plant/plant.h"
 #include "spec/spec.h"
 #include "sweep/sweep_observer.h"
 
 namespace vs {
-
-// One row of a recorded trajectory (see results/ for the file format).
-struct TrajectoryRow {
-  int iteration;
-  double mean_error_px;
-  Features measured_px;
-  Features goal_px;
-  Twist twist;
-  Eigen::Vector3d position_m;   // camera position in the goal frame
-  Eigen::Vector3d theta_u_rad;  // camera orientation in the goal frame
-  int num_joints;
-  JointVector joints_rad;
-};
-using Trajectory = std::vector<TrajectoryRow>;
 
 // How the sweep builds the controller of one entry of `controllers:`.
 struct ControllerBinding {

@@ -1,4 +1,4 @@
-# vstelemetry: the LCM publisher, and the LCM types generated at build time (never committed).
+# vs_telemetry: the LCM publisher, and the LCM types generated at build time (never committed).
 file(GLOB VS_LCMTYPES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/lcmtypes/*.lcm)
 # episode_t.lcm is written from lcmtypes/episode_t.lcm.in and the metric table (core/episode/metrics.cmake).
 list(APPEND VS_LCMTYPES ${VS_GENERATED_DIR}/lcmtypes/episode_t.lcm)
@@ -49,9 +49,10 @@ add_dependencies(vs_lcmtypes vs_lcmtypes_cpp)
 target_include_directories(vs_lcmtypes INTERFACE ${VS_LCM_CPP_DIR})
 target_link_libraries(vs_lcmtypes INTERFACE PkgConfig::LCM)
 
-add_library(vstelemetry STATIC lcm_telemetry.cpp)
-add_dependencies(vstelemetry vs_lcmtypes_cpp)
-target_link_libraries(vstelemetry PUBLIC vscore vs_lcmtypes PkgConfig::LCM Threads::Threads)
+# The telemetry module (vs_telemetry, as the modules of core/CMakeLists.txt): above the sweep.
+vs_module(telemetry USES sweep LIBS vs_lcmtypes PkgConfig::LCM Threads::Threads)
+add_dependencies(vs_telemetry vs_lcmtypes_cpp)
+add_dependencies(vs_telemetry_headers vs_lcmtypes_cpp)
 
 # The Java jar lets the stock lcm-spy decode our messages (cli/vs-lcm-spy puts it on the
 # classpath). Built with `all` where javac exists.
@@ -65,14 +66,14 @@ else()
   message(STATUS "javac or /usr/share/java/lcm.jar not found: no Java types for lcm-spy")
 endif()
 
-# Telemetry tests link vstelemetry, so they are not part of vs_unit_tests (which links only
-# vscore): tests/telemetry/*.cpp -> vs_telemetry_tests.
+# The telemetry tests that publish over LCM (in process, and across processes with vsrun and
+# vsspy) are their own executable: tests/telemetry/*.cpp -> vs_telemetry_tests.
 set(VS_TELEMETRY_TEST_DIR ${PROJECT_SOURCE_DIR}/tests/telemetry)
 file(GLOB VS_TELEMETRY_TEST_SOURCES CONFIGURE_DEPENDS ${VS_TELEMETRY_TEST_DIR}/*_test.cpp)
 if(VS_TELEMETRY_TEST_SOURCES AND TARGET GTest::gtest_main)
   include(GoogleTest)
   add_executable(vs_telemetry_tests ${VS_TELEMETRY_TEST_SOURCES})
-  target_link_libraries(vs_telemetry_tests PRIVATE vstelemetry GTest::gtest_main)
+  target_link_libraries(vs_telemetry_tests PRIVATE vs_telemetry vscore GTest::gtest_main)
   find_program(VS_LCM_LOGGER lcm-logger)
   target_compile_definitions(vs_telemetry_tests PRIVATE
     VS_LCM_LOGGER="${VS_LCM_LOGGER}"

@@ -18,8 +18,8 @@ if(NOT VS_HAVE_LIBFUZZER)
 endif()
 
 # The spec sources are compiled into the fuzzer itself, so that they carry libFuzzer's coverage
-# instrumentation whatever flags vscore was built with; the linker then takes nothing of
-# core/spec/ from the static vscore.
+# instrumentation whatever flags the core was built with; the linker then takes nothing of
+# core/spec/ from the static vs_spec.
 file(GLOB VS_SPEC_SOURCES CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/core/spec/*.cpp)
 add_executable(vs_spec_fuzz spec_fuzz.cpp ${VS_SPEC_SOURCES})
 target_compile_options(vs_spec_fuzz PRIVATE -fsanitize=fuzzer,address,undefined

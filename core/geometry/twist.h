@@ -1,4 +1,4 @@
-// The camera velocity screw a controller commands for one servo iteration.
+// A camera velocity screw (twist): what a controller commands and a plant executes in one servo iteration.
 #pragma once
 
 #include <Eigen/Core>
@@ -16,8 +16,5 @@ struct Twist {
   static Twist from(const Vector6d& x) { return {x.head<3>(), x.tail<3>()}; }
   bool finite() const { return v.allFinite() && w.allFinite(); }
 };
-
-// Diagonal 6x6 gain matrix Gamma, ordered (Tx, Ty, Tz, wx, wy, wz) as in the paper.
-using Gains = Eigen::Matrix<double, 6, 1>;
 
 }  // namespace vs
