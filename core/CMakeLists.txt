@@ -59,7 +59,7 @@ vs_module(episode    USES control plant scene)
 target_include_directories(vs_episode PUBLIC ${VS_GENERATED_DIR})  # episode/metric_table.inc
 target_include_directories(vs_episode_headers PRIVATE ${VS_GENERATED_DIR})
 vs_module(spec       USES episode LIBS yaml-cpp nlohmann_json::nlohmann_json)
-vs_module(results    USES episode LIBS OpenSSL::Crypto)
+vs_module(results    USES episode LIBS OpenSSL::Crypto nlohmann_json::nlohmann_json)
 vs_module(sweep      USES results spec LIBS nlohmann_json::nlohmann_json Threads::Threads)
 vs_module(compare)
 
