@@ -14,8 +14,11 @@ namespace vs::cli {
 std::vector<spec::EpisodeRow> episode_rows(const SweepPlan& plan,
                                            const std::vector<EpisodeResult>* results);
 
-// Errors ("file:line:column: expect[i].where: ...") for selections that match no episode.
-std::vector<std::string> empty_selections(const spec::Spec& s, const SweepPlan& plan);
+// Errors ("file:line:column: expect[i].where: ...") for selections that match no episode of
+// s's grid. The grid is the product of its axes and a selection a condition on each axis, so a
+// selection matches some episode exactly when each axis has a value it accepts: found without
+// expanding the grid.
+std::vector<std::string> empty_selections(const spec::Spec& s);
 
 // expectations.csv: id,paper,claim,status,verdict,measured,selected,reason (RFC 4180 quoting);
 // `reason` is the spec's reason for a known difference.

@@ -78,7 +78,7 @@ bool load_external_laws(const spec::Spec& s, const std::string& spec_path,
                         std::vector<std::string>* errors) {
   const std::size_t before = errors->size();
   const fs::path dir = fs::absolute(fs::path(spec_path)).parent_path();
-  const SweepPlan plan = make_plan(s);  // the options each entry's controller gets
+  const SweepSetup setup = make_setup(s);  // the options each entry's controller gets
   for (std::size_t i = 0; i < s.controllers.size(); ++i) {
     const spec::ControllerEntry& e = s.controllers[i];
     if (e.kind != spec::ControllerEntry::Kind::kPlugin) continue;
@@ -90,7 +90,7 @@ bool load_external_laws(const spec::Spec& s, const std::string& spec_path,
       errors->push_back(where(e, i, "plugin") + why);
       continue;
     }
-    if (!create(p, plan.setup.controllers.at(e.name).options, &why)) {
+    if (!create(p, setup.controllers.at(e.name).options, &why)) {
       errors->push_back(where(e, i, "options") + "the plugin '" + std::string(p->law) +
                         "' refuses its options: " + why);
       continue;

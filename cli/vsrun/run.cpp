@@ -71,7 +71,7 @@ bool parse_all(const std::vector<std::string>& paths, const RunArgs& args,
       continue;
     }
     // A selection that matches no episode of the grid is a spec error, found before running.
-    const std::vector<std::string> empty = empty_selections(*r.spec, make_plan(*r.spec));
+    const std::vector<std::string> empty = empty_selections(*r.spec);
     for (const auto& e : empty) std::cerr << e << '\n';
     if (!empty.empty()) {
       ok = false;
@@ -509,10 +509,8 @@ int run_one(const spec::Spec& s, const RunArgs& args) {
 int validate_specs(const std::vector<std::string>& paths, const RunArgs& args) {
   std::vector<spec::Spec> specs;
   if (!parse_all(paths, args, &specs)) return 2;
-  for (std::size_t i = 0; i < specs.size(); ++i) {
-    const SweepPlan plan = make_plan(specs[i]);
-    std::cout << paths[i] << ": ok (" << plan.episodes.size() << " episodes)\n";
-  }
+  for (std::size_t i = 0; i < specs.size(); ++i)
+    std::cout << paths[i] << ": ok (" << episode_count(specs[i]) << " episodes)\n";
   return 0;
 }
 

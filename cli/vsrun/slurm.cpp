@@ -123,7 +123,7 @@ int run_slurm(const SlurmArgs& a) {
   for (const auto& e : r.errors) std::cerr << e.str() << '\n';
   if (!r.spec || !r.errors.empty()) return 2;
   const spec::Spec& s = *r.spec;
-  const std::int64_t episodes = static_cast<std::int64_t>(make_plan(s).episodes.size());
+  const std::int64_t episodes = episode_count(s);
 
   std::error_code ec;
   const fs::path out = fs::absolute(a.out_root, ec).lexically_normal();

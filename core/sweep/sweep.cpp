@@ -68,14 +68,11 @@ Task task_of(const spec::Spec& s) {
   return t;
 }
 
-SweepPlan make_plan(const spec::Spec& s) {
-  SweepPlan plan;
-  const Target target = target_of(s);
-  const Task task = task_of(s);
+SweepSetup make_setup(const spec::Spec& s) {
+  SweepSetup setup;
   const Intrinsics K = intrinsics_of(s);
-
-  plan.setup.episode.target = target;
-  plan.setup.episode.halt = s.halt;
+  setup.episode.target = target_of(s);
+  setup.episode.halt = s.halt;
   for (const spec::ControllerEntry& c : s.controllers) {
     ControllerBinding b;
     b.options.intrinsics = K;
@@ -99,12 +96,27 @@ SweepPlan make_plan(const spec::Spec& s) {
         b.options.params = c.params;
         break;
     }
-    plan.setup.controllers[c.name] = std::move(b);
+    setup.controllers[c.name] = std::move(b);
   }
-  plan.setup.make_plant = [] { return std::make_unique<KinematicPlant>(); };
-  plan.setup.make_sensor = [K](double sigma) { return std::make_unique<IdealCamera>(K, sigma); };
-  configure_plant(s, &plan.setup);  // the work cell (plant.kind: puma560), sweep/plant_factory.h
-  plan.setup.noise_free_trials_identical = s.plant.kind == "kinematic";
+  setup.make_plant = [] { return std::make_unique<KinematicPlant>(); };
+  setup.make_sensor = [K](double sigma) { return std::make_unique<IdealCamera>(K, sigma); };
+  configure_plant(s, &setup);  // the work cell (plant.kind: puma560), sweep/plant_factory.h
+  setup.noise_free_trials_identical = s.plant.kind == "kinematic";
+  return setup;
+}
+
+std::int64_t episode_count(const spec::Spec& s) {
+  return static_cast<std::int64_t>(s.controller_names().size()) *
+         static_cast<std::int64_t>(s.task.magnitudes.values.size()) *
+         static_cast<std::int64_t>(s.depth.size()) *
+         static_cast<std::int64_t>(s.noise.sigma_px.values.size()) * s.noise.trials;
+}
+
+SweepPlan make_plan(const spec::Spec& s) {
+  SweepPlan plan;
+  plan.setup = make_setup(s);
+  const Target target = target_of(s);
+  const Task task = task_of(s);
 
   const std::vector<double>& mags = s.task.magnitudes.values;
   const std::vector<double>& sigmas = s.noise.sigma_px.values;

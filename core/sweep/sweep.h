@@ -55,6 +55,11 @@ struct SweepPlan {
 // caller binds them (vsrun loads the library) before running.
 SweepPlan make_plan(const spec::Spec& s);
 
+// make_plan(s).setup alone, and the size of make_plan(s).episodes, without expanding the grid
+// (a grid may hold 10^7 episodes: validating one takes neither the time nor the memory).
+SweepSetup make_setup(const spec::Spec& s);
+std::int64_t episode_count(const spec::Spec& s);
+
 // Intrinsics and target of a spec (true values).
 Intrinsics intrinsics_of(const spec::Spec& s);
 Target target_of(const spec::Spec& s);
