@@ -19,6 +19,7 @@
 #include <vector>
 
 #include "run.h"
+#include "spec/spec.h"
 #include "subcommands.h"
 
 namespace {
@@ -56,8 +57,8 @@ int main(int argc, char** argv) {
   app.add_flag("--no-telemetry", args.no_telemetry, "do not publish LCM telemetry");
   std::string lcm_url;
   app.add_option("--lcm-url", lcm_url,
-                 "LCM URL for telemetry (same as --set telemetry.url=...; default "
-                 "udpm://239.255.76.67:7667?ttl=0)");
+                 std::string("LCM URL for telemetry (same as --set telemetry.url=...; default ") +
+                     vs::spec::kDefaultTelemetryUrl + ")");
   app.add_option("--lcm-log", args.lcm_log,
                  "write telemetry to this LCM log file (created; an existing one only with --force)");
   app.add_flag("--resume", args.resume,

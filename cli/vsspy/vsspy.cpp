@@ -23,6 +23,7 @@
 #include <vector>
 
 #include "episode/outcome.h"
+#include "spec/spec.h"
 #include "vsbench/episode_t.hpp"
 #include "vsbench/episodes_t.hpp"
 #include "vsbench/progress_t.hpp"
@@ -372,7 +373,7 @@ struct Receiver {
 
 int main(int argc, char** argv) {
   CLI::App app{"vsspy: live view of a vsbench sweep's LCM telemetry", "vsspy"};
-  std::string url = "udpm://239.255.76.67:7667?ttl=0";
+  std::string url = vs::spec::kDefaultTelemetryUrl;
   std::string prefix;
   std::string log;
   std::int64_t count = 0;

@@ -142,9 +142,13 @@ struct PlantSpec {
   double sensor_noise_grey = 0.0;  // Gaussian noise per pixel, grey levels (8-bit image)
 };
 
+// The LCM URL telemetry uses unless the spec (telemetry.url) or vsrun --lcm-url names another:
+// LCM's default multicast group and port, with ttl=0 so that nothing leaves the host.
+inline constexpr const char* kDefaultTelemetryUrl = "udpm://239.255.76.67:7667?ttl=0";
+
 struct TelemetrySpec {
   bool enabled = true;
-  std::string url = "udpm://239.255.76.67:7667?ttl=0";
+  std::string url = kDefaultTelemetryUrl;
   std::string channel_prefix = "";  // channels are <prefix>VS_STATE, ...
   std::string state = "recorded";   // which episodes stream VS_STATE: recorded | every_n | none
   int every_n = 1000;

@@ -867,7 +867,8 @@ std::string check_url(const std::string& s) {
 
 template <class A> void visit(A& a, TelemetrySpec& t) {
   a.flag("enabled", t.enabled);
-  a.text("url", t.url, check_url, "a udpm:// (or memq://) LCM URL such as udpm://239.255.76.67:7667?ttl=0");
+  a.text("url", t.url, check_url,
+         std::string("a udpm:// (or memq://) LCM URL such as ") + kDefaultTelemetryUrl);
   a.text("channel_prefix", t.channel_prefix, check_prefix, "letters, digits or '_'");
   a.pick("state", t.state, words({"recorded", "every_n", "none"}));
   a.number("every_n", t.every_n, ge(1));

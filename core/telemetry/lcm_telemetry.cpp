@@ -494,7 +494,7 @@ bool multicast_route_ok(const std::string& url, std::string* why) {
   std::string host = addr.substr(0, addr.find(':'));
   int port = 7667;
   if (addr.find(':') != std::string::npos) port = std::atoi(addr.substr(addr.find(':') + 1).c_str());
-  if (host.empty()) host = "239.255.76.67";
+  if (host.empty()) host = "239.255.76.67";  // LCM's own group for a URL without a host
   sockaddr_in sa{};
   sa.sin_family = AF_INET;
   sa.sin_port = htons(static_cast<std::uint16_t>(port));

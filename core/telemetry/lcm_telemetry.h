@@ -22,8 +22,8 @@ namespace vs::telemetry {
 
 struct TelemetryConfig {
   bool enabled = true;
-  std::string url = "udpm://239.255.76.67:7667?ttl=0";  // ttl=0: nothing leaves the host
-  std::string channel_prefix;                            // channels are <prefix>VS_STATE, ...
+  std::string url = spec::kDefaultTelemetryUrl;  // ttl=0: nothing leaves the host
+  std::string channel_prefix;                    // channels are <prefix>VS_STATE, ...
   // Which episodes stream VS_STATE: those the spec records, every Nth episode (id % every_n
   // == 0), or none.
   enum class StateMode { recorded, every_n, none } state = StateMode::recorded;

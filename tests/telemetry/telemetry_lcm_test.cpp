@@ -440,7 +440,7 @@ TEST(TelemetryLocal, UrlThatCannotWorkGivesOneWarningAndANoOp) {
 
 // --- Across processes over UDP multicast (run in a network namespace by in_netns.sh). ---
 
-const char* kMulticastUrl = "udpm://239.255.76.67:7667?ttl=0";
+const char* kMulticastUrl = spec::kDefaultTelemetryUrl;
 
 pid_t spawn(const std::vector<std::string>& argv, const std::string& out_path) {
   const pid_t pid = fork();
