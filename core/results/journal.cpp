@@ -5,6 +5,8 @@
 #include <unistd.h>
 
 #include <cerrno>
+#include <cstdint>
+#include <cmath>
 #include <chrono>
 #include <cstdio>
 #include <cstdlib>
@@ -50,6 +52,12 @@ bool parse_record(const std::string& line, long long* id, EpisodeResult* r) {
     if (*p != ' ') return false;
     const double v = std::strtod(p, &end);
     if (end == p) return false;
+    // A count is a whole number its type holds (a foreign line could hold 1e43 there).
+    if (m.type != MetricType::kReal &&
+        !(v == std::trunc(v) && (m.type == MetricType::kInt
+                                     ? v >= INT32_MIN && v <= INT32_MAX
+                                     : v >= -0x1p63 && v < 0x1p63)))
+      return false;
     set_metric_value(r, m.id, v);
     p = end;
   }

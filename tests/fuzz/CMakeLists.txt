@@ -27,9 +27,36 @@ target_compile_options(vs_spec_fuzz PRIVATE -fsanitize=fuzzer,address,undefined
 target_link_options(vs_spec_fuzz PRIVATE -fsanitize=fuzzer,address,undefined)
 target_link_libraries(vs_spec_fuzz PRIVATE vscore)
 
-# A bounded run is part of the tests (VS_FUZZ_SECONDS, default 30 s).
+# The readers of results files (results_fuzz.cpp): episodes.csv, the journal, merge's shard
+# reader, one target each, with the results and merge sources compiled in for coverage.
+# Those sources are compiled once for the three.
+file(GLOB VS_RESULTS_SOURCES CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/core/results/*.cpp)
+add_library(vs_results_fuzz_objects OBJECT ${VS_RESULTS_SOURCES}
+            ${PROJECT_SOURCE_DIR}/core/sweep/merge.cpp)
+target_compile_options(vs_results_fuzz_objects PRIVATE -fsanitize=fuzzer-no-link,address,undefined
+                       -fno-sanitize-recover=undefined)
+target_link_libraries(vs_results_fuzz_objects PRIVATE vscore)
+set(VS_READER_FUZZERS episodes journal shard)
+foreach(reader IN LISTS VS_READER_FUZZERS)
+  list(FIND VS_READER_FUZZERS ${reader} index)
+  math(EXPR number "${index} + 1")
+  add_executable(vs_${reader}_fuzz results_fuzz.cpp $<TARGET_OBJECTS:vs_results_fuzz_objects>)
+  target_compile_definitions(vs_${reader}_fuzz PRIVATE VS_FUZZ_READER=${number})
+  target_compile_options(vs_${reader}_fuzz PRIVATE -fsanitize=fuzzer,address,undefined
+                         -fno-sanitize-recover=undefined)
+  target_link_options(vs_${reader}_fuzz PRIVATE -fsanitize=fuzzer,address,undefined)
+  target_link_libraries(vs_${reader}_fuzz PRIVATE vscore)
+endforeach()
+
+# A bounded run of each is part of the tests (VS_FUZZ_SECONDS each, default 30 s).
 set(VS_FUZZ_SECONDS 30 CACHE STRING "seconds of the spec fuzzer's run in ctest")
 add_test(NAME fuzz_spec COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/run_fuzz.sh
          $<TARGET_FILE:vs_spec_fuzz> ${PROJECT_SOURCE_DIR} ${CMAKE_BINARY_DIR}/fuzz-spec
          ${VS_FUZZ_SECONDS})
 set_tests_properties(fuzz_spec PROPERTIES TIMEOUT 120)
+foreach(reader IN LISTS VS_READER_FUZZERS)
+  add_test(NAME fuzz_${reader} COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/run_fuzz.sh
+           $<TARGET_FILE:vs_${reader}_fuzz> ${PROJECT_SOURCE_DIR} ${CMAKE_BINARY_DIR}/fuzz-${reader}
+           ${VS_FUZZ_SECONDS} ${reader})
+  set_tests_properties(fuzz_${reader} PROPERTIES TIMEOUT 120)
+endforeach()

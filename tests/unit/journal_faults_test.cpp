@@ -79,6 +79,39 @@ TEST(JournalFaults, TornLinesAreNeverRecords) {
   fs::remove(path);
 }
 
+// A count that its type cannot hold (found by tests/fuzz's journal reader: converting 1e43 to
+// the int iterations was undefined behaviour) makes the line no record; a whole one still is.
+TEST(JournalFaults, ACountOutOfItsTypesRangeIsNoRecord) {
+  const std::string path = scratch("counts");
+  std::string err;
+  {
+    auto j = Journal::create(path, "abc", 100, &err);
+    ASSERT_TRUE(j) << err;
+    j->append(10, result(4, 0.25));
+  }
+  std::string good;
+  {
+    std::ifstream f(path);
+    std::getline(f, good);  // header
+    std::getline(f, good);  // "10 <outcome> <iterations> ..."
+  }
+  const std::size_t a = good.find(' ', good.find(' ') + 1) + 1, b = good.find(' ', a);
+  auto with_iterations = [&](const std::string& id, const std::string& v) {
+    return id + good.substr(good.find(' '), a - good.find(' ')) + v + good.substr(b) + "\n";
+  };
+  {
+    std::ofstream f(path, std::ios::app);
+    f << with_iterations("11", "0x1.9p+143") << with_iterations("12", "0x1.8p+0")
+      << with_iterations("13", "nan") << with_iterations("14", "0x1p+2");
+  }
+  std::map<std::int64_t, EpisodeResult> done;
+  ASSERT_TRUE(Journal::load(path, "abc", 100, &done, &err)) << err;
+  EXPECT_EQ(done.count(11) + done.count(12) + done.count(13), 0u);  // 1e43, 1.5, NaN
+  ASSERT_EQ(done.count(14), 1u);
+  EXPECT_EQ(done[14].iterations, 4);
+  fs::remove(path);
+}
+
 TEST(JournalFaults, AJournalOnAFullDeviceIsRefused) {
   if (!fs::exists("/dev/full")) GTEST_SKIP() << "no /dev/full";
   std::string err;
