@@ -137,10 +137,7 @@ nlohmann::json resolve_gains(const spec::Spec& s, SweepPlan* plan, int threads,
     }
     jobs.push_back(std::move(job));
   }
-  GainTuning t;
-  t.iterations = s.gains.auto_iterations;
-  t.translation_m = s.gains.auto_translation_m;
-  t.rotation_deg = s.gains.auto_rotation_deg;
+  GainTuning t(s.gains);
   t.cancel = stop;
   std::atomic<std::size_t> next{0};
   std::mutex failure_mutex;

@@ -53,8 +53,12 @@ struct GainsSpec {
   // auto (default): tune each DOF of each controller by simulation (section 3.4).
   bool automatic = true;
   int auto_iterations = 30;            // each DOF alone zeroes its error in this many iterations
-  double auto_translation_m = 0.1;     // size of the single-DOF displacement used for tuning
-  double auto_rotation_deg = 10.0;
+  // Size of the single-DOF displacement each DOF is tuned from: an error as large as a typical
+  // error of the tests for that DOF, the middle of the paper's ranges (task 2: |tz| up to 1 m;
+  // tasks 3 and 4: 10-80 deg). docs/SIMULATION.md ("Which default, and why") has the argument
+  // and the measured sensitivity.
+  double auto_translation_m = 0.5;
+  double auto_rotation_deg = 45.0;
   // Explicit 6-vectors (Tx, Ty, Tz, wx, wy, wz) per controller (entry) name; these override auto.
   std::map<std::string, std::array<double, 6>> explicit_gains;
 };

@@ -16,13 +16,20 @@
 
 #include "control/controller.h"
 #include "episode/episode.h"
+#include "spec/spec.h"
 
 namespace vs {
 
+// The tuning's parameters are `gains.auto`'s; their defaults live in GainsSpec (spec/spec.h)
+// alone, so `GainTuning{}` tunes as a spec that says only `gains: auto` does.
 struct GainTuning {
-  int iterations = 30;
-  double translation_m = 0.1;
-  double rotation_deg = 10.0;
+  explicit GainTuning(const spec::GainsSpec& g = spec::GainsSpec{})
+      : iterations(g.auto_iterations),
+        translation_m(g.auto_translation_m),
+        rotation_deg(g.auto_rotation_deg) {}
+  int iterations;
+  double translation_m;
+  double rotation_deg;
   // When set, tuning stops at once (the gains returned then mean nothing).
   const std::atomic<bool>* cancel = nullptr;
 };

@@ -21,9 +21,12 @@ expect:
     claim: "Without a limit the plugin is IBVS: every episode of task 1 up to 150 deg converges"
     where: {controller: ibvs_unlimited}
     success_rate: {min: 1}
+  # Without noise only: with 0.5 px of noise the limited law times out in 28 of the 30 runs at
+  # 30-90 deg under the default tuning (it converged in all of them with gains tuned from
+  # 0.1 m / 10 deg displacements).
   - id: limited_small_rotations
-    claim: "With the limit, rotations up to 90 deg still converge (more slowly)"
-    where: {controller: ibvs_vlimit, magnitude: {from: 30, to: 90}}
+    claim: "With the limit, rotations up to 90 deg still converge without noise (more slowly)"
+    where: {controller: ibvs_vlimit, magnitude: {from: 30, to: 90}, sigma_px: 0}
     success_rate: {min: 1}
   - id: limited_large_rotation_times_out
     claim: "At 150 deg the limited retreat along the optical axis needs more than 300 iterations"

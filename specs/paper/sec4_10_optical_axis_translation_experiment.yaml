@@ -59,6 +59,6 @@ expect:
     outcome: converged
     status: known_difference
     reason: >-
-      the PC&SH xy-partition instability of sec4_9 (pcsh_works_to_70): with a constant depth
-      estimate the camera moving away rolls into joint limits or loses the dots; at +4 cm with
-      true depth it loses them
+      the PC&SH xy-partition instability of sec4_9 (pcsh_works_to_70): at -4 cm every depth mode
+      loses the dots, at -2 cm the constant-depth runs roll into joint limits, and at +4 cm the
+      goal-depth run loses the dots

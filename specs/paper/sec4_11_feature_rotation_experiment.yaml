@@ -44,7 +44,7 @@ expect:
     where: {controller: pcsh, magnitude: {from: 5, to: 30}}
     outcome: success
     status: known_difference
-    reason: the PC&SH xy-partition instability of sec4_9 (pcsh_works_to_70) loses the dots once, at 15 deg with the goal depth
+    reason: the PC&SH xy-partition instability of sec4_9 (pcsh_works_to_70) loses the dots twice, at 10 deg with the initial depth and at 15 deg with the goal depth
   - id: ibvs_pcsh_joint_limits_beyond_30
     paper: "4.11.1"
     claim: beyond 30 deg IBVS and PC&SH hit the joint limits
@@ -77,4 +77,4 @@ expect:
     min: 150
     max: 200
     status: known_difference
-    reason: the paper does not give the experiments' gains; vsbench tunes them by the simulations' rule (each DOF alone in ~30 iterations, section 3.4), so over 10-40 deg the episodes take 11-56 iterations (PC&SH up to 115)
+    reason: the paper does not give the experiments' gains; vsbench tunes them by the simulations' rule (each DOF alone in ~30 iterations, section 3.4), so over 10-40 deg the successful episodes of IBVS, HVS and KD take 7-46 iterations (PC&SH 31-91)

@@ -35,72 +35,72 @@ expect:
     outcome: converged
   - id: iterations_grow_with_distance_near
     paper: "4.2.2"
-    claim: "for low noise IBVS, HVS, KD and 2.5D show a roughly inverse exponential increase of iterations with the distance from the goal (at most 40 at +-0.1 m ...)"
+    claim: "for low noise IBVS, HVS, KD and 2.5D show a roughly inverse exponential increase of iterations with the distance from the goal (at most 20 at +-0.1 m ...)"
     where: {controller: [ibvs, hvs, kd, 2.5d], sigma_px: 0, magnitude: [-0.1, 0.1]}
     metric: iterations
-    max: 40
+    max: 20
   - id: iterations_grow_with_distance_far
     paper: "4.2.2"
-    claim: "(... at least 50 at +-1 m)"
+    claim: "(... at least 25 at +-1 m)"
     where: {controller: [ibvs, hvs, kd, 2.5d], sigma_px: 0, magnitude: [-1, 1]}
     metric: iterations
-    min: 50
+    min: 25
   - id: hvs_kd_iterations_symmetric
     paper: "4.2.2"
-    claim: "the iterations of HVS and KD are symmetric for positive and negative translations (without noise, +1 m within 20 % of the 70 of -1 m)"
+    claim: "the iterations of HVS and KD are symmetric for positive and negative translations (without noise, +1 m within 20 % of the 36 of -1 m)"
     where: {controller: [hvs, kd], sigma_px: 0, magnitude: 1}
     metric: iterations
-    max: 84
+    max: 43
   - id: iterations_symmetric
     paper: "4.2.2"
-    claim: "(... and those of IBVS: +1 m within 20 % of the 58 of -1 m)"
+    claim: "(... and those of IBVS: +1 m within 20 % of the 27 of -1 m)"
     where: {controller: ibvs, sigma_px: 0, magnitude: 1}
     metric: iterations
-    max: 70
+    max: 32
     status: known_difference
-    reason: "With true depth IBVS's translational gain scales with the current depth (L^+ ~ Z, so Z_{k+1} - Z* = (Z_k - Z*)(1 - gamma Z_k/Z*)): a camera 0.4 m from the target moves 3.5 times slower than one 2.4 m away, and IBVS needs 90 iterations from +1 m against 58 from -1 m. HVS and KD scale t/d* by d^ = d*, a constant, and are symmetric (70 and 70, above). With a constant depth IBVS is symmetric too (4.6, goal depth: 54.1 and 54.5 iterations on average over the retreats and the advances). The paper does not say which depth its noise sections used; true depth is the reading that reproduces its 4.1 (IBVS's retreat failure at ~165 deg)."
+    reason: "With true depth IBVS's translational gain scales with the current depth (L^+ ~ Z, so Z_{k+1} - Z* = (Z_k - Z*)(1 - gamma Z_k/Z*)): a camera 0.4 m from the target moves 3.5 times slower than one 2.4 m away, and IBVS needs 43 iterations from +1 m against 27 from -1 m. HVS and KD scale t/d* by d^ = d*, a constant, and are symmetric (37 and 36, above). With a constant depth IBVS is symmetric too (4.6, goal depth: 25.6 and 25.9 iterations on average over the retreats and the advances). The paper does not say which depth its noise sections used; true depth is the reading that reproduces its 4.1 (IBVS's retreat failure at ~165 deg)."
   - id: 2.5d_iterations_symmetric
     paper: "4.2.2"
-    claim: "(... and those of 2.5D: +1 m within 20 % of the 64 of -1 m)"
+    claim: "(... and those of 2.5D: +1 m within 20 % of the 32 of -1 m)"
     where: {controller: 2.5d, sigma_px: 0, magnitude: 1}
     metric: iterations
-    max: 77
+    max: 38
     status: known_difference
-    reason: "vsbench's 2.5D needs 79 iterations from +1 m against 64 from -1 m (23 % more). Its depth error is log rho (eq. 8) and its depth estimate the exact d* rho, so the depth converges geometrically in log Z: from +1 m (Z0 = 0.4 m, |log Z0/Z*| = 1.25) it has more than twice as far to go as from -1 m (2.4 m, 0.54). A faithful consequence of eq. 8, which the paper's 'symmetric' does not resolve at this scale."
+    reason: "vsbench's 2.5D needs 40 iterations from +1 m against 32 from -1 m (25 % more). Its depth error is log rho (eq. 8) and its depth estimate the exact d* rho, so the depth converges geometrically in log Z: from +1 m (Z0 = 0.4 m, |log Z0/Z*| = 1.25) it has more than twice as far to go as from -1 m (2.4 m, 0.54). A faithful consequence of eq. 8, which the paper's 'symmetric' does not resolve at this scale."
   - id: pcsh_retreat_slower
     paper: "4.2.2"
-    claim: "PC&SH alone is non-symmetric: negative translations (camera retreats) need more iterations (no noise: retreat mean above 57, ...)"
+    claim: "PC&SH alone is non-symmetric: negative translations (camera retreats) need more iterations (no noise: retreat mean above 31, ...)"
     where: {controller: pcsh, sigma_px: 0, magnitude: {from: -1.0, to: -0.1}}
     metric: iterations
-    mean: {min: 57}
+    mean: {min: 31}
   - id: pcsh_advance_faster
     paper: "4.2.2"
-    claim: "(... advance mean below 57)"
+    claim: "(... advance mean below 31)"
     where: {controller: pcsh, sigma_px: 0, magnitude: {from: 0.1, to: 1.0}}
     metric: iterations
-    mean: {max: 57}
+    mean: {max: 31}
   - id: noise_increases_iterations
     paper: "4.2.2"
-    claim: "each of IBVS, HVS, 2.5D and PC&SH needs more iterations as the noise increases (mean at sigma 0.8 above the 57 of sigma 0)"
+    claim: "each of IBVS, HVS, 2.5D and PC&SH needs more iterations as the noise increases (mean at sigma 0.8 above the 27.5 of sigma 0)"
     where: {controller: [ibvs, hvs, 2.5d, pcsh], sigma_px: 0.8}
     metric: iterations
-    mean: {min: 60}
+    mean: {min: 30}
   - id: kd_worst_with_noise
     paper: "4.2.2"
-    claim: "KD by far suffers the worst increase in iterations with noise, apparently exponential (mean at sigma 0.8 above 2 x IBVS's 112)"
+    claim: "KD by far suffers the worst increase in iterations with noise, apparently exponential (mean at sigma 0.8 above 2 x IBVS's 50)"
     where: {controller: kd, sigma_px: 0.8}
     metric: iterations
-    mean: {min: 224}
+    mean: {min: 100}
     status: known_difference
-    reason: "vsbench's KD needs 57 iterations at sigma 0.8 (54 without noise, means over the whole range), fewer than IBVS (108). KD's translation is R d^ t/d* from a 4-point DLT that fits the noisy points exactly, and on this task the translation is large against the noise; the paper's 'translation of the homography is affected by noise worse than the rotation' does not show at 0.8 px on a 79 px target in vsbench. Among vsbench's laws PC&SH is the noise-sensitive one (about 240 iterations)."
+    reason: "vsbench's KD needs 32 iterations at sigma 0.8 (28 without noise, means over the whole range), fewer than IBVS (50). KD's translation is R d^ t/d* from a 4-point DLT that fits the noisy points exactly, and on this task the translation is large against the noise; the paper's 'translation of the homography is affected by noise worse than the rotation' does not show at 0.8 px on a 79 px target in vsbench. Among vsbench's laws PC&SH is the noise-sensitive one (247 iterations)."
   - id: hvs_least_affected
     paper: "4.2.2"
-    claim: "HVS seems the least affected by noise (mean iterations at sigma 0.8 at most IBVS's 112)"
+    claim: "HVS seems the least affected by noise (mean iterations at sigma 0.8 at most IBVS's 50)"
     where: {controller: hvs, sigma_px: 0.8}
     metric: iterations
-    mean: {max: 112}
+    mean: {max: 50}
     status: known_difference
-    reason: "vsbench's HVS needs 152 iterations at sigma 0.8 (276 of 2100 runs time out; 155-199 iterations from +0.1..+1 m, 101-148 from -1..-0.1 m), where KD needs 57 and 2.5D 65, vsbench's least affected. KD's translation is HVS's (d^ t/d* with d^ = d*, eqs. 4 and 12), so the difference is the rotation: HVS takes it from the noisy 4-point homography alone (theta u of R), KD from the image error (eq. 13), and 2.5D, which takes the same theta u, compensates its motion of the reference point in its translation (eq. 11's -J_v^-1 J_w). Near the goal HVS's noisy rotations keep the measured error around the 1 px threshold."
+    reason: "vsbench's HVS needs 89 iterations at sigma 0.8 (30 of 2100 runs time out; 104 on average from +0.1..+1 m, 81 from -1..-0.1 m), where IBVS needs 50, KD 32 and 2.5D 36, vsbench's least affected. KD's translation is HVS's (d^ t/d* with d^ = d*, eqs. 4 and 12), so the difference is the rotation: HVS takes it from the noisy 4-point homography alone (theta u of R), KD from the image error (eq. 13), and 2.5D, which takes the same theta u, compensates its motion of the reference point in its translation (eq. 11's -J_v^-1 J_w). Near the goal HVS's noisy rotations keep the measured error around the 1 px threshold."
   - id: error_flat_hvs
     paper: "4.2.1"
     claim: "remaining pixel error: HVS shows no real correlation to noise or distance (mean at most 2 px at every noise level)"

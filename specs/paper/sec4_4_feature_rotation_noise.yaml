@@ -39,7 +39,7 @@ expect:
     metric: final_error_px
     mean: {max: 0.4}
     status: known_difference
-    reason: "Impossible under the halting rule the paper states (3.2): servoing stops at the first iteration whose mean error is below 1 px, and with gains that zero a DOF in ~30 iterations the error falls by ~10 % per iteration, so the error at the halt is ~0.8-1 px (vsbench: 0.80 px mean). A 0.4 px error means the paper kept servoing below 1 px."
+    reason: "Impossible under the halting rule the paper states (3.2): servoing stops at the first iteration whose mean error is below 1 px, and with gains that zero a DOF in ~30 iterations the error falls by ~10 % per iteration, so the error at the halt is ~0.8-1 px (vsbench: 0.81 px mean). A 0.4 px error means the paper kept servoing below 1 px."
   - id: hvs_error_above_one
     paper: "4.4.1"
     claim: "HVS has a remaining error slightly above 1 px even without noise"
@@ -47,13 +47,15 @@ expect:
     metric: final_error_px
     mean: {min: 1.0}
     status: known_difference
-    reason: "vsbench's HVS converges (error below 1 px) at every angle without noise (0.95 px mean at the halt). An error slightly above 1 px would be a steady state that the paper's HVS reached; vsbench's straight-line PBVS has no such stall on this task."
+    reason: "vsbench's HVS converges (error below 1 px) at every angle without noise (0.93 px mean at the halt). An error slightly above 1 px would be a steady state that the paper's HVS reached; vsbench's straight-line PBVS has no such stall on this task."
   - id: hvs_error_grows_with_noise
     paper: "4.4.1"
     claim: "HVS's remaining error increases slightly, linearly, with noise (mean at sigma 0.8 above 1 px)"
     where: {controller: hvs, sigma_px: 0.8}
     metric: final_error_px
     mean: {min: 1.0}
+    status: known_difference
+    reason: "vsbench's HVS error at the halt does not grow with noise: mean 0.93 px at sigma 0, 0.81 at 0.2 and 0.4, 0.84 at 0.6, 0.88 at 0.8 (17 of 1500 runs at sigma 0.8 time out, the rest converge). A converged run stops at the first mean error below 1 px whatever the noise (see hvs_error_above_one), so the mean can only grow through runs that never converge; with gains tuned from 0.1 m / 10 deg more of them timed out and the mean at sigma 0.8 was 1.25 px."
   - id: kd_reduces_to_40
     paper: "4.4.1"
     claim: "KD greatly reduces the error up to 40 deg"
@@ -79,7 +81,7 @@ expect:
     metric: final_error_px
     mean: {max: 0.6}
     status: known_difference
-    reason: "Impossible under the stated halting rule, as for IBVS above (vsbench: 0.89 px mean at the halt)."
+    reason: "Impossible under the stated halting rule, as for IBVS above (vsbench: 0.86 px mean at the halt)."
   - id: pcsh_error_grows_with_rotation_10
     paper: "4.4.1"
     claim: "PC&SH has a strong positive correlation of the error with the feature rotation, as the polygon is altered (no noise: converged at 10 deg ...)"
@@ -92,14 +94,16 @@ expect:
     where: {controller: pcsh, sigma_px: 0, magnitude: 80}
     metric: final_error_px
     min: 1.5
+    status: known_difference
+    reason: "Without noise vsbench's PC&SH converges at 10-30 deg (0.92-0.99 px), stalls at a steady 4.7-4.8 px at 40-70 deg and converges again at 80 deg (0.93 px): the error grows with the rotation up to 70 deg but not at 80 deg. Its outcome on these starts hinges on the badly conditioned xy partition (docs/CONTROLLERS.md), so where it stalls is not a stable number."
   - id: pcsh_error_falls_with_noise
     paper: "4.4.1"
-    claim: "PC&SH's error has a slight negative correlation with noise: with more noise it keeps servoing and reduces the error further (mean at sigma 0.8 at most the 2.3 px of sigma 0)"
+    claim: "PC&SH's error has a slight negative correlation with noise: with more noise it keeps servoing and reduces the error further (mean at sigma 0.8 at most the 2.4 px of sigma 0)"
     where: {controller: pcsh, sigma_px: 0.8}
     metric: final_error_px
-    mean: {max: 2.3}
+    mean: {max: 2.4}
     status: known_difference
-    reason: "vsbench's PC&SH ends at 7 px on average at sigma 0.8 (2.3 px without noise): it does keep servoing (60 % of runs reach the 300-iteration timeout) but the noise amplified by its badly conditioned xy partition keeps the error up. The paper's explanation (Fig. 17) needs a PC&SH whose noisy runs drift slowly toward the goal."
+    reason: "vsbench's PC&SH ends at 21 px on average at sigma 0.8 (2.4 px without noise): it does keep servoing (1321 of 1500 runs reach the 300-iteration timeout) but the noise amplified by its badly conditioned xy partition keeps the error up. The paper's explanation (Fig. 17) needs a PC&SH whose noisy runs drift slowly toward the goal."
   - id: pcsh_iterations_grow
     paper: "4.4.2"
     claim: "PC&SH has a fairly strong positive dependence of iterations on both the motion and the noise (sigma 0.8: mean above 200)"
@@ -108,7 +112,7 @@ expect:
     mean: {min: 200}
   - id: hvs_more_iterations_at_high_noise
     paper: "4.4.2"
-    claim: "at higher noise levels HVS requires more iterations than IBVS, 2.5D and KD (mean at sigma 0.8 above 150)"
+    claim: "at higher noise levels HVS requires more iterations than IBVS, 2.5D and KD (mean at sigma 0.8 above IBVS's 55.3, the most of the three)"
     where: {controller: hvs, sigma_px: 0.8}
     metric: iterations
-    mean: {min: 150}
+    mean: {min: 55.3}

@@ -21,6 +21,8 @@ expect:
     claim: "with true depth IBVS zeroes the error up to 165 deg and fails after 165 deg"
     where: {controller: ibvs, depth: true, magnitude: {from: 30, to: 165}}
     outcome: converged
+    status: known_difference
+    reason: "vsbench's IBVS with true depth converges up to 160 deg (retreat 7.8 m) and fails at 165 deg by the 10 m retreat rule (10.2 m). The paper's own 4.1.4 places the failure there: 'At about 165 deg the camera retreat exceeds 10 m from the goal, and visual servoing is halted'; 4.5.1's 'fails after 165 deg' is the same boundary within one grid step of a retreat that grows about 30 % per 5 deg."
   - id: ibvs_true_fails_175_185
     paper: "4.5.1"
     claim: "with true depth IBVS fails after 165 deg (camera retreat beyond 10 m)"
@@ -31,8 +33,6 @@ expect:
     claim: "with true depth IBVS fails after 165 deg (so also at 170 deg)"
     where: {controller: ibvs, depth: true, magnitude: [170, 190]}
     outcome: failure
-    status: known_difference
-    reason: "vsbench's IBVS still converges at 170 deg (and 190 deg) with a retreat of 9.6 m, just inside the 10 m retreat rule; it fails from 175 deg on. The boundary is set by the halting rule's 10 m and the gains, and the paper's own 4.1.4 places it at 'about 165 deg' too; a 5 deg shift of a threshold that the retreat crosses exponentially."
   - id: ibvs_constant_zeroes_all_but_180
     paper: "4.5.1"
     claim: "if either constant depth is used, IBVS zeroes the error for all rotations but 180 deg"
@@ -79,22 +79,22 @@ expect:
     min: 50
   - id: ibvs_constant_more_iterations_150
     paper: "4.5.2"
-    claim: "a constant depth estimate makes IBVS need more iterations (at 150 deg: more than with true depth, 80)"
+    claim: "a constant depth estimate makes IBVS need more iterations (at 150 deg: more than with true depth, 39)"
     where: {controller: ibvs, depth: [goal, initial], magnitude: 150}
     metric: iterations
-    min: 85
+    min: 40
   - id: iterations_grow_with_angle_30
     paper: "4.5.2"
-    claim: "all systems show a nonlinear increase in iterations with the rotation angle (few at 30 deg ...)"
+    claim: "all systems show a nonlinear increase in iterations with the rotation angle (few at 30 deg: at most 30 ...)"
     where: {magnitude: 30}
     metric: iterations
-    max: 50
+    max: 30
   - id: iterations_grow_with_angle_150
     paper: "4.5.2"
-    claim: "(... more at 150 deg)"
+    claim: "(... at least 35 at 150 deg)"
     where: {magnitude: 150}
     metric: iterations
-    min: 55
+    min: 35
   - id: ibvs_retreat_grows
     paper: "4.5.2"
     claim: "IBVS's camera translation grows exponentially with the rotation (metres at 150 deg)"
@@ -103,7 +103,7 @@ expect:
     min: 1.5
   - id: ibvs_constant_restrains_retreat
     paper: "4.5.2"
-    claim: "a constant depth slows the growth of IBVS's camera translation (at 170 deg under 5 m, against 9.6 m with true depth)"
+    claim: "a constant depth slows the growth of IBVS's camera translation (at 170 deg under 5 m, where true depth is halted by the 10 m retreat rule)"
     where: {controller: ibvs, depth: [goal, initial], magnitude: 170}
     metric: max_camera_distance_m
     max: 5.0
@@ -127,7 +127,7 @@ expect:
     min: 0.2
     max: 0.25
     status: known_difference
-    reason: "vsbench measures 0.159 m at 180 deg. The path of 2.5D's translation depends on the reference point (the paper does not say which; vsbench uses a corner, 0.141 m from the axis) and on the ratio of the Tx/Ty and wz gains (not given). 0.225 = 0.159 x sqrt(2) to 3 digits, which is what a corner 0.2 m off the axis or a per-axis (|tx|+|ty|) measure of the diagonal path would give; neither is what the paper describes."
+    reason: "vsbench measures 0.162 m at 180 deg. The path of 2.5D's translation depends on the reference point (the paper does not say which; vsbench uses a corner, 0.141 m from the axis) and on the ratio of the Tx/Ty and wz gains (not given). 0.225 is close to 0.162 x sqrt(2) = 0.229, which is what a corner 0.2 m off the axis or a per-axis (|tx|+|ty|) measure of the diagonal path would give; neither is what the paper describes."
   - id: 2.5d_in_plane_far_less_than_ibvs
     paper: "4.5.2"
     claim: "2.5D's translation (in the xy plane) is far less than IBVS's retreat (below 0.25 m over the whole range)"
@@ -136,9 +136,9 @@ expect:
     max: 0.25
   - id: 2.5d_constant_more_translation
     paper: "4.5.2"
-    claim: "constant depth estimates give 2.5D a larger translation at lower rotations than true depth (at 90 deg more than the 0.055 m of true depth)"
+    claim: "constant depth estimates give 2.5D a larger translation at lower rotations than true depth (at 90 deg more than the 0.053 m of true depth)"
     where: {controller: 2.5d, depth: [goal, initial], magnitude: 90}
     metric: max_camera_distance_m
     min: 0.06
     status: known_difference
-    reason: "On task 1 the camera stays at the goal distance, so the reference point's depth now, at the goal and at the start are all 1.4 m: the true mode's d* rho (rho = 1) and the constant modes' Z* and Z0 (docs/SIMULATION.md, Depth estimates) are the same number, and vsbench's three 2.5D runs are identical (0.055 m at 90 deg, 0.159 m at 180). The paper's difference implies a 2.5D whose depth differs between the modes even for a pure optical-axis rotation, which no reading of eq. 11 with these modes gives."
+    reason: "On task 1 the camera stays at the goal distance, so the reference point's depth now, at the goal and at the start are all 1.4 m: the true mode's d* rho (rho = 1) and the constant modes' Z* and Z0 (docs/SIMULATION.md, Depth estimates) are the same number, and vsbench's three 2.5D runs are identical (0.053 m at 90 deg, 0.162 m at 180). The paper's difference implies a 2.5D whose depth differs between the modes even for a pure optical-axis rotation, which no reading of eq. 11 with these modes gives."

@@ -35,41 +35,41 @@ expect:
     reason: "A remaining error of 0.5 px is impossible under the halting rule the paper states: servoing stops at the first iteration whose mean error is below 1 px, and with gains that zero a DOF in about 30 iterations the error falls by only ~10 % per iteration, so the error at the halt lies between ~0.9 and 1 px (vsbench: 0.97 px mean). The paper's 0.5-1 px difference must come from a halting rule it does not describe."
   - id: initial_depth_slower_on_advance
     paper: "4.6.2"
-    claim: "IBVS, HVS, KD and 2.5D need about twice as many iterations with the initial depth (advances: mean over 0.1..1 m at least 1.5 x the true-depth mean of 64 (70 for 2.5D))"
+    claim: "IBVS, HVS, KD and 2.5D need about twice as many iterations with the initial depth (advances: mean over 0.1..1 m at least 1.5 x the true-depth mean of 30)"
     where: {controller: [ibvs, hvs, kd, 2.5d], depth: initial, magnitude: {from: 0.1, to: 1.0}}
     metric: iterations
-    mean: {min: 105}
+    mean: {min: 45}
   - id: initial_depth_slower_on_retreat
     paper: "4.6.2"
-    claim: "IBVS, HVS, KD and 2.5D need about twice as many iterations with the initial depth, 'because the initial depth is larger than the goal or instantaneous depth, which effectively reduces the gain' (retreats: mean over -1..-0.1 m at least 1.5 x the true-depth mean of 49)"
+    claim: "IBVS, HVS, KD and 2.5D need about twice as many iterations with the initial depth, 'because the initial depth is larger than the goal or instantaneous depth, which effectively reduces the gain' (retreats: mean over -1..-0.1 m at least 1.5 x the true-depth mean of 27)"
     where: {controller: [ibvs, hvs, kd, 2.5d], depth: initial, magnitude: {from: -1.0, to: -0.1}}
     metric: iterations
-    mean: {min: 73}
+    mean: {min: 40}
     status: known_difference
-    reason: "The paper's explanation has the sign of the effect reversed. In IBVS the translation rows of L^+ scale with the depth estimate (v ~ Z^), HVS and KD scale t/d* by d^ (d0 in the initial mode) and 2.5D's translation by its reference point's depth estimate (Z0): a larger depth estimate is a larger translational gain. The initial depth is larger than the goal depth only for retreat starts, and there vsbench is faster with it (39.5 iterations on average over the four laws against 53.4 with true depth); it is slower, by the paper's factor of about two, only for advances, where the initial depth is smaller (110.8 against 59.2)."
+    reason: "The paper's explanation has the sign of the effect reversed. In IBVS the translation rows of L^+ scale with the depth estimate (v ~ Z^), HVS and KD scale t/d* by d^ (d0 in the initial mode) and 2.5D's translation by its reference point's depth estimate (Z0): a larger depth estimate is a larger translational gain. The initial depth is larger than the goal depth only for retreat starts, and there vsbench is faster with it (19.9 iterations on average over the four laws against 26.9 with true depth); it is slower, by the paper's factor of about two, only for advances, where the initial depth is smaller (57.0 against 30.1)."
   - id: pcsh_immune_to_depth_retreat
     paper: "4.6.2"
-    claim: "PC&SH does not use the depth for Tz and is immune to the choice: at -1 m all three modes need the same iterations (within 70-85; IBVS's modes spread over 39-67)"
+    claim: "PC&SH does not use the depth for Tz and is immune to the choice: at -1 m all three modes need the same iterations (within 38-46, 10 % of its 42; IBVS's modes spread over 18-32)"
     where: {controller: pcsh, magnitude: -1}
     metric: iterations
-    min: 70
-    max: 85
+    min: 38
+    max: 46
   - id: pcsh_immune_to_depth_advance
     paper: "4.6.2"
-    claim: "PC&SH is immune to the choice of depth: at +1 m all three modes need the same iterations (within 58-70; IBVS's modes spread over 68-234)"
+    claim: "PC&SH is immune to the choice of depth: at +1 m all three modes need the same iterations (within 32-38, 10 % of its 35; IBVS's modes spread over 32-116)"
     where: {controller: pcsh, magnitude: 1}
     metric: iterations
-    min: 58
-    max: 70
+    min: 32
+    max: 38
   - id: pcsh_retreat_slower
     paper: "4.6.2"
-    claim: "(4.2.2) PC&SH is not symmetric: retreats need more iterations than advances (mean over -1..-0.1 m above 57, ...)"
+    claim: "(4.2.2) PC&SH is not symmetric: retreats need more iterations than advances (mean over -1..-0.1 m above 31, ...)"
     where: {controller: pcsh, magnitude: {from: -1.0, to: -0.1}}
     metric: iterations
-    mean: {min: 57}
+    mean: {min: 31}
   - id: pcsh_advance_faster
     paper: "4.6.2"
-    claim: "(... mean over 0.1..1 m below 57)"
+    claim: "(... mean over 0.1..1 m below 31)"
     where: {controller: pcsh, magnitude: {from: 0.1, to: 1.0}}
     metric: iterations
-    mean: {max: 57}
+    mean: {max: 31}

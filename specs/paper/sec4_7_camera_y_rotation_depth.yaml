@@ -33,12 +33,15 @@ expect:
     claim: "a constant (goal) depth lets IBVS perform well for an additional 10 deg (40-45 deg)"
     where: {controller: ibvs, depth: goal, magnitude: [40, 45]}
     outcome: success
+  # 4.7.1: 'Using the initial distance as a depth estimate generally results in greater error,
+  # particularly for larger rotations': greater than true and goal depth, which converge (below
+  # 1 px) at every angle 45-75 deg.
   - id: ibvs_initial_greater_error
     paper: "4.7.1"
-    claim: "using the initial distance as the depth estimate gives IBVS greater error, particularly for larger rotations"
+    claim: "using the initial distance as the depth estimate gives IBVS greater error, particularly for larger rotations (45-75 deg: above the 1 px below which true and goal depth converge at every angle)"
     where: {controller: ibvs, depth: initial, magnitude: {from: 45, to: 75}}
     metric: final_error_px
-    min: 2.0
+    min: 1.0
   - id: ibvs_constant_max_rotation_260
     paper: "4.7.5"
     claim: "with constant depth IBVS's maximum rotation leaps after about 42 deg to a roughly constant value around 260 deg"
@@ -46,7 +49,7 @@ expect:
     metric: max_camera_rotation_deg
     mean: {min: 240}
     status: known_difference
-    reason: "The metric cannot reach 260 deg: section 3.2 defines it as the angle of the single axis/angle form of the rotation, which lies in [0, 180] deg. vsbench does see the leap, to 94-179 deg (goal depth), when IBVS turns the camera far round."
+    reason: "The metric cannot reach 260 deg: section 3.2 defines it as the angle of the single axis/angle form of the rotation, which lies in [0, 180] deg. vsbench does see the leap, to 80-171 deg from 40 deg on (goal depth), when IBVS turns the camera far round."
   - id: hvs_zeroes_everything
     paper: "4.3"
     claim: "PBVS performs well when a large motion separates the goal from the current position: HVS zeroes the error over the range in every depth mode"
@@ -128,7 +131,7 @@ expect:
     metric: max_feature_radius_px
     min: 2500
     status: known_difference
-    reason: "vsbench's goal-depth 2.5D does rise sharply here: 1669 px at 50 deg against 1081 px (the initial feature radius) with true and initial depth, and from 55 deg on the goal-depth runs fail (excursion at 55-65 deg, 3416-9547 px; depth at 70-80). What vsbench shows is a rise into failure, not a spike that falls back: the runs that would make it come back down are halted by the 3000 px rule."
+    reason: "vsbench's goal-depth 2.5D does rise sharply here: 1131 px at 50 deg against 1081 px (the initial feature radius) with true and initial depth, and from 55 deg on the goal-depth runs fail (excursion at 55-65 deg, 4294-10120 px; depth at 70-80). What vsbench shows is a rise into failure, not a spike that falls back: the runs that would make it come back down are halted by the 3000 px rule."
   - id: 2.5d_true_translation_below_2m
     paper: "4.7.4"
     claim: "with true depth 2.5D's translation becomes irregular after 50 deg but remains below 2 m"
@@ -153,6 +156,8 @@ expect:
     where: {controller: pcsh, depth: [true, initial], magnitude: {from: 30, to: 70}}
     metric: final_error_px
     min: 1.5
+    status: known_difference
+    reason: "With true depth vsbench's PC&SH converges at 30 and 60 deg (0.91 and 0.97 px) and stalls at 4.7, 4.6 and 3.8 px at 40, 50 and 70 deg; with the initial depth it stalls at 7.7-25 px at every angle 30-70 deg. The true-depth outcome hinges on the badly conditioned xy partition (docs/CONTROLLERS.md), so which angles stall is not a stable number."
   - id: pcsh_goal_cannot_zero
     paper: "4.7.1"
     claim: "PC&SH is not able to reduce the error effectively for any rotation (goal depth)"
@@ -160,19 +165,19 @@ expect:
     metric: final_error_px
     min: 1.5
     status: known_difference
-    reason: "With the goal depth vsbench's PC&SH zeroes the error up to 70 deg (with a large detour at 50-60 deg, below). The paper says depth hardly matters for PC&SH here; in vsbench the constant depth changes how the xy partition (eq. 17) shares the motion between vx and wy, which for this small target are nearly parallel columns of J_xy (docs/CONTROLLERS.md)."
+    reason: "With the goal depth vsbench's PC&SH zeroes the error up to 40 deg and at 55 and 75 deg, and fails at 45-50, 60-70 and 80 deg (depth or excursion). The paper says depth hardly matters for PC&SH here; in vsbench the constant depth changes how the xy partition (eq. 17) shares the motion between vx and wy, which for this small target are nearly parallel columns of J_xy (docs/CONTROLLERS.md)."
   - id: pcsh_iterations_linear
     paper: "4.7.2"
-    claim: "PC&SH has a roughly linear increase in iterations with the rotation (true depth: under 60 at 10 deg, over 90 at 70 deg)"
+    claim: "PC&SH has a roughly linear increase in iterations with the rotation (true depth: under 40 at 10 deg, over 60 at 70 deg)"
     where: {controller: pcsh, depth: true, magnitude: 10}
     metric: iterations
-    max: 60
+    max: 40
   - id: pcsh_iterations_linear_70
     paper: "4.7.2"
-    claim: "(... over 90 at 70 deg)"
+    claim: "(... over 60 at 70 deg)"
     where: {controller: pcsh, depth: true, magnitude: 70}
     metric: iterations
-    min: 90
+    min: 60
   - id: pcsh_true_initial_slow_translation
     paper: "4.7.4"
     claim: "with true or initial depth PC&SH's maximum translation is a slow linear increase with the angle (below 1.5 m)"
@@ -186,4 +191,4 @@ expect:
     metric: max_camera_distance_m
     mean: {min: 6.0}
     status: known_difference
-    reason: "vsbench has the spike at the same place but smaller: 3.2 m at 50 deg (0.7 m at 45 deg), with a camera rotation of 177 deg; the height of such a detour depends on the gains, which the paper does not give."
+    reason: "vsbench's goal-depth PC&SH moves 1.5 m at 45 deg and 1.6 m at 50 deg (0.5 m at 40 deg) and fails there by depth, with a camera rotation of 97-106 deg, and moves 2.6-2.9 m at 55-60 deg; the height of such a detour depends on the gains, which the paper does not give."

@@ -40,7 +40,7 @@ expect:
     metric: iterations
     mean: {max: 55}
     status: known_difference
-    reason: "vsbench's IBVS needs about 100 iterations with the initial depth and ends steady at 1.0-1.2 px beyond 35 deg: the initial depths are those of the tilted plane (1.4 -/+ 0.1 sin(angle) m per point), which near the goal tilt the interaction matrix the wrong way and slow the last pixel. With the goal depth (also constant) vsbench agrees with the paper."
+    reason: "vsbench's IBVS needs 58 iterations on average with the initial depth, rising steadily from 27 at 10 deg to 80 at 80 deg: the initial depths are those of the tilted plane (1.4 -/+ 0.1 sin(angle) m per point), which near the goal tilt the interaction matrix the wrong way and slow the last pixel. With the goal depth (also constant) vsbench agrees with the paper."
   - id: ibvs_excursion_grows
     paper: "4.8.3"
     claim: "IBVS's maximum excursion increases exponentially with the rotation of the feature plane (true depth: under 90 px at 10 deg ...)"
@@ -53,6 +53,8 @@ expect:
     where: {controller: ibvs, depth: true, magnitude: 80}
     metric: max_feature_radius_px
     min: 110
+    status: known_difference
+    reason: "vsbench's IBVS excursion with true depth grows linearly and little, from 82 px at 10 deg to 94 px at 80 deg (the goal features are at 79 px), about 1.8 px per 10 deg, not exponentially. With gains tuned from 0.1 m / 10 deg displacements it reached 114 px at 80 deg, also without an exponential rise."
   - id: ibvs_goal_larger_excursion
     paper: "4.8.3"
     claim: "the constant depth methods give IBVS a larger excursion than true depth (goal depth at 80 deg above the 114 px of true depth)"
@@ -61,12 +63,12 @@ expect:
     min: 120
   - id: ibvs_initial_larger_excursion
     paper: "4.8.3"
-    claim: "the constant depth methods give IBVS a larger excursion than true depth (initial depth at 80 deg above the 114 px of true depth)"
+    claim: "the constant depth methods give IBVS a larger excursion than true depth (initial depth at 80 deg above the 94 px of true depth)"
     where: {controller: ibvs, depth: initial, magnitude: 80}
     metric: max_feature_radius_px
-    min: 120
+    min: 95
     status: known_difference
-    reason: "vsbench: 102 px with the initial depth (goal depth 177 px, true 114 px). The initial depths are the tilted plane's, larger for the far points, which slows exactly the points that move outward."
+    reason: "vsbench: 87 px with the initial depth (goal depth 141 px, true 94 px). The initial depths are the tilted plane's, larger for the far points, which slows exactly the points that move outward."
   - id: 2.5d_true_zeroes_all
     paper: "4.8.1"
     claim: "2.5D zeroes the error for all rotations using absolute depth"
@@ -79,7 +81,7 @@ expect:
     metric: final_error_px
     mean: {min: 10}
     status: known_difference
-    reason: "vsbench's 2.5D converges over 10-80 deg in every mode (mean error 0.96 px over 65-80 deg): 1-34 iterations with the goal depth, 2-39 with the initial depth, 2-31 with true depth, excursion at most 90 px. On this task the camera circles the target at 1.4 m, so the reference point's constant depth differs from its true depth only by the tilt of the target, at most 0.1 sin(angle) m (7 % at 80 deg); in eq. 11 the depth only scales the translation, and the rotation (theta u of the homography's R) does not depend on it, so a constant depth slows 2.5D a little and cannot make it fail here. The paper's failures need a 2.5D whose rotation or depth is much further off."
+    reason: "vsbench's 2.5D converges over 10-80 deg in every mode (mean error 0.91 px over 65-80 deg): 1-22 iterations with the goal depth, 1-30 with the initial depth, 1-22 with true depth, excursion at most 92 px. On this task the camera circles the target at 1.4 m, so the reference point's constant depth differs from its true depth only by the tilt of the target, at most 0.1 sin(angle) m (7 % at 80 deg); in eq. 11 the depth only scales the translation, and the rotation (theta u of the homography's R) does not depend on it, so a constant depth slows 2.5D a little and cannot make it fail here. The paper's failures need a 2.5D whose rotation or depth is much further off."
   - id: 2.5d_true_excursion_constant
     paper: "4.8.3"
     claim: "2.5D has a constant maximum excursion when true depth is used (at most 100 px over the range)"
@@ -98,14 +100,14 @@ expect:
     where: {controller: pcsh, depth: [goal, initial], magnitude: {from: 75, to: 80}}
     metric: final_error_px
     mean: {min: 50}
-    status: known_difference
-    reason: "vsbench's PC&SH with goal depth converges at 75-80 deg and with initial depth ends steady at 12-13 px; one constant-depth run fails, at 60 deg with the initial depth (timeout at 276 px after a 178 deg turn). The outcome of PC&SH on these starts hinges on the badly conditioned xy partition (docs/CONTROLLERS.md), so where it breaks is not a stable number."
   - id: pcsh_true_excursion_constant
     paper: "4.8.3"
     claim: "PC&SH keeps a constant maximum excursion for all rotations with true depth (at most 200 px)"
     where: {controller: pcsh, depth: true}
     metric: max_feature_radius_px
     max: 200
+    status: known_difference
+    reason: "vsbench's PC&SH excursion with true depth grows steadily with the rotation, from 101 px at 10 deg to 143 px at 30, 210 px at 60 and 253 px at 80 deg, rather than staying constant (180 px at most with gains tuned from 0.1 m / 10 deg displacements)."
   - id: pcsh_constant_excursion_spike_80
     paper: "4.8.3"
     claim: "PC&SH's maximum excursion has a spike for both constant depth methods at 80 deg"
@@ -113,7 +115,7 @@ expect:
     metric: max_feature_radius_px
     min: 1000
     status: known_difference
-    reason: "vsbench: 305 px (goal) and 162 px (initial) at 80 deg; PC&SH's constant-depth runs succeed there (see above)."
+    reason: "vsbench: 435 px (goal, the run fails by depth) and 949 px (initial, steady) at 80 deg: a rise, below the paper's spike."
   - id: kd_zeroes_under_35
     paper: "4.8.1"
     claim: "KD reduces the error to around one pixel for rotations of the feature points under 35 deg (at most 2 px)"

@@ -31,6 +31,8 @@ expect:
     claim: IBVS consistently zeroes the feature point error
     where: {controller: ibvs, magnitude: {from: 30, to: 100}}
     outcome: converged
+    status: known_difference
+    reason: "On the simulated arm IBVS with true depth stops at joint 5's limit at 100 deg (camera 0.39 m from the goal), the limit that ends 105-120 deg too (ibvs_completes_120); with goal and initial depth it converges at 100 deg, and every depth mode converges at 30-95 deg."
   - id: ibvs_completes_120
     paper: "4.9.3"
     claim: IBVS always completed, up to 120 deg, close to the kinematic limits
@@ -38,8 +40,8 @@ expect:
     outcome: converged
     status: known_difference
     reason: >-
-      the simulated arm's wrist has less room for the retreat: at 105-120 deg (true depth) and
-      115-120 deg (constant depth) the camera's climb of ~0.38 m drives joint 5 to its -100 deg
+      the simulated arm's wrist has less room for the retreat: at 100-120 deg (true depth) and
+      105-120 deg (constant depth) the camera's climb of ~0.38 m drives joint 5 to its -100 deg
       limit; a goal configuration with more joint-5 room lets constant depth finish 120 deg but
       not true depth, and makes 45 deg of feature rotation reachable (docs/ARM.md)
   - id: ibvs_retreat_small_at_30
@@ -62,7 +64,7 @@ expect:
     min: 0.4
     max: 0.6
     status: known_difference
-    reason: the episode ends at joint 5's limit after 0.38 m of retreat (see ibvs_completes_120)
+    reason: the episode ends at joint 5's limit after 0.36 m of retreat (see ibvs_completes_120)
   - id: kd_zeroes
     paper: "4.9.1"
     claim: KD consistently zeroes the feature point error
@@ -88,7 +90,7 @@ expect:
     mean: {min: 200}
     status: known_difference
     reason: >-
-      the paper does not give the experiments' gains; vsbench tunes them by the simulations' rule (each DOF alone in ~30 iterations, section 3.4), so episodes take 10-70 iterations; 2.5D's 50-67 iterations are among the most but it never stalls near 2 px
+      the paper does not give the experiments' gains; vsbench tunes them by the simulations' rule (each DOF alone in ~30 iterations, section 3.4), so converged episodes take 30-44 iterations; 2.5D's 31-42 iterations are among them and it never stalls near 2 px
   - id: pcsh_works_to_70
     paper: "4.9.1"
     claim: PC&SH fails by losing the feature points only after 70 deg
@@ -113,4 +115,4 @@ expect:
     metric: iterations
     max: 10
     status: known_difference
-    reason: the instability grows from round-off-sized errors (see pcsh_works_to_70), so the dots leave the image after 8-24 iterations, not in the first one or two
+    reason: the instability grows from round-off-sized errors (see pcsh_works_to_70), so the dots leave the image after 3-64 iterations (4-5 at 30-55 deg), not always in the first one or two

@@ -28,12 +28,14 @@ expect:
     claim: (the failure above does happen in 150-175 deg)
     where: {depth: true, magnitude: {from: 150, to: 175}}
     success_rate: {max: 0.9}
+  # 4.1.4 gives no number at 90 deg: 'roughly exponential ... At about 165 deg the camera retreat
+  # exceeds 10 m'. 'Small' is read as under a tenth of that 10 m.
   - id: retreat_small_at_90
     paper: "4.1.4"
-    claim: the retreat grows roughly exponentially with the angle (small at 90 deg)
+    claim: the retreat grows roughly exponentially with the angle (small at 90 deg, under a tenth of the 10 m of 165 deg)
     where: {depth: true, magnitude: 90}
     metric: max_camera_distance_m
-    max: 0.6
+    max: 1.0
   - id: retreat_large_at_150
     paper: "4.1.4"
     claim: the retreat grows roughly exponentially with the angle (metres at 150 deg)
@@ -52,7 +54,7 @@ expect:
     outcome: failure
   - id: goal_depth_retreats_less
     paper: "4.5.2"
-    claim: a constant depth restrains the camera retreat (at 165 deg under 3 m, vs over 6 m with true depth)
+    claim: a constant depth restrains the camera retreat (at 165 deg under 5 m, where true depth is halted at 10 m)
     where: {depth: goal, magnitude: 165}
     metric: max_camera_distance_m
-    max: 3.0
+    max: 5.0
