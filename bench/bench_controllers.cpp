@@ -43,29 +43,33 @@ struct BenchScene {
   }
 };
 
-void BM_HomographyEstimate(benchmark::State& state, HomographyMethod m) {
+void BM_HomographyEstimate(benchmark::State& state, HomographyMethod m,
+                           HomographySolver solver = HomographySolver::kReference) {
   const BenchScene s;
   Eigen::Matrix3d H;
   for (auto _ : state) {
-    benchmark::DoNotOptimize(estimate_homography(s.goal_xy, s.xy, m, &H));
+    benchmark::DoNotOptimize(estimate_homography(s.goal_xy, s.xy, m, &H, solver));
     benchmark::DoNotOptimize(H);
   }
 }
 BENCHMARK_CAPTURE(BM_HomographyEstimate, linear, HomographyMethod::kLinear);
 BENCHMARK_CAPTURE(BM_HomographyEstimate, refined, HomographyMethod::kRefined);
 BENCHMARK_CAPTURE(BM_HomographyEstimate, opencv, HomographyMethod::kOpenCV);
+BENCHMARK_CAPTURE(BM_HomographyEstimate, linear_closed_form, HomographyMethod::kLinear,
+                  HomographySolver::kClosedForm);
 
-void BM_HomographyDecompose(benchmark::State& state) {
+void BM_HomographyDecompose(benchmark::State& state, HomographySolver solver) {
   const BenchScene s;
   Eigen::Matrix3d H;
   estimate_homography(s.goal_xy, s.xy, HomographyMethod::kLinear, &H);
   HomographyDecomposition dec;
   for (auto _ : state) {
-    decompose_homography(H, Eigen::Vector3d::UnitZ(), &dec);
+    decompose_homography(H, Eigen::Vector3d::UnitZ(), &dec, solver);
     benchmark::DoNotOptimize(select_solution(dec, s.goal_xy, s.xy, Eigen::Vector3d::UnitZ()));
   }
 }
-BENCHMARK(BM_HomographyDecompose);
+BENCHMARK_CAPTURE(BM_HomographyDecompose, reference, HomographySolver::kReference);
+BENCHMARK_CAPTURE(BM_HomographyDecompose, closed_form, HomographySolver::kClosedForm);
 
 void BM_HomographyPipeline(benchmark::State& state, HomographyMethod m) {
   const BenchScene s;
@@ -83,11 +87,13 @@ BENCHMARK_CAPTURE(BM_HomographyPipeline, refined, HomographyMethod::kRefined);
 BENCHMARK_CAPTURE(BM_HomographyPipeline, opencv, HomographyMethod::kOpenCV);
 
 // One command() of a controller: everything it computes per iteration.
-void run_command(benchmark::State& state, const std::string& name, const std::string& homography) {
+void run_command(benchmark::State& state, const std::string& name, const std::string& homography,
+                 const std::string& solver = "reference") {
   const BenchScene s;
   ControllerOptions o;
   o.gains = Gains::Constant(0.15);
   o.homography = homography;
+  o.homography_solver = solver;
   const std::unique_ptr<Controller> c = make_controller(name, o);
   if (!c) {
     state.SkipWithError("unknown controller");
@@ -119,6 +125,14 @@ BENCHMARK_CAPTURE(BM_ControllerCommand, pcsh, std::string("pcsh"));
 BENCHMARK_CAPTURE(BM_ControllerCommandRefined, hvs, std::string("hvs"));
 BENCHMARK_CAPTURE(BM_ControllerCommandRefined, 2.5d, std::string("2.5d"));
 BENCHMARK_CAPTURE(BM_ControllerCommandRefined, kd, std::string("kd"));
+
+// homography_solver: closed_form (not the default; docs/PERFORMANCE.md).
+void BM_ControllerCommandClosedForm(benchmark::State& state, const std::string& name) {
+  run_command(state, name, "linear", "closed_form");
+}
+BENCHMARK_CAPTURE(BM_ControllerCommandClosedForm, hvs, std::string("hvs"));
+BENCHMARK_CAPTURE(BM_ControllerCommandClosedForm, 2.5d, std::string("2.5d"));
+BENCHMARK_CAPTURE(BM_ControllerCommandClosedForm, kd, std::string("kd"));
 
 }  // namespace
 }  // namespace vs

@@ -70,9 +70,21 @@ for law in ibvs hvs 2.5d kd pcsh; do
       "$law" "$side" "${per_iter[$law$side]}" "$iters" "$tuning"
   done
 done
+# A with the closed-form homography and decomposition (options.homography_solver=closed_form,
+# not the default: it changes the last digits of results; docs/PERFORMANCE.md).
+if "$BUILD/cli/vsrun" validate "$out/bm_sweep.yaml" --set 'options.homography_solver=closed_form' >/dev/null 2>&1; then
+  for law in hvs 2.5d kd; do
+    read -r sweep tuning iters < <(ir_run "$BUILD/cli/vsrun" "$out/cg_${law}_cf" "$out/bm_sweep.yaml" \
+      --set "controllers=[$law]" --set 'options.homography_solver=closed_form')
+    per_iter[${law}cf]=$(awk -v s="$sweep" -v n="$iters" 'BEGIN {printf "%.0f", s / n}')
+    printf '%-5s A closed_form: %s instructions per sweep iteration (%d iterations)\n' "$law" "${per_iter[${law}cf]}" "$iters"
+  done
+fi
 for law in hvs 2.5d kd; do  # the target names these three (pcsh is below IBVS)
   awk -v l="$law" -v a="${per_iter[${law}A]}" -v i="${per_iter[ibvsA]}" \
     'BEGIN {printf "target %-5s <= 2x IBVS per iteration (BM_Sweep, 1 thread): %.2fx in instructions: %s\n", l, a / i, (a / i <= 2 ? "met" : "NOT met")}'
+  [ -n "${per_iter[${law}cf]:-}" ] && awk -v l="$law" -v a="${per_iter[${law}cf]}" -v i="${per_iter[ibvsA]}" \
+    'BEGIN {printf "target %-5s <= 2x IBVS per iteration, homography_solver closed_form: %.2fx in instructions: %s\n", l, a / i, (a / i <= 2 ? "met" : "NOT met")}'
 done
 for law in ibvs hvs 2.5d kd pcsh; do
   awk -v l="$law" -v a="${per_iter[${law}A]}" -v b="${per_iter[${law}B]}" \
@@ -122,7 +134,7 @@ fi
 
 [ -x "$BUILD/bench/vsbench_micro" ] || { echo "(no $BUILD/bench/vsbench_micro: micro-benchmarks skipped)"; exit 0; }
 echo "== micro-benchmarks (CPU and wall, median of $RUNS repetitions, load $(load))"
-"$BUILD/bench/vsbench_micro" --benchmark_filter='ControllerCommand/|ArmIbvsIteration' \
+"$BUILD/bench/vsbench_micro" --benchmark_filter='ControllerCommand/|ControllerCommandClosedForm/|ArmIbvsIteration' \
   --benchmark_repetitions="$(( RUNS < 2 ? 2 : RUNS ))" --benchmark_report_aggregates_only=true --benchmark_min_time=0.2 \
   --benchmark_format=csv 2>/dev/null | awk -F, 'BEGIN {OFS = ","} $1 ~ /_median"?$/ {gsub("\"", "", $1); print}' |
   while IFS=, read -r name _ real cpu unit _; do

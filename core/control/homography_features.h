@@ -20,14 +20,16 @@ inline NormalizedPoints normalize_points(const Intrinsics& K, const Features& px
   return xy;
 }
 
-// False if o.homography or o.first_normal is not a known name (the spec validation refuses
+// False if o.homography, o.first_normal or o.homography_solver is not a known name (the spec validation refuses
 // those before a controller is built; a factory given them returns nullptr).
 inline bool make_homography_tracker(const ControllerOptions& o, HomographyTracker* out) {
   HomographyMethod m;
   FirstNormal f;
-  if (!parse_homography_method(o.homography, &m) || !parse_first_normal(o.first_normal, &f))
+  HomographySolver s;
+  if (!parse_homography_method(o.homography, &m) || !parse_first_normal(o.first_normal, &f) ||
+      !parse_homography_solver(o.homography_solver, &s))
     return false;
-  *out = HomographyTracker(m, f);
+  *out = HomographyTracker(m, f, s);
   return true;
 }
 

@@ -51,12 +51,17 @@ const std::vector<std::string>& HomographyOptions::first_normals() {
   static const std::vector<std::string> w = {"goal_axis", "goal_normal"};
   return w;
 }
+const std::vector<std::string>& HomographyOptions::homography_solvers() {
+  static const std::vector<std::string> w = {"reference", "closed_form"};
+  return w;
+}
 const std::vector<std::string>& HomographyOptions::keys() {
-  static const std::vector<std::string> k = {"homography", "first_normal"};
+  static const std::vector<std::string> k = {"homography", "first_normal", "homography_solver"};
   return k;
 }
 std::optional<OptionProblem> HomographyOptions::problem() const {
   if (auto p = choice("homography", homography, homographies())) return p;
+  if (auto p = choice("homography_solver", homography_solver, homography_solvers())) return p;
   return choice("first_normal", first_normal, first_normals());
 }
 bool HomographyOptions::IsValid(std::string* why) const { return report(problem(), why); }

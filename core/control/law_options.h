@@ -40,9 +40,14 @@ struct HomographyOptions {
   // First iteration: "goal_axis" (the normal closest to the goal optical axis) or
   // "goal_normal" (closest to the known goal normal n*). Later iterations: the previous normal.
   std::string first_normal = "goal_axis";
+  // How the 4-point homography and its decomposition are solved (homography/estimate.h):
+  // "reference" (the DLT and the 3x3 SVD) or "closed_form" (the 4-point projective map and a
+  // closed-form eigen-solve of H^T H; same solutions to round-off, faster, other last digits).
+  std::string homography_solver = "reference";
 
   static const std::vector<std::string>& homographies();
   static const std::vector<std::string>& first_normals();
+  static const std::vector<std::string>& homography_solvers();
   static const std::vector<std::string>& keys();
   std::optional<OptionProblem> problem() const;
   bool IsValid(std::string* why) const;

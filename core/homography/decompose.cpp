@@ -1,5 +1,6 @@
 #include "homography/decompose.h"
 
+#include <Eigen/Eigenvalues>
 #include <Eigen/Geometry>
 #include <Eigen/SVD>
 #include <algorithm>
@@ -10,19 +11,59 @@ namespace vs {
 namespace {
 // sigma_1^2 - sigma_3^2 below this: H is a rotation to round-off, t/d = 0, n unobservable.
 constexpr double kPureRotation = 1e-10;
+
+// The solutions for H = H_in / sigma_2 from V (columns: right singular vectors of H_in,
+// sigma_1 >= sigma_2 >= sigma_3) and s1 = (sigma_1/sigma_2)^2, s3 = (sigma_3/sigma_2)^2, when H
+// is not a rotation.
+bool solutions_from_v(const Eigen::Matrix3d& H, const Eigen::Matrix3d& V, double s1, double s3,
+                      HomographyDecomposition* out);
+
 }  // namespace
 
 bool decompose_homography(const Eigen::Matrix3d& H_in, const Eigen::Vector3d& fallback_normal,
-                          HomographyDecomposition* out) {
+                          HomographyDecomposition* out, HomographySolver solver) {
   out->count = 0;
   out->pure_rotation = false;
   if (!H_in.allFinite()) return false;
+  if (solver == HomographySolver::kClosedForm) {
+    Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> es;
+    es.computeDirect(H_in.transpose() * H_in);
+    const Eigen::Vector3d ev = es.eigenvalues();  // ascending: sigma_3^2, sigma_2^2, sigma_1^2
+    const double tie = kClosedFormTie * ev(2);
+    if (ev(0) >= 0 && ev(1) > 0 && ev(2) - ev(1) > tie && ev(1) - ev(0) > tie) {
+      const double sigma2 = std::sqrt(ev(1));
+      const Eigen::Matrix3d H = H_in / sigma2;
+      Eigen::Matrix3d V;
+      V << es.eigenvectors().col(2), es.eigenvectors().col(1), es.eigenvectors().col(0);
+      return solutions_from_v(H, V, ev(2) / ev(1), ev(0) / ev(1), out);
+    }
+    // Near-repeated singular values or a near-rotation: the reference below.
+  }
   const Eigen::JacobiSVD<Eigen::Matrix3d> svd(H_in, Eigen::ComputeFullU | Eigen::ComputeFullV);
   const Eigen::Vector3d sv = svd.singularValues();
   if (!(sv(1) > 0)) return false;
   const Eigen::Matrix3d H = H_in / sv(1);  // idempotent for a Euclidean homography
   const double s1 = (sv(0) / sv(1)) * (sv(0) / sv(1)), s3 = (sv(2) / sv(1)) * (sv(2) / sv(1));
 
+  if (s1 - s3 < kPureRotation) {
+    // H = R: project onto SO(3) (U V^T of its SVD; det is +1 for a Euclidean H near R).
+    Eigen::Matrix3d R = svd.matrixU() * svd.matrixV().transpose();
+    if (R.determinant() < 0) return false;
+    out->pure_rotation = true;
+    out->count = 1;
+    PlanarMotion& m = out->solutions[0];
+    m.R = R;
+    m.t_over_d = -R.transpose() * Eigen::Vector3d::Zero();
+    m.n = fallback_normal.normalized();
+    return true;
+  }
+  return solutions_from_v(H, svd.matrixV(), s1, s3, out);
+}
+
+namespace {
+
+bool solutions_from_v(const Eigen::Matrix3d& H, const Eigen::Matrix3d& V, double s1, double s3,
+                      HomographyDecomposition* out) {
   // Ma et al. work with H = R + T N^T (frame 1 = goal, X = R X* + T, N^T X* = d, T := T/d).
   // In the paper's form (eq. 2), T = -R t, so t/d = -R^T T.
   auto store = [&](int k, const Eigen::Matrix3d& R, const Eigen::Vector3d& T,
@@ -33,20 +74,9 @@ bool decompose_homography(const Eigen::Matrix3d& H_in, const Eigen::Vector3d& fa
     m.n = N;
   };
 
-  if (s1 - s3 < kPureRotation) {
-    // H = R: project onto SO(3) (U V^T of its SVD; det is +1 for a Euclidean H near R).
-    Eigen::Matrix3d R = svd.matrixU() * svd.matrixV().transpose();
-    if (R.determinant() < 0) return false;
-    out->pure_rotation = true;
-    out->count = 1;
-    store(0, R, Eigen::Vector3d::Zero(), fallback_normal.normalized());
-    return true;
-  }
-
   // H^T H = V diag(s1, 1, s3) V^T. The vectors u1, u2 in span(v1, v3) whose lengths H
   // preserves, together with v2 (also preserved), give two orthonormal frames U_k that H maps
   // to orthonormal frames W_k; R_k = W_k U_k^T and N_k is normal to the preserved plane.
-  const Eigen::Matrix3d& V = svd.matrixV();
   const Eigen::Vector3d v1 = V.col(0), v2 = V.col(1), v3 = V.col(2);
   // Ties sigma_1 = sigma_2 (pure advance along the normal) or sigma_2 = sigma_3 (pure
   // retreat) are exact in the geometry but leave round-off of ~1e-16 in s1 - 1 or 1 - s3, which
@@ -74,6 +104,8 @@ bool decompose_homography(const Eigen::Matrix3d& H_in, const Eigen::Vector3d& fa
       return false;
   return true;
 }
+
+}  // namespace
 
 int select_solution(const HomographyDecomposition& dec,
                     const Eigen::Ref<const Eigen::Matrix2Xd>& goal,

@@ -21,6 +21,8 @@
 #include <array>
 #include <string>
 
+#include "homography/estimate.h"
+
 namespace vs {
 
 // One solution of eq. (2), in the frames described above.
@@ -39,9 +41,16 @@ struct HomographyDecomposition {
 };
 
 // All solutions of eq. (2) for a Euclidean homography (see estimate.h: middle singular value
-// 1, positive depth ratios). False if H is not finite.
+// 1, positive depth ratios). False if H is not finite. kClosedForm takes V and the singular
+// values from a closed-form eigen-solve of H^T H, and the 3x3 SVD (kReference) where two
+// eigenvalues lie within kClosedFormTie of the largest (the eigenvectors of a near-repeated
+// eigenvalue lose accuracy; task 2's pure advance and retreat repeat them exactly) and for a
+// pure rotation (which needs U).
 bool decompose_homography(const Eigen::Matrix3d& H, const Eigen::Vector3d& fallback_normal,
-                          HomographyDecomposition* out);
+                          HomographyDecomposition* out,
+                          HomographySolver solver = HomographySolver::kReference);
+// Relative gap between eigenvalues of H^T H below which kClosedForm defers to the SVD.
+constexpr double kClosedFormTie = 1e-4;
 
 // The rule (docs/CONTROLLERS.md): keep the solutions that put every goal point in front of the goal
 // camera (n^T m*_i > 0, since Z*_i = d / (n^T m*_i) with d > 0) and in front of the current

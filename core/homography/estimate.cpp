@@ -32,6 +32,23 @@ bool parse_homography_method(const std::string& s, HomographyMethod* out) {
   return false;
 }
 
+const char* homography_solver_name(HomographySolver s) {
+  switch (s) {
+    case HomographySolver::kReference: return "reference";
+    case HomographySolver::kClosedForm: return "closed_form";
+  }
+  return "?";
+}
+
+bool parse_homography_solver(const std::string& s, HomographySolver* out) {
+  for (HomographySolver v : {HomographySolver::kReference, HomographySolver::kClosedForm})
+    if (s == homography_solver_name(v)) {
+      *out = v;
+      return true;
+    }
+  return false;
+}
+
 namespace {
 
 // Thresholds for degeneracy, in Hartley-normalized coordinates (centroid 0, mean distance
@@ -65,12 +82,54 @@ bool has_collinear_triple(const Eigen::Ref<const Eigen::Matrix2Xd>& p, const Eig
   return false;
 }
 
+// The projective map of four points to four points (Hartley & Zisserman, sec. 2.3 / A5.1):
+// the map P sending the basis e1, e2, e3 to p1, p2, p3 (scaled by lambda) and [1 1 1] to p4 is
+// P = [p1 p2 p3] diag(lambda) with [p1 p2 p3] lambda = p4, so H = P_cur P_goal^-1. Both
+// inverses are taken as adjugates (the scale of H is free: normalize_euclidean fixes it).
+// No three points collinear (checked before) makes [p1 p2 p3] and P invertible.
+bool four_point_map(const Eigen::Matrix<double, 3, 4>& g, const Eigen::Matrix<double, 3, 4>& c,
+                    Eigen::Matrix3d* Hn) {
+  auto adjugate = [](const Eigen::Matrix3d& m) {
+    Eigen::Matrix3d a;
+    a.col(0) = m.row(1).cross(m.row(2)).transpose();
+    a.col(1) = m.row(2).cross(m.row(0)).transpose();
+    a.col(2) = m.row(0).cross(m.row(1)).transpose();
+    return a;  // adj(m) m = det(m) I
+  };
+  auto basis_map = [&](const Eigen::Matrix<double, 3, 4>& p) {
+    const Eigen::Matrix3d B = p.leftCols<3>();
+    const Eigen::Vector3d lambda = adjugate(B) * p.col(3);  // det(B) times the true lambda
+    return Eigen::Matrix3d(B * lambda.asDiagonal());
+  };
+  const Eigen::Matrix3d Pg = basis_map(g), Pc = basis_map(c);
+  *Hn = Pc * adjugate(Pg);
+  return Hn->allFinite() && Hn->cwiseAbs().maxCoeff() > 0;
+}
+
 HomographyStatus dlt(const Eigen::Ref<const Eigen::Matrix2Xd>& goal,
-                     const Eigen::Ref<const Eigen::Matrix2Xd>& current, Eigen::Matrix3d* H) {
+                     const Eigen::Ref<const Eigen::Matrix2Xd>& current, Eigen::Matrix3d* H,
+                     HomographySolver solver) {
   Eigen::Matrix3d Tg, Tc;
   if (!hartley(goal, &Tg) || !hartley(current, &Tc)) return HomographyStatus::kDegenerate;
   if (goal.cols() == 4 && (has_collinear_triple(goal, Tg) || has_collinear_triple(current, Tc)))
     return HomographyStatus::kDegenerate;
+
+  if (goal.cols() == 4 && solver == HomographySolver::kClosedForm) {
+    Eigen::Matrix<double, 3, 4> g, c;
+    for (int i = 0; i < 4; ++i) {
+      g.col(i) = Tg * goal.col(i).homogeneous();
+      c.col(i) = Tc * current.col(i).homogeneous();
+    }
+    Eigen::Matrix3d Hn;
+    if (four_point_map(g, c, &Hn)) {
+      // Tc is a similarity: its inverse in closed form.
+      const double s = Tc(0, 0);
+      Eigen::Matrix3d Tc_inv;
+      Tc_inv << 1 / s, 0, -Tc(0, 2) / s, 0, 1 / s, -Tc(1, 2) / s, 0, 0, 1;
+      *H = Tc_inv * Hn * Tg;
+      if (H->allFinite()) return HomographyStatus::kOk;
+    }
+  }
 
   // Four points (the paper's target): A is 8x9 with a one-dimensional null space, and in
   // Hartley-normalized coordinates h33 != 0 (it would send the goal centroid, a convex
@@ -264,12 +323,13 @@ double symmetric_transfer_error(const Eigen::Matrix3d& H,
 
 HomographyStatus estimate_homography(const Eigen::Ref<const Eigen::Matrix2Xd>& goal,
                                      const Eigen::Ref<const Eigen::Matrix2Xd>& current,
-                                     HomographyMethod method, Eigen::Matrix3d* H) {
+                                     HomographyMethod method, Eigen::Matrix3d* H,
+                                     HomographySolver solver) {
   if (goal.cols() < 4 || goal.cols() != current.cols() || !goal.allFinite() ||
       !current.allFinite())
     return HomographyStatus::kDegenerate;
   HomographyStatus st = method == HomographyMethod::kOpenCV ? opencv(goal, current, H)
-                                                            : dlt(goal, current, H);
+                                                            : dlt(goal, current, H, solver);
   if (st != HomographyStatus::kOk) return st;
   if (!normalize_euclidean(goal, H)) return HomographyStatus::kDegenerate;
   if (method == HomographyMethod::kRefined) {

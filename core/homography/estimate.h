@@ -32,6 +32,20 @@ enum class HomographyMethod { kLinear, kRefined, kOpenCV };
 const char* homography_method_name(HomographyMethod m);  // "linear", "refined", "opencv"
 bool parse_homography_method(const std::string& s, HomographyMethod* out);
 
+// How the 4-point homography and the decomposition (decompose.h) are solved. kReference: the
+// paths above (the 8x8 LU / eigen-solver DLT, the 3x3 SVD of the decomposition), the default and
+// the judge of degeneracy. kClosedForm: with exactly 4 points, H as the projective map of four
+// points to four points (after the same Hartley normalization and degeneracy checks), and the
+// decomposition from a closed-form symmetric eigen-solve of H^T H, falling back to the reference
+// where singular values nearly repeat or H is nearly a rotation. Same solutions to round-off
+// (tests/unit/homography_closed_form_test.cpp states the bounds), different last digits, so a
+// choice of results, not only of speed (docs/PERFORMANCE.md). Applies to kLinear and kRefined;
+// N != 4 and kOpenCV estimate as kReference does.
+enum class HomographySolver { kReference, kClosedForm };
+
+const char* homography_solver_name(HomographySolver s);  // "reference", "closed_form"
+bool parse_homography_solver(const std::string& s, HomographySolver* out);
+
 enum class HomographyStatus {
   kOk,
   kDegenerate,  // fewer than 4 points, NaN/inf, coincident or collinear points, singular H
@@ -42,7 +56,8 @@ enum class HomographyStatus {
 // linear and refined methods.
 HomographyStatus estimate_homography(const Eigen::Ref<const Eigen::Matrix2Xd>& goal,
                                      const Eigen::Ref<const Eigen::Matrix2Xd>& current,
-                                     HomographyMethod method, Eigen::Matrix3d* H);
+                                     HomographyMethod method, Eigen::Matrix3d* H,
+                                     HomographySolver solver = HomographySolver::kReference);
 
 // Scales H to the Euclidean homography (middle singular value 1, sum of (H f*_i)_z > 0).
 // Returns false when H is singular (smallest/largest singular value < 1e-10) or not finite.

@@ -5,10 +5,10 @@ namespace vs {
 HomographyStatus HomographyTracker::update(const Eigen::Ref<const Eigen::Matrix2Xd>& goal,
                                            const Eigen::Ref<const Eigen::Matrix2Xd>& current,
                                            Eigen::Matrix3d* H, PlanarMotion* motion) {
-  if (estimate_homography(goal, current, method_, H) != HomographyStatus::kOk)
+  if (estimate_homography(goal, current, method_, H, solver_) != HomographyStatus::kOk)
     return HomographyStatus::kDegenerate;
   HomographyDecomposition dec;
-  if (!decompose_homography(*H, n_prev_, &dec)) return HomographyStatus::kDegenerate;
+  if (!decompose_homography(*H, n_prev_, &dec, solver_)) return HomographyStatus::kDegenerate;
   const int k = select_solution(dec, goal, current, n_prev_);
   if (k < 0) return HomographyStatus::kDegenerate;
   *motion = dec.solutions[k];

@@ -13,7 +13,9 @@ namespace vs {
 class HomographyTracker {
  public:
   HomographyTracker() = default;
-  HomographyTracker(HomographyMethod method, FirstNormal first) : method_(method), first_(first) {}
+  HomographyTracker(HomographyMethod method, FirstNormal first,
+                    HomographySolver solver = HomographySolver::kReference)
+      : method_(method), first_(first), solver_(solver) {}
 
   // Start of an episode. `goal_normal` is n* in the goal frame (used with kGoalNormal).
   void reset(const Eigen::Vector3d& goal_normal) {
@@ -35,6 +37,7 @@ class HomographyTracker {
  private:
   HomographyMethod method_ = HomographyMethod::kLinear;
   FirstNormal first_ = FirstNormal::kGoalAxis;
+  HomographySolver solver_ = HomographySolver::kReference;
   Eigen::Vector3d n_prev_ = Eigen::Vector3d::UnitZ();
 };
 

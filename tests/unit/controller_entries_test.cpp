@@ -168,8 +168,15 @@ TEST(ControllerEntries, OptionsIsValidGuardsTheFactory) {
   EXPECT_EQ(make_controller("ibsv", ControllerOptions(), &why), nullptr);
   EXPECT_EQ(why, "'ibsv' is not a registered law");
   EXPECT_EQ(controller_option_keys("2.5d"),
-            (std::vector<std::string>{"homography", "first_normal", "reference_point",
-                                      "constant_depth"}));
+            (std::vector<std::string>{"homography", "first_normal", "homography_solver",
+                                      "reference_point", "constant_depth"}));
+  o = ControllerOptions();
+  o.homography_solver = "fast";
+  EXPECT_EQ(make_controller("hvs", o, &why), nullptr);
+  EXPECT_EQ(why, "hvs: homography_solver: unknown value 'fast' (expected one of: reference, "
+                 "closed_form)");
+  o.homography_solver = "closed_form";
+  EXPECT_NE(make_controller("hvs", o, &why), nullptr);
 }
 
 // episodes.csv of a sweep, wall_us blanked, as rows.
