@@ -38,7 +38,7 @@ for d in "$out"/reference/*/; do
   name=$(basename "$d")
   # Rows are in grid order in both runs; columns are found by name in the header.
   paste -d'\n' "$d/episodes.csv" "$out/closed_form/$name/episodes.csv" | awk -F, -v spec="$name" '
-    NR == 1 { for (i = 1; i <= NF; ++i) col[$i] = i; next }
+    NR == 1 { for (i = 1; i <= NF; ++i) { col[$i] = i; name[i] = $i }; next }
     NR == 2 { next }
     NR % 2 == 1 { split($0, a, ","); ref = $0; next }
     {
@@ -46,12 +46,21 @@ for d in "$out"/reference/*/; do
       if ($(col["outcome"]) != a[col["outcome"]]) ++outcome
       else if ($(col["iterations"]) != a[col["iterations"]]) ++iters
       same = 1
-      for (i = 1; i <= NF; ++i) if (i != col["wall_us"] && $i != a[i]) same = 0
+      for (i = 1; i <= NF; ++i) {
+        if (i == col["wall_us"] || $i == a[i]) continue
+        same = 0
+        # the largest relative difference of a numeric column
+        if ($i ~ /^-?[0-9.]+([eE][-+]?[0-9]+)?$/ && a[i] ~ /^-?[0-9.]+([eE][-+]?[0-9]+)?$/) {
+          m = ($i < 0 ? -$i : $i); ma = (a[i] < 0 ? -a[i] : a[i]); if (ma > m) m = ma
+          r = ($i - a[i]) / m; if (r < 0) r = -r
+          if (r > worst) { worst = r; worst_col = i }
+        }
+      }
       if (!same) ++differ
       if ($(col["outcome"]) != a[col["outcome"]] || $(col["iterations"]) != a[col["iterations"]])
         printf "  %s: %s %s -> %s %s (%s)\n", spec, a[col["outcome"]], a[col["iterations"]], $(col["outcome"]), $(col["iterations"]), ref > "/dev/stderr"
     }
-    END { printf "%-40s %6d episodes: %d change outcome, %d only the iteration count, %d differ in any column\n", spec, n, outcome, iters, differ }'
+    END { printf "%-40s %6d episodes: %d change outcome, %d only the iteration count, %d differ in any column (largest relative difference %.2g, %s)\n", spec, n, outcome, iters, differ, worst, name[worst_col] }'
 done
 sum() { cat "$out/$1"/*/manifest.json | awk -v k="\"$2\":" '$1 == k && /^  "/ {s += $2} END {print s + 0}'; }
 echo "iterations: reference $(sum reference iterations), closed_form $(sum closed_form iterations)"
