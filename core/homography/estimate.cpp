@@ -106,39 +106,6 @@ bool four_point_map(const Eigen::Matrix<double, 3, 4>& g, const Eigen::Matrix<do
   return Hn->allFinite() && Hn->cwiseAbs().maxCoeff() > 0;
 }
 
-// True when rcond > 1e-10 can be decided without Eigen's rcond estimate (a third of the
-// 4-point DLT's cost). That estimate is 1 / (|A|_1 e) with e <= |A^-1|_1 (Hager's estimator
-// gives a lower bound), and A = P^-1 L U gives |A^-1|_1 <= |U^-1|_1 |L^-1|_1, both triangular
-// inverses a few dozen flops. When the bound puts rcond above 1e-8 (a hundred times the
-// threshold, far beyond the round-off of either computation) the estimate passes as well, so
-// the decision, and with it every result, is the one of lu.rcond() > 1e-10 alone; otherwise
-// the caller asks lu.rcond().
-bool surely_well_conditioned(const Eigen::Matrix<double, 8, 8>& A,
-                             const Eigen::PartialPivLU<Eigen::Matrix<double, 8, 8>>& lu) {
-  const Eigen::Matrix<double, 8, 8>& f = lu.matrixLU();  // unit lower L below, U on and above
-  Eigen::Matrix<double, 8, 8> Ui = Eigen::Matrix<double, 8, 8>::Zero(),
-                              Li = Eigen::Matrix<double, 8, 8>::Zero();
-  for (int j = 0; j < 8; ++j) {
-    if (!(f(j, j) != 0)) return false;
-    Ui(j, j) = 1.0 / f(j, j);
-    for (int i = j - 1; i >= 0; --i) {
-      double s = 0;
-      for (int k = i + 1; k <= j; ++k) s += f(i, k) * Ui(k, j);
-      Ui(i, j) = -s / f(i, i);
-    }
-    Li(j, j) = 1.0;
-    for (int i = j + 1; i < 8; ++i) {
-      double s = 0;
-      for (int k = j; k < i; ++k) s += f(i, k) * Li(k, j);
-      Li(i, j) = -s;
-    }
-  }
-  const double inv_norm_bound = Ui.cwiseAbs().colwise().sum().maxCoeff() *
-                                Li.cwiseAbs().colwise().sum().maxCoeff();
-  const double norm = A.cwiseAbs().colwise().sum().maxCoeff();
-  return std::isfinite(inv_norm_bound) && norm * inv_norm_bound < 1e8;
-}
-
 HomographyStatus dlt(const Eigen::Ref<const Eigen::Matrix2Xd>& goal,
                      const Eigen::Ref<const Eigen::Matrix2Xd>& current, Eigen::Matrix3d* H,
                      HomographySolver solver) {
@@ -184,7 +151,7 @@ HomographyStatus dlt(const Eigen::Ref<const Eigen::Matrix2Xd>& goal,
       b8(2 * i + 1) = -r2(8);
     }
     const Eigen::PartialPivLU<Eigen::Matrix<double, 8, 8>> lu(A8);
-    if (surely_well_conditioned(A8, lu) || lu.rcond() > 1e-10) {
+    if (lu.rcond() > 1e-10) {
       Eigen::Matrix<double, 9, 1> h;
       h << lu.solve(b8), 1.0;
       h.normalize();
