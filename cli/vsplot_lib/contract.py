@@ -157,7 +157,8 @@ def load_summary(folder):
     return df
 
 
-_TRAJ_NAME = re.compile(r"^(?P<head>.+)_(?P<mag>[^_]+)_(?P<depth>[^_]+)_(?P<sigma>[^_]+)"
+# The depth names end in _depth (true_depth, goal_depth, initial_depth).
+_TRAJ_NAME = re.compile(r"^(?P<head>.+)_(?P<mag>[^_]+)_(?P<depth>[^_]+_depth)_(?P<sigma>[^_]+)"
                         r"_(?P<trial>[0-9]+)$")
 
 

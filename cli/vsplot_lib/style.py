@@ -45,12 +45,13 @@ EXTRA_COLORS = ["#56B4E9", "#F0E442", "#000000", "#8C564B", "#7F7F7F", "#17BECF"
                 "#9467BD"]
 
 # Depth-estimation modes (section 3.3): colour, marker and line style, fixed.
-DEPTH_NAME = {"true": "true depth", "goal": "goal depth (constant)",
-              "initial": "initial depth (constant)"}
+# Keys: the results' names (docs/RESULTS.md), which a spec writes true | goal | initial.
+DEPTH_NAME = {"true_depth": "true depth", "goal_depth": "goal depth (constant)",
+              "initial_depth": "initial depth (constant)"}
 DEPTH_STYLE = {
-    "true": {"color": "#000000", "marker": "o", "linestyle": "-"},
-    "goal": {"color": "#0072B2", "marker": "s", "linestyle": "--"},
-    "initial": {"color": "#D55E00", "marker": "^", "linestyle": "-."},
+    "true_depth": {"color": "#000000", "marker": "o", "linestyle": "-"},
+    "goal_depth": {"color": "#0072B2", "marker": "s", "linestyle": "--"},
+    "initial_depth": {"color": "#D55E00", "marker": "^", "linestyle": "-."},
 }
 EXTRA_MARKERS = ["D", "v", "P", "*", "h"]
 

@@ -4,9 +4,9 @@ namespace vs {
 
 const char* depth_name(DepthMode m) {
   switch (m) {
-    case DepthMode::kTrue: return "true";
-    case DepthMode::kGoal: return "goal";
-    case DepthMode::kInitial: return "initial";
+    case DepthMode::kTrue: return "true_depth";
+    case DepthMode::kGoal: return "goal_depth";
+    case DepthMode::kInitial: return "initial_depth";
   }
   return "?";
 }

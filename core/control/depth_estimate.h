@@ -33,8 +33,12 @@ enum class DepthMode {
   kInitial,  // constant depth of each point at the initial pose; d^ = d0 (initial plane distance)
 };
 
+// The mode's name in results: the depth column of episodes.csv and summary.csv, trajectory file
+// names, telemetry: true_depth, goal_depth, initial_depth. Not the spec's bare words (true |
+// goal | initial, core/spec/spec_yaml.cpp): CSV readers (pandas, R, spreadsheets) take a column
+// whose only value is `true` for booleans, and these names read as strings everywhere.
 const char* depth_name(DepthMode m);
-bool parse_depth_mode(const std::string& s, DepthMode* out);
+bool parse_depth_mode(const std::string& s, DepthMode* out);  // a depth_name
 
 // The estimates of one mode for one episode. Built once at the initial pose; estimate() gives
 // those of one iteration from the exact current depths (which only the true mode uses).

@@ -349,10 +349,12 @@ std::string unknown_value(const std::string& what, const std::string& word,
   return m;
 }
 
+// `listed`: the words an error offers, when not every accepted name (default: all of them).
 template <class E>
 bool read_choice(Context* ctx, const YAML::Node& n, const std::string& path, E* out,
-                 const Names<E>& names, const std::string& what = "value") {
-  const std::vector<std::string> words = names_of(names);
+                 const Names<E>& names, const std::string& what = "value",
+                 const std::vector<std::string>& listed = {}) {
+  const std::vector<std::string> words = listed.empty() ? names_of(names) : listed;
   std::string s;
   if (!decode(n, &s)) {
     ctx->error(path, n.Mark(), got(n), one_of(words));
@@ -381,15 +383,23 @@ const Names<TaskKind>& task_kinds() {
   return t;
 }
 
+// A spec's words for the depth modes (the paper's "true depth", "goal depth", "initial
+// depth"); results name them by depth_name (true_depth, ...), which a spec also accepts.
 const Names<DepthMode>& depth_modes() {
+  static const Names<DepthMode> t = {
+      {"true", DepthMode::kTrue}, {"goal", DepthMode::kGoal}, {"initial", DepthMode::kInitial}};
+  return t;
+}
+const Names<DepthMode>& depth_modes_accepted() {
   static const Names<DepthMode> t = [] {
-    Names<DepthMode> n;
+    Names<DepthMode> n = depth_modes();
     for (DepthMode m : {DepthMode::kTrue, DepthMode::kGoal, DepthMode::kInitial})
       n.emplace_back(depth_name(m), m);
     return n;
   }();
   return t;
 }
+std::string depth_word(DepthMode m) { return name_of(depth_modes(), m); }
 
 Names<std::string> words(std::initializer_list<const char*> w) {
   Names<std::string> n;
@@ -1291,7 +1301,8 @@ void read_custom(Context* ctx, const YAML::Node& n, const std::string& path,
   read_list(ctx, n, path, out, "a depth mode or a list of them (" +
             one_of(names_of(depth_modes())) + ")",
             [&](const YAML::Node& e, const std::string& p, DepthMode* v) {
-              return read_choice(ctx, e, p, v, depth_modes(), "depth mode");
+              return read_choice(ctx, e, p, v, depth_modes_accepted(), "depth mode",
+                                 names_of(depth_modes()));
             });
 }
 
@@ -1429,7 +1440,7 @@ Json write_custom(const std::vector<ControllerEntry>& v) {
 }
 Json write_custom(const std::vector<DepthMode>& v) {
   Json j = Json::array();
-  for (DepthMode m : v) j.push_back(depth_name(m));
+  for (DepthMode m : v) j.push_back(depth_word(m));
   return j;
 }
 Json write_custom(const std::vector<int>& v) { return v; }
@@ -1922,9 +1933,9 @@ void check_depths_run(Context* ctx, const Spec& s, const std::string& path,
   for (size_t k = 0; k < modes.size(); ++k)
     if (std::find(s.depth.begin(), s.depth.end(), modes[k]) == s.depth.end()) {
       std::vector<std::string> d;
-      for (DepthMode m : s.depth) d.push_back(depth_name(m));
+      for (DepthMode m : s.depth) d.push_back(depth_word(m));
       ctx->error_at(elem_path(ctx, join(path, "depth"), k),
-                    "depth '" + std::string(depth_name(modes[k])) + "' is not in depth", one_of(d));
+                    "depth '" + depth_word(modes[k]) + "' is not in depth", one_of(d));
     }
 }
 

@@ -1,8 +1,9 @@
 """Reading a results folder into pandas: ``vsbench.load(folder)``.
 
 The columns are the results contract (README.md, "Results"); the dtypes are fixed here rather
-than guessed by pandas, so that a folder whose only depth mode is ``true`` still has depth as
-a string ("true", not the boolean True), seeds (64-bit unsigned) keep every digit, and outcome
+than guessed by pandas, so that seeds (64-bit unsigned) keep every digit, a name such as "NA"
+stays the word it is (plain ``pd.read_csv`` already reads depth as strings: the depth modes are
+written true_depth, goal_depth, initial_depth), and outcome
 is a category with every outcome word in a fixed order (also the ones that did not occur), so
 that counts and figures line up across runs.
 """
@@ -53,8 +54,8 @@ def _read(path, dtypes):
     header = pd.read_csv(path, nrows=0).columns
     # Metrics not named above are floats; "n_..." counts are integers.
     types = {c: dtypes.get(c, "int64" if c.startswith("n_") else "float64") for c in header}
-    # No NA parsing: the contract writes no empty cells, and a depth mode or name such as
-    # "null"/"NA"/"true" must stay the word it is.
+    # No NA parsing: the contract writes no empty cells, and a controller or task name such as
+    # "null"/"NA" must stay the word it is.
     df = pd.read_csv(path, dtype=types, keep_default_na=False, na_filter=False)
     if "outcome" in df.columns:
         unknown = sorted(set(df["outcome"]) - set(OUTCOMES))

@@ -38,7 +38,7 @@ awk -F, 'NR > 1 && ($10 != 0 || ($6 == 0.5 && $(NF) != 1)) {bad = 1} END {exit b
 out=$("$vsrun" compare "$tmp/r/a" "$tmp/r/b" --out "$tmp/c3" --no-plots 2>&1)
 rc=$?
 [[ $rc -eq 2 ]] || { echo "FAIL: mismatched grids: exit $rc"; fail=1; }
-grep -q "the grids differ: .*a/episodes.csv (ibvs) has optical_axis_rotation magnitude 60, depth true, sigma_px 0, trial 5, .*b/episodes.csv (ibvs) has not (24 vs 20 episodes)" <<<"$out" \
+grep -q "the grids differ: .*a/episodes.csv (ibvs) has optical_axis_rotation magnitude 60, depth true_depth, sigma_px 0, trial 5, .*b/episodes.csv (ibvs) has not (24 vs 20 episodes)" <<<"$out" \
   || { echo "FAIL: message: $out"; fail=1; }
 [[ ! -e "$tmp/c3" ]] || { echo "FAIL: output written for mismatched grids"; fail=1; }
 echo "$out"

@@ -39,7 +39,7 @@ def episode(controller, task, mag, depth, sigma, trial):
     fail_all = controller == "ibvs" and mag >= FAIL_ALL_FROM
     fail_some = controller == "ibvs" and mag == FAIL_SOME_AT and trial == 0 and sigma >= 0.4
     k = {"ibvs": 1.0, "2.5d": 1.3, "hvs": 1.1, "kd": 1.2, "pcsh": 0.9}.get(controller, 1.0)
-    dk = {"true": 1.0, "goal": 1.15, "initial": 1.6}.get(depth, 1.0)
+    dk = {"true_depth": 1.0, "goal_depth": 1.15, "initial_depth": 1.6}.get(depth, 1.0)
     jitter = 0.03 * math.sin(1.7 * trial + mag)
     if fail_all:
         return dict(outcome="retreat", iterations=12 + trial, final_error_px=79.0 + mag / 10,
@@ -95,7 +95,7 @@ TRAJ_HEADER = (["iteration", "mean_error_px"]
 
 def write_results(folder, controllers=("ibvs", "2.5d"), task="optical_axis_rotation",
                   magnitudes=(30, 60, 90, 120, 150, 180, 210), sigmas=(0.0, 0.2, 0.4, 0.6, 0.8),
-                  depths=("true", "goal"), trials=3, record=((60, "true", 0.0, 0),),
+                  depths=("true_depth", "goal_depth"), trials=3, record=((60, "true_depth", 0.0, 0),),
                   joints=False, name="synthetic"):
     os.makedirs(os.path.join(folder, "trajectories"), exist_ok=True)
     eps = []

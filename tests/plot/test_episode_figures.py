@@ -66,8 +66,8 @@ def test_camera_path_panel(syn):
 
 def test_arm_image_plane_draws_the_image_border(tmp_path):
     folder = synthetic.write_results(str(tmp_path / "arm"), controllers=("ibvs",),
-                                     magnitudes=(30, 60), sigmas=(0.0,), depths=("true",),
-                                     trials=1, record=((30, "true", 0.0, 0),), joints=True)
+                                     magnitudes=(30, 60), sigmas=(0.0,), depths=("true_depth",),
+                                     trials=1, record=((30, "true_depth", 0.0, 0),), joints=True)
     res = contract.load_results(folder)
     (ref,) = res.trajectories
     for scene, borders in ((figures.Scene(image_size_px=(640, 480)), 1), (figures.Scene(), 0)):
@@ -84,7 +84,7 @@ def test_arm_image_plane_draws_the_image_border(tmp_path):
 
 def test_scene_from_manifest(tmp_path):
     folder = synthetic.write_results(str(tmp_path / "s"), controllers=("ibvs",),
-                                     magnitudes=(30, 60), sigmas=(0.0,), depths=("true",),
+                                     magnitudes=(30, 60), sigmas=(0.0,), depths=("true_depth",),
                                      trials=1, record=())
     res = contract.load_results(folder)
     res.manifest["spec"]["target"] = {"half_size_m": 0.0254, "depth_m": 0.6}
@@ -96,7 +96,7 @@ def test_scene_from_manifest(tmp_path):
 
 def test_heat_maps_share_one_scale_by_default(syn):
     _, cells = syn
-    fig = figures.noise_map(cells, "optical_axis_rotation", "final_error_px", "true")
+    fig = figures.noise_map(cells, "optical_axis_rotation", "final_error_px", "true_depth")
     meshes = [a.collections[0] for a in figures.panel_axes(fig)]
     norms = {(m.norm.vmin, m.norm.vmax, type(m.norm)) for m in meshes}
     assert len(norms) == 1
@@ -108,7 +108,7 @@ def test_heat_maps_share_one_scale_by_default(syn):
     # One colour bar for the figure (axes = panels + 1).
     assert len(fig.axes) == len(meshes) + 1
     fig.clf()
-    fig = figures.noise_map(cells, "optical_axis_rotation", "final_error_px", "true",
+    fig = figures.noise_map(cells, "optical_axis_rotation", "final_error_px", "true_depth",
                             scale="panel")
     meshes = [a.collections[0] for a in figures.panel_axes(fig)]
     assert len({(m.norm.vmin, m.norm.vmax) for m in meshes}) == 2
@@ -125,7 +125,7 @@ def test_frame_iterations(rows, cap, frames):
 
 @pytest.mark.filterwarnings("ignore:Animation was deleted")
 def test_animate_writes_a_gif_with_one_frame_per_shown_iteration(fresh_synthetic):
-    stem = "ibvs_optical_axis_rotation_60_true_0_0"
+    stem = "ibvs_optical_axis_rotation_60_true_depth_0_0"
     r = run_vsplot("animate", fresh_synthetic, "--episode", stem, "--frames", "9", "--no-mp4",
                    "--dpi", "50")
     assert r.returncode == 0, r.stderr
@@ -153,7 +153,7 @@ def test_animate_bad_input(fresh_synthetic):
     # Two episodes recorded: --episode is needed, and the message lists them.
     r = run_vsplot("animate", fresh_synthetic)
     assert r.returncode == 2 and "--episode is needed" in r.stderr
-    assert "ibvs_optical_axis_rotation_60_true_0_0" in r.stderr
+    assert "ibvs_optical_axis_rotation_60_true_depth_0_0" in r.stderr
     r = run_vsplot("animate", fresh_synthetic, "--episode", "nope")
     assert r.returncode == 2 and "no recorded episode nope" in r.stderr
     r = run_vsplot("animate", fresh_synthetic, "--episode", "x", "--frames", "0")

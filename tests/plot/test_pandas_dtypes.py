@@ -2,8 +2,12 @@
 docs/RESULTS.md states, checked with pandas itself."""
 
 import os
+import subprocess
 
 import pandas as pd
+import pytest
+
+from conftest import VSRUN_SPEC, find_vsrun
 
 from vsplot_lib import style
 
@@ -15,8 +19,9 @@ def test_episodes_dtypes(vsrun_dir):
     assert set(TEXT) <= set(e.columns)
     for c in TEXT:
         assert e[c].dtype == object and all(isinstance(v, str) for v in e[c]), c
-    # Two depth modes run: strings, selectable by their word.
-    assert set(e["depth"]) == {"true", "goal"} and len(e[e["depth"] == "true"]) == len(e) // 2
+    # Two depth modes run: strings, selectable by their name.
+    assert set(e["depth"]) == {"true_depth", "goal_depth"}
+    assert len(e[e["depth"] == "true_depth"]) == len(e) // 2
     assert e["magnitude"].dtype == "int64"          # the grid's magnitudes are whole degrees
     assert e["sigma_px"].dtype == "float64"
     for c in ("trial", "iterations", "wall_us"):
@@ -42,12 +47,21 @@ def test_summary_dtypes(vsrun_dir):
     assert s["mean_final_error_px"].dtype == "float64"   # errors are never all whole
 
 
-def test_depth_true_alone_reads_as_bool_unless_told(vsrun_dir, tmp_path):
-    """The caveat of docs/RESULTS.md: a column of `true` only becomes booleans; the documented
-    dtype= argument keeps the word."""
-    e = pd.read_csv(os.path.join(vsrun_dir, "episodes.csv"), dtype=str)
-    only = tmp_path / "episodes.csv"
-    e[e["depth"] == "true"].to_csv(only, index=False)
-    assert pd.read_csv(only)["depth"].dtype == bool
-    d = pd.read_csv(only, dtype={c: str for c in TEXT})
-    assert d["depth"].dtype == object and (d["depth"] == "true").all()
+def test_depth_true_alone_is_still_a_string(tmp_path):
+    """A real run of `depth: [true]` only: plain pd.read_csv, no options, gives the depth
+    column of episodes.csv and summary.csv as strings (were the bare word `true` written, pandas
+    would read the column as booleans and e[e.depth == ...] would select nothing)."""
+    vsrun = find_vsrun()
+    if vsrun is None:
+        pytest.skip("vsrun not built (ctest sets VSRUN; or build build*/cli/vsrun)")
+    spec = tmp_path / "only_true.yaml"
+    spec.write_text(VSRUN_SPEC.replace("name: plot_smoke", "name: only_true")
+                    .replace("depth: [true, goal]", "depth: [true]"))
+    r = subprocess.run([vsrun, str(spec), "--out", str(tmp_path), "--no-plots", "--quiet"],
+                       capture_output=True, text=True, timeout=600)
+    assert r.returncode == 0, r.stderr
+    for table in ("episodes.csv", "summary.csv"):
+        d = pd.read_csv(tmp_path / "only_true" / table)
+        assert len(d) > 0
+        assert d["depth"].dtype == object and (d["depth"] == "true_depth").all(), table
+        assert len(d[d.depth == "true_depth"]) == len(d)

@@ -42,7 +42,7 @@ def close(fig):
 
 # ---- the whole command on the synthetic folder ---------------------------------------------
 
-ANIMATION = "animation_ibvs_optical_axis_rotation_60_true_0_0.gif"
+ANIMATION = "animation_ibvs_optical_axis_rotation_60_true_depth_0_0.gif"
 
 
 def expected_synthetic_files(everything=False):
@@ -55,15 +55,15 @@ def expected_synthetic_files(everything=False):
     metric, depth lines at the lowest and highest sigma, every episode figure."""
     metrics = style.METRIC_NAMES if everything else ["final_error_px"]
     names = ["success_overview"]
-    for d in ("true", "goal"):
-        names += [f"{m}_noise_{d}" for m in metrics if everything or d == "true"]
+    for d in ("true_depth", "goal_depth"):
+        names += [f"{m}_noise_{d}" for m in metrics if everything or d == "true_depth"]
         names += [f"success_noise_{d}"]
     for s in (("0", "0.8") if everything else ("0",)):
         names += [f"{m}_depth_sigma{s}" for m in metrics] + [f"success_depth_sigma{s}"]
     if everything:
-        names += ["episode_ibvs_optical_axis_rotation_60_true_0_0",
-                  "episode_2.5d_optical_axis_rotation_60_true_0_0"]
-    names += ["fig1_optical_axis_rotation_60_true_0_0"]
+        names += ["episode_ibvs_optical_axis_rotation_60_true_depth_0_0",
+                  "episode_2.5d_optical_axis_rotation_60_true_depth_0_0"]
+    names += ["fig1_optical_axis_rotation_60_true_depth_0_0"]
     return sorted([n + ".png" for n in names] + [ANIMATION])
 
 
@@ -137,17 +137,17 @@ def test_readme_numbers_match_episodes(drawn_synthetic):
 @pytest.mark.parametrize("fmt", ["svg", "pdf"])
 def test_other_formats(tmp_path, fmt):
     folder = synthetic.write_results(str(tmp_path / "small"), magnitudes=(30, 60),
-                                     sigmas=(0.0, 0.4), depths=("true",), trials=1,
-                                     record=((30, "true", 0.0, 0),))
+                                     sigmas=(0.0, 0.4), depths=("true_depth",), trials=1,
+                                     record=((30, "true_depth", 0.0, 0),))
     out = str(tmp_path / "figs")
     assert main([folder, "--quiet", "--all", "--no-animation", "--jobs", "1", "--format", fmt,
                  "--out", out]) == 0
     files = sorted(os.listdir(out))
-    stems = (["success_overview", "success_noise_true",
-              "episode_ibvs_optical_axis_rotation_30_true_0_0",
-              "episode_2.5d_optical_axis_rotation_30_true_0_0",
-              "fig1_optical_axis_rotation_30_true_0_0"]
-             + [f"{m}_noise_true" for m in style.METRIC_NAMES])
+    stems = (["success_overview", "success_noise_true_depth",
+              "episode_ibvs_optical_axis_rotation_30_true_depth_0_0",
+              "episode_2.5d_optical_axis_rotation_30_true_depth_0_0",
+              "fig1_optical_axis_rotation_30_true_depth_0_0"]
+             + [f"{m}_noise_true_depth" for m in style.METRIC_NAMES])
     assert files == sorted(f"{s}.{fmt}" for s in stems)
     readme = open(os.path.join(folder, "README.md"), encoding="utf-8").read()
     # A README next to --out links the figures relative to itself.
@@ -178,7 +178,7 @@ def centre(path, axis):
 
 def test_noise_map_panels_and_failure_hatching(syn):
     _, cells = syn
-    fig = figures.noise_map(cells, "optical_axis_rotation", "final_error_px", "true")
+    fig = figures.noise_map(cells, "optical_axis_rotation", "final_error_px", "true_depth")
     panels = figures.panel_axes(fig)
     assert [a.get_label() for a in panels] == ["panel:ibvs", "panel:2.5d"]
     assert [a.get_title() for a in panels] == ["IBVS", "2\u00bdD"]
@@ -201,17 +201,17 @@ def test_noise_map_panels_and_failure_hatching(syn):
 
 def test_noise_map_cell_values_are_means_over_episodes(syn):
     res, cells = syn
-    fig = figures.noise_map(cells, "optical_axis_rotation", "iterations", "goal")
+    fig = figures.noise_map(cells, "optical_axis_rotation", "iterations", "goal_depth")
     ib = figures.panel_axes(fig)[0]
     mesh = ib.collections[0]
     z = np.asarray(mesh.get_array()).reshape(5, 7)   # sigma rows x magnitude columns
     e = res.episodes
-    sel = e[(e.controller == "ibvs") & (e.depth == "goal") & np.isclose(e.sigma_px, 0.6)
+    sel = e[(e.controller == "ibvs") & (e.depth == "goal_depth") & np.isclose(e.sigma_px, 0.6)
             & np.isclose(e.magnitude, 150)]
     assert z[3, 4] == pytest.approx(sel["iterations"].mean())
     close(fig)
     # Over successful episodes only: a cell where all failed has no value (drawn grey).
-    fig = figures.noise_map(cells, "optical_axis_rotation", "iterations", "goal", mean="success")
+    fig = figures.noise_map(cells, "optical_axis_rotation", "iterations", "goal_depth", mean="success")
     z = figures.panel_axes(fig)[0].collections[0].get_array().reshape(5, 7)
     assert np.ma.is_masked(z[0, 5]) and np.ma.is_masked(z[4, 6])
     succ = sel[sel["outcome"].isin(["converged", "steady"])]["iterations"].mean()
@@ -260,7 +260,7 @@ def test_depth_lines_panels_and_failure_markers(syn):
     # One line per depth mode, in the depth mode's fixed colour.
     lines = [l for l in ib.get_lines() if l.get_marker() in ("None", None, "")]
     assert sorted(l.get_color() for l in lines) == sorted(
-        [style.depth_style("true")["color"], style.depth_style("goal")["color"]])
+        [style.depth_style("true_depth")["color"], style.depth_style("goal_depth")["color"]])
     # All failed at 180 and 210 deg, for both depth modes: red crosses.
     crosses = marker_lines(ib, "X")
     assert sorted(x for l in crosses for x in l.get_xdata()) == [180, 180, 210, 210]
@@ -280,14 +280,14 @@ def test_depth_lines_panels_and_failure_markers(syn):
 
 def test_success_figures_and_overview(syn):
     _, cells = syn
-    fig = figures.success_map(cells, "optical_axis_rotation", "true")
+    fig = figures.success_map(cells, "optical_axis_rotation", "true_depth")
     assert len(figures.panel_axes(fig)) == 2
     z = figures.panel_axes(fig)[0].collections[0].get_array().reshape(5, 7)
     assert z[4, 4] == pytest.approx(2 / 3) and z[0, 4] == 1.0 and z[2, 6] == 0.0
     close(fig)
     fig = figures.success_overview(cells, "optical_axis_rotation")
     panels = figures.panel_axes(fig)
-    assert [a.get_label() for a in panels] == ["panel:true", "panel:goal"]
+    assert [a.get_label() for a in panels] == ["panel:true_depth", "panel:goal_depth"]
     # Controller colours are the fixed ones.
     cols = sorted(l.get_color() for l in panels[0].get_lines())
     assert cols == sorted([style.controller_color("ibvs"), style.controller_color("2.5d")])
@@ -301,12 +301,12 @@ def test_success_figures_and_overview(syn):
 def test_panel_count_scales_with_controllers(tmp_path):
     folder = synthetic.write_results(str(tmp_path / "five"),
                                      controllers=("ibvs", "hvs", "2.5d", "kd", "pcsh"),
-                                     magnitudes=(30, 90, 150), sigmas=(0.0, 0.5), depths=("true",),
+                                     magnitudes=(30, 90, 150), sigmas=(0.0, 0.5), depths=("true_depth",),
                                      trials=1, record=())
     res = contract.load_results(folder)
     cells = grids.aggregate(res.episodes)
-    for fig in (figures.noise_map(cells, "optical_axis_rotation", "iterations", "true"),
-                figures.success_map(cells, "optical_axis_rotation", "true")):
+    for fig in (figures.noise_map(cells, "optical_axis_rotation", "iterations", "true_depth"),
+                figures.success_map(cells, "optical_axis_rotation", "true_depth")):
         panels = figures.panel_axes(fig)
         assert [a.get_title() for a in panels] == ["IBVS", "HVS", "2\u00bdD", "KD", "PC&SH"]
         assert [a.title.get_color() for a in panels] == [
@@ -349,8 +349,8 @@ def test_trajectory_figures(syn, tmp_path):
 
 def test_arm_trajectory_has_joint_panel(tmp_path):
     folder = synthetic.write_results(str(tmp_path / "arm"), controllers=("ibvs",),
-                                     magnitudes=(30, 60), sigmas=(0.0,), depths=("true",),
-                                     trials=1, record=((30, "true", 0.0, 0),), joints=True)
+                                     magnitudes=(30, 60), sigmas=(0.0,), depths=("true_depth",),
+                                     trials=1, record=((30, "true_depth", 0.0, 0),), joints=True)
     res = contract.load_results(folder)
     (ref,) = res.trajectories
     fig = figures.trajectory_figure(contract.load_trajectory(ref), ref)
@@ -362,12 +362,12 @@ def test_arm_trajectory_has_joint_panel(tmp_path):
 # ---- which figures for which grid ---------------------------------------------------------
 
 @pytest.mark.parametrize("mags,sigmas,depths,kinds", [
-    ((30, 60), (0.0, 0.4), ("true",), ["noise"]),                     # noise grid only
-    ((30, 60), (0.0,), ("true", "goal", "initial"), ["depth"]),      # depth grid only
-    ((30, 60), (0.0, 0.4), ("true", "goal"), ["noise", "noise", "depth", "depth"]),   # both
-    ((30, 60), (0.0,), ("true",), ["depth"]),                          # magnitude only
-    ((90,), (0.0, 0.4, 0.8), ("true", "goal"), ["sigma"]),             # noise at one magnitude
-    ((90,), (0.0,), ("true",), ["depth"]),                             # a single cell
+    ((30, 60), (0.0, 0.4), ("true_depth",), ["noise"]),                     # noise grid only
+    ((30, 60), (0.0,), ("true_depth", "goal_depth", "initial_depth"), ["depth"]),      # depth grid only
+    ((30, 60), (0.0, 0.4), ("true_depth", "goal_depth"), ["noise", "noise", "depth", "depth"]),   # both
+    ((30, 60), (0.0,), ("true_depth",), ["depth"]),                          # magnitude only
+    ((90,), (0.0, 0.4, 0.8), ("true_depth", "goal_depth"), ["sigma"]),             # noise at one magnitude
+    ((90,), (0.0,), ("true_depth",), ["depth"]),                             # a single cell
 ])
 def test_plan_by_grid(tmp_path, mags, sigmas, depths, kinds):
     folder = synthetic.write_results(str(tmp_path / "g"), controllers=("ibvs",), magnitudes=mags,
@@ -394,7 +394,7 @@ def figures_tag(mags, sigmas):
 def test_depth_modes_and_controllers_have_fixed_distinct_styles():
     cols = [style.controller_color(c) for c in ("ibvs", "hvs", "2.5d", "kd", "pcsh")]
     assert len(set(cols)) == 5
-    ds = [style.depth_style(d) for d in ("true", "goal", "initial")]
+    ds = [style.depth_style(d) for d in ("true_depth", "goal_depth", "initial_depth")]
     assert len({d["color"] for d in ds}) == 3 and len({d["marker"] for d in ds}) == 3
     # Unknown names: stable, independent of what else a run contains.
     assert style.controller_color("my_ctrl") == style.controller_color("my_ctrl")
@@ -419,10 +419,10 @@ def test_colour_scales():
 
 def test_trajectory_name_parsing():
     p = contract.parse_trajectory_name(
-        "x/2.5d_optical_axis_translation_-0.5_initial_0.2_3.csv",
+        "x/2.5d_optical_axis_translation_-0.5_initial_depth_0.2_3.csv",
         {"2.5d", "ibvs"}, {"optical_axis_translation"})
     assert (p.controller, p.task, p.magnitude, p.depth, p.sigma_px, p.trial) == (
-        "2.5d", "optical_axis_translation", -0.5, "initial", 0.2, 3)
+        "2.5d", "optical_axis_translation", -0.5, "initial_depth", 0.2, 3)
     with pytest.raises(contract.ContractError):
         contract.parse_trajectory_name("x/garbage.csv", {"ibvs"}, {"pose"})
 
@@ -512,10 +512,10 @@ def test_vsrun_results(vsrun_dir, tmp_path):
     names = sorted(os.listdir(figdir))
     # The default set for this grid (docs/FIGURES.md).
     expected = ["success_overview.png"]
-    expected += ["final_error_px_noise_true.png", "success_noise_true.png",
-                 "success_noise_goal.png"]
+    expected += ["final_error_px_noise_true_depth.png", "success_noise_true_depth.png",
+                 "success_noise_goal_depth.png"]
     expected += ["final_error_px_depth_sigma0.png", "success_depth_sigma0.png",
-                 "fig1_optical_axis_rotation_90_true_0_0.png"]
+                 "fig1_optical_axis_rotation_90_true_depth_0_0.png"]
     gifs = [n for n in names if n.endswith(".gif")]
     assert len(gifs) == 1 and gifs[0].startswith("animation_")
     assert names == sorted(expected + gifs)
@@ -525,7 +525,7 @@ def test_vsrun_results(vsrun_dir, tmp_path):
             assert_valid_png(os.path.join(figdir, fn))
     cells = grids.aggregate(e)
     for m in style.METRIC_NAMES:
-        fig = figures.noise_map(cells, "optical_axis_rotation", m, "true")
+        fig = figures.noise_map(cells, "optical_axis_rotation", m, "true_depth")
         assert len(figures.panel_axes(fig)) == len(ctrls)
         close(fig)
         fig = figures.depth_lines(cells, "optical_axis_rotation", m, sigma=0.0)

@@ -16,9 +16,9 @@ def test_run_dict_spec_and_dtypes(tmp_path):
     assert res.name == "dtypes" and res.returncode == 0
     ep, sm = res.episodes, res.summary
     assert len(ep) == 2 * 3 * 2 * 2
-    # `depth: [true]` alone is still the word "true", not a boolean.
-    assert ep["depth"].dtype == object and set(ep["depth"]) == {"true"}
-    assert sm["depth"].dtype == object and set(sm["depth"]) == {"true"}
+    # `depth: [true]` alone is still a string (the results name true_depth), not a boolean.
+    assert ep["depth"].dtype == object and set(ep["depth"]) == {"true_depth"}
+    assert sm["depth"].dtype == object and set(sm["depth"]) == {"true_depth"}
     assert isinstance(ep["outcome"].dtype, pd.CategoricalDtype)
     assert list(ep["outcome"].cat.categories) == vsbench.OUTCOMES
     assert ep["seed"].dtype == np.uint64 and ep["iterations"].dtype == np.int64
@@ -40,7 +40,7 @@ def test_load_equals_read_csv(tmp_path):
     raw = pd.read_csv(os.path.join(res.folder, "summary.csv"))
     again = vsbench.load(res.folder)
     assert np.array_equal(again.summary["success_rate"].to_numpy(), raw["success_rate"].to_numpy())
-    assert set(again.episodes["depth"]) == {"true", "goal"}
+    assert set(again.episodes["depth"]) == {"true_depth", "goal_depth"}
 
 
 def test_set_overrides_and_force(tmp_path):

@@ -82,7 +82,7 @@ def test_mean_ibvs_in_numpy_matches_builtin_mean(tmp_path, vsrun):
     first twist, and the noisy, wrong-depth dynamics amplify that (docs/EXTENDING.md gives
     the numbers). There the outcomes must still agree in 99% of the episodes."""
     a, b = compare_mean_laws(tmp_path, vsrun)
-    true = a.index.get_level_values("depth") == "true"
+    true = a.index.get_level_values("depth") == "true_depth"
     same_outcome = a["outcome"] == b["outcome"]
     same_iterations = a["iterations"] == b["iterations"]
     print(f"true depth: {int((~same_outcome[true]).sum())} outcomes and "

@@ -27,7 +27,7 @@ def test_logged_sweep_decodes_to_the_results_folder(tmp_path, vsrun):
     assert start.name == "tele_py" and start.total == 24 and end.done == 24
 
     folder = tmp_path / "res" / "tele_py"
-    csv = pd.read_csv(folder / "episodes.csv", dtype={"seed": np.uint64, "depth": str},
+    csv = pd.read_csv(folder / "episodes.csv", dtype={"seed": np.uint64},
                       float_precision="round_trip")
     got = pd.DataFrame(telemetry.episode_rows(msgs))
     assert len(got) == len(csv) == 24

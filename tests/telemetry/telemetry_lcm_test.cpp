@@ -721,13 +721,13 @@ TEST(TelemetryMulticast, RealVsrunMatchesEpisodesCsvAndTrajectory) {
       EXPECT_EQ(m.max_camera_distance_m, num(row[col("max_camera_distance_m")]));
       EXPECT_EQ(m.max_camera_rotation_deg, num(row[col("max_camera_rotation_deg")]));
       EXPECT_EQ(m.wall_us, std::stoll(row[col("wall_us")]));
-      EXPECT_EQ(m.recorded, m.magnitude == 90 && m.depth == "true" && m.trial == 1);
+      EXPECT_EQ(m.recorded, m.magnitude == 90 && m.depth == "true_depth" && m.trial == 1);
     }
   }
   EXPECT_EQ(matched, n);
 
   // VS_STATE: the recorded episode's trajectory file, row for row.
-  const auto traj = read_csv(out + "/" + name + "/trajectories/ibvs_optical_axis_rotation_90_true_0.5_1.csv");
+  const auto traj = read_csv(out + "/" + name + "/trajectories/ibvs_optical_axis_rotation_90_true_depth_0.5_1.csv");
   ASSERT_GE(traj.size(), 2u);
   ASSERT_EQ(r.states.size(), traj.size() - 1);
   const auto& th = traj[0];
@@ -846,7 +846,7 @@ TEST(TelemetryNoRoute, VsrunWarnsOnceAndWritesCompleteResults) {
     }
     EXPECT_EQ(read_csv(out + "/" + name + "/episodes.csv").size(), 13u);  // header + 12
     EXPECT_TRUE(file_exists(out + "/" + name +
-                            "/trajectories/ibvs_optical_axis_rotation_90_true_0.5_1.csv"));
+                            "/trajectories/ibvs_optical_axis_rotation_90_true_depth_0.5_1.csv"));
   }
 }
 

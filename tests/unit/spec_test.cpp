@@ -603,13 +603,13 @@ TEST(SpecExpect, BadExpectationsAreRefusedWithPositions) {
        {25, 26, "expect[7].mean.max", "max 40 is below min 50", "min <= max"}});
 }
 
-// Synthetic results: controller ibvs, task 1, magnitudes 30..210 step 30, depth true/goal,
-// sigma 0 and 0.5, two trials. Outcomes and metrics are simple functions of the cell, so each
-// verdict below can be worked out by hand.
+// Synthetic results: controller ibvs, task 1, magnitudes 30..210 step 30, depth true_depth and
+// goal_depth (the results names), sigma 0 and 0.5, two trials. Outcomes and metrics are simple
+// functions of the cell, so each verdict below can be worked out by hand.
 std::vector<EpisodeRow> synthetic_rows() {
   std::vector<EpisodeRow> rows;
   for (double m = 30; m <= 210; m += 30)
-    for (const char* d : {"true", "goal"})
+    for (const char* d : {"true_depth", "goal_depth"})
       for (double s : {0.0, 0.5})
         for (int t = 0; t < 2; ++t) {
           EpisodeRow r;
@@ -622,7 +622,7 @@ std::vector<EpisodeRow> synthetic_rows() {
           // true depth: converged up to 150 deg, retreat beyond; goal depth: steady up to
           // 180 deg, then timeout. Noise turns trial 1 at sigma 0.5 into a timeout.
           const bool noisy_fail = s > 0 && t == 1;
-          if (std::string(d) == "true")
+          if (std::string(d) == "true_depth")
             r.outcome = noisy_fail ? "timeout" : m <= 150 ? "converged" : "retreat";
           else
             r.outcome = noisy_fail ? "timeout" : m <= 180 ? "steady" : "timeout";
@@ -663,7 +663,7 @@ TEST(SpecExpect, OutcomeConditionWithWordsAndShorthands) {
   EXPECT_EQ(v.result, Verdict::Result::kFail);
   EXPECT_TRUE(v.fails_run());
   EXPECT_EQ(v.measured, "converged 10, retreat 2; 2 not converged|steady, first: ibvs magnitude "
-                        "180 depth true sigma_px 0 trial 0 retreat");
+                        "180 depth true_depth sigma_px 0 trial 0 retreat");
   v = verdict_of("{id: a, where: {depth: true, sigma_px: 0, magnitude: [180, 210]}, "
                  "outcome: failure}");
   EXPECT_EQ(v.result, Verdict::Result::kPass) << v.measured;
@@ -693,7 +693,7 @@ TEST(SpecExpect, SuccessRateBoundsAreInclusive) {
   std::vector<EpisodeRow> rows(10);
   for (int i = 0; i < 10; ++i) {
     rows[i].controller = "ibvs";
-    rows[i].depth = "true";
+    rows[i].depth = "true_depth";
     rows[i].outcome = i < 3 ? "converged" : "timeout";
   }
   const std::vector<Verdict> w =
@@ -707,13 +707,13 @@ TEST(SpecExpect, MetricBoundsOnEveryValueAndOnTheMean) {
   EXPECT_EQ(v.result, Verdict::Result::kPass) << v.measured;
   v = verdict_of("{id: m, metric: max_camera_distance_m, max: 10}");
   EXPECT_EQ(v.result, Verdict::Result::kFail);
-  EXPECT_EQ(v.measured, "max max_camera_distance_m 21 (ibvs magnitude 210 depth true sigma_px 0 "
+  EXPECT_EQ(v.measured, "max max_camera_distance_m 21 (ibvs magnitude 210 depth true_depth sigma_px 0 "
                         "trial 0); expected every value <= 10");
   v = verdict_of("{id: m, where: {magnitude: [180, 210]}, metric: max_camera_distance_m, "
                  "min: 18, max: 21}");
   EXPECT_EQ(v.result, Verdict::Result::kPass) << v.measured;
-  EXPECT_EQ(v.measured, "min max_camera_distance_m 18 (ibvs magnitude 180 depth true sigma_px 0 "
-                        "trial 0), max max_camera_distance_m 21 (ibvs magnitude 210 depth true "
+  EXPECT_EQ(v.measured, "min max_camera_distance_m 18 (ibvs magnitude 180 depth true_depth sigma_px 0 "
+                        "trial 0), max max_camera_distance_m 21 (ibvs magnitude 210 depth true_depth "
                         "sigma_px 0 trial 0); expected every value in 18..21");
   v = verdict_of("{id: m, metric: iterations, min: 11}");
   EXPECT_EQ(v.result, Verdict::Result::kFail);  // 30 deg: 10 iterations
