@@ -302,6 +302,8 @@ bool write_sweep_files(ResultsDir& dir, const spec::Spec& s, const SweepPlan& pl
   std::ostringstream eps;
   write_episodes_csv(eps, plan.episodes, out.results, owned);
   bool ok = dir.write("episodes.csv", eps.str());
+  if (const std::string poses = initial_poses_csv(s); !poses.empty())
+    ok = ok && dir.write("poses.csv", poses);
   if (shard.whole()) {
     std::ostringstream sum;
     write_summary_csv(sum, plan.episodes, out.results, nullptr);

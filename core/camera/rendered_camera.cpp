@@ -15,8 +15,8 @@ constexpr int kShift = 8;  // fillPoly sub-pixel bits: vertices at 1/256 px
 constexpr double kScale = 1 << kShift;
 }  // namespace
 
-RenderedCamera::RenderedCamera(const Intrinsics& K, const RenderConfig& cfg)
-    : K_(K), cfg_(cfg), rng_(0) {
+RenderedCamera::RenderedCamera(const Lens& lens, const RenderConfig& cfg)
+    : lens_(lens), K_(lens.intrinsics()), cfg_(cfg), rng_(0) {
   cfg_.rim_vertices = std::clamp(cfg_.rim_vertices, 8, kMaxRimVertices);
   cfg_.supersample = std::clamp(cfg_.supersample, 1, 16);
   const int w = std::max(K_.width_px, 1), h = std::max(K_.height_px, 1);
@@ -36,23 +36,27 @@ bool RenderedCamera::project_dots(const Points3& P, Dots* dots) const {
 
   const int W = K_.width_px, H = K_.height_px, m = cfg_.border_margin_px;
   const int nv = cfg_.rim_vertices;
+  Eigen::Matrix<double, 3, Eigen::Dynamic, 0, 3, kMaxRimVertices> X(3, nv);
+  Eigen::Matrix<double, 2, Eigen::Dynamic, 0, 2, kMaxRimVertices> px(2, nv);
   for (int i = 0; i < kNumPoints; ++i) {
     Eigen::Vector4d& box = dots->box[i];
     box << W, -1, H, -1;
     for (int k = 0; k < nv; ++k) {
       const double phi = 2.0 * M_PI * k / nv;
-      const Eigen::Vector3d X =
-          P.col(i) + cfg_.dot_radius_m * (std::cos(phi) * e1 + std::sin(phi) * e2);
-      if (!(X.z() > 1e-9)) return false;  // rim behind the camera
-      const Eigen::Vector2d px = K_.project(X);
+      X.col(k) = P.col(i) + cfg_.dot_radius_m * (std::cos(phi) * e1 + std::sin(phi) * e2);
+      if (!(X(2, k) > 1e-9)) return false;          // rim behind the camera
+      if (!lens_.in_field(X.col(k))) return false;  // past the distortion's fold radius
+    }
+    lens_.image_px(X, px);  // through the lens' distortion (the pinhole's without)
+    for (int k = 0; k < nv; ++k) {
+      const double u = px(0, k), v = px(1, k);
       // Lost when any part of the dot is cut by the image edge.
-      if (!(px.x() >= m && px.x() <= W - 1 - m && px.y() >= m && px.y() <= H - 1 - m))
-        return false;
-      box[0] = std::min(box[0], px.x());
-      box[1] = std::max(box[1], px.x());
-      box[2] = std::min(box[2], px.y());
-      box[3] = std::max(box[3], px.y());
-      dots->rim[i][k] = px;
+      if (!(u >= m && u <= W - 1 - m && v >= m && v <= H - 1 - m)) return false;
+      box[0] = std::min(box[0], u);
+      box[1] = std::max(box[1], u);
+      box[2] = std::min(box[2], v);
+      box[3] = std::max(box[3], v);
+      dots->rim[i][k] = px.col(k);
     }
   }
   return true;
@@ -186,7 +190,8 @@ bool match_to_points(const std::array<Eigen::Vector2d, kNumPoints>& found, const
 }  // namespace
 
 SenseStatus RenderedCamera::measure(const Points3& P, Features* truth, Features* measured) {
-  for (int i = 0; i < kNumPoints; ++i) truth->col(i) = K_.project(P.col(i));
+  Features centres;  // the dots' centres in the image (distorted) pixels
+  lens_.features(P, truth, &centres);
   *measured = *truth;
   if (!K_.finite()) return SenseStatus::kFeatureLost;
   if (!(P.row(2).array() > 0).all() || !P.allFinite()) return SenseStatus::kFeatureLost;
@@ -196,7 +201,9 @@ SenseStatus RenderedCamera::measure(const Points3& P, Features* truth, Features*
   if (cfg_.noise_sigma_grey > 0) add_sensor_noise(image_(win));
   std::array<Eigen::Vector2d, kNumPoints> found;
   if (!detect_dots(win, &found)) return SenseStatus::kFeatureLost;
-  return match_to_points(found, *truth, measured) ? SenseStatus::kOk : SenseStatus::kFeatureLost;
+  if (!match_to_points(found, centres, measured)) return SenseStatus::kFeatureLost;
+  lens_.to_given(measured);
+  return SenseStatus::kOk;
 }
 
 }  // namespace vs

@@ -46,12 +46,16 @@ struct RenderConfig {
 
 class RenderedCamera final : public FeatureSensor {
  public:
-  // K: the true intrinsics, with a finite image (width_px, height_px > 0).
-  RenderedCamera(const Intrinsics& K, const RenderConfig& cfg = {});
+  // lens: the true lens, with a finite image (width_px, height_px > 0). The dots' rims are
+  // drawn through its distortion; the centroids are undistorted when the lens says so.
+  RenderedCamera(const Lens& lens, const RenderConfig& cfg = {});
+  RenderedCamera(const Intrinsics& K, const RenderConfig& cfg = {})
+      : RenderedCamera(Lens(K, Distortion{}, true), cfg) {}
 
   void reset(std::uint64_t seed) override;
   SenseStatus measure(const Points3& P_cam, Features* truth, Features* measured) override;
   const Intrinsics& intrinsics() const override { return K_; }
+  const Lens& lens() const override { return lens_; }
 
   const cv::Mat& image() const { return image_; }  // the last rendered frame (CV_8UC1)
   const RenderConfig& config() const { return cfg_; }
@@ -67,6 +71,7 @@ class RenderedCamera final : public FeatureSensor {
   void add_sensor_noise(cv::Mat roi);
   bool detect_dots(const cv::Rect& window, std::array<Eigen::Vector2d, kNumPoints>* found_px);
 
+  Lens lens_;
   Intrinsics K_;
   RenderConfig cfg_;
   cv::Mat image_;

@@ -1,10 +1,12 @@
-// A feature sensor turns the true scene into measured features: the ideal camera projects and
-// adds Gaussian pixel noise; the work cell's camera renders an image and finds blob centroids.
+// A feature sensor turns the true scene into measured features: the ideal camera projects
+// through its lens and adds pixel noise; the work cell's camera renders an image and finds blob
+// centroids.
 #pragma once
 
 #include <cstdint>
 
 #include "camera/features.h"
+#include "camera/lens.h"
 #include "camera/pinhole.h"
 #include "camera/pixel_noise.h"
 
@@ -21,27 +23,56 @@ class FeatureSensor {
   // Start of an episode: the noise stream restarts from `seed`.
   virtual void reset(std::uint64_t seed) = 0;
   // Measures the features of points P_cam (camera frame, metres). `truth` receives the exact
-  // projection (for metrics), `measured` what the controller sees.
+  // features (noise-free, as Lens::features gives them; for metrics), `measured` what the
+  // controller sees.
   virtual SenseStatus measure(const Points3& P_cam, Features* truth, Features* measured) = 0;
   virtual const Intrinsics& intrinsics() const = 0;  // the true intrinsics
+  virtual const Lens& lens() const = 0;              // the true lens
+  // The noise-free features of points P_cam as the controller would get them (the goal image).
+  Features noise_free(const Points3& P_cam) const {
+    Features f;
+    lens().features(P_cam, &f);
+    return f;
+  }
 };
 
-// The paper's simulated camera: exact projection on an infinite image plane plus noise.
+// The paper's simulated camera (an exact projection plus noise) through a lens. A point whose
+// noise-free image pixel is off a finite image (Lens::on_image), or that lies beyond the
+// distortion's fold radius (Lens::in_field), is lost, as a point that left the arm's image.
 class IdealCamera final : public FeatureSensor {
  public:
-  IdealCamera(const Intrinsics& K, double sigma_px) : K_(K), sigma_px_(sigma_px), noise_(sigma_px, 0) {}
-  void reset(std::uint64_t seed) override { noise_ = PixelNoise(sigma_px_, seed); }
+  IdealCamera(const Lens& lens, const NoiseModel& noise)
+      : lens_(lens), noise_model_(noise), noise_(noise, 0) {}
+  // The paper's camera: no distortion, Gaussian noise of standard deviation sigma_px.
+  IdealCamera(const Intrinsics& K, double sigma_px)
+      : IdealCamera(Lens(K, Distortion{}, true), gaussian(sigma_px)) {}
+
+  void reset(std::uint64_t seed) override { noise_ = PixelNoise(noise_model_, seed); }
   SenseStatus measure(const Points3& P_cam, Features* truth, Features* measured) override {
-    for (int i = 0; i < kNumPoints; ++i) truth->col(i) = K_.project(P_cam.col(i));
-    *measured = *truth;
+    Features image;
+    lens_.features(P_cam, truth, &image);
+    if (lens_.intrinsics().finite() || lens_.distorted())
+      for (int i = 0; i < kNumPoints; ++i)
+        if (!lens_.in_field(P_cam.col(i)) || !lens_.on_image(image.col(i))) {
+          *measured = *truth;
+          return SenseStatus::kFeatureLost;
+        }
+    *measured = image;
     noise_.apply(*measured);
+    lens_.to_given(measured);
     return SenseStatus::kOk;
   }
-  const Intrinsics& intrinsics() const override { return K_; }
+  const Intrinsics& intrinsics() const override { return lens_.intrinsics(); }
+  const Lens& lens() const override { return lens_; }
 
  private:
-  Intrinsics K_;
-  double sigma_px_;
+  static NoiseModel gaussian(double sigma_px) {
+    NoiseModel m;
+    m.sigma_px = sigma_px;
+    return m;
+  }
+  Lens lens_;
+  NoiseModel noise_model_;
   PixelNoise noise_;
 };
 

@@ -12,9 +12,7 @@ namespace {
 Goal make_goal(const Target& target, FeatureSensor& sensor) {
   Goal g;
   const Points3 P = target.points_goal();
-  Features truth;
-  for (int i = 0; i < kNumPoints; ++i) truth.col(i) = sensor.intrinsics().project(P.col(i));
-  g.px = truth;
+  g.px = sensor.noise_free(P);
   g.z_m = P.row(2).transpose();
   g.normal_goal = target.normal_goal();
   g.distance_m = target.distance_goal_m();

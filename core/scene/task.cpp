@@ -3,6 +3,7 @@
 #include <cmath>
 
 #include "geometry/angles.h"
+#include "geometry/portable_random.h"
 
 namespace vs {
 
@@ -13,13 +14,16 @@ const char* task_name(TaskKind k) {
     case TaskKind::kCameraYRotation: return "camera_y_rotation";
     case TaskKind::kFeatureRotation: return "feature_rotation";
     case TaskKind::kPose: return "pose";
+    case TaskKind::kPoses: return "poses";
+    case TaskKind::kRandomPose: return "random_pose";
   }
   return "?";
 }
 
 bool parse_task_kind(const std::string& s, TaskKind* out) {
   for (TaskKind k : {TaskKind::kOpticalAxisRotation, TaskKind::kOpticalAxisTranslation,
-                     TaskKind::kCameraYRotation, TaskKind::kFeatureRotation, TaskKind::kPose}) {
+                     TaskKind::kCameraYRotation, TaskKind::kFeatureRotation, TaskKind::kPose,
+                     TaskKind::kPoses, TaskKind::kRandomPose}) {
     if (s == task_name(k)) {
       *out = k;
       return true;
@@ -57,8 +61,70 @@ Pose initial_camera_pose(const Task& task, double magnitude, const Target& targe
       T.t = magnitude * task.pose_translation_m;
       break;
     }
+    case TaskKind::kPoses:
+    case TaskKind::kRandomPose: {
+      const long i = std::lround(magnitude);
+      if (i >= 0 && i < static_cast<long>(task.poses.size())) T = task.poses[i];
+      break;
+    }
   }
   return T;
+}
+
+namespace {
+
+double draw(const MagnitudeDistribution& d, PortableRandom& rng) {
+  if (d.kind == MagnitudeDistribution::Kind::kNormal) return d.mean + d.sigma * rng.normal();
+  return d.min + (d.max - d.min) * rng.uniform();
+}
+
+// Uniform on the unit sphere: a normalized standard normal 3-vector.
+Eigen::Vector3d direction(PortableRandom& rng) {
+  for (;;) {
+    Eigen::Vector3d v;
+    for (int i = 0; i < 3; ++i) v(i) = rng.normal();
+    const double n = v.norm();
+    if (n > 1e-12) return v / n;
+  }
+}
+
+}  // namespace
+
+bool target_in_view(const Lens& lens, const Points3& P_goal, const Pose& T_goal_cam) {
+  const Points3 P = points_in_camera(P_goal, T_goal_cam);
+  if (!(P.row(2).array() > 0.0).all()) return false;
+  Features image;
+  lens.image_px(P, image);
+  for (int i = 0; i < kNumPoints; ++i)
+    if (!lens.in_field(P.col(i)) || !lens.on_image(image.col(i))) return false;
+  return true;
+}
+
+RandomPoses draw_random_poses(const PoseDistribution& d, int count, std::uint64_t seed,
+                              const std::function<bool(const Pose&)>& acceptable,
+                              int max_redraws) {
+  RandomPoses out;
+  PortableRandom rng(seed);
+  for (int i = 0; i < count; ++i) {
+    int refused = 0;
+    for (;;) {
+      Pose T;
+      const Eigen::Vector3d dir = direction(rng);
+      T.t = draw(d.translation_m, rng) * dir;
+      const Eigen::Vector3d axis = direction(rng);
+      T.R = rotation(axis, draw(d.rotation_rad, rng));
+      if (acceptable(T)) {
+        out.poses.push_back(T);
+        out.redraws.push_back(refused);
+        break;
+      }
+      if (++refused > max_redraws) {
+        out.complete = false;
+        return out;
+      }
+    }
+  }
+  return out;
 }
 
 }  // namespace vs

@@ -23,11 +23,18 @@ struct Grid {
   std::vector<double> values;
 };
 
+// Brown-Conrady lens distortion in OpenCV's order and meaning (camera/lens.h); all zero: none.
+struct DistortionSpec {
+  double k1 = 0, k2 = 0, p1 = 0, p2 = 0, k3 = 0;  // dimensionless, on normalized coordinates
+};
+
 struct CameraSpec {
   double focal_length_m = 0.0078;             // section 3.4
   double pixel_size_m = 1e-5;                 // square pixels
   std::array<double, 2> principal_point_px = {0.0, 0.0};
   std::array<int, 2> image_size_px = {0, 0};  // {0, 0}: the paper's infinite image plane
+  DistortionSpec distortion;                  // the paper's camera has none
+  bool undistort = true;  // controllers get undistorted features (false: the image pixels)
   double focal_px() const { return focal_length_m / pixel_size_m; }
 };
 
@@ -36,17 +43,46 @@ struct TargetSpec {
   double depth_m = 1.4;      // plane distance from the goal camera
 };
 
+// A rigid transform as written in a spec: translation (m) and rotation as theta*u (degrees).
+struct RigidSpec {
+  std::array<double, 3> translation_m = {0, 0, 0};
+  std::array<double, 3> theta_u_deg = {0, 0, 0};
+};
+
+// A magnitude distribution of task.distribution (scene/task.h MagnitudeDistribution).
+struct MagnitudeDistributionSpec {
+  std::string kind = "uniform";  // uniform | normal
+  double min = 0, max = 0;       // uniform
+  double mean = 0, sigma = 0;    // normal
+};
+
+// task.distribution of kind random_pose: translation magnitude in metres, rotation angle in
+// degrees (uniformly random direction and axis).
+struct PoseDistributionSpec {
+  MagnitudeDistributionSpec translation_m;
+  MagnitudeDistributionSpec rotation_deg;
+};
+
 struct TaskSpec {
   TaskKind kind = TaskKind::kOpticalAxisRotation;
   Grid magnitudes;                  // degrees or metres (see TaskKind); required
   char feature_axis = 'y';          // feature_rotation: in-plane axis 'x' or 'y'
   std::array<double, 3> pose_translation_m = {0, 0, 0};  // pose: initial camera translation
   std::array<double, 3> pose_theta_u_deg = {0, 0, 0};    // pose: initial camera rotation
+  std::vector<RigidSpec> poses;       // poses: initial camera poses T_goal_cam (magnitude = index)
+  int count = 0;                      // random_pose: number of poses drawn (magnitude = index)
+  PoseDistributionSpec distribution;  // random_pose
 };
 
+// Pixel noise (camera/pixel_noise.h): kind gaussian (the paper's), uniform_quantization or
+// gaussian_with_outliers; the kind's own keys are used only with that kind.
 struct NoiseSpec {
+  std::string kind = "gaussian";
   Grid sigma_px{{0.0}};  // pixel noise standard deviation(s)
   int trials = 1;        // Monte Carlo trials per grid cell (paper: 100)
+  double quantization_px = 1.0;       // uniform_quantization: grid step
+  double outlier_probability = 0.01;  // gaussian_with_outliers: per point and frame
+  double outlier_px = 20.0;           // gaussian_with_outliers: offset half-width on u and v
 };
 
 struct GainsSpec {
@@ -110,14 +146,9 @@ struct EpisodeSelector {
   std::vector<int> trial;  // default {0} in a record entry
 };
 
-// A rigid transform as written in a spec: translation (m) and rotation as theta*u (degrees).
-struct RigidSpec {
-  std::array<double, 3> translation_m = {0, 0, 0};
-  std::array<double, 3> theta_u_deg = {0, 0, 0};
-};
-
-// What the controller is told about the work cell, relative to the truth (the paper's coarse
-// calibration, section 3.5). Zero / one: a perfectly calibrated cell.
+// What the controller is told about the camera (every plant) and the work cell's hand-eye
+// transform (puma560 only), relative to the truth (the paper's coarse calibration, section
+// 3.5). Zero / one: a perfectly calibrated camera.
 struct CalibrationErrorSpec {
   // Believed hand-eye = true hand-eye * this transform: the believed camera frame expressed in
   // the true camera frame (translation in m along the camera axes, rotation theta*u in deg).

@@ -24,6 +24,8 @@
 #include <set>
 #include <sstream>
 
+#include "camera/lens.h"
+#include "scene/target.h"
 #include "control/controller.h"
 #include "episode/outcome.h"
 #include "geometry/angles.h"
@@ -80,6 +82,7 @@ constexpr std::size_t kMaxErrors = 50;
 constexpr int kMaxIterations = 100000;
 constexpr int kMaxTuningIterations = 10000;
 constexpr double kMaxRecordedRows = 2000000;
+constexpr int kMaxPoses = 100000;       // task.poses entries, task.count
 
 // ------------------------------------------------------------------------------------------
 // Where errors go, and where each path was in the YAML.
@@ -376,7 +379,8 @@ const Names<TaskKind>& task_kinds() {
   static const Names<TaskKind> t = [] {
     Names<TaskKind> n;
     for (TaskKind k : {TaskKind::kOpticalAxisRotation, TaskKind::kOpticalAxisTranslation,
-                       TaskKind::kCameraYRotation, TaskKind::kFeatureRotation, TaskKind::kPose})
+                       TaskKind::kCameraYRotation, TaskKind::kFeatureRotation, TaskKind::kPose,
+                       TaskKind::kPoses, TaskKind::kRandomPose})
       n.emplace_back(task_name(k), k);
     return n;
   }();
@@ -426,6 +430,9 @@ struct AutoGainsView {  // gains.auto: {iterations, translation_m, rotation_deg}
 
 template <class A> void visit(A& a, Spec& s);
 template <class A> void visit(A& a, CameraSpec& c);
+template <class A> void visit(A& a, DistortionSpec& d);
+template <class A> void visit(A& a, PoseDistributionSpec& d);
+template <class A> void visit(A& a, MagnitudeDistributionSpec& d);
 template <class A> void visit(A& a, TargetSpec& t);
 template <class A> void visit(A& a, TaskSpec& t);
 template <class A> void visit(A& a, PoseView& p);
@@ -468,6 +475,9 @@ void read_custom(Context* ctx, const YAML::Node& n, const std::string& path, Gai
 void read_custom(Context* ctx, const YAML::Node& n, const std::string& path, PlantSpec* out);
 void read_custom(Context* ctx, const YAML::Node& n, const std::string& path,
                  std::vector<EpisodeSelector>* out);
+void read_custom(Context* ctx, const YAML::Node& n, const std::string& path,
+                 std::vector<RigidSpec>* out);
+Json write_custom(const std::vector<RigidSpec>& v);
 Json write_custom(const ControllerNames& v);
 Json write_custom(const std::vector<ControllerEntry>& v);
 Json write_custom(const std::vector<DepthMode>& v);
@@ -744,6 +754,18 @@ template <class A> void visit(A& a, CameraSpec& c) {
   a.number("pixel_size_m", c.pixel_size_m, gt(0));
   a.number("principal_point_px", c.principal_point_px);
   a.number("image_size_px", c.image_size_px, ge(0));
+  a.sub("distortion", c.distortion);
+  a.flag("undistort", c.undistort);
+}
+
+template <class A> void visit(A& a, DistortionSpec& d) {
+  // Bounds well past any real lens; validate() checks that the model does not fold over
+  // inside the image.
+  a.number("k1", d.k1, in(-100, 100));
+  a.number("k2", d.k2, in(-100, 100));
+  a.number("p1", d.p1, in(-1, 1));
+  a.number("p2", d.p2, in(-1, 1));
+  a.number("k3", d.k3, in(-100, 100));
 }
 
 template <class A> void visit(A& a, TargetSpec& t) {
@@ -751,10 +773,15 @@ template <class A> void visit(A& a, TargetSpec& t) {
   a.number("depth_m", t.depth_m, gt(0));
 }
 
+// The kinds whose magnitudes are implied: the pose indices 0..N-1.
+bool indexes_poses(TaskKind k) { return k == TaskKind::kPoses || k == TaskKind::kRandomPose; }
+
 template <class A> void visit(A& a, TaskSpec& t) {
   a.pick("kind", t.kind, task_kinds());
-  // Required except for kind: pose, whose magnitude (a scale of the pose) defaults to 1.
-  a.grid("magnitudes", t.magnitudes, any(), t.kind != TaskKind::kPose);
+  // Required except for kind: pose, whose magnitude (a scale of the pose) defaults to 1, and
+  // the kinds of indexed poses, where validate() refuses it.
+  if (!A::kWriting || !indexes_poses(t.kind))
+    a.grid("magnitudes", t.magnitudes, any(), t.kind != TaskKind::kPose && !indexes_poses(t.kind));
   // Kind-specific keys: the writer leaves out what the kind does not use, so that its output
   // passes validate()'s "only with kind ..." checks.
   if (!A::kWriting || t.kind == TaskKind::kFeatureRotation)
@@ -762,6 +789,31 @@ template <class A> void visit(A& a, TaskSpec& t) {
   if (!A::kWriting || t.kind == TaskKind::kPose) {
     PoseView pose{&t.pose_translation_m, &t.pose_theta_u_deg};
     a.sub("pose", pose);
+  }
+  if (!A::kWriting || t.kind == TaskKind::kPoses)
+    a.custom("poses", t.poses, t.kind == TaskKind::kPoses,
+             "a list of {translation_m, theta_u_deg}");
+  if (!A::kWriting || t.kind == TaskKind::kRandomPose) {
+    a.number("count", t.count, in(1, kMaxPoses), t.kind == TaskKind::kRandomPose);
+    a.sub("distribution", t.distribution, t.kind == TaskKind::kRandomPose,
+          "a map with translation_m and rotation_deg");
+  }
+}
+
+template <class A> void visit(A& a, PoseDistributionSpec& d) {
+  a.sub("translation_m", d.translation_m);
+  a.sub("rotation_deg", d.rotation_deg);
+}
+
+template <class A> void visit(A& a, MagnitudeDistributionSpec& d) {
+  a.pick("kind", d.kind, words({"uniform", "normal"}));
+  if (!A::kWriting || d.kind == "uniform") {
+    a.number("min", d.min, ge(0));
+    a.number("max", d.max, ge(0));
+  }
+  if (!A::kWriting || d.kind == "normal") {
+    a.number("mean", d.mean, any());
+    a.number("sigma", d.sigma, ge(0));
   }
 }
 
@@ -771,8 +823,16 @@ template <class A> void visit(A& a, PoseView& p) {
 }
 
 template <class A> void visit(A& a, NoiseSpec& n) {
+  a.pick("kind", n.kind, words({"gaussian", "uniform_quantization", "gaussian_with_outliers"}));
   a.grid("sigma_px", n.sigma_px, ge(0), false);
   a.number("trials", n.trials, ge(1));
+  // Kind-specific keys: the writer leaves out what the kind does not use.
+  if (!A::kWriting || n.kind == "uniform_quantization")
+    a.number("quantization_px", n.quantization_px, in(1e-6, 1e3));
+  if (!A::kWriting || n.kind == "gaussian_with_outliers") {
+    a.number("outlier_probability", n.outlier_probability, in(0, 1));
+    a.number("outlier_px", n.outlier_px, in(0, 1e6));
+  }
 }
 
 template <class A> void visit(A& a, AutoGainsView& g) {
@@ -827,7 +887,11 @@ template <class A> void visit(A& a, RigidSpec& r) {
 }
 
 template <class A> void visit(A& a, CalibrationErrorSpec& c) {
-  a.sub("hand_eye", c.hand_eye);
+  // hand_eye is the work cell's (validate() refuses it on the kinematic plant); the writer
+  // leaves it out when it is the default, which reads back the same on every plant.
+  const bool no_hand_eye = c.hand_eye.translation_m == std::array<double, 3>{0, 0, 0} &&
+                           c.hand_eye.theta_u_deg == std::array<double, 3>{0, 0, 0};
+  if (!A::kWriting || !no_hand_eye) a.sub("hand_eye", c.hand_eye);
   a.number("focal_scale", c.focal_scale, gt(0));
   a.number("principal_point_px", c.principal_point_px);
 }
@@ -837,14 +901,21 @@ const std::vector<std::string>& puma560_keys() {
   static const std::vector<std::string> k = {
       "frame_period_s", "physics_dt_s", "torque_limit_nm", "rate_limit_rad_s", "gravity",
       "motor_inertia", "friction", "joint_limit_margin_rad", "goal_joints_deg", "hand_eye",
-      "calibration_error", "dot_radius_m", "sensor_noise_grey"};
+      "calibration_error.hand_eye", "dot_radius_m", "sensor_noise_grey"};
   return k;
 }
 
 template <class A> void visit(A& a, PlantSpec& p) {
   a.pick("kind", p.kind, words({"kinematic", "puma560"}));
+  // The believed intrinsics, on every plant; the writer leaves out the default.
+  const CalibrationErrorSpec none;
+  const bool calibrated = p.calibration_error.focal_scale == none.focal_scale &&
+                          p.calibration_error.principal_point_px == none.principal_point_px;
+  if (A::kWriting && p.kind != "puma560") {
+    if (!calibrated) a.sub("calibration_error", p.calibration_error);
+    return;
+  }
   // The work cell's keys (docs/ARM.md); the writer leaves them out for the kinematic plant.
-  if (A::kWriting && p.kind != "puma560") return;
   a.number("frame_period_s", p.frame_period_s, gt(0));
   a.number("physics_dt_s", p.physics_dt_s, gt(0));
   a.number("torque_limit_nm", p.torque_limit_nm, gt(0));
@@ -1402,6 +1473,33 @@ void read_custom(Context* ctx, const YAML::Node& n, const std::string& path,
   }
 }
 
+void read_custom(Context* ctx, const YAML::Node& n, const std::string& path,
+                 std::vector<RigidSpec>* out) {
+  const char* expected = "a list of {translation_m, theta_u_deg}";
+  if (!n.IsSequence()) return ctx->error(path, n.Mark(), got(n), expected);
+  if (n.size() == 0) return ctx->error(path, n.Mark(), "empty list", "at least one pose");
+  if (n.size() > static_cast<size_t>(kMaxPoses))
+    return ctx->error(path, n.Mark(), std::to_string(n.size()) + " poses",
+                      "at most " + std::to_string(kMaxPoses));
+  for (size_t i = 0; i < n.size(); ++i) {
+    const YAML::Node e = n[i];
+    ctx->marks[index(path, i)] = e.Mark();
+    RigidSpec r;
+    read_map(ctx, e, index(path, i), &r);
+    out->push_back(r);
+  }
+}
+
+Json write_custom(const std::vector<RigidSpec>& v) {
+  Json j = Json::array();
+  for (const RigidSpec& r : v) {
+    Writer w;
+    visit(w, const_cast<RigidSpec&>(r));
+    j.push_back(std::move(w.j));
+  }
+  return j;
+}
+
 Json write_custom(const ControllerNames& v) { return *v.v; }
 Json write_custom(const std::vector<ControllerEntry>& v) {
   Json j = Json::array();
@@ -1731,6 +1829,9 @@ void check_work_cell_settings(Context* ctx, const Spec& s) {
 // The rendered camera's noise is per pixel (plant.sensor_noise_grey); there is no separate
 // feature-noise model on the arm (the paper's experiments added none, section 3.5).
 void check_work_cell_noise(Context* ctx, const Spec& s) {
+  if (s.noise.kind != "gaussian")
+    ctx->error_at("noise.kind", "noise kind " + s.noise.kind + " is not used on the puma560 "
+                  "work cell", "noise.kind: gaussian, and plant.sensor_noise_grey for image noise");
   for (double sigma : s.noise.sigma_px.values)
     if (sigma != 0) {
       ctx->error_at("noise.sigma_px", "pixel noise sigma_px " + format_number(sigma) +
@@ -1827,12 +1928,117 @@ void check_episode_count(Context* ctx, const Spec& s) {
                   "at most " + std::to_string(kMaxEpisodes) + " (split the study into specs)");
 }
 
+// task.distribution.<part>: uniform's bounds in order (rotation angles at most 180 deg), and
+// each kind's keys only with that kind.
+void check_magnitude_distribution(Context* ctx, const MagnitudeDistributionSpec& d,
+                                  const std::string& path, double max_value) {
+  const std::pair<const char*, const char*> keys[] = {
+      {"min", "uniform"}, {"max", "uniform"}, {"mean", "normal"}, {"sigma", "normal"}};
+  for (const auto& [key, kind] : keys)
+    if (ctx->present(join(path, key)) && d.kind != kind)
+      ctx->error_at(join(path, key), join(path, key) + " is only used with kind: " + kind,
+                    join(path, "kind") + ": " + kind + ", or no " + join(path, key));
+  if (d.kind != "uniform") return;
+  if (d.max < d.min)
+    ctx->error_at(join(path, "max"), "max " + format_number(d.max) + " is below min " +
+                  format_number(d.min), "max >= min");
+  else if (d.max > max_value)
+    ctx->error_at(join(path, "max"), "max " + format_number(d.max) + " is out of range",
+                  "at most " + format_number(max_value));
+}
+
+// The true lens and the target's points (goal frame) of a spec, for the checks that need them
+// (the runtime's own are sweep/plant_factory.h lens_of and sweep.h target_of).
+Lens lens_in(const Spec& s) {
+  Intrinsics K;
+  K.focal_px = s.camera.focal_px();
+  K.u0_px = s.camera.principal_point_px[0];
+  K.v0_px = s.camera.principal_point_px[1];
+  K.width_px = s.camera.image_size_px[0];
+  K.height_px = s.camera.image_size_px[1];
+  const DistortionSpec& ds = s.camera.distortion;
+  return Lens(K, Distortion{ds.k1, ds.k2, ds.p1, ds.p2, ds.k3}, s.camera.undistort);
+}
+
+Points3 target_points_in(const Spec& s) {
+  Target target;
+  target.half_size_m = s.target.half_size_m;
+  target.depth_m = s.target.depth_m;
+  return target.points_goal();
+}
+
+MagnitudeDistribution magnitude_distribution_of(const MagnitudeDistributionSpec& d, double unit) {
+  MagnitudeDistribution m;
+  m.kind = d.kind == "normal" ? MagnitudeDistribution::Kind::kNormal
+                              : MagnitudeDistribution::Kind::kUniform;
+  m.min = d.min * unit;
+  m.max = d.max * unit;
+  m.mean = d.mean * unit;
+  m.sigma = d.sigma * unit;
+  return m;
+}
+
+PoseDistribution pose_distribution_of(const TaskSpec& t) {
+  return {magnitude_distribution_of(t.distribution.translation_m, 1.0),
+          magnitude_distribution_of(t.distribution.rotation_deg, M_PI / 180.0)};
+}
+
+// random_poses_of (spec_yaml.h); validation draws them to find a distribution that cannot give
+// a start the camera sees.
+RandomPoses draw_spec_poses(const Spec& s) {
+  const Lens lens = lens_in(s);
+  const Points3 P = target_points_in(s);
+  return draw_random_poses(pose_distribution_of(s.task), s.task.count,
+                           random_pose_seed(s.seed),
+                           [&](const Pose& T) { return target_in_view(lens, P, T); });
+}
+
+// task kinds poses and random_pose: their keys only with them, the implied magnitudes (the
+// pose indices), and random poses that can be drawn.
+void validate_indexed_poses(Context* ctx, Spec* s) {
+  TaskSpec& t = s->task;
+  const std::string kind = task_name(t.kind);
+  if (ctx->present("task.poses") && t.kind != TaskKind::kPoses)
+    ctx->error_at("task.poses", "task.poses is only used with kind: poses",
+                  "no task.poses for kind " + kind);
+  for (const char* key : {"count", "distribution"})
+    if (ctx->present(std::string("task.") + key) && t.kind != TaskKind::kRandomPose)
+      ctx->error_at(std::string("task.") + key, std::string("task.") + key +
+                    " is only used with kind: random_pose", "no task." + std::string(key) +
+                    " for kind " + kind);
+  if (!indexes_poses(t.kind)) return;
+  if (ctx->present("task.magnitudes"))
+    return ctx->error_at("task.magnitudes", "task.magnitudes is implied by kind " + kind +
+                         " (the pose index 0..N-1)", "no task.magnitudes");
+  const int n = t.kind == TaskKind::kPoses ? static_cast<int>(t.poses.size()) : t.count;
+  t.magnitudes.values.clear();
+  for (int i = 0; i < n; ++i) t.magnitudes.values.push_back(i);
+  if (t.kind != TaskKind::kRandomPose || n < 1) return;
+  check_magnitude_distribution(ctx, t.distribution.translation_m,
+                               "task.distribution.translation_m", 1e3);
+  check_magnitude_distribution(ctx, t.distribution.rotation_deg,
+                               "task.distribution.rotation_deg", 180);
+}
+
+// random_pose: poses the distribution can give (run when the rest of the spec is valid: the
+// draws need its lens and target).
+void check_random_poses(Context* ctx, const Spec& s) {
+  if (s.task.kind != TaskKind::kRandomPose) return;
+  const RandomPoses drawn = draw_spec_poses(s);
+  if (!drawn.complete)
+    ctx->error_at("task.distribution", "pose " + std::to_string(drawn.poses.size()) +
+                  " was redrawn 1000 times: the distribution almost never puts the whole target "
+                  "in front of the camera and on the image", "a distribution of starts the "
+                  "camera sees (smaller translations or rotations)");
+}
+
 // task: the pose task's one implied magnitude, the keys of one kind only, and starts in front
 // of the target.
 void validate_task(Context* ctx, Spec* s) {
   const TaskSpec& t = s->task;
   if (t.kind == TaskKind::kPose && s->task.magnitudes.values.empty())
     s->task.magnitudes.values = {1.0};
+  validate_indexed_poses(ctx, s);
   if (ctx->present("task.pose") && t.kind != TaskKind::kPose)
     ctx->error_at("task.pose", "task.pose is only used with kind: pose",
                   "no task.pose for kind " + std::string(task_name(t.kind)));
@@ -1858,6 +2064,57 @@ void check_image_size(Context* ctx, const Spec& s) {
   if ((sz[0] == 0) != (sz[1] == 0))
     ctx->error_at("camera.image_size_px", "one side of the image is 0",
                   "[0, 0] (infinite image) or both sides > 0");
+}
+
+// The ideal camera's finite image must hold the target seen from the goal, or every episode
+// would end in feature_lost before it starts. (The work cell checks its dots' rims itself.)
+void check_goal_on_image(Context* ctx, const Spec& s) {
+  const auto& sz = s.camera.image_size_px;
+  if (s.plant.kind == "puma560" || sz[0] <= 0 || sz[1] <= 0) return;
+  const Lens lens = lens_in(s);
+  if (!target_in_view(lens, target_points_in(s), Pose{}))
+    ctx->error_at("camera.image_size_px", "at the goal the target's points are not all on the " +
+                  std::to_string(sz[0]) + "x" + std::to_string(sz[1]) + " image (principal "
+                  "point (" + format_number(s.camera.principal_point_px[0]) + ", " +
+                  format_number(s.camera.principal_point_px[1]) + "))",
+                  "a larger image, a principal point near its centre, a shorter focal length, "
+                  "or a smaller target");
+}
+
+// camera.distortion: a lens model is fitted over an image, so it needs a finite one, and it
+// must not fold over inside it (the radial map r -> r (1 + k1 r^2 + k2 r^4 + k3 r^6) increasing
+// out to the image's farthest corner), or two points would have one image.
+void check_distortion(Context* ctx, const Spec& s) {
+  const DistortionSpec& ds = s.camera.distortion;
+  const Distortion d{ds.k1, ds.k2, ds.p1, ds.p2, ds.k3};
+  if (!d.any()) return;
+  const auto& sz = s.camera.image_size_px;
+  if (sz[0] <= 0 || sz[1] <= 0)
+    return ctx->error_at("camera.distortion", "a distorted lens needs a finite image",
+                         "camera.image_size_px: [width, height] > 0");
+  const auto& pp = s.camera.principal_point_px;
+  const double du = std::max(std::abs(-0.5 - pp[0]), std::abs(sz[0] - 0.5 - pp[0]));
+  const double dv = std::max(std::abs(-0.5 - pp[1]), std::abs(sz[1] - 0.5 - pp[1]));
+  const double corner = std::hypot(du, dv) / s.camera.focal_px();  // normalized radius
+  const double fold = fold_radius(d);
+  if (std::isfinite(fold) && distorted_radius(d, fold) <= corner)
+    ctx->error_at("camera.distortion", "the radial distortion folds over at normalized radius " +
+                  format_number(std::round(fold * 1e4) / 1e4) + ", inside the image (its corner "
+                  "is at " + format_number(std::round(corner * 1e4) / 1e4) + ")",
+                  "coefficients whose radial map increases out to the image's corners");
+}
+
+// noise: a kind's own keys only with that kind.
+void check_noise_keys(Context* ctx, const Spec& s) {
+  const std::pair<const char*, const char*> keys[] = {
+      {"quantization_px", "uniform_quantization"},
+      {"outlier_probability", "gaussian_with_outliers"},
+      {"outlier_px", "gaussian_with_outliers"}};
+  for (const auto& [key, kind] : keys)
+    if (ctx->present(std::string("noise.") + key) && s.noise.kind != kind)
+      ctx->error_at(std::string("noise.") + key, std::string("noise.") + key +
+                    " is only used with kind: " + kind, "noise.kind: " + std::string(kind) +
+                    ", or no noise." + key);
 }
 
 void check_gains_given(Context* ctx, const Spec& s) {
@@ -2024,15 +2281,20 @@ void check_recorded_rows(Context* ctx, const Spec& s) {
 void validate(Context* ctx, Spec* s) {
   resolve_entry_options(ctx, s);
   validate_plant(ctx, s);
-  check_episode_count(ctx, *s);
   validate_task(ctx, s);
+  check_episode_count(ctx, *s);
   check_image_size(ctx, *s);
   validate_controllers(ctx, s);
+  check_distortion(ctx, *s);
+  check_noise_keys(ctx, *s);
   check_gains_given(ctx, *s);
   check_task_can_move(ctx, *s);
   check_expectation_selections(ctx, *s);
   check_record_selections(ctx, *s);
   check_recorded_rows(ctx, *s);
+  // The checks that simulate the camera, on an otherwise valid spec.
+  if (ctx->errors.empty()) check_goal_on_image(ctx, *s);
+  if (ctx->errors.empty()) check_random_poses(ctx, *s);
 }
 
 // ------------------------------------------------------------------------------------------
@@ -2462,5 +2724,7 @@ std::string to_yaml_string(const Spec& spec) {
 }
 
 YAML::Node to_yaml(const Spec& spec) { return YAML::Load(to_yaml_string(spec)); }
+
+RandomPoses random_poses_of(const Spec& spec) { return draw_spec_poses(spec); }
 
 }  // namespace vs::spec

@@ -16,6 +16,7 @@
 #include <nlohmann/json.hpp>
 #include <yaml-cpp/yaml.h>
 
+#include "scene/task.h"
 #include "spec/spec.h"
 
 namespace vs::spec {
@@ -48,6 +49,13 @@ ParseResult parse_spec_string(const std::string& yaml_text, const std::string& f
 YAML::Node to_yaml(const Spec& spec);
 std::string to_yaml_string(const Spec& spec);
 nlohmann::json to_json(const Spec& spec);
+
+// The initial poses of a spec of task kind random_pose: task.count poses drawn from
+// task.distribution (degrees to radians) with the stream random_pose_seed(seed), each redrawn
+// until the camera sees the whole target (target_in_view with the spec's true lens and target).
+// The one place they are drawn: validation (which refuses a spec whose draws cannot complete)
+// and make_plan both call it.
+RandomPoses random_poses_of(const Spec& spec);
 
 // Formats a double with the fewest significant digits that read back to the same value
 // ("0.1", not "0.10000000000000001"). Used for YAML output and in error messages.

@@ -47,7 +47,11 @@ int iterations_for(const ControllerMaker& make, const ControllerOptions& base,
   s.halt.steady_window = 0;  // only success or the limit
   s.halt.converged_on = HaltRules::ErrorNorm::kMean;
   KinematicPlant plant;
-  IdealCamera camera(o.intrinsics, 0.0);
+  // The tuning simulation sees the believed pinhole camera on the infinite image plane: a
+  // single-DOF displacement that leaves a finite image says nothing about that DOF's gain.
+  Intrinsics K = o.intrinsics;
+  K.width_px = K.height_px = 0;
+  IdealCamera camera(K, 0.0);
   Episode ep;
   ep.T_goal_cam_initial = start;
   ep.depth = DepthMode::kTrue;

@@ -315,6 +315,8 @@ Problem merge(const fs::path& root, MergedFiles* out) {
   out->contents = {{"episodes.csv", eps.str()},
                    {"summary.csv", sum.str()},
                    {"resolved_spec.yaml", shards.front().resolved}};
+  if (const std::string poses = initial_poses_csv(out->spec); !poses.empty())
+    out->contents.emplace_back("poses.csv", poses);
   return "";
 }
 

@@ -11,6 +11,10 @@ namespace vs {
 namespace {
 
 
+bool is_arm(const spec::Spec& s) { return s.plant.kind == "puma560"; }
+
+}  // namespace
+
 Pose pose_of(const spec::RigidSpec& r) {
   Pose T;
   const Eigen::Vector3d w(rad_from_deg(r.theta_u_deg[0]), rad_from_deg(r.theta_u_deg[1]),
@@ -19,10 +23,6 @@ Pose pose_of(const spec::RigidSpec& r) {
   T.t = Eigen::Vector3d(r.translation_m[0], r.translation_m[1], r.translation_m[2]);
   return T;
 }
-
-bool is_arm(const spec::Spec& s) { return s.plant.kind == "puma560"; }
-
-}  // namespace
 
 Puma560Config puma560_config_of(const spec::Spec& s) {
   const spec::PlantSpec& p = s.plant;
@@ -48,9 +48,25 @@ RenderConfig render_config_of(const spec::Spec& s) {
   return r;
 }
 
+Lens lens_of(const spec::Spec& s) {
+  const spec::DistortionSpec& d = s.camera.distortion;
+  return Lens(intrinsics_of(s), Distortion{d.k1, d.k2, d.p1, d.p2, d.k3}, s.camera.undistort);
+}
+
+NoiseModel noise_model_of(const spec::Spec& s, double sigma_px) {
+  NoiseModel m;
+  m.kind = s.noise.kind == "uniform_quantization"     ? NoiseKind::kUniformQuantization
+           : s.noise.kind == "gaussian_with_outliers" ? NoiseKind::kGaussianWithOutliers
+                                                      : NoiseKind::kGaussian;
+  m.sigma_px = sigma_px;
+  m.quantization_px = s.noise.quantization_px;
+  m.outlier_probability = s.noise.outlier_probability;
+  m.outlier_px = s.noise.outlier_px;
+  return m;
+}
+
 Intrinsics believed_intrinsics_of(const spec::Spec& s) {
   Intrinsics K = intrinsics_of(s);
-  if (!is_arm(s)) return K;
   const spec::CalibrationErrorSpec& e = s.plant.calibration_error;
   K.focal_px *= e.focal_scale;
   K.u0_px += e.principal_point_px[0];
@@ -65,16 +81,21 @@ std::function<std::unique_ptr<Plant>()> plant_factory(const spec::Spec& s) {
 }
 
 std::function<std::unique_ptr<FeatureSensor>(double)> sensor_factory(const spec::Spec& s) {
-  const Intrinsics K = intrinsics_of(s);
-  if (!is_arm(s))
-    return [K](double sigma) { return std::make_unique<IdealCamera>(K, sigma); };
+  const Lens lens = lens_of(s);
+  if (!is_arm(s)) {
+    const NoiseModel model = noise_model_of(s, 0.0);
+    return [lens, model](double sigma) {
+      NoiseModel m = model;
+      m.sigma_px = sigma;
+      return std::make_unique<IdealCamera>(lens, m);
+    };
+  }
   const RenderConfig r = render_config_of(s);
   // The spec refuses sigma_px != 0 on the arm (its noise is the image's, per pixel).
-  return [K, r](double) { return std::make_unique<RenderedCamera>(K, r); };
+  return [lens, r](double) { return std::make_unique<RenderedCamera>(lens, r); };
 }
 
 void configure_plant(const spec::Spec& s, SweepSetup* setup) {
-  if (!is_arm(s)) return;
   setup->make_plant = plant_factory(s);
   setup->make_sensor = sensor_factory(s);
   const Intrinsics believed = believed_intrinsics_of(s);

@@ -1,8 +1,8 @@
 // From a spec to the pieces an episode runs on: the plant, the sensor, and the intrinsics the
-// controllers believe. For `plant.kind: kinematic` these are the exponential-map camera, the
-// ideal camera and the true intrinsics (make_plan's defaults); for `puma560` the work cell of
-// section 3.5 (docs/ARM.md): the ODE arm, the rendered camera, and intrinsics off by the
-// spec's calibration error.
+// controllers believe. For `plant.kind: kinematic` these are the exponential-map camera and the
+// ideal camera; for `puma560` the work cell of section 3.5 (docs/ARM.md): the ODE arm and the
+// rendered camera. Both see through the spec's lens (camera.distortion, camera.undistort), and
+// on both the controllers believe the intrinsics off by plant.calibration_error.
 //
 // Units: the spec's degrees become radians here (goal joints, hand-eye rotations); metres,
 // seconds and pixels pass through. Frames: the hand-eye transforms are T_flange_cam (camera in
@@ -24,22 +24,29 @@ namespace vs {
 
 struct SweepSetup;
 
+// A spec's rigid transform {translation_m, theta_u_deg} as a Pose (degrees to radians).
+Pose pose_of(const spec::RigidSpec& r);
 // The arm's configuration from spec.plant (true and believed hand-eye, goal joints, limits).
 Puma560Config puma560_config_of(const spec::Spec& s);
 // The rendered camera's settings from spec.plant (dot radius, sensor noise).
 RenderConfig render_config_of(const spec::Spec& s);
-// The true intrinsics are the camera section's (intrinsics_of in sweep.h); the controllers
-// believe these: focal length scaled by calibration_error.focal_scale, principal point offset
-// by calibration_error.principal_point_px. Identical to the truth for the kinematic plant.
+// The true lens: the camera section's intrinsics (intrinsics_of in sweep.h), distortion and
+// undistort flag.
+Lens lens_of(const spec::Spec& s);
+// The pixel noise of spec.noise at standard deviation sigma_px.
+NoiseModel noise_model_of(const spec::Spec& s, double sigma_px);
+// The true intrinsics are the camera section's; the controllers believe these, on every plant:
+// focal length scaled by calibration_error.focal_scale, principal point offset by
+// calibration_error.principal_point_px (identical to the truth by default).
 Intrinsics believed_intrinsics_of(const spec::Spec& s);
 
 // One plant per call (the sweep calls it once per worker thread), one sensor per call (per
-// thread and sigma). The sensor's intrinsics are the true ones.
+// thread and sigma). The sensor's lens is the true one.
 std::function<std::unique_ptr<Plant>()> plant_factory(const spec::Spec& s);
 std::function<std::unique_ptr<FeatureSensor>(double sigma_px)> sensor_factory(const spec::Spec& s);
 
-// make_plan's hook for the work cell: sets setup->make_plant and make_sensor, and every
-// controller's believed intrinsics. Does nothing for the kinematic plant.
+// make_plan's hook: sets setup->make_plant and make_sensor (the kinematic plant and ideal
+// camera, or the work cell), and every controller's believed intrinsics.
 void configure_plant(const spec::Spec& s, SweepSetup* setup);
 
 }  // namespace vs

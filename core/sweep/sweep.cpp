@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <chrono>
+#include <cstdio>
 #include <cmath>
 #include <exception>
 #include <mutex>
@@ -12,6 +13,7 @@
 #include "plant/kinematic_plant.h"
 #include "sweep/plant_factory.h"
 #include "spec/grid_value.h"
+#include "spec/spec_yaml.h"
 #include "sweep/seeding.h"
 
 namespace vs {
@@ -65,7 +67,35 @@ Task task_of(const spec::Spec& s) {
     t.pose_translation_m(i) = s.task.pose_translation_m[i];
     t.pose_theta_u_rad(i) = rad_from_deg(s.task.pose_theta_u_deg[i]);
   }
+  if (s.task.kind == TaskKind::kPoses)
+    for (const spec::RigidSpec& r : s.task.poses) t.poses.push_back(pose_of(r));
+  if (s.task.kind == TaskKind::kRandomPose) t.poses = spec::random_poses_of(s).poses;
   return t;
+}
+
+std::string initial_poses_csv(const spec::Spec& s) {
+  std::vector<Pose> poses;
+  std::vector<int> redraws;
+  if (s.task.kind == TaskKind::kRandomPose) {
+    const RandomPoses drawn = spec::random_poses_of(s);
+    poses = drawn.poses;
+    redraws = drawn.redraws;
+  } else if (s.task.kind == TaskKind::kPoses) {
+    poses = task_of(s).poses;
+    redraws.assign(poses.size(), 0);
+  } else {
+    return "";
+  }
+  std::string out = "magnitude,tx_m,ty_m,tz_m,theta_ux_deg,theta_uy_deg,theta_uz_deg,redraws\n";
+  char buf[400];
+  for (size_t i = 0; i < poses.size(); ++i) {
+    const Eigen::Vector3d& t = poses[i].t;
+    const Eigen::Vector3d w = theta_u(poses[i].R) * (180.0 / M_PI);
+    std::snprintf(buf, sizeof buf, "%zu,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%d\n", i, t.x(), t.y(),
+                  t.z(), w.x(), w.y(), w.z(), redraws[i]);
+    out += buf;
+  }
+  return out;
 }
 
 SweepSetup make_setup(const spec::Spec& s) {
@@ -98,10 +128,10 @@ SweepSetup make_setup(const spec::Spec& s) {
     }
     setup.controllers[c.name] = std::move(b);
   }
-  setup.make_plant = [] { return std::make_unique<KinematicPlant>(); };
-  setup.make_sensor = [K](double sigma) { return std::make_unique<IdealCamera>(K, sigma); };
-  configure_plant(s, &setup);  // the work cell (plant.kind: puma560), sweep/plant_factory.h
-  setup.noise_free_trials_identical = s.plant.kind == "kinematic";
+  configure_plant(s, &setup);  // plant, sensor, believed intrinsics: sweep/plant_factory.h
+  // Outliers are drawn at sigma_px 0 too: only the other noise kinds are noise-free there.
+  setup.noise_free_trials_identical =
+      s.plant.kind == "kinematic" && s.noise.kind != "gaussian_with_outliers";
   return setup;
 }
 

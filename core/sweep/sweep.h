@@ -40,7 +40,8 @@ struct SweepSetup {
   // Whether the trials of a noise-free cell (sigma_px = 0) are the same episode: true for the
   // ideal camera on the kinematic plant, where the seed only drives the pixel noise. run_sweep
   // then runs trial 0 of such a cell and writes its result for every trial (wall_us 0 for the
-  // copies, which took no time). The arm's rendered image has noise of its own: false.
+  // copies, which took no time). The arm's rendered image has noise of its own, and outliers
+  // (noise.kind gaussian_with_outliers) are drawn at sigma_px 0 too: false.
   bool noise_free_trials_identical = false;
 };
 
@@ -63,7 +64,12 @@ std::int64_t episode_count(const spec::Spec& s);
 // Intrinsics and target of a spec (true values).
 Intrinsics intrinsics_of(const spec::Spec& s);
 Target target_of(const spec::Spec& s);
-Task task_of(const spec::Spec& s);  // the task of a spec (feature axis, explicit pose)
+Task task_of(const spec::Spec& s);  // the task of a spec (feature axis, explicit pose(s))
+// poses.csv of the results folder for task kinds poses and random_pose ("" for the others):
+// one row per pose index (the episodes' magnitude), the initial camera pose T_goal_cam as
+// translation (m) and theta*u (deg) to 17 significant digits, and how many draws were refused
+// before it (0 for explicit poses).
+std::string initial_poses_csv(const spec::Spec& s);
 
 struct SweepOutput {
   std::vector<EpisodeResult> results;        // indexed like plan.episodes

@@ -29,7 +29,7 @@ seed: 18446744073709551615
 camera:
   focal_length_m: 0.008
   pixel_size_m: 1.0e-5
-  principal_point_px: [1.5, -2]
+  principal_point_px: [321.5, 242]
   image_size_px: [640, 480]
 target: {half_size_m: 0.12, depth_m: 1.5}
 task:
@@ -71,7 +71,7 @@ TEST(SpecParse, FullSpecReadsEveryValue) {
   EXPECT_EQ(s.paper, "4.1");
   EXPECT_EQ(s.seed, 18446744073709551615ull);
   EXPECT_EQ(s.camera.focal_length_m, 0.008);
-  EXPECT_EQ(s.camera.principal_point_px[1], -2.0);
+  EXPECT_EQ(s.camera.principal_point_px[1], 242.0);
   EXPECT_EQ(s.camera.image_size_px[0], 640);
   EXPECT_EQ(s.target.half_size_m, 0.12);
   EXPECT_EQ(s.task.magnitudes.values,
@@ -262,7 +262,8 @@ void expect_errors(const std::string& fixture, const std::vector<Expected>& want
 TEST(SpecBad, UnknownKeySuggestsTheNearest) {
   expect_errors("unknown_key.yaml", {{6, 3, "noise.trails",
                                       "unknown key 'trails', did you mean 'trials'?",
-                                      "one of: sigma_px, trials"}});
+                                      "one of: kind, sigma_px, trials, quantization_px, "
+                                      "outlier_probability, outlier_px"}});
 }
 
 TEST(SpecBad, WrongTypeSaysWhatWasExpected) {
@@ -468,7 +469,8 @@ TEST(SpecSet, BadOverridesAreReportedAgainstTheSetArgument) {
     ASSERT_EQ(e.size(), 1u);
     EXPECT_EQ(e[0].str(),
               "--set:1:1: noise.trails: unknown key 'trails', did you mean 'trials'? "
-              "(expected one of: sigma_px, trials)");
+              "(expected one of: kind, sigma_px, trials, quantization_px, outlier_probability, "
+            "outlier_px)");
   }
   {
     const auto e = errors({"name.x=1"});

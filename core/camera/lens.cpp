@@ -1,0 +1,73 @@
+#include "camera/lens.h"
+
+#include <opencv2/calib3d.hpp>
+
+namespace vs {
+
+namespace {
+
+cv::Matx33d camera_matrix(const Intrinsics& K) {
+  return {K.focal_px, 0, K.u0_px, 0, K.focal_px, K.v0_px, 0, 0, 1};
+}
+cv::Vec<double, 5> coefficients(const Distortion& d) { return {d.k1, d.k2, d.p1, d.p2, d.k3}; }
+
+}  // namespace
+
+double distorted_radius(const Distortion& d, double r) {
+  const double r2 = r * r;
+  return r * (1 + r2 * (d.k1 + r2 * (d.k2 + r2 * d.k3)));
+}
+
+double fold_radius(const Distortion& d) {
+  for (int i = 1; i <= 100000; ++i) {
+    const double r = 1e-4 * i, r2 = r * r;
+    if (!(1 + r2 * (3 * d.k1 + r2 * (5 * d.k2 + r2 * 7 * d.k3)) > 0)) return r;
+  }
+  return std::numeric_limits<double>::infinity();
+}
+
+Lens::Lens(const Intrinsics& K, const Distortion& d, bool undistort)
+    : K_(K), d_(d), undistort_(undistort), fold_radius_(d.any() ? vs::fold_radius(d)
+                                                                : std::numeric_limits<double>::infinity()) {}
+
+void Lens::image_px(const Eigen::Ref<const Eigen::Matrix3Xd>& P, Eigen::Ref<Eigen::Matrix2Xd> px) const {
+  const int n = static_cast<int>(P.cols());
+  if (!distorted()) {
+    for (int i = 0; i < n; ++i) px.col(i) = K_.project(P.col(i));
+    return;
+  }
+  // Column-major 3xN and 2xN matrices are N points of 3 and 2 contiguous doubles: OpenCV's
+  // Nx1 multi-channel layout, so the Mats wrap the Eigen storage.
+  Eigen::Matrix3Xd Pc = P;  // contiguous, whatever the Ref's stride
+  Eigen::Matrix2Xd out(2, n);
+  cv::Mat obj(n, 1, CV_64FC3, Pc.data()), img(n, 1, CV_64FC2, out.data());
+  cv::projectPoints(obj, cv::Vec3d(0, 0, 0), cv::Vec3d(0, 0, 0), camera_matrix(K_),
+                    coefficients(d_), img);
+  px = out;
+}
+
+void Lens::undistort_px(Eigen::Ref<Eigen::Matrix2Xd> px) const {
+  if (!distorted()) return;
+  const int n = static_cast<int>(px.cols());
+  Eigen::Matrix2Xd in = px, out(2, n);
+  cv::Mat src(n, 1, CV_64FC2, in.data()), dst(n, 1, CV_64FC2, out.data());
+  const cv::Matx33d K = camera_matrix(K_);
+  // OpenCV's fixed-point iteration; its EPS test is the reprojection error in normalized
+  // coordinates. 1e-12 there is ~1e-9 px, below anything the metrics print.
+  cv::undistortPoints(src, dst, K, coefficients(d_), cv::noArray(), K,
+                      cv::TermCriteria(cv::TermCriteria::COUNT | cv::TermCriteria::EPS, 200, 1e-12));
+  px = out;
+}
+
+void Lens::features(const Points3& P_cam, Features* given, Features* image) const {
+  Features img;
+  image_px(P_cam, img);
+  if (image) *image = img;
+  if (distorted() && undistort_) {
+    for (int i = 0; i < kNumPoints; ++i) given->col(i) = K_.project(P_cam.col(i));
+  } else {
+    *given = img;
+  }
+}
+
+}  // namespace vs
