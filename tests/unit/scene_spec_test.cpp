@@ -67,7 +67,7 @@ TEST(CameraSpec, DefaultsAreThePapersCamera) {
   const auto sensor = plan.setup.make_sensor(0.3);
   EXPECT_FALSE(sensor->lens().distorted());
   EXPECT_FALSE(sensor->intrinsics().finite());
-  EXPECT_DOUBLE_EQ(plan.setup.controller_options.at("ibvs").intrinsics.focal_px, 780.0);
+  EXPECT_DOUBLE_EQ(plan.setup.controllers.at("ibvs").options.intrinsics.focal_px, 780.0);
 }
 
 TEST(CameraSpec, CalibrationErrorOfTheBelievedIntrinsicsOnTheKinematicPlant) {
@@ -75,7 +75,7 @@ TEST(CameraSpec, CalibrationErrorOfTheBelievedIntrinsicsOnTheKinematicPlant) {
                                 "plant:\n  calibration_error: {focal_scale: 1.05, "
                                 "principal_point_px: [4, -3]}\n");
   const SweepPlan plan = make_plan(s);
-  const Intrinsics& believed = plan.setup.controller_options.at("ibvs").intrinsics;
+  const Intrinsics& believed = plan.setup.controllers.at("ibvs").options.intrinsics;
   EXPECT_DOUBLE_EQ(believed.focal_px, 780.0 * 1.05);
   EXPECT_EQ(believed.u0_px, 4.0);
   EXPECT_EQ(believed.v0_px, -3.0);
