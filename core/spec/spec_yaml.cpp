@@ -2088,6 +2088,10 @@ void check_distortion(Context* ctx, const Spec& s) {
   const DistortionSpec& ds = s.camera.distortion;
   const Distortion d{ds.k1, ds.k2, ds.p1, ds.p2, ds.k3};
   if (!d.any()) return;
+  if (s.study != "servo")
+    return ctx->error_at("camera.distortion", "the homography study measures the pinhole "
+                         "projection: camera.distortion is only used with study: servo",
+                         "study: servo, or no camera.distortion");
   const auto& sz = s.camera.image_size_px;
   if (sz[0] <= 0 || sz[1] <= 0)
     return ctx->error_at("camera.distortion", "a distorted lens needs a finite image",
@@ -2106,6 +2110,10 @@ void check_distortion(Context* ctx, const Spec& s) {
 
 // noise: a kind's own keys only with that kind.
 void check_noise_keys(Context* ctx, const Spec& s) {
+  if (s.study != "servo" && s.noise.kind != "gaussian")
+    ctx->error_at("noise.kind", "the homography study adds Gaussian noise: noise kind " +
+                  s.noise.kind + " is only used with study: servo",
+                  "noise.kind: gaussian, or study: servo");
   const std::pair<const char*, const char*> keys[] = {
       {"quantization_px", "uniform_quantization"},
       {"outlier_probability", "gaussian_with_outliers"},

@@ -149,6 +149,15 @@ TEST(NoiseSpec, KindsAndTheirKeys) {
             "t.yaml:4:15: noise.kind: noise kind uniform_quantization is not used on the "
             "puma560 work cell (expected noise.kind: gaussian, and plant.sensor_noise_grey for "
             "image noise)");
+  EXPECT_EQ(one_error(kHead + "study: homography\nnoise: {kind: uniform_quantization}\n"),
+            "t.yaml:5:15: noise.kind: the homography study adds Gaussian noise: noise kind "
+            "uniform_quantization is only used with study: servo (expected noise.kind: gaussian, "
+            "or study: servo)");
+  EXPECT_EQ(one_error(kHead + "study: homography\ncamera: {image_size_px: [640, 480], "
+                              "principal_point_px: [319.5, 239.5], distortion: {k1: 0.1}}\n"),
+            "t.yaml:5:85: camera.distortion: the homography study measures the pinhole "
+            "projection: camera.distortion is only used with study: servo (expected study: "
+            "servo, or no camera.distortion)");
 }
 
 // ------------------------------------------------------------------------------------------
