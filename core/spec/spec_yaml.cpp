@@ -1967,20 +1967,21 @@ Points3 target_points_in(const Spec& s) {
   return target.points_goal();
 }
 
-MagnitudeDistribution magnitude_distribution_of(const MagnitudeDistributionSpec& d, double unit) {
+MagnitudeDistribution magnitude_distribution_of(const MagnitudeDistributionSpec& d,
+                                                double (*to_si)(double)) {
   MagnitudeDistribution m;
   m.kind = d.kind == "normal" ? MagnitudeDistribution::Kind::kNormal
                               : MagnitudeDistribution::Kind::kUniform;
-  m.min = d.min * unit;
-  m.max = d.max * unit;
-  m.mean = d.mean * unit;
-  m.sigma = d.sigma * unit;
+  m.min = to_si(d.min);
+  m.max = to_si(d.max);
+  m.mean = to_si(d.mean);
+  m.sigma = to_si(d.sigma);
   return m;
 }
 
 PoseDistribution pose_distribution_of(const TaskSpec& t) {
-  return {magnitude_distribution_of(t.distribution.translation_m, 1.0),
-          magnitude_distribution_of(t.distribution.rotation_deg, M_PI / 180.0)};
+  return {magnitude_distribution_of(t.distribution.translation_m, [](double m) { return m; }),
+          magnitude_distribution_of(t.distribution.rotation_deg, &rad_from_deg)};
 }
 
 // random_poses_of (spec_yaml.h); validation draws them to find a distribution that cannot give

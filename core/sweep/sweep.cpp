@@ -90,7 +90,7 @@ std::string initial_poses_csv(const spec::Spec& s) {
   char buf[400];
   for (size_t i = 0; i < poses.size(); ++i) {
     const Eigen::Vector3d& t = poses[i].t;
-    const Eigen::Vector3d w = theta_u(poses[i].R) * (180.0 / M_PI);
+    const Eigen::Vector3d w = theta_u(poses[i].R).unaryExpr(&deg_from_rad);
     std::snprintf(buf, sizeof buf, "%zu,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%d\n", i, t.x(), t.y(),
                   t.z(), w.x(), w.y(), w.z(), redraws[i]);
     out += buf;

@@ -76,7 +76,9 @@ TEST(Lens, UndistortInvertsDistortToAMillionthOfAPixel) {
       // The distortion moves these points by pixels to tens of pixels...
       Features pin;
       for (int i = 0; i < kNumPoints; ++i) pin.col(i) = K.project(P.col(i));
-      if (rep == 0) EXPECT_GT((px - pin).colwise().norm().maxCoeff(), 1.0);
+      if (rep == 0) {
+        EXPECT_GT((px - pin).colwise().norm().maxCoeff(), 1.0);
+      }
       lens.undistort_px(px);
       // ...and undistortPoints brings them back onto the pinhole projection.
       worst = std::max(worst, (px - pin).colwise().norm().maxCoeff());
