@@ -2138,7 +2138,7 @@ void check_gains_given(Context* ctx, const Spec& s) {
 // degree of freedom the task displaces, and intrinsics that put every feature within a pixel
 // of the principal point, would make every episode a "success" of a camera that did nothing.
 void check_task_can_move(Context* ctx, const Spec& s) {
-  bool any_motion = false;
+  bool any_motion = indexes_poses(s.task.kind);  // magnitudes are pose indices there
   for (double m : s.task.magnitudes.values) any_motion = any_motion || m != 0;
   if (!any_motion) return;
   std::array<bool, 6> needed{};  // (Tx, Ty, Tz, wx, wy, wz)
@@ -2153,6 +2153,26 @@ void check_task_can_move(Context* ctx, const Spec& s) {
         needed[3 + i] = s.task.pose_theta_u_deg[i] != 0;
       }
       break;
+    case TaskKind::kPoses:
+      for (const RigidSpec& r : s.task.poses)
+        for (int i = 0; i < 3; ++i) {
+          needed[i] = needed[i] || r.translation_m[i] != 0;
+          needed[3 + i] = needed[3 + i] || r.theta_u_deg[i] != 0;
+        }
+      break;
+    case TaskKind::kRandomPose: {
+      // A random direction and axis: every translation and every rotation DOF.
+      auto moves = [](const MagnitudeDistributionSpec& d) {
+        return d.kind == "uniform" ? d.max > 0 : d.mean != 0 || d.sigma > 0;
+      };
+      const bool t = moves(s.task.distribution.translation_m);
+      const bool w = moves(s.task.distribution.rotation_deg);
+      for (int i = 0; i < 3; ++i) {
+        needed[i] = t;
+        needed[3 + i] = w;
+      }
+      break;
+    }
   }
   static const char* kDof[6] = {"Tx", "Ty", "Tz", "wx", "wy", "wz"};
   for (const auto& [name, g] : s.gains.explicit_gains)

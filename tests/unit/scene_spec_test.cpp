@@ -337,3 +337,32 @@ TEST(PoseTasks, BadKeysAreRefusedWithTheirPositions) {
 
 }  // namespace
 }  // namespace vs
+
+namespace vs {
+namespace {
+
+// The pose-list and random-pose tasks displace the DOFs their poses have: a zero gain for one
+// is refused as for the scalar tasks (the camera would never move and count as steady).
+TEST(PoseTasks, ZeroGainForADisplacedDofIsRefused) {
+  const std::string poses = "name: p\ncontrollers: ibvs\ngains: {auto: false, ibvs: [0, 0.1, 0.1, "
+                            "0.1, 0.1, 0.1]}\ntask:\n  kind: poses\n  poses:\n"
+                            "    - {translation_m: [0.05, 0, 0]}\n";
+  EXPECT_EQ(one_error(poses),
+            "t.yaml:3:29: gains.ibvs[0]: the gain of Tx is 0, and the task needs Tx: the camera "
+            "would never move, and 'steady' would count as success (expected a gain > 0 for "
+            "every degree of freedom the task displaces)");
+  const std::string random = "name: p\ncontrollers: ibvs\ngains: {auto: false, ibvs: [0.1, 0.1, "
+                             "0.1, 0.1, 0.1, 0]}\ntask:\n  kind: random_pose\n  count: 3\n"
+                             "  distribution: {rotation_deg: {min: 5, max: 10}}\n";
+  EXPECT_EQ(one_error(random),
+            "t.yaml:3:54: gains.ibvs[5]: the gain of wz is 0, and the task needs wz: the camera "
+            "would never move, and 'steady' would count as success (expected a gain > 0 for "
+            "every degree of freedom the task displaces)");
+  // A pure translation draws no rotation: zero rotation gains are then allowed.
+  parse_ok("name: p\ncontrollers: ibvs\ngains: {auto: false, ibvs: [0.1, 0.1, 0.1, 0, 0, 0]}\n"
+           "task:\n  kind: random_pose\n  count: 3\n"
+           "  distribution: {translation_m: {min: 0.01, max: 0.05}}\n");
+}
+
+}  // namespace
+}  // namespace vs
