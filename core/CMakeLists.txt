@@ -50,7 +50,7 @@ function(vs_module name)
 endfunction()
 
 vs_module(geometry   LIBS Eigen3::Eigen)
-vs_module(camera     USES geometry LIBS opencv_core opencv_imgproc)
+vs_module(camera     USES geometry LIBS opencv_core opencv_imgproc opencv_calib3d)
 vs_module(scene      USES camera geometry)
 vs_module(homography USES scene LIBS Ceres::ceres opencv_core opencv_calib3d)
 vs_module(control    USES homography)
