@@ -24,6 +24,7 @@
 #include <array>
 #include <memory>
 
+#include "geometry/angles.h"
 #include "plant/plant.h"
 #include "plant/puma560_model.h"
 
@@ -59,6 +60,9 @@ struct Puma560Config {
   // optical axis along the flange z axis, centre 5 cm out and 5 cm off the joint-6 axis, and
   // rotated 130 deg about z so that, with q_goal below, the goal camera's y axis (the default
   // feature_rotation axis) tilts the camera sideways across the arm.
+  // The spec writes it as a translation (m) and a rotation theta*u (deg): plant.hand_eye.
+  static constexpr std::array<double, 3> kHandEyeTranslationM = {0.0, 0.05, 0.05};
+  static constexpr std::array<double, 3> kHandEyeThetaUDeg = {0.0, 0.0, 130.0};
   Pose T_flange_cam = default_hand_eye();
   Pose T_flange_cam_believed = default_hand_eye();
 
@@ -68,18 +72,28 @@ struct Puma560Config {
   // it. Joint 6 at 140 deg leaves the wrist about 127 deg of positive roll (125 reachable, 130
   // not: the roll also moves joint 1 a little), which reproduces
   // section 4.9's "120 deg was the largest rotation attainable"; the default hand-eye rotation
-  // makes 40 deg of feature rotation reachable and 45 deg not (section 4.11).
+  // makes 40 deg of feature rotation reachable and 45 deg not (section 4.11). The spec writes
+  // it in degrees: plant.goal_joints_deg.
+  static constexpr std::array<double, 6> kGoalJointsDeg = {0.0, 45.0, -180.0, 0.0, -45.0, 140.0};
   JointVector q_goal_rad = default_goal();
 
-  static Pose default_hand_eye() {
+  // A rigid transform as the spec writes one (translation in m, rotation theta*u in deg). The
+  // defaults are converted with it and the spec's values too (sweep/plant_factory.cpp), so a
+  // spec that leaves them out builds this very config.
+  static Pose pose_of(const std::array<double, 3>& translation_m,
+                      const std::array<double, 3>& theta_u_deg) {
+    const Eigen::Vector3d w(rad_from_deg(theta_u_deg[0]), rad_from_deg(theta_u_deg[1]),
+                            rad_from_deg(theta_u_deg[2]));
     Pose T;
-    T.R = rotation(Eigen::Vector3d::UnitZ(), 130.0 * M_PI / 180.0);
-    T.t = Eigen::Vector3d(0.0, 0.05, 0.05);
+    if (w.norm() > 0) T.R = rotation(w, w.norm());
+    T.t = Eigen::Vector3d(translation_m[0], translation_m[1], translation_m[2]);
     return T;
   }
+  static Pose default_hand_eye() { return pose_of(kHandEyeTranslationM, kHandEyeThetaUDeg); }
   static JointVector default_goal() {
-    constexpr double d = M_PI / 180.0;
-    return (JointVector() << 0.0, 45.0 * d, -180.0 * d, 0.0, -45.0 * d, 140.0 * d).finished();
+    JointVector q;
+    for (int i = 0; i < 6; ++i) q[i] = rad_from_deg(kGoalJointsDeg[i]);
+    return q;
   }
 };
 

@@ -12,6 +12,7 @@
 #include "control/depth_estimate.h"
 #include "control/law_options.h"
 #include "episode/halt_rules.h"
+#include "plant/puma560_plant.h"
 #include "scene/task.h"
 #include "spec/expectation.h"
 
@@ -159,19 +160,26 @@ struct CalibrationErrorSpec {
 
 // The plant. kinematic: the camera moves by the exponential map of the twist. puma560: the
 // work cell of section 3.5 (docs/ARM.md); the other fields are its settings, used only with
-// kind puma560. Their defaults are vs::Puma560Config's and vs::RenderConfig's.
+// kind puma560. The arm's defaults are vs::Puma560Config's, taken from it here (in the units
+// the spec writes); the rendered camera's are vs::RenderConfig's.
 struct PlantSpec {
+  static const Puma560Config& arm() {  // the arm's defaults
+    static const Puma560Config defaults;
+    return defaults;
+  }
   std::string kind = "kinematic";  // kinematic | puma560
-  double frame_period_s = 1.0 / 30.0;  // one servo iteration = one video frame
-  double physics_dt_s = 1e-3;          // ODE step
-  std::array<double, 6> torque_limit_nm = {100.0, 190.0, 90.0, 25.0, 20.0, 21.0};
-  std::array<double, 6> rate_limit_rad_s = {2.5, 2.5, 2.5, 5.0, 5.0, 5.0};
-  bool gravity = true;
-  bool motor_inertia = true;  // reflected motor inertia G^2 Jm
-  bool friction = true;       // motor viscous and Coulomb friction
-  double joint_limit_margin_rad = 0.01;  // a joint this close to a limit is at the limit
-  std::array<double, 6> goal_joints_deg = {0.0, 45.0, -180.0, 0.0, -45.0, 140.0};
-  RigidSpec hand_eye{{0.0, 0.05, 0.05}, {0.0, 0.0, 130.0}};  // true T_flange_cam
+  double frame_period_s = arm().frame_period_s;  // one servo iteration = one frame
+  double physics_dt_s = arm().physics_dt_s;      // ODE step
+  std::array<double, 6> torque_limit_nm = arm().torque_limit_nm;
+  std::array<double, 6> rate_limit_rad_s = arm().rate_limit_rad_s;
+  bool gravity = arm().gravity;
+  bool motor_inertia = arm().motor_inertia;  // reflected motor inertia G^2 Jm
+  bool friction = arm().friction;            // motor viscous and Coulomb friction
+  // A joint this close to a limit is at the limit.
+  double joint_limit_margin_rad = arm().joint_limit_margin_rad;
+  std::array<double, 6> goal_joints_deg = Puma560Config::kGoalJointsDeg;
+  RigidSpec hand_eye{Puma560Config::kHandEyeTranslationM,
+                     Puma560Config::kHandEyeThetaUDeg};  // true T_flange_cam
   CalibrationErrorSpec calibration_error;
   double dot_radius_m = 0.004;     // radius of each rendered dot on the target
   double sensor_noise_grey = 0.0;  // Gaussian noise per pixel, grey levels (8-bit image)

@@ -10,19 +10,11 @@ namespace vs {
 
 namespace {
 
-
 bool is_arm(const spec::Spec& s) { return s.plant.kind == "puma560"; }
 
 }  // namespace
 
-Pose pose_of(const spec::RigidSpec& r) {
-  Pose T;
-  const Eigen::Vector3d w(rad_from_deg(r.theta_u_deg[0]), rad_from_deg(r.theta_u_deg[1]),
-                          rad_from_deg(r.theta_u_deg[2]));
-  if (w.norm() > 0) T.R = rotation(w, w.norm());
-  T.t = Eigen::Vector3d(r.translation_m[0], r.translation_m[1], r.translation_m[2]);
-  return T;
-}
+Pose pose_of(const spec::RigidSpec& r) { return Puma560Config::pose_of(r.translation_m, r.theta_u_deg); }
 
 Puma560Config puma560_config_of(const spec::Spec& s) {
   const spec::PlantSpec& p = s.plant;

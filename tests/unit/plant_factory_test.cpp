@@ -69,13 +69,15 @@ TEST(PlantSpec, Puma560DefaultsAreSection35) {
   EXPECT_DOUBLE_EQ(k.target.depth_m, 1.4);
 }
 
+// The spec takes the arm's defaults from Puma560Config and converts them the plant's way, so
+// a spec that leaves the keys out builds exactly the plant's default config.
 TEST(PlantSpec, SpecDefaultsAreThePlantsDefaults) {
   const spec::Spec s = parse_ok(kArmSpec);
   const Puma560Config c = puma560_config_of(s), d;
-  EXPECT_LT((c.q_goal_rad - d.q_goal_rad).norm(), 1e-15);
-  EXPECT_LT((c.T_flange_cam.R - d.T_flange_cam.R).norm(), 1e-15);
-  EXPECT_LT((c.T_flange_cam.t - d.T_flange_cam.t).norm(), 1e-15);
-  EXPECT_LT((c.T_flange_cam_believed.R - d.T_flange_cam.R).norm(), 1e-15);
+  EXPECT_TRUE(c.q_goal_rad == d.q_goal_rad) << c.q_goal_rad.transpose();
+  EXPECT_TRUE(c.T_flange_cam.R == d.T_flange_cam.R) << c.T_flange_cam.R;
+  EXPECT_TRUE(c.T_flange_cam.t == d.T_flange_cam.t) << c.T_flange_cam.t.transpose();
+  EXPECT_TRUE(c.T_flange_cam_believed.R == d.T_flange_cam.R) << c.T_flange_cam_believed.R;
   EXPECT_EQ(c.torque_limit_nm, d.torque_limit_nm);
   EXPECT_EQ(c.rate_limit_rad_s, d.rate_limit_rad_s);
   EXPECT_DOUBLE_EQ(c.frame_period_s, d.frame_period_s);
