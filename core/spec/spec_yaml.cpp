@@ -24,6 +24,8 @@
 #include <set>
 #include <sstream>
 
+#include <yaml-cpp/eventhandler.h>
+
 #include "camera/lens.h"
 #include "scene/target.h"
 #include "control/controller.h"
@@ -2633,15 +2635,54 @@ bool check_input(Context* ctx, const std::string& text) {
   return true;
 }
 
-// The spec is one YAML document: a second one would be silently ignored.
+// Counts the documents the YAML reader finds, and where the second one's first node is.
+class DocumentCounter : public YAML::EventHandler {
+ public:
+  void OnDocumentStart(const YAML::Mark& mark) override {
+    if (++documents == 2) second = mark;
+  }
+  void OnDocumentEnd() override {}
+  void OnNull(const YAML::Mark& mark, YAML::anchor_t) override { node(mark); }
+  void OnAlias(const YAML::Mark& mark, YAML::anchor_t) override { node(mark); }
+  void OnScalar(const YAML::Mark& mark, const std::string&, YAML::anchor_t,
+                const std::string&) override {
+    node(mark);
+  }
+  void OnSequenceStart(const YAML::Mark& mark, const std::string&, YAML::anchor_t,
+                       YAML::EmitterStyle::value) override {
+    node(mark);
+  }
+  void OnSequenceEnd() override {}
+  void OnMapStart(const YAML::Mark& mark, const std::string&, YAML::anchor_t,
+                  YAML::EmitterStyle::value) override {
+    node(mark);
+  }
+  void OnMapEnd() override {}
+  int documents = 0;
+  YAML::Mark second;
+
+ private:
+  void node(const YAML::Mark& mark) {
+    if (documents == 2 && !second_has_node) second = mark, second_has_node = true;
+  }
+  bool second_has_node = false;
+};
+
+// The spec is one YAML document: a second one would be silently ignored. The documents are
+// counted with at most two reads, not YAML::LoadAll: on some malformed inputs (a line that
+// starts with ',') yaml-cpp's reader returns empty documents without consuming any input, and
+// LoadAll collects them until memory runs out (tests/fuzz/regressions/leading_comma.yaml).
 bool load_one_document(Context* ctx, const std::string& text, YAML::Node* root) {
   try {
-    std::vector<YAML::Node> docs = YAML::LoadAll(text);
-    if (docs.size() > 1) {
-      ctx->error("", docs[1].Mark(), "a second YAML document", "one document (no '---' after the spec)");
+    std::istringstream in(text);
+    YAML::Parser parser(in);
+    DocumentCounter counter;
+    if (parser.HandleNextDocument(counter) && parser.HandleNextDocument(counter)) {
+      ctx->error("", counter.second, "a second YAML document, or text the YAML reader cannot place",
+                 "one document (no '---' after the spec)");
       return false;
     }
-    *root = docs.empty() ? YAML::Node() : docs[0];
+    *root = YAML::Load(text);
     return true;
   } catch (const YAML::ParserException& ex) {
     ctx->error("", ex.mark, "YAML syntax error: " + ex.msg);

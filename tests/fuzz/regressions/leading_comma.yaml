@@ -1,0 +1,2 @@
+,name: missin-g_required
+controller: [ivs]
