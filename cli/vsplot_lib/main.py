@@ -188,9 +188,21 @@ class _Writer:
         return os.path.join(self.out, f"{stem}.{fmt or self.fmt}")
 
     def save(self, fig, stem):
+        """Write fig as <stem>.<format>, laid out and drawn once. (Figure.savefig with a layout
+        engine draws twice, the first time only to lay out; the layout, tick and text
+        measuring dominate a figure's cost, not the rasterising.)"""
         path = self.path(stem)
         tmp = os.path.join(self.out, f".{stem}.tmp.{self.fmt}")
-        fig.savefig(tmp, format=self.fmt, dpi=self.dpi)
+        if self.fmt == "png":
+            from matplotlib.backends.backend_agg import FigureCanvasAgg
+            from PIL import Image
+            fig.set_dpi(self.dpi)
+            canvas = FigureCanvasAgg(fig)
+            canvas.draw()
+            Image.frombuffer("RGBA", canvas.get_width_height(), canvas.buffer_rgba(),
+                             "raw", "RGBA", 0, 1).save(tmp, format="png")
+        else:
+            fig.savefig(tmp, format=self.fmt, dpi=self.dpi)
         os.replace(tmp, path)
         return path
 
