@@ -6,42 +6,16 @@
 #include <memory>
 #include <string>
 
-#include "camera/pinhole.h"
-#include "camera/pixel_noise.h"
+#include "bench_scene.h"
 #include "control/controller.h"
 #include "homography/decompose.h"
 #include "homography/estimate.h"
 #include "homography/tracker.h"
-#include "scene/target.h"
-#include "scene/task.h"
 
 namespace vs {
 namespace {
 
-struct BenchScene {
-  Features goal_px, px;
-  Eigen::Matrix<double, 2, kNumPoints> goal_xy, xy;
-  Depths z;
-  BenchScene() {
-    const Intrinsics K;
-    const Target target;
-    Task task;
-    task.kind = TaskKind::kFeatureRotation;
-    const Pose T = initial_camera_pose(task, 40, target);
-    const Points3 P = target.points_goal(), Pc = points_in_camera(P, T);
-    for (int i = 0; i < kNumPoints; ++i) {
-      goal_px.col(i) = K.project(P.col(i));
-      px.col(i) = K.project(Pc.col(i));
-    }
-    PixelNoise noise(0.5, 7);
-    noise.apply(px);
-    for (int i = 0; i < kNumPoints; ++i) {
-      goal_xy.col(i) = K.normalize(goal_px.col(i));
-      xy.col(i) = K.normalize(px.col(i));
-    }
-    z = Pc.row(2).transpose();
-  }
-};
+using bench::BenchScene;
 
 void BM_HomographyEstimate(benchmark::State& state, HomographyMethod m,
                            HomographySolver solver = HomographySolver::kReference) {
@@ -103,7 +77,7 @@ void run_command(benchmark::State& state, const std::string& name, const std::st
   goal.px = s.goal_px;
   goal.z_m = Depths::Constant(1.4);
   c->reset(goal);
-  Observation obs{s.px, s.z, 1.4, 1};
+  Observation obs{s.px, s.z_m, 1.4, 1};
   Twist tw;
   for (auto _ : state) {
     benchmark::DoNotOptimize(c->command(obs, goal, &tw));

@@ -9,12 +9,9 @@
 
 #include <Eigen/QR>
 
-#include "camera/pinhole.h"
-#include "camera/pixel_noise.h"
+#include "bench_scene.h"
 #include "control/interaction_matrix.h"
 #include "control/least_squares.h"
-#include "scene/target.h"
-#include "scene/task.h"
 
 namespace vs {
 namespace {
@@ -25,28 +22,11 @@ struct Systems {
   Eigen::Matrix<double, 2 * kNumPoints, 3> Jw;
   StackedError e;
   Systems() {
-    const Intrinsics K;
-    const Target target;
-    Task task;
-    task.kind = TaskKind::kFeatureRotation;
-    const Pose T = initial_camera_pose(task, 40, target);
-    const Points3 P = target.points_goal(), Pc = points_in_camera(P, T);
-    Features goal_px, px;
-    for (int i = 0; i < kNumPoints; ++i) {
-      goal_px.col(i) = K.project(P.col(i));
-      px.col(i) = K.project(Pc.col(i));
-    }
-    PixelNoise noise(0.5, 7);
-    noise.apply(px);
-    Eigen::Matrix<double, 2, kNumPoints> goal_xy, xy;
-    for (int i = 0; i < kNumPoints; ++i) {
-      goal_xy.col(i) = K.normalize(goal_px.col(i));
-      xy.col(i) = K.normalize(px.col(i));
-    }
-    L = stacked_interaction(xy, Pc.row(2).transpose());
+    const bench::BenchScene s;
+    L = stacked_interaction(s.xy, s.z_m);
     Jxy << L.col(0), L.col(1), L.col(3), L.col(4);
     Jw = L.rightCols<3>();
-    e = stacked_error(xy, goal_xy);
+    e = stacked_error(s.xy, s.goal_xy);
   }
   template <int Cols> const Eigen::Matrix<double, 2 * kNumPoints, Cols>& A() const;
 };

@@ -12,12 +12,9 @@
 #include <memory>
 #include <string>
 
-#include "camera/pinhole.h"
-#include "camera/pixel_noise.h"
+#include "bench_scene.h"
 #include "control/controller.h"
 #include "python_law.h"
-#include "scene/target.h"
-#include "scene/task.h"
 
 namespace vs {
 namespace {
@@ -26,21 +23,12 @@ struct Scene {
   Goal goal;
   Observation obs;
   Scene() {
-    const Intrinsics K;
-    const Target target;
-    Task task;
-    task.kind = TaskKind::kFeatureRotation;
-    const Pose T = initial_camera_pose(task, 40, target);
-    const Points3 P = target.points_goal(), Pc = points_in_camera(P, T);
-    for (int i = 0; i < kNumPoints; ++i) {
-      goal.px.col(i) = K.project(P.col(i));
-      obs.px.col(i) = K.project(Pc.col(i));
-    }
-    PixelNoise noise(0.5, 7);
-    noise.apply(obs.px);
-    goal.z_m = P.row(2).transpose();
-    goal.distance_m = target.distance_goal_m();
-    obs.z_hat_m = Pc.row(2).transpose();
+    const bench::BenchScene s;
+    goal.px = s.goal_px;
+    goal.z_m = s.z_goal_m;
+    goal.distance_m = s.distance_goal_m;
+    obs.px = s.px;
+    obs.z_hat_m = s.z_m;
     obs.d_hat_m = goal.distance_m;
     obs.iteration = 0;
   }

@@ -46,7 +46,7 @@ struct Stats {
 int run_homography_study_spec(const spec::Spec& s, const RunArgs& args) {
   HomographyStudyConfig cfg;
   cfg.target = target_of(s);
-  cfg.intrinsics = intrinsics_of(s);
+  cfg.intrinsics = spec::intrinsics_of(s.camera);
   cfg.sigmas_px = s.noise.sigma_px.values;
   cfg.trials = s.noise.trials;
   cfg.seed = s.seed;

@@ -9,6 +9,7 @@
 #include <string>
 #include <vector>
 
+#include "camera/rendered_camera.h"
 #include "control/depth_estimate.h"
 #include "control/law_options.h"
 #include "episode/halt_rules.h"
@@ -167,6 +168,10 @@ struct PlantSpec {
     static const Puma560Config defaults;
     return defaults;
   }
+  static const RenderConfig& render() {  // the rendered camera's defaults
+    static const RenderConfig defaults;
+    return defaults;
+  }
   std::string kind = "kinematic";  // kinematic | puma560
   double frame_period_s = arm().frame_period_s;  // one servo iteration = one frame
   double physics_dt_s = arm().physics_dt_s;      // ODE step
@@ -181,8 +186,8 @@ struct PlantSpec {
   RigidSpec hand_eye{Puma560Config::kHandEyeTranslationM,
                      Puma560Config::kHandEyeThetaUDeg};  // true T_flange_cam
   CalibrationErrorSpec calibration_error;
-  double dot_radius_m = 0.004;     // radius of each rendered dot on the target
-  double sensor_noise_grey = 0.0;  // Gaussian noise per pixel, grey levels (8-bit image)
+  double dot_radius_m = render().dot_radius_m;  // radius of each rendered dot on the target
+  double sensor_noise_grey = render().noise_sigma_grey;  // Gaussian, per pixel, grey levels
 };
 
 // The LCM URL telemetry uses unless the spec (telemetry.url) or vsrun --lcm-url names another:

@@ -1742,7 +1742,7 @@ std::string elem_path(const Context* ctx, const std::string& base, size_t k) {
 }
 
 // plant: the work cell's keys only with kind puma560.
-void check_plant_keys(Context* ctx, const Spec& s) {
+void check_plant_keys(Context* ctx) {
   for (const std::string& k : puma560_keys())
     if (ctx->present("plant." + k))
       ctx->error_at("plant." + k, "plant." + k + " is only used with kind: puma560",
@@ -1906,7 +1906,7 @@ void validate_controllers(Context* ctx, Spec* s) {
 // plant: the work cell's keys only with kind puma560; its defaults for the camera and target
 // (section 3.5) where the spec leaves them out; combinations the cell cannot run.
 void validate_plant(Context* ctx, Spec* s) {
-  if (s->plant.kind != "puma560") return check_plant_keys(ctx, *s);
+  if (s->plant.kind != "puma560") return check_plant_keys(ctx);
   if (s->study != "servo")
     ctx->error_at("plant.kind", "the puma560 plant is only used with study: servo",
                   "study: servo, or plant.kind: kinematic");
@@ -1949,19 +1949,8 @@ void check_magnitude_distribution(Context* ctx, const MagnitudeDistributionSpec&
                   "at most " + format_number(max_value));
 }
 
-// The true lens and the target's points (goal frame) of a spec, for the checks that need them
-// (the runtime's own are sweep/plant_factory.h lens_of and sweep.h target_of).
-Lens lens_in(const Spec& s) {
-  Intrinsics K;
-  K.focal_px = s.camera.focal_px();
-  K.u0_px = s.camera.principal_point_px[0];
-  K.v0_px = s.camera.principal_point_px[1];
-  K.width_px = s.camera.image_size_px[0];
-  K.height_px = s.camera.image_size_px[1];
-  const DistortionSpec& ds = s.camera.distortion;
-  return Lens(K, Distortion{ds.k1, ds.k2, ds.p1, ds.p2, ds.k3}, s.camera.undistort);
-}
-
+// The target's points (goal frame) of a spec, for the checks that need them (the runtime's
+// own is sweep.h target_of).
 Points3 target_points_in(const Spec& s) {
   Target target;
   target.half_size_m = s.target.half_size_m;
@@ -1989,7 +1978,7 @@ PoseDistribution pose_distribution_of(const TaskSpec& t) {
 // random_poses_of (spec_yaml.h); validation draws them to find a distribution that cannot give
 // a start the camera sees.
 RandomPoses draw_spec_poses(const Spec& s) {
-  const Lens lens = lens_in(s);
+  const Lens lens = lens_of(s.camera);
   const Points3 P = target_points_in(s);
   return draw_random_poses(pose_distribution_of(s.task), s.task.count,
                            random_pose_seed(s.seed),
@@ -2074,7 +2063,7 @@ void check_image_size(Context* ctx, const Spec& s) {
 void check_goal_on_image(Context* ctx, const Spec& s) {
   const auto& sz = s.camera.image_size_px;
   if (s.plant.kind == "puma560" || sz[0] <= 0 || sz[1] <= 0) return;
-  const Lens lens = lens_in(s);
+  const Lens lens = lens_of(s.camera);
   if (!target_in_view(lens, target_points_in(s), Pose{}))
     ctx->error_at("camera.image_size_px", "at the goal the target's points are not all on the " +
                   std::to_string(sz[0]) + "x" + std::to_string(sz[1]) + " image (principal "
@@ -2796,5 +2785,20 @@ std::string to_yaml_string(const Spec& spec) {
 YAML::Node to_yaml(const Spec& spec) { return YAML::Load(to_yaml_string(spec)); }
 
 RandomPoses random_poses_of(const Spec& spec) { return draw_spec_poses(spec); }
+
+Intrinsics intrinsics_of(const CameraSpec& c) {
+  Intrinsics K;
+  K.focal_px = c.focal_px();
+  K.u0_px = c.principal_point_px[0];
+  K.v0_px = c.principal_point_px[1];
+  K.width_px = c.image_size_px[0];
+  K.height_px = c.image_size_px[1];
+  return K;
+}
+
+Lens lens_of(const CameraSpec& c) {
+  const DistortionSpec& d = c.distortion;
+  return Lens(intrinsics_of(c), Distortion{d.k1, d.k2, d.p1, d.p2, d.k3}, c.undistort);
+}
 
 }  // namespace vs::spec

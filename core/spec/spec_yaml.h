@@ -16,6 +16,7 @@
 #include <nlohmann/json.hpp>
 #include <yaml-cpp/yaml.h>
 
+#include "camera/lens.h"
 #include "scene/task.h"
 #include "spec/spec.h"
 
@@ -49,6 +50,12 @@ ParseResult parse_spec_string(const std::string& yaml_text, const std::string& f
 YAML::Node to_yaml(const Spec& spec);
 std::string to_yaml_string(const Spec& spec);
 nlohmann::json to_json(const Spec& spec);
+
+// The true camera of a spec's camera: section (the controllers' belief of it is
+// sweep/plant_factory.h's believed_intrinsics_of): the intrinsics, and the lens with the
+// distortion and the undistort flag. The one conversion; validation and the runtime use it.
+Intrinsics intrinsics_of(const CameraSpec& c);
+Lens lens_of(const CameraSpec& c);
 
 // The initial poses of a spec of task kind random_pose: task.count poses drawn from
 // task.distribution (degrees to radians) with the stream random_pose_seed(seed), each redrawn

@@ -4,6 +4,7 @@
 
 #include "geometry/angles.h"
 #include "plant/kinematic_plant.h"
+#include "spec/spec_yaml.h"
 #include "sweep/sweep.h"
 
 namespace vs {
@@ -40,11 +41,6 @@ RenderConfig render_config_of(const spec::Spec& s) {
   return r;
 }
 
-Lens lens_of(const spec::Spec& s) {
-  const spec::DistortionSpec& d = s.camera.distortion;
-  return Lens(intrinsics_of(s), Distortion{d.k1, d.k2, d.p1, d.p2, d.k3}, s.camera.undistort);
-}
-
 NoiseModel noise_model_of(const spec::Spec& s, double sigma_px) {
   NoiseModel m;
   m.kind = s.noise.kind == "uniform_quantization"     ? NoiseKind::kUniformQuantization
@@ -58,7 +54,7 @@ NoiseModel noise_model_of(const spec::Spec& s, double sigma_px) {
 }
 
 Intrinsics believed_intrinsics_of(const spec::Spec& s) {
-  Intrinsics K = intrinsics_of(s);
+  Intrinsics K = spec::intrinsics_of(s.camera);
   const spec::CalibrationErrorSpec& e = s.plant.calibration_error;
   K.focal_px *= e.focal_scale;
   K.u0_px += e.principal_point_px[0];
@@ -73,7 +69,7 @@ std::function<std::unique_ptr<Plant>()> plant_factory(const spec::Spec& s) {
 }
 
 std::function<std::unique_ptr<FeatureSensor>(double)> sensor_factory(const spec::Spec& s) {
-  const Lens lens = lens_of(s);
+  const Lens lens = spec::lens_of(s.camera);
   if (!is_arm(s)) {
     const NoiseModel model = noise_model_of(s, 0.0);
     return [lens, model](double sigma) {

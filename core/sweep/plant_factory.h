@@ -30,9 +30,6 @@ Pose pose_of(const spec::RigidSpec& r);
 Puma560Config puma560_config_of(const spec::Spec& s);
 // The rendered camera's settings from spec.plant (dot radius, sensor noise).
 RenderConfig render_config_of(const spec::Spec& s);
-// The true lens: the camera section's intrinsics (intrinsics_of in sweep.h), distortion and
-// undistort flag.
-Lens lens_of(const spec::Spec& s);
 // The pixel noise of spec.noise at standard deviation sigma_px.
 NoiseModel noise_model_of(const spec::Spec& s, double sigma_px);
 // The true intrinsics are the camera section's; the controllers believe these, on every plant:

@@ -18,16 +18,6 @@
 
 namespace vs {
 
-Intrinsics intrinsics_of(const spec::Spec& s) {
-  Intrinsics K;
-  K.focal_px = s.camera.focal_px();
-  K.u0_px = s.camera.principal_point_px[0];
-  K.v0_px = s.camera.principal_point_px[1];
-  K.width_px = s.camera.image_size_px[0];
-  K.height_px = s.camera.image_size_px[1];
-  return K;
-}
-
 Target target_of(const spec::Spec& s) {
   Target t;
   t.half_size_m = s.target.half_size_m;
@@ -100,7 +90,7 @@ std::string initial_poses_csv(const spec::Spec& s) {
 
 SweepSetup make_setup(const spec::Spec& s) {
   SweepSetup setup;
-  const Intrinsics K = intrinsics_of(s);
+  const Intrinsics K = spec::intrinsics_of(s.camera);
   setup.episode.target = target_of(s);
   setup.episode.halt = s.halt;
   for (const spec::ControllerEntry& c : s.controllers) {

@@ -61,8 +61,7 @@ SweepPlan make_plan(const spec::Spec& s);
 SweepSetup make_setup(const spec::Spec& s);
 std::int64_t episode_count(const spec::Spec& s);
 
-// Intrinsics and target of a spec (true values).
-Intrinsics intrinsics_of(const spec::Spec& s);
+// The target of a spec (its camera: spec_yaml.h intrinsics_of and lens_of).
 Target target_of(const spec::Spec& s);
 Task task_of(const spec::Spec& s);  // the task of a spec (feature axis, explicit pose(s))
 // poses.csv of the results folder for task kinds poses and random_pose ("" for the others):

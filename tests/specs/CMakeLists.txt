@@ -19,7 +19,8 @@ foreach(spec ${VS_TEST_SPECS})
   endif()
 endforeach()
 
-# CLI behaviour: exit codes and error messages of vsrun itself.
+# CLI behaviour: exit codes and error messages of vsrun itself (each script sources
+# cli/lib.bash for its checks).
 file(GLOB VS_CLI_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/cli/*.sh)
 foreach(t ${VS_CLI_TESTS})
   get_filename_component(stem ${t} NAME_WE)

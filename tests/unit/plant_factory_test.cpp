@@ -54,7 +54,7 @@ std::string arm_with(const std::string& plant_body, const std::string& extra = "
 
 TEST(PlantSpec, Puma560DefaultsAreSection35) {
   const spec::Spec s = parse_ok(kArmSpec);
-  const Intrinsics K = intrinsics_of(s);
+  const Intrinsics K = spec::intrinsics_of(s.camera);
   EXPECT_DOUBLE_EQ(K.focal_px, 1200.0);  // docs/ARM.md: the "1.2 mm" lens read as 12 mm
   EXPECT_DOUBLE_EQ(K.u0_px, 319.5);      // centred: OpenCV pixel centres
   EXPECT_DOUBLE_EQ(K.v0_px, 239.5);
@@ -64,8 +64,8 @@ TEST(PlantSpec, Puma560DefaultsAreSection35) {
   EXPECT_DOUBLE_EQ(s.target.depth_m, 0.60);         // goal 60 cm above the plane
   // A kinematic spec keeps the simulation defaults (section 3.4).
   const spec::Spec k = parse_ok("name: k\ntask: {magnitudes: 30}\ncontrollers: ibvs\n");
-  EXPECT_DOUBLE_EQ(intrinsics_of(k).focal_px, 780.0);
-  EXPECT_EQ(intrinsics_of(k).width_px, 0);
+  EXPECT_DOUBLE_EQ(spec::intrinsics_of(k.camera).focal_px, 780.0);
+  EXPECT_EQ(spec::intrinsics_of(k.camera).width_px, 0);
   EXPECT_DOUBLE_EQ(k.target.depth_m, 1.4);
 }
 
@@ -90,7 +90,7 @@ TEST(PlantSpec, SpecDefaultsAreThePlantsDefaults) {
   EXPECT_DOUBLE_EQ(r.dot_radius_m, rd.dot_radius_m);
   EXPECT_DOUBLE_EQ(r.noise_sigma_grey, rd.noise_sigma_grey);
   // No calibration error by default: the controller believes the truth.
-  const Intrinsics B = believed_intrinsics_of(s), K = intrinsics_of(s);
+  const Intrinsics B = believed_intrinsics_of(s), K = spec::intrinsics_of(s.camera);
   EXPECT_EQ(B.focal_px, K.focal_px);
   EXPECT_EQ(B.u0_px, K.u0_px);
   EXPECT_EQ(B.v0_px, K.v0_px);
@@ -149,7 +149,7 @@ TEST(PlantFactory, EveryKeyReachesThePlantAndTheCamera) {
   EXPECT_DOUBLE_EQ(r.dot_radius_m, 0.005);
   EXPECT_DOUBLE_EQ(r.noise_sigma_grey, 2.5);
   // The true camera is the camera section; the believed one is off by the calibration error.
-  const Intrinsics K = intrinsics_of(s), B = believed_intrinsics_of(s);
+  const Intrinsics K = spec::intrinsics_of(s.camera), B = believed_intrinsics_of(s);
   EXPECT_DOUBLE_EQ(K.focal_px, 1000.0);
   EXPECT_DOUBLE_EQ(K.u0_px, 400.0);
   EXPECT_DOUBLE_EQ(B.focal_px, 1050.0);

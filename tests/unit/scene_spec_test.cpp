@@ -177,7 +177,7 @@ TEST(RandomPoses, DrawnFromTheStatedDistributionsAndAllInView) {
   const RandomPoses drawn = spec::random_poses_of(s);
   ASSERT_TRUE(drawn.complete);
   ASSERT_EQ(drawn.poses.size(), 40u);
-  const Lens lens = lens_of(s);
+  const Lens lens = spec::lens_of(s.camera);
   const Points3 P = target_of(s).points_goal();
   int redraws = 0;
   for (size_t i = 0; i < drawn.poses.size(); ++i) {

@@ -6,12 +6,8 @@
 # check is that every command left them untouched.
 #   data_safety.sh VSRUN TESTS_SPECS_DIR SCRATCH
 set -u
-VSRUN=$1; S=$3
+. "$(dirname "$0")/lib.bash"
 rm -rf "$S"; mkdir -p "$S"; cd "$S"
-fail=0
-check() { # description expected actual
-  if [ "$2" != "$3" ]; then echo "FAIL: $1: expected $2, got $3"; fail=1; else echo "ok: $1"; fi
-}
 V() { "$VSRUN" "$@" --no-plots -q; }
 M() { "$VSRUN" merge "$@" --no-plots; }
 
@@ -138,4 +134,4 @@ V twin1.yaml twin2.yaml --out "$R" --force 2>/dev/null >/dev/null; check "... al
 snapshot > after.txt
 diff before.txt after.txt >/dev/null; rc=$?
 check "the results root's other files untouched $(diff before.txt after.txt | head -5 | tr '\n' ' ')" 0 $rc
-exit $fail
+finish

@@ -3,12 +3,8 @@
 # 3 an expectation failed (results complete), existing folders need --force.
 #   exit_codes.sh VSRUN TESTS_SPECS_DIR SCRATCH
 set -u
-VSRUN=$1; SCRATCH=$3
-rm -rf "$SCRATCH"; mkdir -p "$SCRATCH"; cd "$SCRATCH"
-fail=0
-check() { # description expected actual
-  if [ "$2" != "$3" ]; then echo "FAIL: $1: expected $2, got $3"; fail=1; else echo "ok: $1"; fi
-}
+. "$(dirname "$0")/lib.bash"
+rm -rf "$S"; mkdir -p "$S"; cd "$S"
 
 cat > good.yaml <<'Y'
 name: good
@@ -72,4 +68,4 @@ grep -q "empty_sel.yaml:7:" err.txt; check "empty selection names its line" 0 $?
 "$VSRUN" missing.yaml 2>/dev/null; check "missing spec file" 2 $?
 "$VSRUN" --bogus 2>/dev/null; check "unknown flag" 2 $?
 "$VSRUN" --version | grep -q vsrun; check "--version" 0 $?
-exit $fail
+finish

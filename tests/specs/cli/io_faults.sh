@@ -7,15 +7,12 @@
 # The full and read-only folders are small tmpfs mounts (root); without the right to mount,
 # those checks are skipped with a note and the rest still run.
 set -uo pipefail
-VSRUN=$1
-S=$3
+. "$(dirname "$0")/lib.bash"
 MNT=$S/mnt
 cleanup() { mountpoint -q "$MNT" 2>/dev/null && umount "$MNT"; }
 trap cleanup EXIT
 cleanup
 rm -rf "$S" && mkdir -p "$S"
-fails=0
-fail() { echo "FAIL: $*"; fails=$((fails + 1)); }
 V() { "$VSRUN" "$@" --quiet --no-plots --no-telemetry; }
 
 # 13 x 3 x 2 x 12 = 936 episodes: episodes.csv (~110 kB) and the journal do not fit in 64 kB.
@@ -133,5 +130,4 @@ V "$S/rep.yaml" --out "$S/rep" >/dev/null 2>&1 || fail "a run for the report"
 grep -q "cannot write /dev/full: No space left on device" "$S/rep.err" ||
   fail "report onto /dev/full does not say why: $(cat "$S/rep.err")"
 
-if [ $fails -gt 0 ]; then echo "$fails failure(s)"; exit 1; fi
-echo "io_faults: all checks passed"
+finish

@@ -5,12 +5,8 @@
 # input (aliases, /dev/zero, millions of keys, deep nesting) takes more than a moment to answer.
 #   limits_interrupts.sh VSRUN TESTS_SPECS_DIR SCRATCH
 set -u
-VSRUN=$1; S=$3
+. "$(dirname "$0")/lib.bash"
 rm -rf "$S"; mkdir -p "$S"; cd "$S"
-fail=0
-check() { # description expected actual
-  if [ "$2" != "$3" ]; then echo "FAIL: $1: expected $2, got $3"; fail=1; else echo "ok: $1"; fi
-}
 HEAD='name: lim
 task: {kind: optical_axis_rotation, magnitudes: [30, 60]}
 controllers: [ibvs]
@@ -100,4 +96,4 @@ printf 'name: dup\ntask: {kind: optical_axis_rotation, magnitudes: [30, 30, 60]}
 grep -q "dup.yaml:2:54: task.magnitudes\[1\]: duplicate value 30" err.txt; rc=$?; check "... at the second one ($(cat err.txt))" 0 $rc
 printf 'name: dup\ntask: {kind: optical_axis_rotation, magnitudes: [30]}\ncontrollers: [ibvs]\nnoise: {sigma_px: [0, 0.5, 0.5]}\n' > dup2.yaml
 "$VSRUN" validate dup2.yaml 2>/dev/null >/dev/null; check "duplicate sigma refused" 2 $?
-exit $fail
+finish

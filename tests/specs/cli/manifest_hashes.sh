@@ -6,12 +6,8 @@
 # naming the shard and file, nothing written.
 #   manifest_hashes.sh VSRUN TESTS_SPECS_DIR SCRATCH
 set -u
-VSRUN=$1; S=$3
+. "$(dirname "$0")/lib.bash"
 rm -rf "$S"; mkdir -p "$S"; cd "$S"
-fail=0
-check() { # description expected actual
-  if [ "$2" != "$3" ]; then echo "FAIL: $1: expected $2, got $3"; fail=1; else echo "ok: $1"; fi
-}
 V() { "$VSRUN" "$@" -q --no-plots --no-telemetry; }
 cat > h.yaml <<'Y'
 name: h
@@ -22,8 +18,8 @@ gains: {auto: false, ibvs: [0.1, 0.1, 0.1, 0.1, 0.1, 0.1]}
 record: [{magnitude: 90, sigma_px: 0}]
 Y
 sed 's/^task:/halt: {max_iterations: 400}\ntask:/' h.yaml > h_iters.yaml
-for k in 1 2; do V h.yaml --out good --shard $k/2 || fail=1; done
-V h_iters.yaml --out other --shard 1/2 || fail=1
+for k in 1 2; do V h.yaml --out good --shard $k/2 || fail "shard $k/2 of h.yaml did not run"; done
+V h_iters.yaml --out other --shard 1/2 || fail "shard 1/2 of h_iters.yaml did not run"
 grep -q '"episodes.csv": "[0-9a-f]\{64\}"' good/h/shards/1-of-2/manifest.json; check "a shard's manifest lists its files' sha256" 0 $?
 grep -q '"manifest_version": 1' good/h/shards/1-of-2/manifest.json; check "... and its format version" 0 $?
 
@@ -69,4 +65,4 @@ V p.yaml --out plug --shard 2/2; check "shard 2 with other plugin bytes" 0 $?
 "$VSRUN" merge plug/p --no-plots 2>err.txt >/dev/null; check "merge of shards with other law code" 2 $?
 grep -q "shards/2-of-2 is from a different spec than shards/1-of-2 .* and the same law code" err.txt; rc=$?
 check "... says so ($(cat err.txt))" 0 $rc
-exit $fail
+finish

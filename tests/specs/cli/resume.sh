@@ -5,11 +5,8 @@
 # staging folder; resuming with a changed spec is refused with a clear message and exit 2.
 #   bash resume.sh VSRUN TESTS_SPECS_DIR SCRATCH_DIR
 set -uo pipefail
-VSRUN=$1
-S=$3
+. "$(dirname "$0")/lib.bash"
 rm -rf "$S" && mkdir -p "$S"
-fails=0
-fail() { echo "FAIL: $*"; fails=$((fails + 1)); }
 TRIALS=8
 V() { "$VSRUN" "$@" --set noise.trials=$TRIALS --quiet --no-plots --no-telemetry; }
 
@@ -163,5 +160,4 @@ V "$S/long.yaml" --out "$S/fresh" --threads 2 --resume >/dev/null 2>&1
 V "$S/long.yaml" --out "$S/fresh" --threads 2 --resume --force >/dev/null 2>&1 || fail "--resume --force without a journal"
 same_results "$S/fresh/long" "$S/ref/long" || fail "--resume without a journal != a plain run"
 
-if [ $fails -gt 0 ]; then echo "$fails failure(s)"; exit 1; fi
-echo "resume: all checks passed"
+finish

@@ -3,11 +3,8 @@
 # arguments and incomplete, foreign or duplicated shards fail cleanly (exit 2, nothing written).
 #   bash shard_merge.sh VSRUN TESTS_SPECS_DIR SCRATCH_DIR
 set -uo pipefail
-VSRUN=$1
-S=$3
+. "$(dirname "$0")/lib.bash"
 rm -rf "$S" && mkdir -p "$S"
-fails=0
-fail() { echo "FAIL: $*"; fails=$((fails + 1)); }
 V() { "$VSRUN" "$@" --quiet --no-plots --no-telemetry; }
 
 # 4 magnitudes x 2 depths x 2 sigmas x 3 trials = 48 episodes; gains tuned by simulation (the
@@ -139,5 +136,4 @@ same_results "$S/whole1/small" "$S/sl/small" || fail "vsrun slurm scripts: merge
 out=$("$VSRUN" slurm "$S/small.yaml" --tasks 0 --out "$S/sl0" 2>&1); rc=$?
 [ $rc = 2 ] && [ ! -e "$S/sl0" ] || fail "vsrun slurm --tasks 0: exit $rc"
 
-if [ $fails -gt 0 ]; then echo "$fails failure(s)"; exit 1; fi
-echo "shard_merge: all checks passed"
+finish

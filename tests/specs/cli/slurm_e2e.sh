@@ -7,8 +7,8 @@
 # Every daemon started here is stopped by its PID at the end, whatever happens.
 #   bash slurm_e2e.sh VSRUN TESTS_SPECS_DIR SCRATCH_DIR
 set -uo pipefail
-VSRUN=$(readlink -f "$1")
-S=$3
+. "$(dirname "$0")/lib.bash"
+VSRUN=$(readlink -f "$VSRUN")
 rm -rf "$S" && mkdir -p "$S" && S=$(readlink -f "$S")
 skip() { echo "SKIPPED: $*"; exit 77; }
 
@@ -113,8 +113,6 @@ gains: auto
 record:
   - {controller: ibvs, magnitude: 120, depth: true, sigma_px: 0.0}
 YAML
-fails=0
-fail() { echo "FAIL: $*"; fails=$((fails + 1)); }
 
 out=$("$VSRUN" slurm "$S/e2e.yaml" --tasks 4 --cpus 1 --time 00:10:00 --out "$S/results" --no-plots --submit 2>&1)
 rc=$?
@@ -173,5 +171,4 @@ st=$(wait_job "$rerun")
 "$VSRUN" merge "$b" --force --no-plots >/dev/null || fail "merge after the rerun"
 same_results
 
-if [ $fails -gt 0 ]; then echo "$fails failure(s)"; exit 1; fi
-echo "slurm_e2e: the Slurm-merged results equal the local run"
+finish

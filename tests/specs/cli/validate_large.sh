@@ -4,12 +4,8 @@
 # an expectation that selects nothing found as on a small grid.
 #   validate_large.sh VSRUN TESTS_SPECS_DIR SCRATCH
 set -u
-VSRUN=$1; S=$3
+. "$(dirname "$0")/lib.bash"
 rm -rf "$S"; mkdir -p "$S"; cd "$S"
-fail=0
-check() { # description expected actual
-  if [ "$2" != "$3" ]; then echo "FAIL: $1: expected $2, got $3"; fail=1; else echo "ok: $1"; fi
-}
 # 1000 magnitudes x 10 sigmas x 1000 trials; WHERE is the expectation's selection.
 big() {
   python3 - "$1" <<'P'
@@ -32,4 +28,4 @@ grep -q "^empty.yaml:6:[0-9]*: expect\[0\].where.magnitude: no value of task.mag
 check "... is named at its where: ($(cat err.txt))" 0 $rc
 big "{magnitude: {from: 50, to: 50.05}, sigma_px: 0.5}" > some.yaml
 "$VSRUN" validate some.yaml >/dev/null 2>err.txt; check "a range holding one magnitude selects ($(cat err.txt))" 0 $?
-exit $fail
+finish

@@ -4,12 +4,8 @@
 # 100% "success"; a huge --set index said "wrong type".
 #   wrong_answers.sh VSRUN TESTS_SPECS_DIR SCRATCH
 set -u
-VSRUN=$1; S=$3
+. "$(dirname "$0")/lib.bash"
 rm -rf "$S"; mkdir -p "$S"; cd "$S"
-fail=0
-check() { # description expected actual
-  if [ "$2" != "$3" ]; then echo "FAIL: $1: expected $2, got $3"; fail=1; else echo "ok: $1"; fi
-}
 
 # 14. Zero gains for the DOF the task needs.
 cat > zero.yaml <<'Y'
@@ -31,4 +27,4 @@ grep -q "tiny.yaml:4:26: camera.focal_length_m: the target's corners are" err.tx
 printf 'name: setidx\ntask: {kind: optical_axis_rotation, magnitudes: [30]}\ncontrollers: [ibvs]\nrecord: [{controller: ibvs}]\n' > setidx.yaml
 "$VSRUN" validate setidx.yaml --set 'record[999999999999]=1' 2>err.txt >/dev/null; check "--set record[999999999999]" 2 $?
 grep -q "wrong type" err.txt; rc=$?; check "... not 'wrong type' ($(cat err.txt))" 1 $rc
-exit $fail
+finish
