@@ -56,7 +56,8 @@ run() {  # run NAME BUILD [FLAGS...]: appends "name wall cpu ctxsw" to $OUT/rows
     --force --quiet --no-plots --threads "$THREADS" "$@" >"$OUT/log" 2>&1 || {
     rc=$?; [ $rc = 3 ] || { cat "$OUT/log" >&2; exit 1; }; }  # 3: expectations failed, fine here
   grep -q "telemetry off" "$OUT/log" && { echo "bench_telemetry: $(grep 'telemetry off' "$OUT/log")" >&2; exit 1; }
-  read -r wall user sys vcs ivcs < "$OUT/time"
+  # GNU time writes "Command exited with non-zero status N" first when vsrun exits 3.
+  read -r wall user sys vcs ivcs < <(tail -n 1 "$OUT/time")
   local cpu
   cpu=$(awk -v u="$user" -v s="$sys" 'BEGIN { printf "%.2f", u + s }')
   if [ -n "$SPY_PID" ]; then

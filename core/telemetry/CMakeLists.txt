@@ -41,7 +41,18 @@ add_custom_command(
   COMMAND ${CMAKE_COMMAND} -E copy_directory ${VS_LCM_PY_DIR}/vsbench/lcmtypes ${VS_LCM_PY_PACKAGE}
   DEPENDS ${VS_LCMTYPES}
   COMMENT "lcm-gen Python types -> python/vsbench/lcmtypes")
-add_custom_target(vs_lcmtypes_python ALL DEPENDS ${VS_LCM_PY} ${VS_LCM_PY_PACKAGE}/vsbench/__init__.py)
+# The default URL, from the C++ constant (vsbench.telemetry.DEFAULT_URL); after the types, as
+# their command empties the folder.
+set(VS_SPEC_HEADER ${PROJECT_SOURCE_DIR}/core/spec/spec.h)
+add_custom_command(
+  OUTPUT ${VS_LCM_PY_PACKAGE}/defaults.py
+  COMMAND ${CMAKE_COMMAND} -DHEADER=${VS_SPEC_HEADER} -DOUT=${VS_LCM_PY_PACKAGE}/defaults.py
+          -P ${CMAKE_CURRENT_SOURCE_DIR}/python_defaults.cmake
+  DEPENDS ${VS_SPEC_HEADER} ${CMAKE_CURRENT_SOURCE_DIR}/python_defaults.cmake
+          ${VS_LCM_PY_PACKAGE}/vsbench/__init__.py
+  COMMENT "telemetry defaults (core/spec/spec.h) -> python/vsbench/lcmtypes/defaults.py")
+add_custom_target(vs_lcmtypes_python ALL DEPENDS ${VS_LCM_PY} ${VS_LCM_PY_PACKAGE}/vsbench/__init__.py
+                  ${VS_LCM_PY_PACKAGE}/defaults.py)
 
 # Header-only target for the generated C++ types (vsspy and the tests decode with them).
 add_library(vs_lcmtypes INTERFACE)

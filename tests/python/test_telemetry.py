@@ -3,6 +3,7 @@ publishes: a real sweep logged with --lcm-log, read back with the lcm package, e
 results folder field for field."""
 
 import json
+import re
 
 import numpy as np
 import pandas as pd
@@ -55,3 +56,15 @@ def test_logged_sweep_decodes_to_the_results_folder(tmp_path, vsrun):
     progress = [m for c, m in msgs if c == "VS_PROGRESS"][-1]
     assert progress.done == 24 and progress.messages_dropped == 0
     assert sum(progress.outcome_counts) == 24
+
+
+def test_default_url_is_the_cpp_default(vsrun):
+    """vsbench.telemetry.DEFAULT_URL is the URL vsrun sends to when none is given (the build
+    writes it from spec::kDefaultTelemetryUrl): compared with vsrun's own --lcm-url help."""
+    r = vsrun("--help")
+    assert r.returncode == 0, r.stderr
+    line = next(ln for ln in r.stdout.splitlines() if "--lcm-url" in ln)
+    m = re.search(r"default (\S+)\)", line)
+    assert m, line
+    assert telemetry.DEFAULT_URL == m.group(1)
+    assert telemetry.DEFAULT_URL.startswith("udpm://")
