@@ -7,6 +7,7 @@
 #include <map>
 #include <optional>
 #include <string>
+#include <variant>
 #include <vector>
 
 #include "camera/rendered_camera.h"
@@ -149,8 +150,9 @@ struct EpisodeSelector {
 };
 
 // What the controller is told about the camera (every plant) and the work cell's hand-eye
-// transform (puma560 only), relative to the truth (the paper's coarse calibration, section
-// 3.5). Zero / one: a perfectly calibrated camera.
+// transform (puma560 only: the kinematic plant's reader does not know the key), relative to
+// the truth (the paper's coarse calibration, section 3.5). Zero / one: a perfectly calibrated
+// camera.
 struct CalibrationErrorSpec {
   // Believed hand-eye = true hand-eye * this transform: the believed camera frame expressed in
   // the true camera frame (translation in m along the camera axes, rotation theta*u in deg).
@@ -159,35 +161,32 @@ struct CalibrationErrorSpec {
   std::array<double, 2> principal_point_px = {0.0, 0.0};  // believed - true principal point
 };
 
-// The plant. kinematic: the camera moves by the exponential map of the twist. puma560: the
-// work cell of section 3.5 (docs/ARM.md); the other fields are its settings, used only with
-// kind puma560. The arm's defaults are vs::Puma560Config's, taken from it here (in the units
-// the spec writes); the rendered camera's are vs::RenderConfig's.
-struct PlantSpec {
-  static const Puma560Config& arm() {  // the arm's defaults
-    static const Puma560Config defaults;
-    return defaults;
-  }
-  static const RenderConfig& render() {  // the rendered camera's defaults
-    static const RenderConfig defaults;
-    return defaults;
-  }
-  std::string kind = "kinematic";  // kinematic | puma560
-  double frame_period_s = arm().frame_period_s;  // one servo iteration = one frame
-  double physics_dt_s = arm().physics_dt_s;      // ODE step
-  std::array<double, 6> torque_limit_nm = arm().torque_limit_nm;
-  std::array<double, 6> rate_limit_rad_s = arm().rate_limit_rad_s;
-  bool gravity = arm().gravity;
-  bool motor_inertia = arm().motor_inertia;  // reflected motor inertia G^2 Jm
-  bool friction = arm().friction;            // motor viscous and Coulomb friction
-  // A joint this close to a limit is at the limit.
-  double joint_limit_margin_rad = arm().joint_limit_margin_rad;
+// plant.kind: kinematic. The camera moves by the exponential map of the twist; no settings of
+// its own.
+struct KinematicPlantSpec {};
+
+// plant.kind: puma560. The work cell of section 3.5 (docs/ARM.md). The arm's and the rendered
+// camera's own config structs are read and written directly (each default exists once, in
+// Puma560Config and RenderConfig); the arm's goal joints and hand-eye are kept as the spec
+// writes them (degrees, theta*u) and converted by sweep/plant_factory.h.
+struct Puma560PlantSpec {
+  // Every setting but q_goal_rad and the two hand-eye poses, which the two below give.
+  Puma560Config arm;
   std::array<double, 6> goal_joints_deg = Puma560Config::kGoalJointsDeg;
   RigidSpec hand_eye{Puma560Config::kHandEyeTranslationM,
                      Puma560Config::kHandEyeThetaUDeg};  // true T_flange_cam
-  CalibrationErrorSpec calibration_error;
-  double dot_radius_m = render().dot_radius_m;  // radius of each rendered dot on the target
-  double sensor_noise_grey = render().noise_sigma_grey;  // Gaussian, per pixel, grey levels
+  RenderConfig camera;  // dot_radius_m and noise_sigma_grey (plant.sensor_noise_grey)
+};
+
+// The plant, chosen by its YAML key `kind:`. A key of the other kind is a spec error.
+struct PlantSpec {
+  std::variant<KinematicPlantSpec, Puma560PlantSpec> kind;
+  CalibrationErrorSpec calibration_error;  // every plant; hand_eye on puma560 only
+
+  const Puma560PlantSpec* puma560() const { return std::get_if<Puma560PlantSpec>(&kind); }
+  Puma560PlantSpec* puma560() { return std::get_if<Puma560PlantSpec>(&kind); }
+  bool is_puma560() const { return puma560() != nullptr; }
+  const char* kind_name() const { return is_puma560() ? "puma560" : "kinematic"; }
 };
 
 // The LCM URL telemetry uses unless the spec (telemetry.url) or vsrun --lcm-url names another:

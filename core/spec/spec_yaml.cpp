@@ -123,6 +123,13 @@ class Context {
   std::map<size_t, YAML::Node> entry_options;
   // gains keys that are no registered law: entry names, checked once the entries are known.
   std::map<std::string, YAML::Mark> gains_entry_keys;
+  // The keys of a section chosen by `kind:` that only another kind has (plant.frame_period_s
+  // on the kinematic plant): path -> {the section, the kind that has it}. Set by the section's
+  // reader from the other kinds' visitors, reported by Reader::finish.
+  struct KindOnly {
+    std::string section, kind;
+  };
+  std::map<std::string, KindOnly> kind_only;
 
   // File, 1-based line and column of the node at `path` with mark `m`.
   void locate(const std::string& path, const YAML::Mark& m, SpecError* e) const {
@@ -619,6 +626,13 @@ class Reader {
   void finish() {
     for (const Entry& e : entries_) {
       if (e.used) continue;
+      const std::string path = join(path_, e.key);
+      if (const auto k = ctx_->kind_only.find(path); k != ctx_->kind_only.end()) {
+        ctx_->error(path, e.value.IsNull() ? e.key_node.Mark() : e.value.Mark(),
+                    path + " is only used with kind: " + k->second.kind,
+                    k->second.section + ".kind: " + k->second.kind + ", or no " + path);
+        continue;
+      }
       std::string m = "unknown key '" + e.key + "'";
       const std::string near = did_you_mean(e.key, known_);
       if (!near.empty()) m += ", did you mean '" + near + "'?";
@@ -666,6 +680,36 @@ template <class S> void read_map(Context* ctx, const YAML::Node& n, const std::s
   visit(r, *s);
   r.finish();
 }
+
+// ------------------------------------------------------------------------------------------
+// The key archive: the paths of every key a visitor reads (the keys of one kind of a section
+// chosen by `kind:`).
+
+class KeyCollector {
+ public:
+  static constexpr bool kWriting = false;
+  explicit KeyCollector(std::string path) : path_(std::move(path)) {}
+  std::set<std::string> keys;
+
+  template <class T, class... R> void number(const char* k, T&, R&&...) { add(k); }
+  void flag(const char* k, bool&) { add(k); }
+  template <class... R> void text(const char* k, std::string&, R&&...) { add(k); }
+  template <class E, class N> void pick(const char* k, E&, const N&) { add(k); }
+  template <class... R> void grid(const char* k, R&&...) { add(k); }
+  template <class... R> void values(const char* k, R&&...) { add(k); }
+  template <class S, class... R> void sub(const char* k, S& s, R&&...) {
+    add(k);
+    KeyCollector c(join(path_, k));
+    visit(c, s);
+    keys.insert(c.keys.begin(), c.keys.end());
+  }
+  template <class T, class... R> void custom(const char* k, T&, R&&...) { add(k); }
+  void known(const char* k) { add(k); }
+
+ private:
+  void add(const char* k) { keys.insert(join(path_, k)); }
+  std::string path_;
+};
 
 // ------------------------------------------------------------------------------------------
 // The writer archive: every field, in visitor order.
@@ -888,49 +932,59 @@ template <class A> void visit(A& a, RigidSpec& r) {
   a.number("theta_u_deg", r.theta_u_deg);
 }
 
+// calibration_error's believed intrinsics: on every plant (the kinematic plant's alone).
+struct IntrinsicsErrorView {
+  CalibrationErrorSpec* c;
+};
+template <class A> void visit(A& a, IntrinsicsErrorView& v) {
+  a.number("focal_scale", v.c->focal_scale, gt(0));
+  a.number("principal_point_px", v.c->principal_point_px);
+}
+
+// The work cell's calibration_error: the hand-eye's too; the writer leaves it out when it is
+// the default.
 template <class A> void visit(A& a, CalibrationErrorSpec& c) {
-  // hand_eye is the work cell's (validate() refuses it on the kinematic plant); the writer
-  // leaves it out when it is the default, which reads back the same on every plant.
   const bool no_hand_eye = c.hand_eye.translation_m == std::array<double, 3>{0, 0, 0} &&
                            c.hand_eye.theta_u_deg == std::array<double, 3>{0, 0, 0};
   if (!A::kWriting || !no_hand_eye) a.sub("hand_eye", c.hand_eye);
-  a.number("focal_scale", c.focal_scale, gt(0));
-  a.number("principal_point_px", c.principal_point_px);
+  IntrinsicsErrorView v{&c};
+  visit(a, v);
 }
 
-// The keys the puma560 plant reads; validate() refuses them with kind: kinematic.
-const std::vector<std::string>& puma560_keys() {
-  static const std::vector<std::string> k = {
-      "frame_period_s", "physics_dt_s", "torque_limit_nm", "rate_limit_rad_s", "gravity",
-      "motor_inertia", "friction", "joint_limit_margin_rad", "goal_joints_deg", "hand_eye",
-      "calibration_error.hand_eye", "dot_radius_m", "sensor_noise_grey"};
+const Names<std::string>& plant_kinds() {
+  static const Names<std::string> k = words({"kinematic", "puma560"});
   return k;
 }
 
+// The plant's keys are its kind's (read_custom chose the kind from `kind:` before the map is
+// read): the kinematic plant's the believed intrinsics alone (the writer leaves out the
+// default); the work cell's (docs/ARM.md) its Puma560Config and RenderConfig fields.
 template <class A> void visit(A& a, PlantSpec& p) {
-  a.pick("kind", p.kind, words({"kinematic", "puma560"}));
-  // The believed intrinsics, on every plant; the writer leaves out the default.
-  const CalibrationErrorSpec none;
-  const bool calibrated = p.calibration_error.focal_scale == none.focal_scale &&
-                          p.calibration_error.principal_point_px == none.principal_point_px;
-  if (A::kWriting && p.kind != "puma560") {
-    if (!calibrated) a.sub("calibration_error", p.calibration_error);
+  std::string kind = p.kind_name();
+  a.pick("kind", kind, plant_kinds());
+  Puma560PlantSpec* arm = p.puma560();
+  if (!arm) {
+    const CalibrationErrorSpec none;
+    const bool calibrated = p.calibration_error.focal_scale == none.focal_scale &&
+                            p.calibration_error.principal_point_px == none.principal_point_px;
+    IntrinsicsErrorView v{&p.calibration_error};
+    if (!A::kWriting || !calibrated) a.sub("calibration_error", v);
     return;
   }
-  // The work cell's keys (docs/ARM.md); the writer leaves them out for the kinematic plant.
-  a.number("frame_period_s", p.frame_period_s, gt(0));
-  a.number("physics_dt_s", p.physics_dt_s, gt(0));
-  a.number("torque_limit_nm", p.torque_limit_nm, gt(0));
-  a.number("rate_limit_rad_s", p.rate_limit_rad_s, gt(0));
-  a.flag("gravity", p.gravity);
-  a.flag("motor_inertia", p.motor_inertia);
-  a.flag("friction", p.friction);
-  a.number("joint_limit_margin_rad", p.joint_limit_margin_rad, in(0, 0.5));
-  a.number("goal_joints_deg", p.goal_joints_deg);
-  a.sub("hand_eye", p.hand_eye);
+  Puma560Config& c = arm->arm;
+  a.number("frame_period_s", c.frame_period_s, gt(0));
+  a.number("physics_dt_s", c.physics_dt_s, gt(0));
+  a.number("torque_limit_nm", c.torque_limit_nm, gt(0));
+  a.number("rate_limit_rad_s", c.rate_limit_rad_s, gt(0));
+  a.flag("gravity", c.gravity);
+  a.flag("motor_inertia", c.motor_inertia);
+  a.flag("friction", c.friction);
+  a.number("joint_limit_margin_rad", c.joint_limit_margin_rad, in(0, 0.5));
+  a.number("goal_joints_deg", arm->goal_joints_deg);
+  a.sub("hand_eye", arm->hand_eye);
   a.sub("calibration_error", p.calibration_error);
-  a.number("dot_radius_m", p.dot_radius_m, gt(0));
-  a.number("sensor_noise_grey", p.sensor_noise_grey, in(0, 255));
+  a.number("dot_radius_m", arm->camera.dot_radius_m, gt(0));
+  a.number("sensor_noise_grey", arm->camera.noise_sigma_grey, in(0, 255));
 }
 
 std::string check_prefix(const std::string& s) {
@@ -1451,11 +1505,42 @@ void read_custom(Context* ctx, const YAML::Node& n, const std::string& path, Gai
   }
 }
 
+void set_plant_kind(PlantSpec* p, const std::string& kind) {
+  if (kind == "puma560") p->kind = Puma560PlantSpec{};
+  else p->kind = KinematicPlantSpec{};
+}
+
+// The kind is read first: it decides which keys the map may have. A key only the other kind
+// has is reported as such (Context::kind_only), from the other kind's own visitor.
 void read_custom(Context* ctx, const YAML::Node& n, const std::string& path, PlantSpec* out) {
+  std::string kind = "kinematic";
   if (n.IsScalar()) {
     // `plant: kinematic` is short for `plant: {kind: kinematic}`.
-    read_choice(ctx, n, path, &out->kind, words({"kinematic", "puma560"}), "plant");
+    if (read_choice(ctx, n, path, &kind, plant_kinds(), "plant")) set_plant_kind(out, kind);
     return;
+  }
+  if (n.IsMap())
+    for (auto it = n.begin(); it != n.end(); ++it) {
+      std::string word;
+      if (it->first.IsScalar() && it->first.Scalar() == "kind" && decode(it->second, &word))
+        for (const auto& [name, value] : plant_kinds())
+          if (name == word) kind = value;
+    }
+  set_plant_kind(out, kind);
+  std::set<std::string> own;
+  {
+    KeyCollector c(path);
+    visit(c, *out);
+    own = c.keys;
+  }
+  for (const auto& [name, value] : plant_kinds()) {
+    if (value == kind) continue;
+    PlantSpec other;
+    set_plant_kind(&other, value);
+    KeyCollector c(path);
+    visit(c, other);
+    for (const std::string& k : c.keys)
+      if (!own.count(k)) ctx->kind_only[k] = {path, name};
   }
   read_map(ctx, n, path, out);
 }
@@ -1741,14 +1826,6 @@ std::string elem_path(const Context* ctx, const std::string& base, size_t k) {
   return ctx->present(index(base, k)) ? index(base, k) : base;
 }
 
-// plant: the work cell's keys only with kind puma560.
-void check_plant_keys(Context* ctx) {
-  for (const std::string& k : puma560_keys())
-    if (ctx->present("plant." + k))
-      ctx->error_at("plant." + k, "plant." + k + " is only used with kind: puma560",
-                    "plant.kind: puma560, or no plant." + k);
-}
-
 // Section 3.5's set-up as the defaults of a work-cell spec: a 640x480 image centred on the
 // optical axis, f = 1200 px (docs/ARM.md on the "1.2 mm" lens), the 5.08 cm square 0.60 m
 // below the goal camera.
@@ -1779,7 +1856,8 @@ void check_work_cell_image(Context* ctx, const Spec& s) {
   } else if (sz[0] > 0 && sz[1] > 0) {
     const auto& pp = c.principal_point_px;
     const double f = c.focal_px(), d = s.target.depth_m;
-    const double reach = f * (s.target.half_size_m + s.plant.dot_radius_m) / d + 1.0;
+    const double reach =
+        f * (s.target.half_size_m + s.plant.puma560()->camera.dot_radius_m) / d + 1.0;
     if (pp[0] < 0 || pp[0] > sz[0] - 1 || pp[1] < 0 || pp[1] > sz[1] - 1)
       ctx->error_at("camera.principal_point_px", "the principal point (" +
                     format_number(pp[0]) + ", " + format_number(pp[1]) + ") is outside the image",
@@ -1799,10 +1877,12 @@ void check_work_cell_image(Context* ctx, const Spec& s) {
 
 // The dots, the physics step against the frame, and the goal pose within the joint limits.
 void check_work_cell_settings(Context* ctx, const Spec& s) {
-  const PlantSpec& p = s.plant;
-  if (p.dot_radius_m >= s.target.half_size_m)
+  const Puma560PlantSpec& arm = *s.plant.puma560();
+  const Puma560Config& p = arm.arm;
+  const double dot_radius_m = arm.camera.dot_radius_m;
+  if (dot_radius_m >= s.target.half_size_m)
     ctx->error_at(ctx->present("plant.dot_radius_m") ? "plant.dot_radius_m" : "target.half_size_m",
-                  "dots of radius " + format_number(p.dot_radius_m) + " m on corners " +
+                  "dots of radius " + format_number(dot_radius_m) + " m on corners " +
                   format_number(2 * s.target.half_size_m) + " m apart overlap",
                   "plant.dot_radius_m < target.half_size_m");
   if (p.physics_dt_s > p.frame_period_s)
@@ -1814,12 +1894,12 @@ void check_work_cell_settings(Context* ctx, const Spec& s) {
                   " physics steps per frame", "at most 100000");
   const JointVector lo = puma560::joint_lower_rad(), hi = puma560::joint_upper_rad();
   for (int i = 0; i < 6; ++i) {
-    const double q = rad_from_deg(p.goal_joints_deg[i]);  // as the plant converts it
+    const double q = rad_from_deg(arm.goal_joints_deg[i]);  // as the plant converts it
     if (q <= lo[i] + p.joint_limit_margin_rad || q >= hi[i] - p.joint_limit_margin_rad) {
       ctx->error_at(ctx->present(index("plant.goal_joints_deg", i))
                         ? index("plant.goal_joints_deg", i) : "plant.goal_joints_deg",
                     "joint " + std::to_string(i + 1) + " at " +
-                    format_number(p.goal_joints_deg[i]) + " deg is not inside its limits",
+                    format_number(arm.goal_joints_deg[i]) + " deg is not inside its limits",
                     format_number(std::round(deg_from_rad(lo[i]))) + " < q" +
                     std::to_string(i + 1) + " < " +
                     format_number(std::round(deg_from_rad(hi[i]))) +
@@ -1903,10 +1983,10 @@ void validate_controllers(Context* ctx, Spec* s) {
     }
 }
 
-// plant: the work cell's keys only with kind puma560; its defaults for the camera and target
-// (section 3.5) where the spec leaves them out; combinations the cell cannot run.
+// plant: the work cell's defaults for the camera and target (section 3.5) where the spec
+// leaves them out; combinations the cell cannot run. (Its keys are the reader's.)
 void validate_plant(Context* ctx, Spec* s) {
-  if (s->plant.kind != "puma560") return check_plant_keys(ctx);
+  if (!s->plant.is_puma560()) return;
   if (s->study != "servo")
     ctx->error_at("plant.kind", "the puma560 plant is only used with study: servo",
                   "study: servo, or plant.kind: kinematic");
@@ -2062,7 +2142,7 @@ void check_image_size(Context* ctx, const Spec& s) {
 // would end in feature_lost before it starts. (The work cell checks its dots' rims itself.)
 void check_goal_on_image(Context* ctx, const Spec& s) {
   const auto& sz = s.camera.image_size_px;
-  if (s.plant.kind == "puma560" || sz[0] <= 0 || sz[1] <= 0) return;
+  if (s.plant.is_puma560() || sz[0] <= 0 || sz[1] <= 0) return;
   const Lens lens = lens_of(s.camera);
   if (!target_in_view(lens, target_points_in(s), Pose{}))
     ctx->error_at("camera.image_size_px", "at the goal the target's points are not all on the " +

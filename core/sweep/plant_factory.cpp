@@ -11,35 +11,28 @@ namespace vs {
 
 namespace {
 
-bool is_arm(const spec::Spec& s) { return s.plant.kind == "puma560"; }
+bool is_arm(const spec::Spec& s) { return s.plant.is_puma560(); }
+
+// The work cell's settings of a spec (its defaults on another plant).
+const spec::Puma560PlantSpec& arm_of(const spec::Spec& s) {
+  static const spec::Puma560PlantSpec defaults;
+  return is_arm(s) ? *s.plant.puma560() : defaults;
+}
 
 }  // namespace
 
 Pose pose_of(const spec::RigidSpec& r) { return Puma560Config::pose_of(r.translation_m, r.theta_u_deg); }
 
 Puma560Config puma560_config_of(const spec::Spec& s) {
-  const spec::PlantSpec& p = s.plant;
-  Puma560Config c;
-  c.physics_dt_s = p.physics_dt_s;
-  c.frame_period_s = p.frame_period_s;
-  c.gravity = p.gravity;
-  c.torque_limit_nm = p.torque_limit_nm;
-  c.rate_limit_rad_s = p.rate_limit_rad_s;
-  c.motor_inertia = p.motor_inertia;
-  c.friction = p.friction;
-  c.joint_limit_margin_rad = p.joint_limit_margin_rad;
+  const spec::Puma560PlantSpec& p = arm_of(s);
+  Puma560Config c = p.arm;
   for (int i = 0; i < 6; ++i) c.q_goal_rad[i] = rad_from_deg(p.goal_joints_deg[i]);
   c.T_flange_cam = pose_of(p.hand_eye);
-  c.T_flange_cam_believed = c.T_flange_cam * pose_of(p.calibration_error.hand_eye);
+  c.T_flange_cam_believed = c.T_flange_cam * pose_of(s.plant.calibration_error.hand_eye);
   return c;
 }
 
-RenderConfig render_config_of(const spec::Spec& s) {
-  RenderConfig r;
-  r.dot_radius_m = s.plant.dot_radius_m;
-  r.noise_sigma_grey = s.plant.sensor_noise_grey;
-  return r;
-}
+RenderConfig render_config_of(const spec::Spec& s) { return arm_of(s).camera; }
 
 NoiseModel noise_model_of(const spec::Spec& s, double sigma_px) {
   NoiseModel m;

@@ -26,9 +26,11 @@ struct SweepSetup;
 
 // A spec's rigid transform {translation_m, theta_u_deg} as a Pose (degrees to radians).
 Pose pose_of(const spec::RigidSpec& r);
-// The arm's configuration from spec.plant (true and believed hand-eye, goal joints, limits).
+// The arm's configuration from spec.plant (true and believed hand-eye, goal joints, limits;
+// Puma560Config's defaults for a spec of the kinematic plant).
 Puma560Config puma560_config_of(const spec::Spec& s);
-// The rendered camera's settings from spec.plant (dot radius, sensor noise).
+// The rendered camera's settings from spec.plant (dot radius, sensor noise; RenderConfig's
+// defaults for a spec of the kinematic plant).
 RenderConfig render_config_of(const spec::Spec& s);
 // The pixel noise of spec.noise at standard deviation sigma_px.
 NoiseModel noise_model_of(const spec::Spec& s, double sigma_px);

@@ -121,7 +121,7 @@ SweepSetup make_setup(const spec::Spec& s) {
   configure_plant(s, &setup);  // plant, sensor, believed intrinsics: sweep/plant_factory.h
   // Outliers are drawn at sigma_px 0 too: only the other noise kinds are noise-free there.
   setup.noise_free_trials_identical =
-      s.plant.kind == "kinematic" && s.noise.kind != "gaussian_with_outliers";
+      !s.plant.is_puma560() && s.noise.kind != "gaussian_with_outliers";
   return setup;
 }
 

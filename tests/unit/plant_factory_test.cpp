@@ -237,6 +237,33 @@ TEST(PlantSpec, ArmKeysNeedKindPuma560) {
                       "plant: {kind: kinematic, frame_period_s: 0.02}\n"),
             "t.yaml:4:42: plant.frame_period_s: plant.frame_period_s is only used with kind: "
             "puma560 (expected plant.kind: puma560, or no plant.frame_period_s)");
+  // The kinematic plant does not read the arm's keys: a value the arm would refuse is still
+  // a key of the other kind, and every such key is named, nested ones too.
+  const spec::ParseResult r = spec::parse_spec_string(
+      "name: k\ntask: {magnitudes: 30}\ncontrollers: ibvs\n"
+      "plant: {physics_dt_s: -1, dot_radius_m: 0.01,\n"
+      "        calibration_error: {focal_scale: 1.1, hand_eye: {translation_m: [0, 0, 0.01]}}}\n",
+      "t.yaml");
+  ASSERT_EQ(r.errors.size(), 3u);
+  EXPECT_EQ(r.errors[0].str(),
+            "t.yaml:4:23: plant.physics_dt_s: plant.physics_dt_s is only used with kind: "
+            "puma560 (expected plant.kind: puma560, or no plant.physics_dt_s)");
+  EXPECT_EQ(r.errors[1].str(),
+            "t.yaml:4:41: plant.dot_radius_m: plant.dot_radius_m is only used with kind: "
+            "puma560 (expected plant.kind: puma560, or no plant.dot_radius_m)");
+  EXPECT_EQ(r.errors[2].str(),
+            "t.yaml:5:57: plant.calibration_error.hand_eye: plant.calibration_error.hand_eye "
+            "is only used with kind: puma560 (expected plant.kind: puma560, or no "
+            "plant.calibration_error.hand_eye)");
+  // A key neither kind has is unknown, with the kinematic plant's keys as the alternatives.
+  EXPECT_EQ(one_error("name: k\ntask: {magnitudes: 30}\ncontrollers: ibvs\n"
+                      "plant: {kind: kinematic, inertia: true}\n"),
+            "t.yaml:4:26: plant.inertia: unknown key 'inertia' (expected one of: kind, "
+            "calibration_error)");
+  // The kind is read first, wherever it is written in the map.
+  EXPECT_TRUE(spec::parse_spec_string("name: a\ntask: {magnitudes: 30}\ncontrollers: ibvs\n"
+                                      "plant: {gravity: false, kind: puma560}\n", "t.yaml")
+                  .spec->plant.is_puma560());
 }
 
 TEST(PlantSpec, UnknownAndMistypedKeys) {

@@ -164,7 +164,7 @@ TEST(SpecParse, ShorthandsAndKinds) {
     EXPECT_EQ(r.spec->task.pose_translation_m[2], -0.5);
     EXPECT_EQ(r.spec->task.pose_theta_u_deg[2], 90.0);
     EXPECT_EQ(r.spec->depth, std::vector<DepthMode>{DepthMode::kGoal});
-    EXPECT_EQ(r.spec->plant.kind, "puma560");
+    EXPECT_TRUE(r.spec->plant.is_puma560());
     const std::string text = to_yaml_string(*r.spec);
     const ParseResult b = parse_spec_string(text, "b.yaml");
     ASSERT_TRUE(b.spec) << all_errors(b) << text;
