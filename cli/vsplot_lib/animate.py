@@ -39,11 +39,13 @@ def build(ref, scene=None, max_frames=DEFAULT_FRAMES, row=None):
     scene = scene or figures.Scene()
     rows = frame_iterations(len(traj), max_frames)
     fig = Figure(figsize=(10.5, 3.6), layout="constrained")
-    fig.get_layout_engine().set(wspace=0.08)   # room for the 3-D panel's labels
-    gs = fig.add_gridspec(1, 3, width_ratios=[1, 1.15, 1])
+    fig.get_layout_engine().set(wspace=0.08)
+    # An empty column after the 3-D panel: the layout engine does not see the 3-D axes' labels
+    # (their vertical axis label would run into the error panel's).
+    gs = fig.add_gridspec(1, 4, width_ratios=[1, 1.15, 0.12, 1])
     ax_img = fig.add_subplot(gs[0, 0])
     ax_cam = fig.add_subplot(gs[0, 1], projection="3d")
-    ax_err = fig.add_subplot(gs[0, 2])
+    ax_err = fig.add_subplot(gs[0, 3])
     for a, lab, t in ((ax_img, "image", "Image plane"), (ax_cam, "path", "Camera (goal frame)"),
                       (ax_err, "error", "Feature error")):
         a.set_title(t)

@@ -173,11 +173,16 @@ def plan_jobs(results, cells, mean="all", scale="shared", everything=False,
 
 
 def animated_episode(results):
-    """The recorded episode the default set animates: the one whose camera travels farthest
-    (largest max_camera_distance_m; ties by file name), so the 3-D panel has something to show."""
+    """The recorded episode the default set animates: a successful one (converged or steady,
+    so the features reach the goal on screen; any when none succeeded) whose camera travels
+    farthest from the goal (so the 3-D panel has something to show; ties by file name)."""
     def travel(ref):
         return float((ref.data[["tx", "ty", "tz"]] ** 2).sum(axis=1).max() ** 0.5)
-    return sorted(results.trajectories, key=lambda r: (-travel(r), r.stem))[0]
+
+    def succeeded(ref):
+        row = contract.episode_row(results, ref)
+        return row is not None and row["outcome"] in style.SUCCESS_OUTCOMES
+    return sorted(results.trajectories, key=lambda r: (not succeeded(r), -travel(r), r.stem))[0]
 
 
 class _Writer:

@@ -158,3 +158,27 @@ def test_animate_bad_input(fresh_synthetic):
     assert r.returncode == 2 and "no recorded episode nope" in r.stderr
     r = run_vsplot("animate", fresh_synthetic, "--episode", "x", "--frames", "0")
     assert r.returncode == 2 and "Traceback" not in r.stderr
+
+
+def test_default_animation_is_a_successful_episode_travelling_farthest(tmp_path):
+    """IBVS at 180 deg retreats farthest but fails (synthetic.py), so the default set animates
+    IBVS at 60 deg (successful, and it travels farther than 2.5D); with only failures recorded,
+    the farthest of them."""
+    from vsplot_lib.main import animated_episode
+    folder = str(tmp_path / "r")
+    synthetic.write_results(folder, record=((60, "true_depth", 0.0, 0), (180, "true_depth", 0.0, 0)))
+    res = contract.load_results(folder)
+    travel = {r.stem: float((r.data[["tx", "ty", "tz"]] ** 2).sum(axis=1).max() ** 0.5)
+              for r in res.trajectories}
+    far = "ibvs_optical_axis_rotation_180_true_depth_0_0"
+    ok = "ibvs_optical_axis_rotation_60_true_depth_0_0"
+    assert max(travel, key=travel.get) == far
+    assert contract.episode_row(res, next(r for r in res.trajectories if r.stem == far))[
+        "outcome"] == "retreat"
+    assert animated_episode(res).stem == ok
+    res.trajectories = [r for r in res.trajectories if r.stem == far
+                        or r.stem.startswith("2.5d_") and "_60_" in r.stem]
+    # 2.5D at 60 succeeds but its camera does not move: still preferred to the failure.
+    assert animated_episode(res).stem.startswith("2.5d_optical_axis_rotation_60")
+    res.trajectories = [r for r in res.trajectories if r.stem == far]
+    assert animated_episode(res).stem == far

@@ -50,7 +50,7 @@ def expected_synthetic_files(everything=False):
     depth mode the success map and the remaining-error map (both sigma and magnitude vary),
     depth lines of success and remaining error at the lowest sigma, the side-by-side comparison
     (two controllers recorded the same episode, so no single-episode figures) and the
-    animation of the episode whose camera travels farthest (IBVS retreats); the remaining
+    animation of the successful episode whose camera travels farthest (IBVS retreats); the remaining
     error map only for the first depth mode. With --all: every
     metric, depth lines at the lowest and highest sigma, every episode figure."""
     metrics = style.METRIC_NAMES if everything else ["final_error_px"]
