@@ -10,6 +10,7 @@
 
 #include <cstdlib>
 #include <filesystem>
+#include <functional>
 #include <iostream>
 #include <map>
 #include <nlohmann/json.hpp>
@@ -342,6 +343,140 @@ int report_run(const spec::Spec& s, const SweepPlan& plan, const SweepOutput& ou
   return failed ? 3 : 0;
 }
 
+// What identifies a run's results: the resolved spec, the code of its laws from outside the
+// core, and the hash of both (manifest.json's spec_sha256; the journal is keyed by it).
+struct SpecIdentity {
+  std::string resolved;  // resolved_spec.yaml
+  std::vector<LawCode> law_code;
+  std::string sha;
+};
+
+SpecIdentity identify(const spec::Spec& s) {
+  SpecIdentity id;
+  id.resolved = spec::to_yaml_string(s);
+  id.law_code = plugin_law_code(s);
+  for (LawCode& c : python_law_code(s)) id.law_code.push_back(std::move(c));
+  id.sha = spec_hash(id.resolved, id.law_code);
+  return id;
+}
+
+// f(), unless a law throws in it (a bug in a law from outside the core): that ends the run with
+// nothing written, no results and no journal to resume from (`discard_journal`); run_specs
+// reports it (exit 1). Out of memory keeps the journal: the episodes it holds are sound.
+template <class F>
+auto unless_a_law_throws(const std::function<void()>& discard_journal, F f) -> decltype(f()) {
+  try {
+    return f();
+  } catch (const std::bad_alloc&) {
+    throw;
+  } catch (...) {
+    discard_journal();
+    throw;
+  }
+}
+
+// Who watches the sweep: the progress bar, the journal, and LCM telemetry (the spec's, or
+// --lcm-log's file). Destroying it flushes the telemetry.
+struct SweepObservers {
+  FanOut fan;
+  ProgressBar bar;
+  JournalObserver journal;
+  std::unique_ptr<SweepObserver> lcm;
+
+  SweepObservers(const spec::Spec& s, const RunArgs& args, Journal* j,
+                 const std::string& lcm_url)
+      : journal(j) {
+    if (args.progress) fan.add(&bar);
+    fan.add(&journal);
+#ifdef VS_HAVE_TELEMETRY
+    if ((s.telemetry.enabled || !lcm_url.empty()) && !args.no_telemetry) {
+      std::string warning;
+      telemetry::TelemetryConfig tc = telemetry::config_from_spec(s.telemetry);
+      if (!lcm_url.empty()) tc.url = lcm_url;
+      lcm = telemetry::make_lcm_telemetry(tc, &warning);
+      if (!warning.empty()) std::cerr << "vsrun: warning: " << warning << '\n';
+      fan.add(lcm.get());
+    }
+#else
+    (void)s;
+    (void)lcm_url;
+#endif
+  }
+  SweepObservers(const SweepObservers&) = delete;
+  SweepObservers& operator=(const SweepObservers&) = delete;
+};
+
+// The sweep over the episodes this run owns and has not journaled, watched by the observers;
+// returns once the telemetry is flushed.
+SweepOutput run_owned_episodes(const spec::Spec& s, const RunArgs& args, const SweepPlan& plan,
+                               const SpecIdentity& id,
+                               const std::map<std::int64_t, EpisodeResult>& journaled,
+                               Journal* journal, const std::string& lcm_url) {
+  SweepObservers observers(s, args, journal, lcm_url);
+  SweepRunOptions ro;
+  ro.threads = args.threads;
+  ro.stop = args.stop;
+  ro.observer = &observers.fan;
+  ro.name = s.name;
+  ro.sha256 = id.sha;
+  ro.select = [&](std::int64_t i) { return args.shard.owns(i) && !journaled.count(i); };
+  return run_sweep(plan, ro);
+}
+
+// How much of the grid this run owns, and what it found before it started.
+struct RunShare {
+  std::int64_t n_all = 0;    // episodes of the whole grid
+  std::int64_t n_owned = 0;  // episodes of this shard (all of them unsharded)
+  std::int64_t resumed = 0;  // of those, taken from the journal
+};
+
+// manifest.json of a finished sweep; `files` is filled in by the caller, once every other file
+// is written.
+Manifest sweep_manifest(const spec::Spec& s, const RunArgs& args, const SpecIdentity& id,
+                        const nlohmann::json& gains, const SweepOutput& out,
+                        const RunShare& share, double tuning_s) {
+  const int threads = std::min<int>(args.threads, std::max<std::int64_t>(1, share.n_owned));
+  Manifest m;
+  m.name = s.name;
+  m.version = VS_VERSION;
+  m.spec = spec::to_json(s);
+  m.spec_sha256 = id.sha;
+  m.law_code = id.law_code;
+  m.gains = gains;
+  m.threads = threads;
+  m.episodes = share.n_owned;
+  m.iterations = out.iterations;
+  m.resumed_episodes = share.resumed;
+  m.wall_s = out.wall_s;
+  const Shard& shard = args.shard;
+  if (!shard.whole()) m.shard = Manifest::Shard{shard.index, shard.count, share.n_all};
+  m.timings = {tuning_s, out.wall_s, out.wall_s > 0 ? out.done / out.wall_s : 0.0,
+               out.iterations > 0 ? 1e6 * out.wall_s * threads / out.iterations : 0.0};
+  return m;
+}
+
+// Writes a finished sweep's files and manifest into the staging folder and commits it;
+// returns 0, or the exit code (nothing is committed once an interrupt has come).
+int commit_sweep(ResultsDir& dir, const spec::Spec& s, const SweepPlan& plan,
+                 const SweepOutput& out, const RunArgs& args, const SpecIdentity& id,
+                 Manifest m, std::vector<spec::Verdict>* verdicts) {
+  bool ok = write_sweep_files(dir, s, plan, out, args.shard, verdicts);
+  ok = ok && dir.write("resolved_spec.yaml", id.resolved);
+  m.files = dir.written();  // every file but the manifest itself
+  ok = ok && dir.write("manifest.json", manifest_json(m));
+  if (ok && interrupted(args)) {
+    std::cerr << "vsrun: interrupted while writing the results; none written. Finish with: "
+              << "vsrun --resume (same spec and options)\n";
+    return 130;
+  }
+  if (!ok || !dir.commit()) {
+    std::cerr << "vsrun: " << dir.error() << '\n';
+    return 1;
+  }
+  return 0;
+}
+
+// One servo study (or one shard of it): lock, journal, gains, sweep, files, commit, report.
 int run_one(const spec::Spec& s, const RunArgs& args) {
   const StudyPaths paths = study_paths(s, args);
   // One vsrun per study (or shard) at a time, from the first check to the commit.
@@ -360,20 +495,18 @@ int run_one(const spec::Spec& s, const RunArgs& args) {
   SweepPlan plan = make_plan(s);
   bind_external_laws(s, &plan);
   bind_python_laws(s, &plan);
-  const std::string resolved = spec::to_yaml_string(s);
-  std::vector<LawCode> law_code = plugin_law_code(s);
-  for (LawCode& c : python_law_code(s)) law_code.push_back(std::move(c));
-  const std::string sha = spec_hash(resolved, law_code);
+  const SpecIdentity id = identify(s);
   const Shard& shard = args.shard;
-  const std::int64_t n_all = static_cast<std::int64_t>(plan.episodes.size());
-  std::int64_t n_owned = 0;
-  for (std::int64_t i = 0; i < n_all; ++i) n_owned += shard.owns(i);
+  RunShare share;
+  share.n_all = static_cast<std::int64_t>(plan.episodes.size());
+  for (std::int64_t i = 0; i < share.n_all; ++i) share.n_owned += shard.owns(i);
 
   std::map<std::int64_t, EpisodeResult> journaled;
   std::unique_ptr<Journal> journal;
-  if (const int rc = open_journal(s, args, paths, plan, sha, &journaled, &journal)) return rc;
+  if (const int rc = open_journal(s, args, paths, plan, id.sha, &journaled, &journal)) return rc;
+  share.resumed = static_cast<std::int64_t>(journaled.size());
   if (journal && !args.quiet)
-    std::cerr << "vsrun: resuming " << s.name << ": " << journaled.size() << " of " << n_owned
+    std::cerr << "vsrun: resuming " << s.name << ": " << share.resumed << " of " << share.n_owned
               << " episodes already done\n";
 
   ResultsDir dir(paths.root, paths.folder, args.force || journal != nullptr);
@@ -386,112 +519,41 @@ int run_one(const spec::Spec& s, const RunArgs& args) {
     std::cerr << "vsrun: " << err << '\n';
     return 2;
   }
-  if (!journal) journal = Journal::create(paths.journal, sha, n_all, &err);
+  if (!journal) journal = Journal::create(paths.journal, id.sha, share.n_all, &err);
   if (!journal) {
     std::cerr << "vsrun: " << err << '\n';
     return 1;
   }
-
-  // A controller that throws (a bug in a law from outside the core) ends the run with nothing
-  // written: no results and no journal to resume from; run_specs reports it (exit 1). Out of
-  // memory keeps the journal: the episodes it holds are sound.
-  auto discard_journal = [&] {
+  const std::function<void()> discard_journal = [&] {
     journal.reset();
     std::error_code ec;
     fs::remove(paths.journal, ec);
   };
+
   const auto t0 = std::chrono::steady_clock::now();
-  nlohmann::json gains;
-  try {
-    gains = resolve_gains(s, &plan, args.threads, args.stop);
-  } catch (const std::bad_alloc&) {
-    throw;  // out of memory: the journal stays for --resume
-  } catch (...) {
-    discard_journal();
-    throw;
-  }
+  const nlohmann::json gains = unless_a_law_throws(
+      discard_journal, [&] { return resolve_gains(s, &plan, args.threads, args.stop); });
   const double tuning_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   if (interrupted(args)) {
     std::cerr << "vsrun: interrupted while tuning the gains; no results written\n";
     return 130;
   }
 
-  FanOut fan;
-  ProgressBar bar;
-  if (args.progress) fan.add(&bar);
-  JournalObserver journal_obs(journal.get());
-  fan.add(&journal_obs);
-  std::unique_ptr<SweepObserver> lcm;
-#ifdef VS_HAVE_TELEMETRY
-  if ((s.telemetry.enabled || !lcm_url.empty()) && !args.no_telemetry) {
-    std::string warning;
-    telemetry::TelemetryConfig tc = telemetry::config_from_spec(s.telemetry);
-    if (!lcm_url.empty()) tc.url = lcm_url;
-    lcm = telemetry::make_lcm_telemetry(tc, &warning);
-    if (!warning.empty()) std::cerr << "vsrun: warning: " << warning << '\n';
-    fan.add(lcm.get());
-  }
-#endif
-
-  SweepRunOptions ro;
-  ro.threads = args.threads;
-  ro.stop = args.stop;
-  ro.observer = &fan;
-  ro.name = s.name;
-  ro.sha256 = sha;
-  ro.select = [&](std::int64_t i) { return shard.owns(i) && !journaled.count(i); };
-  SweepOutput out;
-  try {
-    out = run_sweep(plan, ro);
-  } catch (const std::bad_alloc&) {
-    lcm.reset();
-    throw;  // out of memory: the journal stays for --resume
-  } catch (...) {
-    lcm.reset();
-    discard_journal();
-    throw;
-  }
-  lcm.reset();  // flush telemetry
+  SweepOutput out = unless_a_law_throws(discard_journal, [&] {
+    return run_owned_episodes(s, args, plan, id, journaled, journal.get(), lcm_url);
+  });
   journal->sync();
   if (out.interrupted) {
-    std::cerr << "vsrun: interrupted after " << out.done + static_cast<std::int64_t>(journaled.size())
-              << " of " << n_owned << " episodes; no results written. Finish with: vsrun "
+    std::cerr << "vsrun: interrupted after " << out.done + share.resumed << " of "
+              << share.n_owned << " episodes; no results written. Finish with: vsrun "
               << "--resume (same spec and options)\n";
     return 130;
   }
-  for (const auto& [id, r] : journaled) out.results[id] = r;
+  for (const auto& [id_, r] : journaled) out.results[id_] = r;
 
   std::vector<spec::Verdict> verdicts;
-  bool ok = write_sweep_files(dir, s, plan, out, shard, &verdicts);
-
-  const int threads = std::min<int>(args.threads, std::max<std::int64_t>(1, n_owned));
-  Manifest m;
-  m.name = s.name;
-  m.version = VS_VERSION;
-  m.spec = spec::to_json(s);
-  m.spec_sha256 = sha;
-  m.law_code = law_code;
-  m.gains = gains;
-  m.threads = threads;
-  m.episodes = n_owned;
-  m.iterations = out.iterations;
-  m.resumed_episodes = static_cast<std::int64_t>(journaled.size());
-  m.wall_s = out.wall_s;
-  if (!shard.whole()) m.shard = Manifest::Shard{shard.index, shard.count, n_all};
-  m.timings = {tuning_s, out.wall_s, out.wall_s > 0 ? out.done / out.wall_s : 0.0,
-               out.iterations > 0 ? 1e6 * out.wall_s * threads / out.iterations : 0.0};
-  ok = ok && dir.write("resolved_spec.yaml", resolved);
-  m.files = dir.written();  // every file but the manifest itself
-  ok = ok && dir.write("manifest.json", manifest_json(m));
-  if (ok && interrupted(args)) {  // nothing is committed once an interrupt has come
-    std::cerr << "vsrun: interrupted while writing the results; none written. Finish with: "
-              << "vsrun --resume (same spec and options)\n";
-    return 130;
-  }
-  if (!ok || !dir.commit()) {
-    std::cerr << "vsrun: " << dir.error() << '\n';
-    return 1;
-  }
+  const Manifest m = sweep_manifest(s, args, id, gains, out, share, tuning_s);
+  if (const int rc = commit_sweep(dir, s, plan, out, args, id, m, &verdicts)) return rc;
   journal.reset();
   std::error_code ec;
   fs::remove(paths.journal, ec);
