@@ -41,9 +41,8 @@ struct Stats {
   }
 };
 
-}  // namespace
-
-int run_homography_study_spec(const spec::Spec& s, const RunArgs& args) {
+// The study of a spec: the target, camera and noise of the spec, one pose per magnitude.
+HomographyStudyConfig study_config(const spec::Spec& s) {
   HomographyStudyConfig cfg;
   cfg.target = target_of(s);
   cfg.intrinsics = spec::intrinsics_of(s.camera);
@@ -56,16 +55,11 @@ int run_homography_study_spec(const spec::Spec& s, const RunArgs& args) {
   const Task t = task_of(s);
   for (double m : s.task.magnitudes.values)
     cfg.poses.push_back({task, m, initial_camera_pose(t, m, cfg.target)});
+  return cfg;
+}
 
-  ResultsDir dir(args.out_root, s.name, args.force);
-  if (!dir.ok()) {
-    std::cerr << "vsrun: " << dir.error() << '\n';
-    return 2;
-  }
-  const auto t0 = std::chrono::steady_clock::now();
-  const std::vector<HomographyStudyRow> rows = run_homography_study(cfg);
-  const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-
+// homography.csv: one row per call.
+std::string homography_csv(const std::vector<HomographyStudyRow>& rows) {
   std::ostringstream h;
   h << "method,task,magnitude,sigma_px,trial,failed,rotation_error_deg,"
        "translation_direction_error_deg,translation_error,normal_error_deg,transfer_error_px,"
@@ -77,8 +71,12 @@ int run_homography_study_spec(const spec::Spec& s, const RunArgs& args) {
       << fmt(r.translation_error) << ',' << fmt(r.normal_error_deg) << ','
       << fmt(r.transfer_error_px) << ',' << fmt(r.true_transfer_error_px) << ','
       << fmt(std::round(r.time_us * 1000) / 1000) << '\n';
+  return h.str();
+}
 
-  // Per (method, magnitude, sigma) cell, in the order of the grid.
+// summary.csv: per (method, magnitude, sigma) cell, in the order of the grid.
+std::string homography_summary_csv(const HomographyStudyConfig& cfg, const std::string& task,
+                                   const std::vector<HomographyStudyRow>& rows) {
   struct Cell {
     int n = 0, failures = 0;
     Stats rot, tdir, terr, normal, transfer, true_transfer, time;
@@ -114,6 +112,21 @@ int run_homography_study_spec(const spec::Spec& s, const RunArgs& args) {
         << fmt(c.transfer.mean()) << ',' << fmt(c.true_transfer.mean()) << ','
         << fmt(std::round(c.time.median() * 1000) / 1000) << '\n';
   }
+  return sum.str();
+}
+
+}  // namespace
+
+int run_homography_study_spec(const spec::Spec& s, const RunArgs& args) {
+  const HomographyStudyConfig cfg = study_config(s);
+  ResultsDir dir(args.out_root, s.name, args.force);
+  if (!dir.ok()) {
+    std::cerr << "vsrun: " << dir.error() << '\n';
+    return 2;
+  }
+  const auto t0 = std::chrono::steady_clock::now();
+  const std::vector<HomographyStudyRow> rows = run_homography_study(cfg);
+  const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
 
   const std::string resolved = spec::to_yaml_string(s);
   Manifest m;
@@ -124,7 +137,8 @@ int run_homography_study_spec(const spec::Spec& s, const RunArgs& args) {
   m.spec_sha256 = spec_hash(resolved, {});
   m.calls = static_cast<std::int64_t>(rows.size());
   m.wall_s = wall;
-  bool ok = dir.write("homography.csv", h.str()) && dir.write("summary.csv", sum.str()) &&
+  bool ok = dir.write("homography.csv", homography_csv(rows)) &&
+            dir.write("summary.csv", homography_summary_csv(cfg, task_name(s.task.kind), rows)) &&
             dir.write("resolved_spec.yaml", resolved);
   m.files = dir.written();
   ok = ok && dir.write("manifest.json", manifest_json(m));

@@ -118,34 +118,24 @@ std::string header_lines(const SlurmArgs& a) {
   return h;
 }
 
-int run_slurm(const SlurmArgs& a) {
-  spec::ParseResult r = spec::parse_spec_file(a.spec, a.overrides);
-  for (const auto& e : r.errors) std::cerr << e.str() << '\n';
-  if (!r.spec || !r.errors.empty()) return 2;
-  const spec::Spec& s = *r.spec;
-  const std::int64_t episodes = episode_count(s);
+// Where vsrun slurm writes: the job scripts and logs in results/<name>.slurm/, the results in
+// results/<name>/.
+struct SlurmPaths {
+  fs::path out, dir, results;
+  fs::path spec_copy() const { return dir / "spec.yaml"; }
+  fs::path array() const { return dir / "array.sbatch"; }
+  fs::path merge() const { return dir / "merge.sbatch"; }
+};
 
-  std::error_code ec;
-  const fs::path out = fs::absolute(a.out_root, ec).lexically_normal();
-  const fs::path dir = out / (s.name + ".slurm");
-  const fs::path results = out / s.name;
-  for (const fs::path& p : {dir, dir / "logs", results})
-    if (const std::string problem = destination_problem(p.string()); !problem.empty()) {
-      std::cerr << "vsrun: " << problem << '\n';
-      return 2;
-    }
-  fs::create_directories(dir / "logs", ec);
-  if (ec) {
-    std::cerr << "vsrun: cannot create " << dir.string() << ": " << ec.message() << '\n';
-    return 2;
-  }
-  // Every task runs this copy of the resolved spec (overrides applied), so all shards see the
-  // same spec even if the original file changes while the array waits in the queue.
-  const fs::path spec_copy = dir / "spec.yaml";
+// The array job: shard K of N per array task, each on the copy of the resolved spec.
+std::string array_script(const SlurmArgs& a, const spec::Spec& s, std::int64_t episodes,
+                         const SlurmPaths& p) {
+  const fs::path& dir = p.dir;
+  const fs::path spec_copy = p.spec_copy();
+  const fs::path& out = p.out;
   const std::string vsrun = self_path();
   const std::string threads = std::to_string(a.cpus);
-
-  std::string array =
+  return
       "#!/bin/bash\n"
       "# vsbench sweep '" + s.name + "': " + std::to_string(episodes) + " episodes in " +
       std::to_string(a.tasks) + " shards, one per array task (written by vsrun slurm).\n"
@@ -164,7 +154,14 @@ int run_slurm(const SlurmArgs& a) {
       std::to_string(a.tasks) + "\" --out " +
       quote(out.string()) + " --threads " + threads +
       " --resume --force --quiet --no-plots --no-telemetry\n";
-  std::string merge =
+}
+
+// The merge job, run once every array task succeeded.
+std::string merge_script(const SlurmArgs& a, const spec::Spec& s, const SlurmPaths& p) {
+  const fs::path& dir = p.dir;
+  const fs::path& results = p.results;
+  const std::string vsrun = self_path();
+  return
       "#!/bin/bash\n"
       "# Merges the shards of '" + s.name + "' once every array task succeeded (submitted with\n"
       "# --dependency=afterok:<array job id>).\n"
@@ -175,15 +172,11 @@ int run_slurm(const SlurmArgs& a) {
       "set -euo pipefail\n"
       "exec " + quote(vsrun) + " merge " + quote(results.string()) + " --force" +
       (a.no_plots ? " --no-plots" : "") + "\n";
-  const fs::path array_path = dir / "array.sbatch", merge_path = dir / "merge.sbatch";
-  if (!write_text(spec_copy, spec::to_yaml_string(s), false) ||
-      !write_text(array_path, array, true) || !write_text(merge_path, merge, true)) {
-    std::cerr << "vsrun: cannot write the job scripts in " << dir.string() << ": "
-              << std::strerror(errno) << '\n';
-    return 1;
-  }
+}
 
-  // Shards of an earlier sharding with another N would make the merge refuse to mix them.
+// Shards of an earlier sharding with another N would make the merge refuse to mix them.
+void warn_other_shardings(const SlurmArgs& a, const fs::path& results) {
+  std::error_code ec;
   if (fs::is_directory(results / "shards", ec))
     for (const auto& e : fs::directory_iterator(results / "shards", ec)) {
       const std::string f = e.path().filename().string();
@@ -195,18 +188,14 @@ int run_slurm(const SlurmArgs& a) {
         break;
       }
     }
-  if (a.tasks > episodes)
-    std::cerr << "vsrun: note: " << a.tasks << " tasks for " << episodes
-              << " episodes: some shards will be empty\n";
+}
 
-  std::cout << "wrote " << array_path.string() << " and " << merge_path.string() << "\n";
-  if (!a.submit) {
-    std::cout << "submit with:\n"
-              << "  jid=$(sbatch --parsable " << quote(array_path.string()) << ")\n"
-              << "  sbatch --dependency=afterok:${jid%%;*} " << quote(merge_path.string()) << "\n";
-    return 0;
-  }
-
+// sbatch the array, then the merge after it (the array is cancelled if the merge cannot be
+// submitted).
+int submit(const SlurmArgs& a, const SlurmPaths& p) {
+  const fs::path array_path = p.array(), merge_path = p.merge();
+  const fs::path& dir = p.dir;
+  const fs::path& results = p.results;
   std::string text, array_id, merge_id;
   int rc = run_capture({"sbatch", "--parsable", array_path.string()}, &text);
   if (rc != 0 || !parse_job_id(text, &array_id)) {
@@ -229,6 +218,52 @@ int run_slurm(const SlurmArgs& a) {
             << merge_id << " (after every task succeeds); results: " << results.string()
             << "/, logs: " << (dir / "logs").string() << "/\n";
   return 0;
+}
+
+int run_slurm(const SlurmArgs& a) {
+  spec::ParseResult r = spec::parse_spec_file(a.spec, a.overrides);
+  for (const auto& e : r.errors) std::cerr << e.str() << '\n';
+  if (!r.spec || !r.errors.empty()) return 2;
+  const spec::Spec& s = *r.spec;
+  const std::int64_t episodes = episode_count(s);
+
+  std::error_code ec;
+  SlurmPaths p;
+  p.out = fs::absolute(a.out_root, ec).lexically_normal();
+  p.dir = p.out / (s.name + ".slurm");
+  p.results = p.out / s.name;
+  for (const fs::path& f : {p.dir, p.dir / "logs", p.results})
+    if (const std::string problem = destination_problem(f.string()); !problem.empty()) {
+      std::cerr << "vsrun: " << problem << '\n';
+      return 2;
+    }
+  fs::create_directories(p.dir / "logs", ec);
+  if (ec) {
+    std::cerr << "vsrun: cannot create " << p.dir.string() << ": " << ec.message() << '\n';
+    return 2;
+  }
+  // Every task runs this copy of the resolved spec (overrides applied), so all shards see the
+  // same spec even if the original file changes while the array waits in the queue.
+  if (!write_text(p.spec_copy(), spec::to_yaml_string(s), false) ||
+      !write_text(p.array(), array_script(a, s, episodes, p), true) ||
+      !write_text(p.merge(), merge_script(a, s, p), true)) {
+    std::cerr << "vsrun: cannot write the job scripts in " << p.dir.string() << ": "
+              << std::strerror(errno) << '\n';
+    return 1;
+  }
+  warn_other_shardings(a, p.results);
+  if (a.tasks > episodes)
+    std::cerr << "vsrun: note: " << a.tasks << " tasks for " << episodes
+              << " episodes: some shards will be empty\n";
+
+  std::cout << "wrote " << p.array().string() << " and " << p.merge().string() << "\n";
+  if (!a.submit) {
+    std::cout << "submit with:\n"
+              << "  jid=$(sbatch --parsable " << quote(p.array().string()) << ")\n"
+              << "  sbatch --dependency=afterok:${jid%%;*} " << quote(p.merge().string()) << "\n";
+    return 0;
+  }
+  return submit(a, p);
 }
 
 }  // namespace
