@@ -73,12 +73,9 @@ std::string shell_word(const std::string& s) {
   return q + "'";
 }
 
-int run_report(const std::string& root, const std::string& output_opt) {
-  // The default output lives with the results it reports on, never in the repository.
-  const std::string output =
-      output_opt.empty() ? (fs::path(root) / "REPRODUCTION.md").string() : output_opt;
-  const std::string command = "vsrun report " + shell_word(root) +
-                              (output_opt.empty() ? "" : " -o " + shell_word(output_opt));
+// The results folders under `root` that hold an expectations.csv, in the paper's section order;
+// returns 0, or the exit code (a manifest or table that cannot be read).
+int read_folders(const std::string& root, std::vector<Folder>* out) {
   std::vector<Folder> folders;
   std::error_code ec;
   if (!fs::is_directory(root, ec)) {
@@ -110,15 +107,21 @@ int run_report(const std::string& root, const std::string& output_opt) {
     f.rows.assign(rows.begin() + 1, rows.end());
     folders.push_back(std::move(f));
   }
-  if (folders.empty()) {
-    std::cerr << "vsrun report: no results folder with expectations.csv under " << root << '\n';
-    return 2;
-  }
   std::sort(folders.begin(), folders.end(), [](const Folder& a, const Folder& b) {
     const auto ka = section_key(a.paper), kb = section_key(b.paper);
     return ka != kb ? ka < kb : a.name < b.name;
   });
+  *out = std::move(folders);
+  return 0;
+}
 
+// The report's findings.
+struct Report {
+  std::string markdown;
+  int findings = 0, failed = 0;
+};
+
+Report report_of(const std::vector<Folder>& folders, const std::string& command) {
   std::map<std::string, int> totals;
   int all = 0;
   std::ostringstream body, known;
@@ -155,22 +158,38 @@ int run_report(const std::string& root, const std::string& output_opt) {
   if (!known.str().empty()) out << "\n## Where vsbench and the paper part ways\n\n" << known.str();
   out << body.str();
 
+  return {out.str(), all, totals["fail"]};
+}
+
+int run_report(const std::string& root, const std::string& output_opt) {
+  // The default output lives with the results it reports on, never in the repository.
+  const std::string output =
+      output_opt.empty() ? (fs::path(root) / "REPRODUCTION.md").string() : output_opt;
+  const std::string command = "vsrun report " + shell_word(root) +
+                              (output_opt.empty() ? "" : " -o " + shell_word(output_opt));
+  std::vector<Folder> folders;
+  if (const int rc = read_folders(root, &folders)) return rc;
+  if (folders.empty()) {
+    std::cerr << "vsrun report: no results folder with expectations.csv under " << root << '\n';
+    return 2;
+  }
+  const Report report = report_of(folders, command);
   if (output.empty() || output == "-") {
-    std::cout << out.str();
+    std::cout << report.markdown;
   } else {
     errno = 0;
     std::ofstream f(output, std::ios::binary);
-    f << out.str();
+    f << report.markdown;
     f.flush();
     if (!f) {
       std::cerr << "vsrun report: cannot write " << output << ": "
                 << (errno ? std::strerror(errno) : "unknown error") << '\n';
       return 1;
     }
-    std::cout << "wrote " << output << " (" << all << " findings from " << folders.size()
+    std::cout << "wrote " << output << " (" << report.findings << " findings from " << folders.size()
               << " results folders): " << command << "\n";
   }
-  return totals["fail"] ? 3 : 0;
+  return report.failed ? 3 : 0;
 }
 
 }  // namespace
