@@ -137,16 +137,12 @@ bool write_file(const fs::path& p, const std::string& text) {
   return static_cast<bool>(f);
 }
 
-int run_compare(const CompareArgs& a) {
-  if (a.folders.empty() || a.folders.size() > 2) {
-    std::cerr << "vsrun compare: give two results folders, or one with --controllers x,y\n";
-    return 2;
-  }
-  std::vector<std::string> named;
+// --controllers x,y: the two names (empty when not given); 0, or the exit code.
+int named_controllers(const CompareArgs& a, std::vector<std::string>* named) {
   if (!a.controllers.empty()) {
     std::stringstream ss(a.controllers);
-    for (std::string c; std::getline(ss, c, ',');) named.push_back(c);
-    if (named.size() != 2 || named[0].empty() || named[1].empty()) {
+    for (std::string c; std::getline(ss, c, ',');) named->push_back(c);
+    if (named->size() != 2 || (*named)[0].empty() || (*named)[1].empty()) {
       std::cerr << "vsrun compare: --controllers takes two names, x,y\n";
       return 2;
     }
@@ -154,15 +150,15 @@ int run_compare(const CompareArgs& a) {
     std::cerr << "vsrun compare: one folder needs --controllers x,y\n";
     return 2;
   }
-  EpisodeTable ta, tb;
-  std::string err;
-  if (!read_table(a.folders[0], &ta, &err) ||
-      (a.folders.size() == 2 && !read_table(a.folders[1], &tb, &err))) {
-    std::cerr << "vsrun compare: " << err << '\n';
-    return 2;
-  }
-  const EpisodeTable& second = a.folders.size() == 2 ? tb : ta;
-  std::vector<std::pair<std::string, std::string>> pairs;
+  return 0;
+}
+
+// The pairs of controllers compared: the named pair, or the names both tables share (the one
+// controller of each, when each has one); 0, or the exit code.
+int controller_pairs(const std::vector<std::string>& named, const EpisodeTable& ta,
+                     const EpisodeTable& tb,
+                     std::vector<std::pair<std::string, std::string>>* out) {
+  std::vector<std::pair<std::string, std::string>>& pairs = *out;
   if (!named.empty()) {
     pairs.emplace_back(named[0], named[1]);
   } else {
@@ -176,6 +172,42 @@ int run_compare(const CompareArgs& a) {
       return 2;
     }
   }
+  return 0;
+}
+
+// The comparison figure, drawn by vsplot (a warning, not an error, when it cannot be).
+void draw_comparison_figure(const fs::path& out) {
+  const std::string python = std::string(VS_SOURCE_DIR) + "/.venv/bin/python";
+  if (!fs::exists(python)) {
+    std::cerr << "vsrun: warning: figure skipped (no Python environment; run ./vs setup, or "
+                 "pass --no-plots)\n";
+    return;
+  }
+  const std::string cmd = "PYTHONPATH='" + std::string(VS_SOURCE_DIR) + "/cli' '" + python +
+                          "' -m vsplot_lib.compare '" + out.string() + "'";
+  const int rc = std::system(cmd.c_str());
+  if (rc != 0)
+    std::cerr << "vsrun: warning: the comparison figure failed (exit " << WEXITSTATUS(rc)
+              << "); compare.csv and compare.md are complete\n";
+}
+
+int run_compare(const CompareArgs& a) {
+  if (a.folders.empty() || a.folders.size() > 2) {
+    std::cerr << "vsrun compare: give two results folders, or one with --controllers x,y\n";
+    return 2;
+  }
+  std::vector<std::string> named;
+  if (const int rc = named_controllers(a, &named)) return rc;
+  EpisodeTable ta, tb;
+  std::string err;
+  if (!read_table(a.folders[0], &ta, &err) ||
+      (a.folders.size() == 2 && !read_table(a.folders[1], &tb, &err))) {
+    std::cerr << "vsrun compare: " << err << '\n';
+    return 2;
+  }
+  const EpisodeTable& second = a.folders.size() == 2 ? tb : ta;
+  std::vector<std::pair<std::string, std::string>> pairs;
+  if (const int rc = controller_pairs(named, ta, tb, &pairs)) return rc;
   std::vector<Comparison> results;
   const std::string base_a = fs::path(a.folders[0]).lexically_normal().filename().string();
   const std::string base_b = fs::path(a.folders.back()).lexically_normal().filename().string();
@@ -212,18 +244,7 @@ int run_compare(const CompareArgs& a) {
   std::cout << "compare: " << what << " (" << results.size() << " pair"
             << (results.size() == 1 ? "" : "s") << ") -> " << out.string() << '\n';
   if (a.no_plots) return 0;
-  const std::string python = std::string(VS_SOURCE_DIR) + "/.venv/bin/python";
-  if (!fs::exists(python)) {
-    std::cerr << "vsrun: warning: figure skipped (no Python environment; run ./vs setup, or "
-                 "pass --no-plots)\n";
-    return 0;
-  }
-  const std::string cmd = "PYTHONPATH='" + std::string(VS_SOURCE_DIR) + "/cli' '" + python +
-                          "' -m vsplot_lib.compare '" + out.string() + "'";
-  const int rc = std::system(cmd.c_str());
-  if (rc != 0)
-    std::cerr << "vsrun: warning: the comparison figure failed (exit " << WEXITSTATUS(rc)
-              << "); compare.csv and compare.md are complete\n";
+  draw_comparison_figure(out);
   return 0;
 }
 
