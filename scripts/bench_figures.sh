@@ -66,12 +66,12 @@ for _ in $(seq "$REPS"); do
   timed "python start" "$PY" -c pass
   timed "imports (matplotlib, pandas)" "$PY" -c \
     "import matplotlib; matplotlib.use('Agg'); import pandas, numpy; from matplotlib.figure import Figure"
-  timed "vsplot default set" "$PY" cli/vsplot "$Q" -q
-  [ -z "$BASE" ] || timed "base: vsplot default set" "$PY" "$BASE/cli/vsplot" "$Q" -q
+  timed "vsplot default set, 2 processes" "$PY" cli/vsplot "$Q" -q --jobs 2
+  [ -z "$BASE" ] || timed "base: vsplot default set, 2 procs" "$PY" "$BASE/cli/vsplot" "$Q" -q --jobs 2
   timed "vsplot default set, 1 process" "$PY" cli/vsplot "$Q" -q --jobs 1
   [ -z "$BASE" ] || timed "base: vsplot default set, 1 proc" "$PY" "$BASE/cli/vsplot" "$Q" -q --jobs 1
   timed "vsplot --all, 1 process" "$PY" cli/vsplot "$Q" -q --all --jobs 1
-  timed "vsplot --all" "$PY" cli/vsplot "$Q" -q --all
+  timed "vsplot --all, 2 processes" "$PY" cli/vsplot "$Q" -q --all --jobs 2
 done
 "$PY" cli/vsplot "$Q" -q --out "$OUT/default" --no-readme
 "$PY" cli/vsplot "$Q" -q --all --out "$OUT/all" --no-readme

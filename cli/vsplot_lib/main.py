@@ -41,7 +41,7 @@ def _parser():
                         "per panel")
     p.add_argument("--dpi", type=int, default=150, help="raster resolution (default 150)")
     p.add_argument("--jobs", type=int, default=0,
-                   help="drawing processes (default: the CPUs this process may use, at most 4)")
+                   help="drawing processes (default: 1, plus 1 for each idle CPU, at most 4)")
     p.add_argument("--no-readme", action="store_true", help="do not write RESULTS/README.md")
     p.add_argument("--no-trajectories", action="store_true",
                    help="skip the Fig.-1 figures of recorded episodes")
@@ -228,14 +228,45 @@ def _run_job(k):
     return k, [_WRITER.save(fig, job.stem)]
 
 
-def default_jobs():
-    """Drawing processes: the CPUs this process may run on, at most 4 (a figure takes about
-    a quarter to one second; more processes than that only add their start-up)."""
+def _cpu_times():
+    """(idle, total) jiffies of all CPUs from /proc/stat, or None where there is none."""
     try:
-        n = len(os.sched_getaffinity(0))
-    except AttributeError:
-        n = os.cpu_count() or 1
-    return max(1, min(n, 4))
+        with open("/proc/stat", encoding="ascii") as f:
+            v = [int(x) for x in f.readline().split()[1:9]]
+    except (OSError, ValueError):
+        return None
+    return v[3] + v[4], sum(v)   # idle + iowait; user nice system idle iowait irq softirq steal
+
+
+# Sampled when vsplot starts; default_jobs() compares with a second sample before drawing.
+_CPU_AT_IMPORT = _cpu_times()
+
+
+def idle_cpus():
+    """CPUs left idle while vsplot read the results (this process busy on one of them): from
+    /proc/stat since the import of this module; else the CPUs less the 1-minute load average."""
+    n = os.cpu_count() or 1
+    now = _cpu_times()
+    if _CPU_AT_IMPORT and now and now[1] - _CPU_AT_IMPORT[1] >= 10 * n:
+        return n * (now[0] - _CPU_AT_IMPORT[0]) / (now[1] - _CPU_AT_IMPORT[1])
+    try:
+        return max(0.0, n - 1 - os.getloadavg()[0])
+    except OSError:
+        return 0.0
+
+
+def default_jobs(cpus=None, idle=None):
+    """Drawing processes: this one, and one more for each CPU the machine leaves idle, at most
+    the CPUs this process may use and 4. A figure takes a quarter to one second; on a busy
+    machine a second process gains no wall time and costs CPU (docs/PERFORMANCE.md, "Figures")."""
+    if cpus is None:
+        try:
+            cpus = len(os.sched_getaffinity(0))
+        except AttributeError:
+            cpus = os.cpu_count() or 1
+    if idle is None:
+        idle = idle_cpus()
+    return max(1, min(cpus, 4, 1 + int(idle + 0.25)))
 
 
 def draw_jobs(sections, out, fmt="png", dpi=150, jobs=0, readme_dir=None, log=None):

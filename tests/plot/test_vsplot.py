@@ -546,3 +546,15 @@ def test_vsrun_results(vsrun_dir, tmp_path):
     readme = open(os.path.join(vsrun_dir, "README.md"), encoding="utf-8").read()
     assert f"| episodes | {len(e)} |" in readme
     assert "| controllers | " + ", ".join(style.controller_name(c) for c in ctrls) in readme
+
+
+def test_default_jobs_draw_in_parallel_only_on_idle_cpus():
+    from vsplot_lib.main import default_jobs, idle_cpus
+    assert default_jobs(cpus=2, idle=1.0) == 2     # an idle 2-CPU machine (vsplot on one)
+    assert default_jobs(cpus=2, idle=0.8) == 2
+    assert default_jobs(cpus=2, idle=0.5) == 1
+    assert default_jobs(cpus=2, idle=0.0) == 1     # a busy machine: one process
+    assert default_jobs(cpus=16, idle=15.0) == 4   # at most 4
+    assert default_jobs(cpus=1, idle=1.0) == 1     # at most the CPUs it may use
+    assert 0.0 <= idle_cpus() <= os.cpu_count()
+    assert 1 <= default_jobs() <= 4
