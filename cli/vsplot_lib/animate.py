@@ -16,6 +16,7 @@ import sys
 import numpy as np
 from matplotlib import animation
 from matplotlib.figure import Figure
+from matplotlib.layout_engine import ConstrainedLayoutEngine
 from matplotlib.ticker import FixedLocator
 
 from . import contract, figures, style
@@ -38,8 +39,9 @@ def build(ref, scene=None, max_frames=DEFAULT_FRAMES, row=None):
     traj = ref.data
     scene = scene or figures.Scene()
     rows = frame_iterations(len(traj), max_frames)
-    fig = Figure(figsize=(10.5, 3.6), layout="constrained")
-    fig.get_layout_engine().set(wspace=0.08)
+    # No layout engine on the figure: it is laid out once, below. (With any engine set, even
+    # "none", savefig draws every frame twice, the first time for the layout.)
+    fig = Figure(figsize=(10.5, 3.6))
     # An empty column after the 3-D panel: the layout engine does not see the 3-D axes' labels
     # (their vertical axis label would run into the error panel's).
     gs = fig.add_gridspec(1, 4, width_ratios=[1, 1.15, 0.12, 1])
@@ -115,8 +117,7 @@ def build(ref, scene=None, max_frames=DEFAULT_FRAMES, row=None):
     # Lay the figure out once, on the last frame (the widest tick labels), then keep it: the
     # layout engine would otherwise run again for every frame, a third of the drawing time.
     update(len(rows) - 1)
-    fig.canvas.draw()
-    fig.set_layout_engine("none")
+    ConstrainedLayoutEngine(wspace=0.08).execute(fig)
     for a in (ax_img, ax_err):
         for axis in (a.xaxis, a.yaxis):
             axis.set_major_locator(FixedLocator(axis.get_majorticklocs()))
