@@ -123,11 +123,12 @@ class Context {
   std::map<size_t, YAML::Node> entry_options;
   // gains keys that are no registered law: entry names, checked once the entries are known.
   std::map<std::string, YAML::Mark> gains_entry_keys;
-  // The keys of a section chosen by `kind:` that only another kind has (plant.frame_period_s
-  // on the kinematic plant): path -> {the section, the kind that has it}. Set by the section's
-  // reader from the other kinds' visitors, reported by Reader::finish.
+  // The keys that only another kind of their section has (plant.frame_period_s on the
+  // kinematic plant): path -> the key that chooses the kind (as its map and as the spec name
+  // it: "kind" and "plant.kind") and the kind that has the key. Set from the other kinds' visitors (note_other_kind_keys), reported
+  // by Reader::finish.
   struct KindOnly {
-    std::string section, kind;
+    std::string chooser, chooser_path, kind;
   };
   std::map<std::string, KindOnly> kind_only;
 
@@ -628,9 +629,10 @@ class Reader {
       if (e.used) continue;
       const std::string path = join(path_, e.key);
       if (const auto k = ctx_->kind_only.find(path); k != ctx_->kind_only.end()) {
+        const Context::KindOnly& o = k->second;
         ctx_->error(path, e.value.IsNull() ? e.key_node.Mark() : e.value.Mark(),
-                    path + " is only used with kind: " + k->second.kind,
-                    k->second.section + ".kind: " + k->second.kind + ", or no " + path);
+                    path + " is only used with " + o.chooser + ": " + o.kind,
+                    o.chooser_path + ": " + o.kind + ", or no " + path);
         continue;
       }
       std::string m = "unknown key '" + e.key + "'";
@@ -711,6 +713,18 @@ class KeyCollector {
   std::string path_;
 };
 
+// The keys under `path` that `other` (a section of another kind) reads and `own` does not:
+// errors naming the kind that has them, should the map hold them (Context::kind_only).
+template <class S>
+void note_other_kind_keys(Context* ctx, const std::string& path, S& own, S& other,
+                          const Context::KindOnly& what) {
+  KeyCollector mine(path), theirs(path);
+  visit(mine, own);
+  visit(theirs, other);
+  for (const std::string& k : theirs.keys)
+    if (!mine.keys.count(k)) ctx->kind_only[k] = what;
+}
+
 // ------------------------------------------------------------------------------------------
 // The writer archive: every field, in visitor order.
 
@@ -771,6 +785,11 @@ std::string check_study_name(const std::string& s) {
   return "";
 }
 
+const Names<std::string>& study_kinds() {
+  static const Names<std::string> k = words({"servo", "homography"});
+  return k;
+}
+
 template <class A> void visit(A& a, Spec& s) {
   a.text("name", s.name, check_study_name,
          "a name of letters, digits, '_', '.' or '-', not starting with '.', at most " +
@@ -778,7 +797,7 @@ template <class A> void visit(A& a, Spec& s) {
          true);
   a.text("description", s.description);
   a.text("paper", s.paper);
-  a.pick("study", s.study, words({"servo", "homography"}));
+  a.pick("study", s.study, study_kinds());
   a.number("seed", s.seed);
   a.sub("camera", s.camera);
   a.sub("target", s.target);
@@ -1527,20 +1546,11 @@ void read_custom(Context* ctx, const YAML::Node& n, const std::string& path, Pla
           if (name == word) kind = value;
     }
   set_plant_kind(out, kind);
-  std::set<std::string> own;
-  {
-    KeyCollector c(path);
-    visit(c, *out);
-    own = c.keys;
-  }
   for (const auto& [name, value] : plant_kinds()) {
     if (value == kind) continue;
     PlantSpec other;
     set_plant_kind(&other, value);
-    KeyCollector c(path);
-    visit(c, other);
-    for (const std::string& k : c.keys)
-      if (!own.count(k)) ctx->kind_only[k] = {path, name};
+    note_other_kind_keys(ctx, path, *out, other, {"kind", join(path, "kind"), name});
   }
   read_map(ctx, n, path, out);
 }
@@ -2410,7 +2420,7 @@ std::vector<std::string> entry_names(const YAML::Node& root) {
   std::vector<std::string> names;
   if (!root.IsMap()) return names;
   const YAML::Node list = root["controllers"];
-  if (!list.IsSequence()) return names;
+  if (!list.IsDefined() || !list.IsSequence()) return names;  // a missing key: an invalid node
   for (size_t i = 0; i < list.size(); ++i) {
     const YAML::Node e = list[i];
     if (e.IsMap() && e["name"] && e["name"].IsScalar()) names.push_back(e["name"].Scalar());

@@ -125,6 +125,15 @@ TEST(SpecParse, RoundTripsThroughYamlAndJson) {
   EXPECT_EQ(j["task"]["magnitudes"].size(), 7u);
 }
 
+// A spec without controllers is refused for the missing key, also when a --set (which looks for
+// the entries' names) is given.
+TEST(SpecParse, MissingControllersWithAnOverride) {
+  EXPECT_EQ(all_errors(parse_spec_string("name: s\ntask: {magnitudes: 30}\n", "s.yaml",
+                                         {"noise.trials=2"})),
+            "s.yaml:1:1: controllers: missing required key 'controllers' (expected a list of "
+            "controller names)\n");
+}
+
 TEST(SpecParse, DefaultsAreTheStructDefaults) {
   const ParseResult r = parse_spec_string(kMinimalSpec, "min.yaml");
   ASSERT_TRUE(r.spec) << all_errors(r);
