@@ -45,3 +45,9 @@ add_test(NAME noise_free_trials COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/sweep/noise_
 add_test(NAME spec_controllers_once
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/spec_errors/controllers_once.sh
          $<TARGET_FILE:vsrun> ${CMAKE_CURRENT_BINARY_DIR}/controllers_once_scratch)
+
+# Targets of N points: the new keys' errors (exit 2, file:line:column, nothing written) and the
+# homography study on a 16-point grid without controllers: (core/spec/spec_yaml.cpp).
+add_test(NAME spec_targets
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/spec_errors/targets.sh
+         $<TARGET_FILE:vsrun> ${CMAKE_CURRENT_BINARY_DIR}/targets_scratch)

@@ -38,20 +38,23 @@ class PixelNoise {
   // The paper's Gaussian noise of standard deviation sigma_px.
   PixelNoise(double sigma_px, std::uint64_t seed) : rng_(seed) { m_.sigma_px = sigma_px; }
 
-  // Adds one fresh draw to every coordinate. The draw sequence depends only on the seed.
-  void apply(Features& s) {
+  // Adds one fresh draw to every coordinate (any number of points, one column each). The draw
+  // sequence depends only on the seed.
+  template <class Derived>
+  void apply(Eigen::MatrixBase<Derived>& s) {
+    const int n = static_cast<int>(s.cols());
     if (m_.sigma_px > 0.0)
-      for (int i = 0; i < kNumPoints; ++i)
+      for (int i = 0; i < n; ++i)
         for (int r = 0; r < 2; ++r) s(r, i) += m_.sigma_px * normal_();
     switch (m_.kind) {
       case NoiseKind::kGaussian: break;
       case NoiseKind::kUniformQuantization:
-        for (int i = 0; i < kNumPoints; ++i)
+        for (int i = 0; i < n; ++i)
           for (int r = 0; r < 2; ++r)
             s(r, i) = m_.quantization_px * std::round(s(r, i) / m_.quantization_px);
         break;
       case NoiseKind::kGaussianWithOutliers:
-        for (int i = 0; i < kNumPoints; ++i) {
+        for (int i = 0; i < n; ++i) {
           if (!(uniform_() < m_.outlier_probability)) continue;
           for (int r = 0; r < 2; ++r) s(r, i) += m_.outlier_px * (2.0 * uniform_() - 1.0);
         }

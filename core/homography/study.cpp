@@ -32,44 +32,47 @@ double rotation_error_deg(const Eigen::Matrix3d& Ra, const Eigen::Matrix3d& Rb) 
   return deg_from_rad(2.0 * std::asin(s));
 }
 
-}  // namespace
 
-std::vector<HomographyStudyRow> run_homography_study(const HomographyStudyConfig& cfg) {
-  std::vector<HomographyStudyRow> rows;
-  rows.reserve(cfg.poses.size() * cfg.sigmas_px.size() * static_cast<size_t>(cfg.trials) *
-               cfg.methods.size());
+// The study on a target of Cols points (Cols == Eigen::Dynamic: any N up to MaxCols): the
+// paper's four points keep their fixed-size types, so its rows are those of a 4-point study.
+template <int Cols, int MaxCols>
+void run_on_target(const HomographyStudyConfig& cfg, std::vector<HomographyStudyRow>* out) {
+  using P3 = Eigen::Matrix<double, 3, Cols, 0, 3, MaxCols>;
+  using P2 = Eigen::Matrix<double, 2, Cols, 0, 2, MaxCols>;
+  std::vector<HomographyStudyRow>& rows = *out;
   const Intrinsics& K = cfg.intrinsics;
-  const Points3 P_goal = cfg.target.points_goal();
+  const P3 P_goal = cfg.target.all_points_goal();
+  const int N = static_cast<int>(P_goal.cols());
   const double nan = std::numeric_limits<double>::quiet_NaN();
   const Eigen::Vector3d n_true = cfg.target.normal_goal();
   const double d_true = cfg.target.distance_goal_m();
   const Eigen::Vector3d n_first =
       cfg.first_normal == FirstNormal::kGoalNormal ? n_true : Eigen::Vector3d::UnitZ();
 
-  Features goal_px;
-  for (int i = 0; i < kNumPoints; ++i) goal_px.col(i) = K.project(P_goal.col(i));
-  Eigen::Matrix<double, 2, kNumPoints> goal_xy;
-  for (int i = 0; i < kNumPoints; ++i) goal_xy.col(i) = K.normalize(goal_px.col(i));
+  P2 goal_px(2, N);
+  for (int i = 0; i < N; ++i) goal_px.col(i) = K.project(P_goal.col(i));
+  P2 goal_xy(2, N);
+  for (int i = 0; i < N; ++i) goal_xy.col(i) = K.normalize(goal_px.col(i));
 
   for (size_t p = 0; p < cfg.poses.size(); ++p) {
     const Pose& T = cfg.poses[p].T_goal_cam;
     const Eigen::Matrix3d R_true = T.R.transpose();       // R_cur_goal (decompose.h)
     const Eigen::Vector3d t_true = T.t / d_true;          // camera centre / d*
-    const Points3 P_cam = points_in_camera(P_goal, T);
-    Features true_px;
-    for (int i = 0; i < kNumPoints; ++i) true_px.col(i) = K.project(P_cam.col(i));
-    Eigen::Matrix<double, 2, kNumPoints> true_xy;
-    for (int i = 0; i < kNumPoints; ++i) true_xy.col(i) = K.normalize(true_px.col(i));
+    const P3 P_cam = points_in_camera(P_goal, T);
+    P2 true_px(2, N);
+    for (int i = 0; i < N; ++i) true_px.col(i) = K.project(P_cam.col(i));
+    P2 true_xy(2, N);
+    for (int i = 0; i < N; ++i) true_xy.col(i) = K.normalize(true_px.col(i));
 
     for (size_t s = 0; s < cfg.sigmas_px.size(); ++s) {
       for (int trial = 0; trial < cfg.trials; ++trial) {
         const std::uint64_t seed = splitmix64(
             splitmix64(splitmix64(splitmix64(cfg.seed) ^ p) ^ s) ^ static_cast<std::uint64_t>(trial));
         PixelNoise noise(cfg.sigmas_px[s], seed);
-        Features meas_px = true_px;
+        P2 meas_px = true_px;
         noise.apply(meas_px);
-        Eigen::Matrix<double, 2, kNumPoints> meas_xy;
-        for (int i = 0; i < kNumPoints; ++i) meas_xy.col(i) = K.normalize(meas_px.col(i));
+        P2 meas_xy(2, N);
+        for (int i = 0; i < N; ++i) meas_xy.col(i) = K.normalize(meas_px.col(i));
 
         for (HomographyMethod method : cfg.methods) {
           HomographyStudyRow row;
@@ -110,6 +113,18 @@ std::vector<HomographyStudyRow> run_homography_study(const HomographyStudyConfig
       }
     }
   }
+}
+
+}  // namespace
+
+std::vector<HomographyStudyRow> run_homography_study(const HomographyStudyConfig& cfg) {
+  std::vector<HomographyStudyRow> rows;
+  rows.reserve(cfg.poses.size() * cfg.sigmas_px.size() * static_cast<size_t>(cfg.trials) *
+               cfg.methods.size());
+  if (cfg.target.size() == kNumPoints)
+    run_on_target<kNumPoints, kNumPoints>(cfg, &rows);
+  else
+    run_on_target<Eigen::Dynamic, kMaxTargetPoints>(cfg, &rows);
   return rows;
 }
 

@@ -1,5 +1,6 @@
-// The homography study: how well each estimation method recovers the true
-// motion from the 4 noisy points, pose by pose, noise level by noise level.
+// The homography study: how well each estimation method recovers the true motion from the
+// target's noisy points (the paper's four, or any planar target of up to 64: scene/target.h),
+// pose by pose, noise level by noise level.
 //
 // For each pose (camera pose in the goal frame), sigma and trial, the true current features
 // get Gaussian pixel noise (PixelNoise, standard deviation sigma_px on u and v), the goal
@@ -34,7 +35,7 @@ struct HomographyStudyConfig {
   std::uint64_t seed = 2003;
   std::vector<HomographyMethod> methods = {HomographyMethod::kLinear, HomographyMethod::kRefined,
                                            HomographyMethod::kOpenCV};
-  Target target;
+  Target target;  // planar (the true n and d are its plane's)
   Intrinsics intrinsics;
   FirstNormal first_normal = FirstNormal::kGoalAxis;
 };

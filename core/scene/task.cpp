@@ -90,14 +90,27 @@ Eigen::Vector3d direction(PortableRandom& rng) {
 
 }  // namespace
 
-bool target_in_view(const Lens& lens, const Points3& P_goal, const Pose& T_goal_cam) {
-  const Points3 P = points_in_camera(P_goal, T_goal_cam);
+namespace {
+
+template <int Cols, int MaxCols>
+bool all_in_view(const Lens& lens, const Eigen::Matrix<double, 3, Cols, 0, 3, MaxCols>& P_goal,
+                 const Pose& T_goal_cam) {
+  const Eigen::Matrix<double, 3, Cols, 0, 3, MaxCols> P = points_in_camera(P_goal, T_goal_cam);
   if (!(P.row(2).array() > 0.0).all()) return false;
-  Features image;
+  Eigen::Matrix<double, 2, Cols, 0, 2, MaxCols> image(2, P.cols());
   lens.image_px(P, image);
-  for (int i = 0; i < kNumPoints; ++i)
+  for (int i = 0; i < P.cols(); ++i)
     if (!lens.in_field(P.col(i)) || !lens.on_image(image.col(i))) return false;
   return true;
+}
+
+}  // namespace
+
+bool target_in_view(const Lens& lens, const Points3& P_goal, const Pose& T_goal_cam) {
+  return all_in_view(lens, P_goal, T_goal_cam);
+}
+bool target_in_view(const Lens& lens, const TargetPoints& P_goal, const Pose& T_goal_cam) {
+  return all_in_view(lens, P_goal, T_goal_cam);
 }
 
 RandomPoses draw_random_poses(const PoseDistribution& d, int count, std::uint64_t seed,

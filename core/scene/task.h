@@ -78,6 +78,7 @@ inline std::uint64_t random_pose_seed(std::uint64_t spec_seed) {
 // on the image (Lens::in_field and Lens::on_image: always, on the infinite image plane): a
 // start the camera sees, the condition random poses are redrawn on.
 bool target_in_view(const Lens& lens, const Points3& P_goal, const Pose& T_goal_cam);
+bool target_in_view(const Lens& lens, const TargetPoints& P_goal, const Pose& T_goal_cam);
 
 RandomPoses draw_random_poses(const PoseDistribution& d, int count, std::uint64_t seed,
                               const std::function<bool(const Pose&)>& acceptable,

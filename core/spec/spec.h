@@ -41,9 +41,27 @@ struct CameraSpec {
   double focal_px() const { return focal_length_m / pixel_size_m; }
 };
 
+// target.square: an n x n grid on the square of half side half_size_m.
+struct TargetGridSpec {
+  double half_size_m = 0.1;
+  int n_per_side = 3;
+};
+// target.circle: n points evenly on a circle.
+struct TargetCircleSpec {
+  double radius_m = 0.1;
+  int n = 8;
+};
+// Which points the target has: the paper's square (no key), or the one of target.square,
+// target.circle, target.points the spec gives (set by validation).
+enum class TargetShape { kPaperSquare, kGrid, kCircle, kPoints };
+
 struct TargetSpec {
   double half_size_m = 0.1;  // corners at +-half_size_m (docs/SIMULATION.md on the paper's 0.1 m)
-  double depth_m = 1.4;      // plane distance from the goal camera
+  double depth_m = 1.4;      // distance of the target frame from the goal camera (scene/target.h)
+  TargetShape shape = TargetShape::kPaperSquare;
+  TargetGridSpec square;
+  TargetCircleSpec circle;
+  std::vector<std::array<double, 3>> points;  // target frame, metres
 };
 
 // A rigid transform as written in a spec: translation (m) and rotation as theta*u (degrees).

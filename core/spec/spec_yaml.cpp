@@ -73,6 +73,9 @@ using Json = nlohmann::ordered_json;
 
 constexpr int kMaxGridValues = 1000000;
 constexpr int kMaxEpisodes = 10000000;  // controllers x magnitudes x depth x sigma x trials
+constexpr int kMinTargetPoints = 4;  // a homography needs 4; IBVS's 6 DOF need 3 (and 4 for one solution)
+constexpr int kMaxGridSide = 8;      // 8 x 8 = kMaxTargetPoints
+constexpr const char* kTargetPointsExpected = "a list of 4 to 64 points [x, y, z] (m, target frame)";
 constexpr std::size_t kMaxNameLength = 100;  // the study name (results/<name>/)
 // What any input costs is bounded by these (docs/SPEC.md, "Limits"): the spec's size, the
 // YAML nodes it expands to (aliases count each time they are used), their nesting, the errors
@@ -488,6 +491,9 @@ void read_custom(Context* ctx, const YAML::Node& n, const std::string& path,
 void read_custom(Context* ctx, const YAML::Node& n, const std::string& path,
                  std::vector<RigidSpec>* out);
 Json write_custom(const std::vector<RigidSpec>& v);
+void read_custom(Context* ctx, const YAML::Node& n, const std::string& path,
+                 std::vector<std::array<double, 3>>* out);
+Json write_custom(const std::vector<std::array<double, 3>>& v);
 Json write_custom(const ControllerNames& v);
 Json write_custom(const std::vector<ControllerEntry>& v);
 Json write_custom(const std::vector<DepthMode>& v);
@@ -802,7 +808,9 @@ template <class A> void visit(A& a, Spec& s) {
   a.sub("camera", s.camera);
   a.sub("target", s.target);
   a.sub("task", s.task, true, "a map with kind and magnitudes");
-  a.custom("controllers", s.controllers, true, "a list of controller names");
+  // Required by the servo study; the homography study runs none.
+  if (!A::kWriting || !s.controllers.empty())
+    a.custom("controllers", s.controllers, s.study == "servo", "a list of controller names");
   a.custom("depth", s.depth);
   a.sub("noise", s.noise);
   a.custom("gains", s.gains);
@@ -833,9 +841,28 @@ template <class A> void visit(A& a, DistortionSpec& d) {
   a.number("k3", d.k3, in(-100, 100));
 }
 
+// target: the paper's square (half_size_m), or one of square, circle, points (validate_target
+// sets the shape; the writer writes that shape's key alone).
 template <class A> void visit(A& a, TargetSpec& t) {
-  a.number("half_size_m", t.half_size_m, gt(0));
+  if (!A::kWriting || t.shape == TargetShape::kPaperSquare)
+    a.number("half_size_m", t.half_size_m, gt(0));
   a.number("depth_m", t.depth_m, gt(0));
+  if (!A::kWriting || t.shape == TargetShape::kGrid)
+    a.sub("square", t.square, false, "a map with n_per_side (and half_size_m)");
+  if (!A::kWriting || t.shape == TargetShape::kCircle)
+    a.sub("circle", t.circle, false, "a map with n (and radius_m)");
+  if (!A::kWriting || t.shape == TargetShape::kPoints)
+    a.custom("points", t.points, false, kTargetPointsExpected);
+}
+
+template <class A> void visit(A& a, TargetGridSpec& g) {
+  a.number("half_size_m", g.half_size_m, gt(0));
+  a.number("n_per_side", g.n_per_side, in(3, kMaxGridSide), true);
+}
+
+template <class A> void visit(A& a, TargetCircleSpec& c) {
+  a.number("radius_m", c.radius_m, gt(0));
+  a.number("n", c.n, in(kMinTargetPoints, kMaxTargetPoints), true);
 }
 
 // The kinds whose magnitudes are implied: the pose indices 0..N-1.
@@ -1597,6 +1624,38 @@ Json write_custom(const std::vector<RigidSpec>& v) {
   return j;
 }
 
+void read_custom(Context* ctx, const YAML::Node& n, const std::string& path,
+                 std::vector<std::array<double, 3>>* out) {
+  if (!n.IsSequence()) return ctx->error(path, n.Mark(), got(n), kTargetPointsExpected);
+  if (n.size() < static_cast<size_t>(kMinTargetPoints) ||
+      n.size() > static_cast<size_t>(kMaxTargetPoints))
+    return ctx->error(path, n.Mark(), std::to_string(n.size()) + " points", kTargetPointsExpected);
+  std::vector<std::array<double, 3>> points;
+  for (size_t i = 0; i < n.size(); ++i) {
+    const YAML::Node e = n[i];
+    const std::string p = index(path, i);
+    ctx->marks[p] = e.Mark();
+    if (!e.IsSequence() || e.size() != 3) {
+      ctx->error(p, e.Mark(), e.IsSequence() ? "wrong length: got " + std::to_string(e.size()) +
+                 " values" : got(e), "a point [x, y, z] of 3 numbers (m)");
+      continue;
+    }
+    std::array<double, 3> x{};
+    for (size_t k = 0; k < 3; ++k) {
+      ctx->marks[index(p, k)] = e[k].Mark();
+      read_number(ctx, e[k], index(p, k), &x[k], any());
+    }
+    points.push_back(x);
+  }
+  *out = points;
+}
+
+Json write_custom(const std::vector<std::array<double, 3>>& v) {
+  Json j = Json::array();
+  for (const auto& x : v) j.push_back({x[0], x[1], x[2]});
+  return j;
+}
+
 Json write_custom(const ControllerNames& v) { return *v.v; }
 Json write_custom(const std::vector<ControllerEntry>& v) {
   Json j = Json::array();
@@ -2041,12 +2100,7 @@ void check_magnitude_distribution(Context* ctx, const MagnitudeDistributionSpec&
 
 // The target's points (goal frame) of a spec, for the checks that need them (the runtime's
 // own is sweep.h target_of).
-Points3 target_points_in(const Spec& s) {
-  Target target;
-  target.half_size_m = s.target.half_size_m;
-  target.depth_m = s.target.depth_m;
-  return target.points_goal();
-}
+TargetPoints target_points_in(const Spec& s) { return target_of(s.target).all_points_goal(); }
 
 MagnitudeDistribution magnitude_distribution_of(const MagnitudeDistributionSpec& d,
                                                 double (*to_si)(double)) {
@@ -2069,10 +2123,15 @@ PoseDistribution pose_distribution_of(const TaskSpec& t) {
 // a start the camera sees.
 RandomPoses draw_spec_poses(const Spec& s) {
   const Lens lens = lens_of(s.camera);
-  const Points3 P = target_points_in(s);
+  const Target target = target_of(s.target);
+  // The paper's four points keep the fixed-size types the servo loop sees them with.
+  const Points3 P4 = target.points_goal();
+  const TargetPoints P = target.all_points_goal();
+  const bool four = target.size() == kNumPoints;
   return draw_random_poses(pose_distribution_of(s.task), s.task.count,
-                           random_pose_seed(s.seed),
-                           [&](const Pose& T) { return target_in_view(lens, P, T); });
+                           random_pose_seed(s.seed), [&](const Pose& T) {
+                             return four ? target_in_view(lens, P4, T) : target_in_view(lens, P, T);
+                           });
 }
 
 // task kinds poses and random_pose: their keys only with them, the implied magnitudes (the
@@ -2128,13 +2187,19 @@ void validate_task(Context* ctx, Spec* s) {
     ctx->error_at("task.feature_axis", "task.feature_axis is only used with kind: feature_rotation",
                   "no task.feature_axis for kind " + std::string(task_name(t.kind)));
   if (t.kind == TaskKind::kOpticalAxisTranslation) {
-    // The camera starts at depth_m - magnitude from the target plane (positive = toward it).
+    // The camera starts at depth_m - magnitude from the target plane (positive = toward it);
+    // a target of its own points: from its nearest point.
+    const bool paper = s->target.shape == TargetShape::kPaperSquare;
+    const double nearest =
+        paper ? s->target.depth_m : target_of(s->target).all_points_goal().row(2).minCoeff();
     for (size_t i = 0; i < t.magnitudes.values.size(); ++i) {
       const double m = t.magnitudes.values[i];
-      if (m >= s->target.depth_m) {
+      if (m >= nearest) {
         ctx->error_at(elem_path(ctx, "task.magnitudes", i), "magnitude " + format_number(m) +
-                             " m puts the camera on or behind the target plane",
-                      "magnitudes < target.depth_m = " + format_number(s->target.depth_m));
+                             (paper ? " m puts the camera on or behind the target plane"
+                                    : " m puts the camera on or behind a point of the target"),
+                      (paper ? "magnitudes < target.depth_m = "
+                             : "magnitudes < the nearest point's depth ") + format_number(nearest));
         break;
       }
     }
@@ -2266,8 +2331,17 @@ void check_task_can_move(Context* ctx, const Spec& s) {
                       "a gain > 0 for every degree of freedom the task displaces");
         break;
       }
-  // The goal image's features are half_size_m * focal_px / depth_m from the principal point.
-  const double offset_px = s.target.half_size_m * s.camera.focal_px() / s.target.depth_m;
+  // The goal image's features are half_size_m * focal_px / depth_m from the principal point;
+  // a target of its own points: the farthest point's offset on u or v.
+  double offset_px = s.target.half_size_m * s.camera.focal_px() / s.target.depth_m;
+  if (s.target.shape != TargetShape::kPaperSquare) {
+    const TargetPoints P = target_of(s.target).all_points_goal();
+    offset_px = 0;
+    for (int i = 0; i < P.cols(); ++i)
+      if (P(2, i) > 0)
+        offset_px = std::max(offset_px, P.col(i).head<2>().cwiseAbs().maxCoeff() / P(2, i) *
+                                            s.camera.focal_px());
+  }
   if (!(offset_px >= 1.0))
     ctx->error_at(ctx->present("camera.focal_length_m") ? "camera.focal_length_m" : "camera",
                   "the target's corners are " + format_number(offset_px) +
@@ -2388,9 +2462,97 @@ void check_recorded_rows(Context* ctx, const Spec& s) {
                       " (record fewer episodes, or lower halt.max_iterations)");
 }
 
+// The laws that estimate a homography of the target's plane (HVS, KD, 2.5D).
+bool needs_planar_target(const std::string& law) {
+  return law == "hvs" || law == "kd" || law == "2.5d";
+}
+
+// target: one shape key; points in front of the goal camera, apart, not on one line; what
+// each study and plant can run (the servo loop: 4 points this version; the homography laws: a
+// planar target; the work cell: the paper's square, whose dots it renders).
+void validate_target(Context* ctx, Spec* s) {
+  TargetSpec& t = s->target;
+  const std::pair<const char*, TargetShape> shapes[] = {{"target.square", TargetShape::kGrid},
+                                                        {"target.circle", TargetShape::kCircle},
+                                                        {"target.points", TargetShape::kPoints}};
+  std::string given;
+  for (const auto& [key, shape] : shapes) {
+    if (!ctx->present(key)) continue;
+    if (!given.empty()) {
+      ctx->error_at(key, std::string(key) + " and " + given + " both give the target's points",
+                    "one of target.square, target.circle, target.points");
+      continue;
+    }
+    given = key;
+    t.shape = shape;
+  }
+  if (given.empty()) return;
+  if (ctx->present("target.half_size_m"))
+    ctx->error_at("target.half_size_m", "target.half_size_m is the paper's square; with " +
+                  given + " it is not used", "no target.half_size_m (target.square has its own "
+                  "half_size_m)");
+  const std::string at = given;
+  const Target target = target_of(t);
+  const int n = target.size();
+  if (t.shape == TargetShape::kPoints && static_cast<int>(t.points.size()) == n) {
+    const TargetPoints P = target.all_points_goal();
+    bool bad = false;
+    for (int i = 0; i < n && !bad; ++i) {
+      const std::string pi = index(at, static_cast<size_t>(i));
+      if (!(P(2, i) > 0)) {
+        ctx->error_at(pi, "point " + std::to_string(i) + " is at z = " +
+                      format_number(std::round(P(2, i) * 1e9) / 1e9) +
+                      " m in the goal frame (target.depth_m + z): not in front of the goal camera",
+                      "target.depth_m + z > 0 for every point");
+        bad = true;
+      }
+      for (int j = 0; j < i && !bad; ++j)
+        if ((P.col(i) - P.col(j)).norm() < 1e-9) {
+          ctx->error_at(pi, "point " + std::to_string(i) + " is point " + std::to_string(j) +
+                        " again", "distinct points (more than 1e-9 m apart)");
+          bad = true;
+        }
+    }
+    if (bad) return;
+    // Not all on one line: the centred points span at least a plane.
+    Eigen::Vector3d c = Eigen::Vector3d::Zero();
+    for (int i = 0; i < n; ++i) c += P.col(i);
+    c /= n;
+    Eigen::Matrix3d S = Eigen::Matrix3d::Zero();
+    for (int i = 0; i < n; ++i) S += (P.col(i) - c) * (P.col(i) - c).transpose();
+    Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> es(S);
+    if (!(es.eigenvalues()(1) > 1e-12 * es.eigenvalues()(2)))
+      return ctx->error_at(at, "the points lie on one line", "points that span a plane or space");
+  }
+  if (s->plant.is_puma560())
+    ctx->error_at(at, "the puma560 work cell renders the paper's square's dots: " + at +
+                  " is only used with plant.kind: kinematic", "no " + at + " with plant.kind: "
+                  "puma560");
+  if (s->study == "servo" && n != kNumPoints)
+    ctx->error_at(at, "the servo loop runs targets of " + std::to_string(kNumPoints) +
+                  " points; this target has " + std::to_string(n),
+                  "a target of 4 points (target.points or target.circle.n: 4), or study: "
+                  "homography");
+  if (s->study == "servo" && !target.planar())
+    for (size_t i = 0; i < s->controllers.size(); ++i) {
+      const ControllerEntry& e = s->controllers[i];
+      if (e.kind == ControllerEntry::Kind::kLaw && needs_planar_target(e.law))
+        ctx->error_at(at, "controller '" + e.name + "' (law " + e.law +
+                      ") estimates the homography of the target's plane: these points are not "
+                      "on one plane", "a planar target, or only ibvs, pcsh and plugin laws");
+    }
+  if (s->study == "homography" && !target.planar())
+    ctx->error_at(at, "the homography study needs a planar target: these points are not on one "
+                  "plane", "points on one plane");
+}
+
 void validate(Context* ctx, Spec* s) {
   resolve_entry_options(ctx, s);
   validate_plant(ctx, s);
+  validate_target(ctx, s);
+  if (s->study == "homography" && ctx->present("controllers"))
+    ctx->error_at("controllers", "the homography study runs no controllers",
+                  "no controllers: with study: homography");
   validate_task(ctx, s);
   check_episode_count(ctx, *s);
   check_image_size(ctx, *s);
@@ -2873,6 +3035,28 @@ std::string to_yaml_string(const Spec& spec) {
 }
 
 YAML::Node to_yaml(const Spec& spec) { return YAML::Load(to_yaml_string(spec)); }
+
+Target target_of(const TargetSpec& t) {
+  Target target;
+  target.half_size_m = t.half_size_m;
+  target.depth_m = t.depth_m;
+  switch (t.shape) {
+    case TargetShape::kPaperSquare: break;
+    case TargetShape::kGrid:
+      target.points_target_m = Target::square_grid(t.square.half_size_m, t.square.n_per_side);
+      break;
+    case TargetShape::kCircle:
+      target.points_target_m = Target::circle(t.circle.radius_m, t.circle.n);
+      break;
+    case TargetShape::kPoints:
+      target.points_target_m.resize(3, static_cast<Eigen::Index>(t.points.size()));
+      for (size_t i = 0; i < t.points.size(); ++i)
+        target.points_target_m.col(static_cast<Eigen::Index>(i))
+            << t.points[i][0], t.points[i][1], t.points[i][2];
+      break;
+  }
+  return target;
+}
 
 RandomPoses random_poses_of(const Spec& spec) { return draw_spec_poses(spec); }
 

@@ -64,6 +64,9 @@ Lens lens_of(const CameraSpec& c);
 // and make_plan both call it.
 RandomPoses random_poses_of(const Spec& spec);
 
+// The target of a validated spec's target: (scene/target.h): the paper's square, or its points.
+Target target_of(const TargetSpec& t);
+
 // Formats a double with the fewest significant digits that read back to the same value
 // ("0.1", not "0.10000000000000001"). Used for YAML output and in error messages.
 std::string format_number(double v);

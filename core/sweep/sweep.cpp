@@ -18,12 +18,7 @@
 
 namespace vs {
 
-Target target_of(const spec::Spec& s) {
-  Target t;
-  t.half_size_m = s.target.half_size_m;
-  t.depth_m = s.target.depth_m;
-  return t;
-}
+Target target_of(const spec::Spec& s) { return spec::target_of(s.target); }
 
 namespace {
 

@@ -10,7 +10,6 @@ seed: 2003
 task:
   kind: feature_rotation
   magnitudes: {from: 10, to: 80, step: 10}
-controllers: [hvs]        # unused by the study; required by every spec
 noise:
   sigma_px: {from: 0.0, to: 0.8, step: 0.2}
   trials: 100

@@ -74,7 +74,7 @@ inline std::string check_spec_input(const std::string& text) {
     const nlohmann::json j = spec::to_json(s);
     (void)j.dump();
     if (!all_finite(j)) return "a valid spec holds a non-finite number: " + j.dump();
-    if (s.controllers.empty() || s.task.magnitudes.values.empty() || s.depth.empty() ||
+    if ((s.study == "servo" && s.controllers.empty()) || s.task.magnitudes.values.empty() || s.depth.empty() ||
         s.noise.sigma_px.values.empty() || s.noise.trials < 1)
       return "a valid spec has an empty grid axis";
 

@@ -323,7 +323,9 @@ TEST(PlantSpec, ImpossibleCombinationsAreRefused) {
             "t.yaml:4:19: noise.sigma_px: pixel noise sigma_px 0.5 is not used on the puma560 "
             "work cell (expected noise.sigma_px: 0, and plant.sensor_noise_grey for image "
             "noise)");
-  EXPECT_EQ(one_error(arm_with("", "study: homography\n")),
+  EXPECT_EQ(one_error("name: arm\ntask: {kind: optical_axis_rotation, magnitudes: 30}\n"
+                      "description: the homography study runs no controllers\n"
+                      "study: homography\nplant:\n  kind: puma560\n"),
             "t.yaml:6:9: plant.kind: the puma560 plant is only used with study: servo "
             "(expected study: servo, or plant.kind: kinematic)");
   // Through --set, positioned in the argument.

@@ -36,6 +36,8 @@ std::string one_error(const std::string& text) {
 }
 
 const std::string kHead = "name: s\ntask: {magnitudes: 30}\ncontrollers: ibvs\n";
+// The same three lines for the homography study, which runs no controllers.
+const std::string kStudyHead = "name: s\ntask: {magnitudes: 30}\ndescription: d\n";
 
 TEST(CameraSpec, DistortionAndUndistortReachTheSensor) {
   const spec::Spec s = parse_ok(kHead +
@@ -149,11 +151,11 @@ TEST(NoiseSpec, KindsAndTheirKeys) {
             "t.yaml:4:15: noise.kind: noise kind uniform_quantization is not used on the "
             "puma560 work cell (expected noise.kind: gaussian, and plant.sensor_noise_grey for "
             "image noise)");
-  EXPECT_EQ(one_error(kHead + "study: homography\nnoise: {kind: uniform_quantization}\n"),
+  EXPECT_EQ(one_error(kStudyHead + "study: homography\nnoise: {kind: uniform_quantization}\n"),
             "t.yaml:5:15: noise.kind: the homography study adds Gaussian noise: noise kind "
             "uniform_quantization is only used with study: servo (expected noise.kind: gaussian, "
             "or study: servo)");
-  EXPECT_EQ(one_error(kHead + "study: homography\ncamera: {image_size_px: [640, 480], "
+  EXPECT_EQ(one_error(kStudyHead + "study: homography\ncamera: {image_size_px: [640, 480], "
                               "principal_point_px: [319.5, 239.5], distortion: {k1: 0.1}}\n"),
             "t.yaml:5:85: camera.distortion: the homography study measures the pinhole "
             "projection: camera.distortion is only used with study: servo (expected study: "
