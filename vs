@@ -29,9 +29,13 @@ as_root() {
 }
 
 install_packages() {
-  local missing=()
+  local missing=() installed
+  # One dpkg-query for all of them (a query per package was a third of a second per run).
+  # (dpkg-query fails when it knows a package not at all, i.e. one never installed.)
+  installed=" $({ dpkg-query -W -f='${Package} ${Status}\n' "${APT_PACKAGES[@]}" 2>/dev/null || true; } \
+    | awk '/ install ok installed$/ { printf "%s ", $1 }')"
   for p in "${APT_PACKAGES[@]}"; do
-    dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
+    [[ "$installed" == *" $p "* ]] || missing+=("$p")
   done
   if [ ${#missing[@]} -gt 0 ]; then
     log "installing ${#missing[@]} Debian packages: ${missing[*]}"
@@ -69,7 +73,14 @@ multicast_route() {
 build() {
   # build [TARGET...]: only those targets (`run` needs vsrun alone), or every target.
   log "configuring and building ${*:-every target} in $BUILD"
-  cmake -S "$ROOT" -B "$BUILD" -DCMAKE_BUILD_TYPE=Release >/dev/null
+  # Configured once: `cmake --build` configures again by itself when a CMakeLists.txt changes;
+  # again here when the Python environment is newer (the Python tests register only with it).
+  local stamp="$BUILD/.vs_configured"
+  if ! grep -qx 'CMAKE_BUILD_TYPE:STRING=Release' "$BUILD/CMakeCache.txt" 2>/dev/null \
+     || [ ! -f "$stamp" ] || [ "$ROOT/.venv/.requirements.sha" -nt "$stamp" ]; then
+    cmake -S "$ROOT" -B "$BUILD" -DCMAKE_BUILD_TYPE=Release >/dev/null
+    touch "$stamp"
+  fi
   if [ $# -gt 0 ]; then
     cmake --build "$BUILD" -j"$JOBS" --target "$@"
   else
