@@ -127,8 +127,9 @@ class Context {
   // gains keys that are no registered law: entry names, checked once the entries are known.
   std::map<std::string, YAML::Mark> gains_entry_keys;
   // The keys that only another kind of their section has (plant.frame_period_s on the
-  // kinematic plant): path -> the key that chooses the kind (as its map and as the spec name
-  // it: "kind" and "plant.kind") and the kind that has the key. Set from the other kinds' visitors (note_other_kind_keys), reported
+  // kinematic plant, controllers in a homography study): path -> the key that chooses the kind
+  // (as its map and as the spec name it: "kind" and "plant.kind", or "study" twice) and the
+  // kind that has the key. Set from the other kinds' visitors (note_other_kind_keys), reported
   // by Reader::finish.
   struct KindOnly {
     std::string chooser, chooser_path, kind;
@@ -808,13 +809,16 @@ template <class A> void visit(A& a, Spec& s) {
   a.sub("camera", s.camera);
   a.sub("target", s.target);
   a.sub("task", s.task, true, "a map with kind and magnitudes");
-  // Required by the servo study; the homography study runs none.
-  if (!A::kWriting || !s.controllers.empty())
-    a.custom("controllers", s.controllers, s.study == "servo", "a list of controller names");
-  a.custom("depth", s.depth);
+  // The study's keys are its kind's (the reader has read study: above): the homography study
+  // (homography/study.h) measures the estimates of the camera motion, with no controllers and
+  // no servo loop; its keys are the ones above, noise and options.first_normal.
+  const bool servo = s.study == "servo";
+  if (servo) a.custom("controllers", s.controllers, true, "a list of controller names");
+  if (servo) a.custom("depth", s.depth);
   a.sub("noise", s.noise);
-  a.custom("gains", s.gains);
+  if (servo) a.custom("gains", s.gains);
   a.sub("options", s.options);
+  if (!servo) return;
   a.sub("halt", s.halt);
   a.custom("record", s.record);
   a.custom("plant", s.plant);
@@ -2056,9 +2060,6 @@ void validate_controllers(Context* ctx, Spec* s) {
 // leaves them out; combinations the cell cannot run. (Its keys are the reader's.)
 void validate_plant(Context* ctx, Spec* s) {
   if (!s->plant.is_puma560()) return;
-  if (s->study != "servo")
-    ctx->error_at("plant.kind", "the puma560 plant is only used with study: servo",
-                  "study: servo, or plant.kind: kinematic");
   apply_work_cell_defaults(ctx, s);
   check_work_cell_image(ctx, *s);
   check_work_cell_settings(ctx, *s);
@@ -2550,9 +2551,6 @@ void validate(Context* ctx, Spec* s) {
   resolve_entry_options(ctx, s);
   validate_plant(ctx, s);
   validate_target(ctx, s);
-  if (s->study == "homography" && ctx->present("controllers"))
-    ctx->error_at("controllers", "the homography study runs no controllers",
-                  "no controllers: with study: homography");
   validate_task(ctx, s);
   check_episode_count(ctx, *s);
   check_image_size(ctx, *s);
@@ -2986,6 +2984,12 @@ ParseResult parse_spec_string(const std::string& yaml_text, const std::string& f
     } else {
       Reader r(&ctx, root, "");
       visit(r, spec);
+      for (const auto& [name, value] : study_kinds()) {
+        if (value == spec.study) continue;
+        Spec other;
+        other.study = value;
+        note_other_kind_keys(&ctx, "", spec, other, {"study", "study", name});
+      }
       r.finish();
       validate(&ctx, &spec);
     }

@@ -13,4 +13,3 @@ task:
 noise:
   sigma_px: {from: 0.0, to: 0.8, step: 0.2}
   trials: 100
-telemetry: {enabled: false}

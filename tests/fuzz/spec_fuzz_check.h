@@ -74,8 +74,10 @@ inline std::string check_spec_input(const std::string& text) {
     const nlohmann::json j = spec::to_json(s);
     (void)j.dump();
     if (!all_finite(j)) return "a valid spec holds a non-finite number: " + j.dump();
-    if ((s.study == "servo" && s.controllers.empty()) || s.task.magnitudes.values.empty() || s.depth.empty() ||
-        s.noise.sigma_px.values.empty() || s.noise.trials < 1)
+    // The homography study has no controllers and no depth estimates: its grid is the rest.
+    const bool servo = s.study == "servo";
+    if ((servo && (s.controllers.empty() || s.depth.empty())) ||
+        s.task.magnitudes.values.empty() || s.noise.sigma_px.values.empty() || s.noise.trials < 1)
       return "a valid spec has an empty grid axis";
 
     const std::string y1 = spec::to_yaml_string(s);

@@ -79,7 +79,7 @@ study: homography
 task: {kind: feature_rotation, magnitudes: 30}
 controllers: [hvs]
 Y
-refused study_controllers "study_controllers.yaml:4:14: controllers: the homography study runs no controllers"
+refused study_controllers "study_controllers.yaml:4:14: controllers: controllers is only used with study: servo"
 
 # --set reaches the new keys too, and its errors say --set.
 cat > grid16.yaml <<'Y'
@@ -88,7 +88,6 @@ study: homography
 task: {kind: feature_rotation, magnitudes: [20, 60]}
 target: {square: {n_per_side: 4}}
 noise: {sigma_px: [0.5], trials: 20}
-telemetry: {enabled: false}
 Y
 "$VSRUN" validate grid16.yaml --set target.square.n_per_side=1 2> set.err; rc=$?
 check "--set n_per_side=1: exit 2 at --set" [ "$rc" = 2 ] && grep -qF -- "--set:1:26: target.square.n_per_side: 1 is out of range" set.err

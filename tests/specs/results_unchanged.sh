@@ -56,8 +56,10 @@ for spec in "${specs[@]}"; do
   fi
   sets=()
   for kv in ${grid[$stem]}; do sets+=(--set "$kv"); done
-  # The expectations are written for the full grids; the digest is of the episodes alone.
-  if ! "$vsrun" "$spec" "${sets[@]}" --set 'expect=[]' --out "$out" --force --no-plots --quiet \
+  # The expectations are written for the full grids; the digest is of the episodes alone. (A
+  # homography study has no expectations: the key is the servo study's.)
+  grep -q '^study: homography' "$spec" || sets+=(--set 'expect=[]')
+  if ! "$vsrun" "$spec" "${sets[@]}" --out "$out" --force --no-plots --quiet \
        --no-telemetry --threads 2 > "$out/$stem.log" 2>&1; then
     fail "$stem: vsrun failed (log: $out/$stem.log)"
     cat "$out/$stem.log" >&2

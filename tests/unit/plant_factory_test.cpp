@@ -324,10 +324,9 @@ TEST(PlantSpec, ImpossibleCombinationsAreRefused) {
             "work cell (expected noise.sigma_px: 0, and plant.sensor_noise_grey for image "
             "noise)");
   EXPECT_EQ(one_error("name: arm\ntask: {kind: optical_axis_rotation, magnitudes: 30}\n"
-                      "description: the homography study runs no controllers\n"
                       "study: homography\nplant:\n  kind: puma560\n"),
-            "t.yaml:6:9: plant.kind: the puma560 plant is only used with study: servo "
-            "(expected study: servo, or plant.kind: kinematic)");
+            "t.yaml:5:3: plant: plant is only used with study: servo (expected study: servo, "
+            "or no plant)");
   // Through --set, positioned in the argument.
   EXPECT_EQ(one_error(kArmSpec, {"plant.goal_joints_deg=[0, 45, -180, 0, -45, 270]"}),
             "--set:1:45: plant.goal_joints_deg[5]: joint 6 at 270 deg is not inside its limits "

@@ -134,6 +134,37 @@ TEST(SpecParse, MissingControllersWithAnOverride) {
             "controller names)\n");
 }
 
+// A homography study has the study's keys alone: the servo loop's are errors naming the study
+// that has them, and the resolved spec writes none of them.
+TEST(SpecParse, HomographyStudyHasOnlyItsKeys) {
+  const ParseResult bad = parse_spec_string(
+      "name: h\nstudy: homography\ntask: {magnitudes: 30}\ncontrollers: [hvs]\n"
+      "halt: {max_iterations: 10}\ntelemetry: {enabled: false}\n", "h.yaml");
+  EXPECT_EQ(all_errors(bad),
+            "h.yaml:4:14: controllers: controllers is only used with study: servo (expected "
+            "study: servo, or no controllers)\n"
+            "h.yaml:5:7: halt: halt is only used with study: servo (expected study: servo, or "
+            "no halt)\n"
+            "h.yaml:6:12: telemetry: telemetry is only used with study: servo (expected study: "
+            "servo, or no telemetry)\n");
+  const ParseResult ok = parse_spec_string(
+      "name: h\nstudy: homography\ntask: {kind: feature_rotation, magnitudes: 30}\n"
+      "noise: {sigma_px: [0, 0.5], trials: 3}\noptions: {first_normal: goal_normal}\n", "h.yaml");
+  ASSERT_TRUE(ok.spec) << all_errors(ok);
+  const std::string yaml = to_yaml_string(*ok.spec);
+  for (const char* servo_only : {"controllers", "depth", "gains", "halt", "record", "plant",
+                                 "telemetry", "expect"})
+    EXPECT_EQ(yaml.find("\n" + std::string(servo_only) + ":"), std::string::npos)
+        << servo_only << " in\n" << yaml;
+  const ParseResult back = parse_spec_string(yaml, "resolved.yaml");
+  ASSERT_TRUE(back.spec) << all_errors(back);
+  EXPECT_EQ(to_yaml_string(*back.spec), yaml);
+  EXPECT_EQ(back.spec->options.first_normal, "goal_normal");
+  // With --set too (which looks for the controllers' names: there are none).
+  EXPECT_TRUE(parse_spec_string("name: h\nstudy: homography\ntask: {magnitudes: 30}\n",
+                                "h.yaml", {"noise.trials=2"}).spec);
+}
+
 TEST(SpecParse, DefaultsAreTheStructDefaults) {
   const ParseResult r = parse_spec_string(kMinimalSpec, "min.yaml");
   ASSERT_TRUE(r.spec) << all_errors(r);

@@ -209,8 +209,8 @@ TEST(TargetSpec, ErrorsNameFileLineColumn) {
             "dots: target.circle is only used with plant.kind: kinematic (expected no "
             "target.circle with plant.kind: puma560)");
   EXPECT_EQ(one_error(kStudy + "controllers: [hvs]\n"),
-            "t.yaml:4:14: controllers: the homography study runs no controllers (expected no "
-            "controllers: with study: homography)");
+            "t.yaml:4:14: controllers: controllers is only used with study: servo (expected "
+            "study: servo, or no controllers)");
   EXPECT_EQ(one_error("name: s\ntask: {magnitudes: 30}\n"),
             "t.yaml:1:1: controllers: missing required key 'controllers' (expected a list of "
             "controller names)");
