@@ -11,6 +11,7 @@
 
 #include <yaml-cpp/yaml.h>
 
+#include "spec/did_you_mean.h"
 #include "spec/spec_yaml.h"
 
 namespace vs::spec::detail {
@@ -104,5 +105,22 @@ class Context {
 
   bool present(const std::string& path) const { return marks.count(path) != 0; }
 };
+
+// What an error says was expected: "one of: a, b, c"; and "unknown key 'x', did you mean 'y'?".
+inline std::string list_names(const std::vector<std::string>& names) {
+  std::string s;
+  for (size_t i = 0; i < names.size(); ++i) s += (i ? ", " : "") + names[i];
+  return s;
+}
+inline std::string one_of(const std::vector<std::string>& names) {
+  return "one of: " + list_names(names);
+}
+inline std::string unknown_value(const std::string& what, const std::string& word,
+                                 const std::vector<std::string>& names) {
+  std::string m = "unknown " + what + " '" + word + "'";
+  const std::string near = did_you_mean(word, names);
+  if (!near.empty()) m += ", did you mean '" + near + "'?";
+  return m;
+}
 
 }  // namespace vs::spec::detail

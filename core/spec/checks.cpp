@@ -1,0 +1,695 @@
+#include "spec/checks.h"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <string>
+#include <vector>
+
+#include <Eigen/Eigenvalues>
+
+#include "camera/lens.h"
+#include "control/controller.h"
+#include "geometry/angles.h"
+#include "plant/puma560_model.h"
+#include "scene/target.h"
+#include "spec/grid_value.h"
+
+namespace vs::spec::detail {
+
+namespace {
+
+constexpr int kMaxEpisodes = 10000000;  // controllers x magnitudes x depth x sigma x trials
+constexpr double kMaxRecordedRows = 2000000;
+
+bool on_grid(const std::vector<double>& grid, double v) {
+  for (double g : grid)
+    if (same_grid_value(v, g)) return true;
+  return false;
+}
+
+std::string grid_text(const std::vector<double>& grid) {
+  std::string s;
+  const size_t n = grid.size();
+  for (size_t i = 0; i < n; ++i) {
+    if (n > 8 && i == 4) {
+      s += ", ...";
+      i = n - 2;
+      continue;
+    }
+    s += (i ? ", " : "") + format_number(grid[i]);
+  }
+  return s;
+}
+
+// The path of element k of a value-or-list field: "base[k]" when it was written as a list,
+// "base" when it was a single value.
+std::string elem_path(const Context* ctx, const std::string& base, size_t k) {
+  return ctx->present(index(base, k)) ? index(base, k) : base;
+}
+
+// Section 3.5's set-up as the defaults of a work-cell spec: a 640x480 image centred on the
+// optical axis, f = 1200 px (docs/ARM.md on the "1.2 mm" lens), the 5.08 cm square 0.60 m
+// below the goal camera.
+void apply_work_cell_defaults(const Context* ctx, Spec* s) {
+  CameraSpec& c = s->camera;
+  if (!ctx->present("camera.focal_length_m")) c.focal_length_m = 1200.0 * c.pixel_size_m;
+  if (!ctx->present("camera.image_size_px")) c.image_size_px = {640, 480};
+  if (!ctx->present("camera.principal_point_px") && c.image_size_px[0] > 0 && c.image_size_px[1] > 0)
+    c.principal_point_px = {0.5 * (c.image_size_px[0] - 1), 0.5 * (c.image_size_px[1] - 1)};
+  if (!ctx->present("target.half_size_m")) s->target.half_size_m = 0.0254;
+  if (!ctx->present("target.depth_m")) s->target.depth_m = 0.60;
+}
+
+// The work cell renders a real image: its size, its principal point, and the target seen from
+// the goal must fit in it.
+void check_work_cell_image(Context* ctx, const Spec& s) {
+  const CameraSpec& c = s.camera;
+  const auto& sz = c.image_size_px;
+  constexpr int kMaxSide = 8192;
+  if (sz[0] == 0 && sz[1] == 0) {
+    ctx->error_at("camera.image_size_px",
+                  "the puma560 work cell renders a real image: an infinite image plane ([0, 0]) "
+                  "is not possible", "[width, height] > 0, e.g. [640, 480]");
+  } else if (sz[0] > kMaxSide || sz[1] > kMaxSide) {
+    ctx->error_at("camera.image_size_px", "the rendered image would be " +
+                  std::to_string(sz[0]) + "x" + std::to_string(sz[1]) + " pixels",
+                  "each side at most " + std::to_string(kMaxSide));
+  } else if (sz[0] > 0 && sz[1] > 0) {
+    const auto& pp = c.principal_point_px;
+    const double f = c.focal_px(), d = s.target.depth_m;
+    const double reach =
+        f * (s.target.half_size_m + s.plant.puma560()->camera.dot_radius_m) / d + 1.0;
+    if (pp[0] < 0 || pp[0] > sz[0] - 1 || pp[1] < 0 || pp[1] > sz[1] - 1)
+      ctx->error_at("camera.principal_point_px", "the principal point (" +
+                    format_number(pp[0]) + ", " + format_number(pp[1]) + ") is outside the image",
+                    "u in 0.." + std::to_string(sz[0] - 1) + ", v in 0.." +
+                    std::to_string(sz[1] - 1) + " (OpenCV pixel centres)");
+    // At the goal the dots sit at the principal point +- f h / d; the outermost rims must be
+    // inside the image (by the 1 px the rendered camera keeps clear), or every episode would
+    // end in feature_lost before it starts.
+    else if (pp[0] - reach < 0 || pp[0] + reach > sz[0] - 1 || pp[1] - reach < 0 ||
+        pp[1] + reach > sz[1] - 1)
+      ctx->error_at("camera.image_size_px", "at the goal the dots reach " +
+                    format_number(std::round(reach)) + " px from the principal point: they do "
+                    "not fit in the image", "a larger image, a shorter focal length, or a "
+                    "smaller target");
+  }
+}
+
+// The dots, the physics step against the frame, and the goal pose within the joint limits.
+void check_work_cell_settings(Context* ctx, const Spec& s) {
+  const Puma560PlantSpec& arm = *s.plant.puma560();
+  const Puma560Config& p = arm.arm;
+  const double dot_radius_m = arm.camera.dot_radius_m;
+  if (dot_radius_m >= s.target.half_size_m)
+    ctx->error_at(ctx->present("plant.dot_radius_m") ? "plant.dot_radius_m" : "target.half_size_m",
+                  "dots of radius " + format_number(dot_radius_m) + " m on corners " +
+                  format_number(2 * s.target.half_size_m) + " m apart overlap",
+                  "plant.dot_radius_m < target.half_size_m");
+  if (p.physics_dt_s > p.frame_period_s)
+    ctx->error_at("plant.physics_dt_s", "the physics step " + format_number(p.physics_dt_s) +
+                  " s is longer than a frame (" + format_number(p.frame_period_s) + " s)",
+                  "physics_dt_s <= frame_period_s");
+  else if (p.frame_period_s / p.physics_dt_s > 1e5)
+    ctx->error_at("plant.physics_dt_s", format_number(std::round(p.frame_period_s / p.physics_dt_s)) +
+                  " physics steps per frame", "at most 100000");
+  const JointVector lo = puma560::joint_lower_rad(), hi = puma560::joint_upper_rad();
+  for (int i = 0; i < 6; ++i) {
+    const double q = rad_from_deg(arm.goal_joints_deg[i]);  // as the plant converts it
+    if (q <= lo[i] + p.joint_limit_margin_rad || q >= hi[i] - p.joint_limit_margin_rad) {
+      ctx->error_at(ctx->present(index("plant.goal_joints_deg", i))
+                        ? index("plant.goal_joints_deg", i) : "plant.goal_joints_deg",
+                    "joint " + std::to_string(i + 1) + " at " +
+                    format_number(arm.goal_joints_deg[i]) + " deg is not inside its limits",
+                    format_number(std::round(deg_from_rad(lo[i]))) + " < q" +
+                    std::to_string(i + 1) + " < " +
+                    format_number(std::round(deg_from_rad(hi[i]))) +
+                    " deg, clear of joint_limit_margin_rad");
+    }
+  }
+}
+
+// The rendered camera's noise is per pixel (plant.sensor_noise_grey); there is no separate
+// feature-noise model on the arm (the paper's experiments added none, section 3.5).
+void check_work_cell_noise(Context* ctx, const Spec& s) {
+  if (s.noise.kind != "gaussian")
+    ctx->error_at("noise.kind", "noise kind " + s.noise.kind + " is not used on the puma560 "
+                  "work cell", "noise.kind: gaussian, and plant.sensor_noise_grey for image noise");
+  for (double sigma : s.noise.sigma_px.values)
+    if (sigma != 0) {
+      ctx->error_at("noise.sigma_px", "pixel noise sigma_px " + format_number(sigma) +
+                    " is not used on the puma560 work cell",
+                    "noise.sigma_px: 0, and plant.sensor_noise_grey for image noise");
+      break;
+    }
+}
+
+// Controllers: options each law can run (its IsValid), gains for entries that exist.
+void validate_controllers(Context* ctx, Spec* s) {
+  // The spec-wide options hold every law's: each must be valid whichever laws run.
+  for (const std::string& law : controller_names()) {
+    ControllerOptions o;
+    static_cast<LawOptions&>(o) = s->options;
+    if (const std::optional<OptionProblem> p = controller_options_problem(law, o)) {
+      const std::string path = join("options", p->key);
+      if (ctx->present(path)) ctx->error_at(path, p->message, p->expected);
+    }
+  }
+  for (size_t i = 0; i < s->controllers.size(); ++i) {
+    const ControllerEntry& e = s->controllers[i];
+    if (e.kind != ControllerEntry::Kind::kLaw || !is_registered_law(e.law)) continue;
+    ControllerOptions o;
+    static_cast<LawOptions&>(o) = e.options;
+    const std::optional<OptionProblem> p = controller_options_problem(e.law, o);
+    if (!p) continue;
+    const std::string own = join(join(index("controllers", i), "options"), p->key);
+    if (ctx->present(own)) ctx->error_at(own, p->message, p->expected);
+    // Otherwise the spec-wide key is wrong and reported above.
+  }
+  const std::vector<std::string> names = s->controller_names();
+  std::vector<std::string> keys = {"auto"};
+  for (const std::string& c : names) keys.push_back(c);
+  for (const std::string& c : controller_names())
+    if (std::find(keys.begin(), keys.end(), c) == keys.end()) keys.push_back(c);
+  for (const auto& [k, mark] : ctx->gains_entry_keys)
+    if (std::find(names.begin(), names.end(), k) == names.end()) {
+      s->gains.explicit_gains.erase(k);
+      ctx->error(join("gains", k), mark, unknown_value("key", k, keys), one_of(keys));
+    }
+}
+
+// plant: the work cell's defaults for the camera and target (section 3.5) where the spec
+// leaves them out; combinations the cell cannot run. (Its keys are the reader's.)
+void validate_plant(Context* ctx, Spec* s) {
+  if (!s->plant.is_puma560()) return;
+  apply_work_cell_defaults(ctx, s);
+  check_work_cell_image(ctx, *s);
+  check_work_cell_settings(ctx, *s);
+  check_work_cell_noise(ctx, *s);
+}
+
+// The whole grid is expanded in memory (~250 bytes an episode): a grid that cannot be is a
+// spec error, not an out-of-memory crash of vsrun.
+void check_episode_count(Context* ctx, const Spec& s) {
+  const double n = static_cast<double>(std::max<size_t>(1, s.controllers.size())) *
+                   std::max<size_t>(1, s.task.magnitudes.values.size()) *
+                   std::max<size_t>(1, s.depth.size()) *
+                   std::max<size_t>(1, s.noise.sigma_px.values.size()) * s.noise.trials;
+  char count[32];
+  std::snprintf(count, sizeof count, n < 1e15 ? "%.0f" : "%.3g", n);
+  if (n > kMaxEpisodes)
+    ctx->error_at("", std::string("the grid has ") + count + " episodes",
+                  "at most " + std::to_string(kMaxEpisodes) + " (split the study into specs)");
+}
+
+// task.distribution.<part>: uniform's bounds in order (rotation angles at most 180 deg), and
+// each kind's keys only with that kind.
+void check_magnitude_distribution(Context* ctx, const MagnitudeDistributionSpec& d,
+                                  const std::string& path, double max_value) {
+  const std::pair<const char*, const char*> keys[] = {
+      {"min", "uniform"}, {"max", "uniform"}, {"mean", "normal"}, {"sigma", "normal"}};
+  for (const auto& [key, kind] : keys)
+    if (ctx->present(join(path, key)) && d.kind != kind)
+      ctx->error_at(join(path, key), join(path, key) + " is only used with kind: " + kind,
+                    join(path, "kind") + ": " + kind + ", or no " + join(path, key));
+  if (d.kind != "uniform") return;
+  if (d.max < d.min)
+    ctx->error_at(join(path, "max"), "max " + format_number(d.max) + " is below min " +
+                  format_number(d.min), "max >= min");
+  else if (d.max > max_value)
+    ctx->error_at(join(path, "max"), "max " + format_number(d.max) + " is out of range",
+                  "at most " + format_number(max_value));
+}
+
+// The target's points (goal frame) of a spec, for the checks that need them (the runtime's
+// own is sweep.h target_of).
+TargetPoints target_points_in(const Spec& s) { return target_of(s.target).all_points_goal(); }
+
+MagnitudeDistribution magnitude_distribution_of(const MagnitudeDistributionSpec& d,
+                                                double (*to_si)(double)) {
+  MagnitudeDistribution m;
+  m.kind = d.kind == "normal" ? MagnitudeDistribution::Kind::kNormal
+                              : MagnitudeDistribution::Kind::kUniform;
+  m.min = to_si(d.min);
+  m.max = to_si(d.max);
+  m.mean = to_si(d.mean);
+  m.sigma = to_si(d.sigma);
+  return m;
+}
+
+PoseDistribution pose_distribution_of(const TaskSpec& t) {
+  return {magnitude_distribution_of(t.distribution.translation_m, [](double m) { return m; }),
+          magnitude_distribution_of(t.distribution.rotation_deg, &rad_from_deg)};
+}
+
+
+// task kinds poses and random_pose: their keys only with them, the implied magnitudes (the
+// pose indices), and random poses that can be drawn.
+void validate_indexed_poses(Context* ctx, Spec* s) {
+  TaskSpec& t = s->task;
+  const std::string kind = task_name(t.kind);
+  if (ctx->present("task.poses") && t.kind != TaskKind::kPoses)
+    ctx->error_at("task.poses", "task.poses is only used with kind: poses",
+                  "no task.poses for kind " + kind);
+  for (const char* key : {"count", "distribution"})
+    if (ctx->present(std::string("task.") + key) && t.kind != TaskKind::kRandomPose)
+      ctx->error_at(std::string("task.") + key, std::string("task.") + key +
+                    " is only used with kind: random_pose", "no task." + std::string(key) +
+                    " for kind " + kind);
+  if (!indexes_poses(t.kind)) return;
+  if (ctx->present("task.magnitudes"))
+    return ctx->error_at("task.magnitudes", "task.magnitudes is implied by kind " + kind +
+                         " (the pose index 0..N-1)", "no task.magnitudes");
+  const int n = t.kind == TaskKind::kPoses ? static_cast<int>(t.poses.size()) : t.count;
+  t.magnitudes.values.clear();
+  for (int i = 0; i < n; ++i) t.magnitudes.values.push_back(i);
+  if (t.kind != TaskKind::kRandomPose || n < 1) return;
+  check_magnitude_distribution(ctx, t.distribution.translation_m,
+                               "task.distribution.translation_m", 1e3);
+  check_magnitude_distribution(ctx, t.distribution.rotation_deg,
+                               "task.distribution.rotation_deg", 180);
+}
+
+// random_pose: poses the distribution can give (run when the rest of the spec is valid: the
+// draws need its lens and target).
+void check_random_poses(Context* ctx, const Spec& s) {
+  if (s.task.kind != TaskKind::kRandomPose) return;
+  const RandomPoses drawn = draw_spec_poses(s);
+  if (!drawn.complete)
+    ctx->error_at("task.distribution", "pose " + std::to_string(drawn.poses.size()) +
+                  " was redrawn 1000 times: the distribution almost never puts the whole target "
+                  "in front of the camera and on the image", "a distribution of starts the "
+                  "camera sees (smaller translations or rotations)");
+}
+
+// task: the pose task's one implied magnitude, the keys of one kind only, and starts in front
+// of the target.
+void validate_task(Context* ctx, Spec* s) {
+  const TaskSpec& t = s->task;
+  if (t.kind == TaskKind::kPose && s->task.magnitudes.values.empty())
+    s->task.magnitudes.values = {1.0};
+  validate_indexed_poses(ctx, s);
+  if (ctx->present("task.pose") && t.kind != TaskKind::kPose)
+    ctx->error_at("task.pose", "task.pose is only used with kind: pose",
+                  "no task.pose for kind " + std::string(task_name(t.kind)));
+  if (ctx->present("task.feature_axis") && t.kind != TaskKind::kFeatureRotation)
+    ctx->error_at("task.feature_axis", "task.feature_axis is only used with kind: feature_rotation",
+                  "no task.feature_axis for kind " + std::string(task_name(t.kind)));
+  if (t.kind == TaskKind::kOpticalAxisTranslation) {
+    // The camera starts at depth_m - magnitude from the target plane (positive = toward it);
+    // a target of its own points: from its nearest point.
+    const bool paper = s->target.shape == TargetShape::kPaperSquare;
+    const double nearest =
+        paper ? s->target.depth_m : target_of(s->target).all_points_goal().row(2).minCoeff();
+    for (size_t i = 0; i < t.magnitudes.values.size(); ++i) {
+      const double m = t.magnitudes.values[i];
+      if (m >= nearest) {
+        ctx->error_at(elem_path(ctx, "task.magnitudes", i), "magnitude " + format_number(m) +
+                             (paper ? " m puts the camera on or behind the target plane"
+                                    : " m puts the camera on or behind a point of the target"),
+                      (paper ? "magnitudes < target.depth_m = "
+                             : "magnitudes < the nearest point's depth ") + format_number(nearest));
+        break;
+      }
+    }
+  }
+}
+
+void check_image_size(Context* ctx, const Spec& s) {
+  const auto& sz = s.camera.image_size_px;
+  if ((sz[0] == 0) != (sz[1] == 0))
+    ctx->error_at("camera.image_size_px", "one side of the image is 0",
+                  "[0, 0] (infinite image) or both sides > 0");
+}
+
+// The ideal camera's finite image must hold the target seen from the goal, or every episode
+// would end in feature_lost before it starts. (The work cell checks its dots' rims itself.)
+void check_goal_on_image(Context* ctx, const Spec& s) {
+  const auto& sz = s.camera.image_size_px;
+  if (s.plant.is_puma560() || sz[0] <= 0 || sz[1] <= 0) return;
+  const Lens lens = lens_of(s.camera);
+  if (!target_in_view(lens, target_points_in(s), Pose{}))
+    ctx->error_at("camera.image_size_px", "at the goal the target's points are not all on the " +
+                  std::to_string(sz[0]) + "x" + std::to_string(sz[1]) + " image (principal "
+                  "point (" + format_number(s.camera.principal_point_px[0]) + ", " +
+                  format_number(s.camera.principal_point_px[1]) + "))",
+                  "a larger image, a principal point near its centre, a shorter focal length, "
+                  "or a smaller target");
+}
+
+// camera.distortion: a lens model is fitted over an image, so it needs a finite one, and it
+// must not fold over inside it (the radial map r -> r (1 + k1 r^2 + k2 r^4 + k3 r^6) increasing
+// out to the image's farthest corner), or two points would have one image.
+void check_distortion(Context* ctx, const Spec& s) {
+  const DistortionSpec& ds = s.camera.distortion;
+  const Distortion d{ds.k1, ds.k2, ds.p1, ds.p2, ds.k3};
+  if (!d.any()) return;
+  if (s.study != "servo")
+    return ctx->error_at("camera.distortion", "the homography study measures the pinhole "
+                         "projection: camera.distortion is only used with study: servo",
+                         "study: servo, or no camera.distortion");
+  const auto& sz = s.camera.image_size_px;
+  if (sz[0] <= 0 || sz[1] <= 0)
+    return ctx->error_at("camera.distortion", "a distorted lens needs a finite image",
+                         "camera.image_size_px: [width, height] > 0");
+  const auto& pp = s.camera.principal_point_px;
+  const double du = std::max(std::abs(-0.5 - pp[0]), std::abs(sz[0] - 0.5 - pp[0]));
+  const double dv = std::max(std::abs(-0.5 - pp[1]), std::abs(sz[1] - 0.5 - pp[1]));
+  const double corner = std::hypot(du, dv) / s.camera.focal_px();  // normalized radius
+  const double fold = fold_radius(d);
+  if (std::isfinite(fold) && distorted_radius(d, fold) <= corner)
+    ctx->error_at("camera.distortion", "the radial distortion folds over at normalized radius " +
+                  format_number(std::round(fold * 1e4) / 1e4) + ", inside the image (its corner "
+                  "is at " + format_number(std::round(corner * 1e4) / 1e4) + ")",
+                  "coefficients whose radial map increases out to the image's corners");
+}
+
+// noise: a kind's own keys only with that kind.
+void check_noise_keys(Context* ctx, const Spec& s) {
+  if (s.study != "servo" && s.noise.kind != "gaussian")
+    ctx->error_at("noise.kind", "the homography study adds Gaussian noise: noise kind " +
+                  s.noise.kind + " is only used with study: servo",
+                  "noise.kind: gaussian, or study: servo");
+  const std::pair<const char*, const char*> keys[] = {
+      {"quantization_px", "uniform_quantization"},
+      {"outlier_probability", "gaussian_with_outliers"},
+      {"outlier_px", "gaussian_with_outliers"}};
+  for (const auto& [key, kind] : keys)
+    if (ctx->present(std::string("noise.") + key) && s.noise.kind != kind)
+      ctx->error_at(std::string("noise.") + key, std::string("noise.") + key +
+                    " is only used with kind: " + kind, "noise.kind: " + std::string(kind) +
+                    ", or no noise." + key);
+}
+
+void check_gains_given(Context* ctx, const Spec& s) {
+  if (s.gains.automatic) return;
+  for (const std::string& c : s.controller_names())
+    if (!s.gains.explicit_gains.count(c))
+      ctx->error_at("gains", "no gains for controller '" + c + "' and auto is false",
+                    "gains." + c + ": [6 gains], or auto");
+}
+
+// A camera that never moves is "steady" at once and counts as a success: gains of zero for a
+// degree of freedom the task displaces, and intrinsics that put every feature within a pixel
+// of the principal point, would make every episode a "success" of a camera that did nothing.
+void check_task_can_move(Context* ctx, const Spec& s) {
+  bool any_motion = indexes_poses(s.task.kind);  // magnitudes are pose indices there
+  for (double m : s.task.magnitudes.values) any_motion = any_motion || m != 0;
+  if (!any_motion) return;
+  std::array<bool, 6> needed{};  // (Tx, Ty, Tz, wx, wy, wz)
+  switch (s.task.kind) {
+    case TaskKind::kOpticalAxisRotation: needed[5] = true; break;
+    case TaskKind::kOpticalAxisTranslation: needed[2] = true; break;
+    case TaskKind::kCameraYRotation: needed[4] = true; break;
+    case TaskKind::kFeatureRotation: needed[s.task.feature_axis == 'x' ? 3 : 4] = true; break;
+    case TaskKind::kPose:
+      for (int i = 0; i < 3; ++i) {
+        needed[i] = s.task.pose_translation_m[i] != 0;
+        needed[3 + i] = s.task.pose_theta_u_deg[i] != 0;
+      }
+      break;
+    case TaskKind::kPoses:
+      for (const RigidSpec& r : s.task.poses)
+        for (int i = 0; i < 3; ++i) {
+          needed[i] = needed[i] || r.translation_m[i] != 0;
+          needed[3 + i] = needed[3 + i] || r.theta_u_deg[i] != 0;
+        }
+      break;
+    case TaskKind::kRandomPose: {
+      // A random direction and axis: every translation and every rotation DOF.
+      auto moves = [](const MagnitudeDistributionSpec& d) {
+        return d.kind == "uniform" ? d.max > 0 : d.mean != 0 || d.sigma > 0;
+      };
+      const bool t = moves(s.task.distribution.translation_m);
+      const bool w = moves(s.task.distribution.rotation_deg);
+      for (int i = 0; i < 3; ++i) {
+        needed[i] = t;
+        needed[3 + i] = w;
+      }
+      break;
+    }
+  }
+  static const char* kDof[6] = {"Tx", "Ty", "Tz", "wx", "wy", "wz"};
+  for (const auto& [name, g] : s.gains.explicit_gains)
+    for (int k = 0; k < 6; ++k)
+      if (needed[k] && g[k] == 0) {
+        const std::string path = index(join("gains", name), k);
+        ctx->error_at(ctx->present(path) ? path : join("gains", name),
+                      "the gain of " + std::string(kDof[k]) + " is 0, and the task needs " + kDof[k] +
+                          ": the camera would never move, and 'steady' would count as success",
+                      "a gain > 0 for every degree of freedom the task displaces");
+        break;
+      }
+  // The goal image's features are half_size_m * focal_px / depth_m from the principal point;
+  // a target of its own points: the farthest point's offset on u or v.
+  double offset_px = s.target.half_size_m * s.camera.focal_px() / s.target.depth_m;
+  if (s.target.shape != TargetShape::kPaperSquare) {
+    const TargetPoints P = target_of(s.target).all_points_goal();
+    offset_px = 0;
+    for (int i = 0; i < P.cols(); ++i)
+      if (P(2, i) > 0)
+        offset_px = std::max(offset_px, P.col(i).head<2>().cwiseAbs().maxCoeff() / P(2, i) *
+                                            s.camera.focal_px());
+  }
+  if (!(offset_px >= 1.0))
+    ctx->error_at(ctx->present("camera.focal_length_m") ? "camera.focal_length_m" : "camera",
+                  "the target's corners are " + format_number(offset_px) +
+                      " px from the principal point at the goal: every feature is (nearly) 0 px",
+                  "a camera and target with features at least 1 px apart (focal_length_m / "
+                  "pixel_size_m * target.half_size_m / target.depth_m >= 1)");
+}
+
+// What a selection (an expectation's where, a record entry) names must be what the spec runs:
+// a selection that matches no episode is an error of the spec, found before anything runs.
+// `path` is the selection's key, e.g. "expect[0].where" or "record[1]".
+
+void check_controllers_run(Context* ctx, const Spec& s, const std::string& path,
+                           const std::vector<std::string>& names) {
+  const std::vector<std::string> entries = s.controller_names();
+  // No controllers (the key missing, empty or refused): that error is reported once, where
+  // it is; checking selections against nothing would only repeat it for every entry.
+  if (entries.empty()) return;
+  for (size_t k = 0; k < names.size(); ++k) {
+    if (std::find(entries.begin(), entries.end(), names[k]) != entries.end()) continue;
+    std::string m = "controller '" + names[k] + "' is not in controllers";
+    const std::string near = did_you_mean(names[k], entries);
+    if (!near.empty()) m += ", did you mean '" + near + "'?";
+    ctx->error_at(elem_path(ctx, join(path, "controller"), k), m, one_of(entries));
+  }
+}
+
+void check_depths_run(Context* ctx, const Spec& s, const std::string& path,
+                      const std::vector<DepthMode>& modes) {
+  for (size_t k = 0; k < modes.size(); ++k)
+    if (std::find(s.depth.begin(), s.depth.end(), modes[k]) == s.depth.end()) {
+      std::vector<std::string> d;
+      for (DepthMode m : s.depth) d.push_back(depth_word(m));
+      ctx->error_at(elem_path(ctx, join(path, "depth"), k),
+                    "depth '" + depth_word(modes[k]) + "' is not in depth", one_of(d));
+    }
+}
+
+// Each of `values` (the selection's `key`) must be a value of the grid axis `axis`.
+void check_on_axis(Context* ctx, const std::string& path, const std::string& key,
+                   const std::vector<double>& values, const std::string& axis,
+                   const std::vector<double>& grid) {
+  for (size_t k = 0; k < values.size(); ++k)
+    if (!on_grid(grid, values[k]))
+      ctx->error_at(elem_path(ctx, join(path, key), k),
+                    key + " " + format_number(values[k]) + " is not on " + axis,
+                    "one of: " + grid_text(grid));
+}
+
+// A filter's values must be on the axis; a range must hold at least one of its values.
+void check_filter_on_axis(Context* ctx, const std::string& path, const std::string& key,
+                          const ValueFilter& f, const std::string& axis,
+                          const std::vector<double>& grid) {
+  if (!f.is_range) return check_on_axis(ctx, path, key, f.values, axis, grid);
+  if (std::none_of(grid.begin(), grid.end(), [&](double g) { return f.matches(g); }))
+    ctx->error_at(join(path, key), "no value of " + axis + " lies in " + format_number(f.from) +
+                      ".." + format_number(f.to), "a range holding one of: " + grid_text(grid));
+}
+
+void check_expectation_selections(Context* ctx, const Spec& s) {
+  for (size_t i = 0; i < s.expect.size(); ++i) {
+    const ExpectationWhere& w = s.expect[i].where;
+    const std::string p = join(index("expect", i), "where");
+    check_controllers_run(ctx, s, p, w.controller);
+    check_depths_run(ctx, s, p, w.depth);
+    for (size_t k = 0; k < w.task.size(); ++k)
+      if (w.task[k] != task_name(s.task.kind))
+        ctx->error_at(elem_path(ctx, join(p, "task"), k),
+                      "task '" + w.task[k] + "' is not the spec's task",
+                      std::string(task_name(s.task.kind)));
+    check_filter_on_axis(ctx, p, "magnitude", w.magnitude, "task.magnitudes",
+                         s.task.magnitudes.values);
+    check_filter_on_axis(ctx, p, "sigma_px", w.sigma_px, "noise.sigma_px",
+                         s.noise.sigma_px.values);
+  }
+}
+
+void check_record_selections(Context* ctx, const Spec& s) {
+  for (size_t i = 0; i < s.record.size(); ++i) {
+    const EpisodeSelector& r = s.record[i];
+    const std::string p = index("record", i);
+    check_controllers_run(ctx, s, p, r.controller);
+    check_on_axis(ctx, p, "magnitude", r.magnitude, "task.magnitudes", s.task.magnitudes.values);
+    check_depths_run(ctx, s, p, r.depth);
+    check_on_axis(ctx, p, "sigma_px", r.sigma_px, "noise.sigma_px", s.noise.sigma_px.values);
+    for (size_t k = 0; k < r.trial.size(); ++k)
+      if (r.trial[k] >= s.noise.trials)
+        ctx->error_at(elem_path(ctx, join(p, "trial"), k),
+                      "trial " + std::to_string(r.trial[k]) + " is not run (noise.trials is " +
+                          std::to_string(s.noise.trials) + ")",
+                      "a trial in 0.." + std::to_string(s.noise.trials - 1));
+  }
+}
+
+// Trajectories are kept in memory until the results are written: what the record entries may
+// select is bounded. Counted per entry (an episode two entries select counts twice), each
+// episode as max_iterations + 1 rows.
+void check_recorded_rows(Context* ctx, const Spec& s) {
+  auto matching = [](const auto& wanted, const auto& grid) -> double {
+    if (wanted.empty()) return static_cast<double>(std::max<size_t>(1, grid.size()));
+    double n = 0;
+    for (const auto& w : wanted) n += std::count(grid.begin(), grid.end(), w) > 0;
+    return n;
+  };
+  double rows = 0;
+  for (const EpisodeSelector& r : s.record) {
+    double trials = 0;
+    for (int t : r.trial) trials += t < s.noise.trials;
+    if (r.trial.empty()) trials = s.noise.trials;
+    rows += matching(r.controller, s.controller_names()) * matching(r.magnitude, s.task.magnitudes.values) *
+            matching(r.depth, s.depth) * matching(r.sigma_px, s.noise.sigma_px.values) * trials *
+            (static_cast<double>(s.halt.max_iterations) + 1);
+  }
+  if (rows > kMaxRecordedRows)
+    ctx->error_at("record", "the recorded episodes may keep " + format_number(rows) +
+                                " trajectory rows (episodes x (halt.max_iterations + 1))",
+                  "at most " + format_number(kMaxRecordedRows) +
+                      " (record fewer episodes, or lower halt.max_iterations)");
+}
+
+// The laws that estimate a homography of the target's plane (HVS, KD, 2.5D).
+bool needs_planar_target(const std::string& law) {
+  return law == "hvs" || law == "kd" || law == "2.5d";
+}
+
+// target: one shape key; points in front of the goal camera, apart, not on one line; what
+// each study and plant can run (the servo loop: 4 points this version; the homography laws: a
+// planar target; the work cell: the paper's square, whose dots it renders).
+void validate_target(Context* ctx, Spec* s) {
+  TargetSpec& t = s->target;
+  const std::pair<const char*, TargetShape> shapes[] = {{"target.square", TargetShape::kGrid},
+                                                        {"target.circle", TargetShape::kCircle},
+                                                        {"target.points", TargetShape::kPoints}};
+  std::string given;
+  for (const auto& [key, shape] : shapes) {
+    if (!ctx->present(key)) continue;
+    if (!given.empty()) {
+      ctx->error_at(key, std::string(key) + " and " + given + " both give the target's points",
+                    "one of target.square, target.circle, target.points");
+      continue;
+    }
+    given = key;
+    t.shape = shape;
+  }
+  if (given.empty()) return;
+  if (ctx->present("target.half_size_m"))
+    ctx->error_at("target.half_size_m", "target.half_size_m is the paper's square; with " +
+                  given + " it is not used", "no target.half_size_m (target.square has its own "
+                  "half_size_m)");
+  const std::string at = given;
+  const Target target = target_of(t);
+  const int n = target.size();
+  if (t.shape == TargetShape::kPoints && static_cast<int>(t.points.size()) == n) {
+    const TargetPoints P = target.all_points_goal();
+    bool bad = false;
+    for (int i = 0; i < n && !bad; ++i) {
+      const std::string pi = index(at, static_cast<size_t>(i));
+      if (!(P(2, i) > 0)) {
+        ctx->error_at(pi, "point " + std::to_string(i) + " is at z = " +
+                      format_number(std::round(P(2, i) * 1e9) / 1e9) +
+                      " m in the goal frame (target.depth_m + z): not in front of the goal camera",
+                      "target.depth_m + z > 0 for every point");
+        bad = true;
+      }
+      for (int j = 0; j < i && !bad; ++j)
+        if ((P.col(i) - P.col(j)).norm() < 1e-9) {
+          ctx->error_at(pi, "point " + std::to_string(i) + " is point " + std::to_string(j) +
+                        " again", "distinct points (more than 1e-9 m apart)");
+          bad = true;
+        }
+    }
+    if (bad) return;
+    // Not all on one line: the centred points span at least a plane.
+    Eigen::Vector3d c = Eigen::Vector3d::Zero();
+    for (int i = 0; i < n; ++i) c += P.col(i);
+    c /= n;
+    Eigen::Matrix3d S = Eigen::Matrix3d::Zero();
+    for (int i = 0; i < n; ++i) S += (P.col(i) - c) * (P.col(i) - c).transpose();
+    Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> es(S);
+    if (!(es.eigenvalues()(1) > 1e-12 * es.eigenvalues()(2)))
+      return ctx->error_at(at, "the points lie on one line", "points that span a plane or space");
+  }
+  if (s->plant.is_puma560())
+    ctx->error_at(at, "the puma560 work cell renders the paper's square's dots: " + at +
+                  " is only used with plant.kind: kinematic", "no " + at + " with plant.kind: "
+                  "puma560");
+  if (s->study == "servo" && n != kNumPoints)
+    ctx->error_at(at, "the servo loop runs targets of " + std::to_string(kNumPoints) +
+                  " points; this target has " + std::to_string(n),
+                  "a target of 4 points (target.points or target.circle.n: 4), or study: "
+                  "homography");
+  if (s->study == "servo" && !target.planar())
+    for (size_t i = 0; i < s->controllers.size(); ++i) {
+      const ControllerEntry& e = s->controllers[i];
+      if (e.kind == ControllerEntry::Kind::kLaw && needs_planar_target(e.law))
+        ctx->error_at(at, "controller '" + e.name + "' (law " + e.law +
+                      ") estimates the homography of the target's plane: these points are not "
+                      "on one plane", "a planar target, or only ibvs, pcsh and plugin laws");
+    }
+  if (s->study == "homography" && !target.planar())
+    ctx->error_at(at, "the homography study needs a planar target: these points are not on one "
+                  "plane", "points on one plane");
+}
+
+}  // namespace
+
+void check_spec(Context* ctx, Spec* s) {
+  validate_plant(ctx, s);
+  validate_target(ctx, s);
+  validate_task(ctx, s);
+  check_episode_count(ctx, *s);
+  check_image_size(ctx, *s);
+  validate_controllers(ctx, s);
+  check_distortion(ctx, *s);
+  check_noise_keys(ctx, *s);
+  check_gains_given(ctx, *s);
+  check_task_can_move(ctx, *s);
+  check_expectation_selections(ctx, *s);
+  check_record_selections(ctx, *s);
+  check_recorded_rows(ctx, *s);
+  // The checks that simulate the camera, on an otherwise valid spec.
+  if (ctx->errors.empty()) check_goal_on_image(ctx, *s);
+  if (ctx->errors.empty()) check_random_poses(ctx, *s);
+}
+
+// random_poses_of (spec_yaml.h); validation draws them to find a distribution that cannot give
+// a start the camera sees.
+RandomPoses draw_spec_poses(const Spec& s) {
+  const Lens lens = lens_of(s.camera);
+  const Target target = target_of(s.target);
+  // The paper's four points keep the fixed-size types the servo loop sees them with.
+  const Points3 P4 = target.points_goal();
+  const TargetPoints P = target.all_points_goal();
+  const bool four = target.size() == kNumPoints;
+  return draw_random_poses(pose_distribution_of(s.task), s.task.count,
+                           random_pose_seed(s.seed), [&](const Pose& T) {
+                             return four ? target_in_view(lens, P4, T) : target_in_view(lens, P, T);
+                           });
+}
+
+}  // namespace vs::spec::detail
