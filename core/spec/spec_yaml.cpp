@@ -370,6 +370,10 @@ template <class A> void visit(A& a, PoseView& p);
 template <class A> void visit(A& a, NoiseSpec& n);
 template <class A> void visit(A& a, AutoGainsView& g);
 template <class A> void visit(A& a, ControllerSpec& o);
+struct StudyOptionsView {  // options: of a homography study
+  ControllerSpec* o;
+};
+template <class A> void visit(A& a, StudyOptionsView& v);
 template <class A> void visit(A& a, HaltRules& h);
 template <class A> void visit(A& a, EpisodeSelector& e);
 template <class A> void visit(A& a, PlantSpec& p);
@@ -728,14 +732,18 @@ template <class A> void visit(A& a, Spec& s) {
   a.sub("task", s.task, true, "a map with kind and magnitudes");
   // The study's keys are its kind's (the reader has read study: above): the homography study
   // (homography/study.h) measures the estimates of the camera motion, with no controllers and
-  // no servo loop; its keys are the ones above, noise and options.first_normal.
+  // no servo loop; its keys are the ones above, noise and options.first_normal (it runs every
+  // homography method).
   const bool servo = s.study == "servo";
   if (servo) a.custom("controllers", s.controllers, true, "a list of controller names");
   if (servo) a.custom("depth", s.depth);
   a.sub("noise", s.noise);
   if (servo) a.custom("gains", s.gains);
+  if (!servo) {
+    StudyOptionsView options{&s.options};
+    return a.sub("options", options);
+  }
   a.sub("options", s.options);
-  if (!servo) return;
   a.sub("halt", s.halt);
   a.custom("record", s.record);
   a.custom("plant", s.plant);
@@ -868,6 +876,11 @@ template <class A> void visit(A& a, ControllerSpec& o) {
   a.pick("constant_depth", o.constant_depth, words(TwoHalfDOptions::constant_depths()));
   a.pick("jv_depth", o.jv_depth, words(KdOptions::jv_depths()));
   a.number("angle_points", o.angle_points, in(0, 3));
+}
+
+// The homography study's options: first_normal alone.
+template <class A> void visit(A& a, StudyOptionsView& v) {
+  a.pick("first_normal", v.o->first_normal, words(HomographyOptions::first_normals()));
 }
 
 template <class A> void visit(A& a, HaltRules& h) {
@@ -1880,6 +1893,24 @@ Json write_spec(const Spec& spec) {
   return std::move(w.j);
 }
 
+// The study is read first, as the plant's kind is: a key only another study has (nested ones
+// too, options.homography in a homography study) is an error saying so.
+void note_other_study_keys(Context* ctx, const YAML::Node& root) {
+  Spec own;
+  for (auto it = root.begin(); it != root.end(); ++it) {
+    std::string word;
+    if (it->first.IsScalar() && it->first.Scalar() == "study" && decode(it->second, &word))
+      for (const auto& [name, value] : study_kinds())
+        if (name == word) own.study = value;
+  }
+  for (const auto& [name, value] : study_kinds()) {
+    if (value == own.study) continue;
+    Spec other;
+    other.study = value;
+    note_other_kind_keys(ctx, "", own, other, {"study", "study", name});
+  }
+}
+
 void sort_errors(std::vector<SpecError>* errors) {
   std::stable_sort(errors->begin(), errors->end(), [](const SpecError& a, const SpecError& b) {
     const bool sa = a.file == "--set", sb = b.file == "--set";
@@ -2060,14 +2091,9 @@ ParseResult parse_spec_string(const std::string& yaml_text, const std::string& f
       ctx.error("", root.Mark(), root.IsNull() ? "the spec is empty" : "the spec is not a map",
                 "a map of keys, starting with name: and controllers:");
     } else {
+      note_other_study_keys(&ctx, root);
       Reader r(&ctx, root, "");
       visit(r, spec);
-      for (const auto& [name, value] : study_kinds()) {
-        if (value == spec.study) continue;
-        Spec other;
-        other.study = value;
-        note_other_kind_keys(&ctx, "", spec, other, {"study", "study", name});
-      }
       r.finish();
       validate(&ctx, &spec);
     }

@@ -139,14 +139,17 @@ TEST(SpecParse, MissingControllersWithAnOverride) {
 TEST(SpecParse, HomographyStudyHasOnlyItsKeys) {
   const ParseResult bad = parse_spec_string(
       "name: h\nstudy: homography\ntask: {magnitudes: 30}\ncontrollers: [hvs]\n"
-      "halt: {max_iterations: 10}\ntelemetry: {enabled: false}\n", "h.yaml");
+      "halt: {max_iterations: 10}\ntelemetry: {enabled: false}\n"
+      "options: {first_normal: goal_normal, homography: refined}\n", "h.yaml");
   EXPECT_EQ(all_errors(bad),
             "h.yaml:4:14: controllers: controllers is only used with study: servo (expected "
             "study: servo, or no controllers)\n"
             "h.yaml:5:7: halt: halt is only used with study: servo (expected study: servo, or "
             "no halt)\n"
             "h.yaml:6:12: telemetry: telemetry is only used with study: servo (expected study: "
-            "servo, or no telemetry)\n");
+            "servo, or no telemetry)\n"
+            "h.yaml:7:50: options.homography: options.homography is only used with study: servo "
+            "(expected study: servo, or no options.homography)\n");
   const ParseResult ok = parse_spec_string(
       "name: h\nstudy: homography\ntask: {kind: feature_rotation, magnitudes: 30}\n"
       "noise: {sigma_px: [0, 0.5], trials: 3}\noptions: {first_normal: goal_normal}\n", "h.yaml");
