@@ -570,8 +570,19 @@ int run_one(const spec::Spec& s, const RunArgs& args) {
 int validate_specs(const std::vector<std::string>& paths, const RunArgs& args) {
   std::vector<spec::Spec> specs;
   if (!parse_all(paths, args, &specs)) return 2;
-  for (std::size_t i = 0; i < specs.size(); ++i)
-    std::cout << paths[i] << ": ok (" << episode_count(specs[i]) << " episodes)\n";
+  for (std::size_t i = 0; i < specs.size(); ++i) {
+    const spec::Spec& s = specs[i];
+    if (s.study == "homography") {
+      // Each method estimates every pose x sigma x trial (homography/study.h).
+      const std::int64_t cells = static_cast<std::int64_t>(s.task.magnitudes.values.size()) *
+                                 static_cast<std::int64_t>(s.noise.sigma_px.values.size()) *
+                                 s.noise.trials;
+      std::cout << paths[i] << ": ok (0 episodes; homography study: " << cells
+                << " noisy views per method)\n";
+    } else {
+      std::cout << paths[i] << ": ok (" << episode_count(s) << " episodes)\n";
+    }
+  }
   return 0;
 }
 

@@ -68,4 +68,7 @@ grep -q "empty_sel.yaml:7:" err.txt; check "empty selection names its line" 0 $?
 "$VSRUN" missing.yaml 2>/dev/null; check "missing spec file" 2 $?
 "$VSRUN" --bogus 2>/dev/null; check "unknown flag" 2 $?
 "$VSRUN" --version | grep -q vsrun; check "--version" 0 $?
+printf 'name: hs\nstudy: homography\ntask: {magnitudes: [10, 20]}\nnoise: {sigma_px: [0, 0.5], trials: 3}\n' > hs.yaml
+"$VSRUN" validate hs.yaml | grep -qF "hs.yaml: ok (0 episodes; homography study: 12 noisy views per method)"
+check "validate counts a homography study's views, not episodes" 0 $?
 finish
