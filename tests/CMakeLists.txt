@@ -46,6 +46,11 @@ add_test(NAME spec_controllers_once
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/spec_errors/controllers_once.sh
          $<TARGET_FILE:vsrun> ${CMAKE_CURRENT_BINARY_DIR}/controllers_once_scratch)
 
+# Hostile specs: selections of 10^6 values validated in O(n log n) (core/spec/checks.cpp).
+add_test(NAME spec_hostile
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/spec_errors/hostile.sh
+         $<TARGET_FILE:vsrun> ${CMAKE_CURRENT_BINARY_DIR}/hostile_scratch)
+
 # Targets of N points: the new keys' errors (exit 2, file:line:column, nothing written) and the
 # homography study on a 16-point grid without controllers: (core/spec/spec_yaml.cpp).
 add_test(NAME spec_targets

@@ -96,6 +96,8 @@ int main(int argc, char** argv) {
       return 2;
     }
   }
+  // validate writes nothing: SIGINT/SIGTERM end it at once (the shell reports 130/143).
+  if (validate->parsed()) return vs::cli::validate_specs(validate_specs, args);
   // Interrupts are honoured anywhere (tuning, an episode, writing, figures): the flag is
   // checked by the sweep, every episode iteration and the gain tuning.
   std::signal(SIGINT, on_signal);
@@ -105,7 +107,6 @@ int main(int argc, char** argv) {
   if (slurm_cmd.app->parsed()) return slurm_cmd.run();
   if (report_cmd.app->parsed()) return report_cmd.run();
   if (compare_cmd.app->parsed()) return compare_cmd.run();
-  if (validate->parsed()) return vs::cli::validate_specs(validate_specs, args);
   if (specs.empty()) {
     std::cerr << "vsrun: no spec given (try vsrun --help)\n";
     return 2;

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <set>
 #include <string>
 #include <vector>
 
@@ -22,10 +23,19 @@ namespace {
 constexpr int kMaxEpisodes = 10000000;  // controllers x magnitudes x depth x sigma x trials
 constexpr double kMaxRecordedRows = 2000000;
 
-bool on_grid(const std::vector<double>& grid, double v) {
-  for (double g : grid)
-    if (same_grid_value(v, g)) return true;
-  return false;
+// Whether `v` is a value of `sorted_grid` (ascending). How far a grid value may be from `v`
+// and still be it grows with that value's distance from `v` on either side, so only the
+// nearest value below and the nearest above can be it: a binary search, not a scan, so that
+// selections of 10^6 values against a grid of 10^6 stay O(n log n).
+bool on_grid(const std::vector<double>& sorted_grid, double v) {
+  const auto above = std::lower_bound(sorted_grid.begin(), sorted_grid.end(), v);
+  if (above != sorted_grid.end() && same_grid_value(v, *above)) return true;
+  return above != sorted_grid.begin() && same_grid_value(v, *std::prev(above));
+}
+
+template <class T> std::vector<T> sorted(std::vector<T> v) {
+  std::sort(v.begin(), v.end());
+  return v;
 }
 
 std::string grid_text(const std::vector<double>& grid) {
@@ -168,12 +178,13 @@ void validate_controllers(Context* ctx, Spec* s) {
     // Otherwise the spec-wide key is wrong and reported above.
   }
   const std::vector<std::string> names = s->controller_names();
+  const std::set<std::string> named(names.begin(), names.end());
   std::vector<std::string> keys = {"auto"};
   for (const std::string& c : names) keys.push_back(c);
   for (const std::string& c : controller_names())
-    if (std::find(keys.begin(), keys.end(), c) == keys.end()) keys.push_back(c);
+    if (!named.count(c)) keys.push_back(c);
   for (const auto& [k, mark] : ctx->gains_entry_keys)
-    if (std::find(names.begin(), names.end(), k) == names.end()) {
+    if (!named.count(k)) {
       s->gains.explicit_gains.erase(k);
       ctx->error(join("gains", k), mark, unknown_value("key", k, keys), one_of(keys));
     }
@@ -470,8 +481,9 @@ void check_controllers_run(Context* ctx, const Spec& s, const std::string& path,
   // No controllers (the key missing, empty or refused): that error is reported once, where
   // it is; checking selections against nothing would only repeat it for every entry.
   if (entries.empty()) return;
+  const std::set<std::string> known(entries.begin(), entries.end());
   for (size_t k = 0; k < names.size(); ++k) {
-    if (std::find(entries.begin(), entries.end(), names[k]) != entries.end()) continue;
+    if (known.count(names[k])) continue;
     std::string m = "controller '" + names[k] + "' is not in controllers";
     const std::string near = did_you_mean(names[k], entries);
     if (!near.empty()) m += ", did you mean '" + near + "'?";
@@ -494,8 +506,9 @@ void check_depths_run(Context* ctx, const Spec& s, const std::string& path,
 void check_on_axis(Context* ctx, const std::string& path, const std::string& key,
                    const std::vector<double>& values, const std::string& axis,
                    const std::vector<double>& grid) {
+  const std::vector<double> sorted_grid = sorted(grid);
   for (size_t k = 0; k < values.size(); ++k)
-    if (!on_grid(grid, values[k]))
+    if (!on_grid(sorted_grid, values[k]))
       ctx->error_at(elem_path(ctx, join(path, key), k),
                     key + " " + format_number(values[k]) + " is not on " + axis,
                     "one of: " + grid_text(grid));
@@ -552,8 +565,10 @@ void check_record_selections(Context* ctx, const Spec& s) {
 void check_recorded_rows(Context* ctx, const Spec& s) {
   auto matching = [](const auto& wanted, const auto& grid) -> double {
     if (wanted.empty()) return static_cast<double>(std::max<size_t>(1, grid.size()));
+    const auto sorted_grid = sorted(grid);
     double n = 0;
-    for (const auto& w : wanted) n += std::count(grid.begin(), grid.end(), w) > 0;
+    for (const auto& w : wanted)
+      n += std::binary_search(sorted_grid.begin(), sorted_grid.end(), w);
     return n;
   };
   double rows = 0;

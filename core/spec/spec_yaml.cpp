@@ -14,11 +14,13 @@
 #include <algorithm>
 #include <array>
 #include <cctype>
+#include <cerrno>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
 #include <fstream>
 #include <functional>
+#include <initializer_list>
 #include <limits>
 #include <map>
 #include <set>
@@ -108,7 +110,32 @@ using detail::unknown_value;  // vsrun --set: spec/overrides.h
 
 
 
-bool is_quoted(const YAML::Node& n) { return n.IsScalar() && n.Tag() == "!"; }
+// A quoted scalar, or one tagged !!str: a string, never a number or a bool.
+bool is_quoted(const YAML::Node& n) {
+  return n.IsScalar() && (n.Tag() == "!" || n.Tag() == "tag:yaml.org,2002:str");
+}
+
+// Whether a scalar may be read as a number or bool: plain, or tagged with that core type
+// (`!!int 3`); any other tag (`!!str 3`, `!foo 3`) leaves it what the tag says.
+bool untagged_or(const YAML::Node& n, std::initializer_list<const char*> core_tags) {
+  if (n.Tag() == "?") return true;
+  for (const char* t : core_tags)
+    if (n.Tag() == t) return true;
+  return false;
+}
+
+// An integer as YAML 1.2 reads it: digits with a leading zero are decimal (010 is 10;
+// yaml-cpp alone would read it as octal 8). false if `s` is not such a decimal.
+bool leading_zero_decimal(const std::string& s, long long* out) {
+  size_t i = (!s.empty() && (s[0] == '-' || s[0] == '+')) ? 1 : 0;
+  if (s.size() < i + 2 || s[i] != '0') return false;
+  for (size_t k = i; k < s.size(); ++k)
+    if (!std::isdigit(static_cast<unsigned char>(s[k]))) return false;
+  errno = 0;
+  char* end = nullptr;
+  *out = std::strtoll(s.c_str(), &end, 10);
+  return errno == 0 && end == s.c_str() + s.size();
+}
 
 // What a node is, for "wrong type" messages.
 std::string got(const YAML::Node& n) {
@@ -170,7 +197,9 @@ template <> struct TypeName<std::uint64_t> {
 // Decoding scalars strictly: a quoted scalar is a string, never a number or a bool.
 
 bool decode(const YAML::Node& n, double* out) {
-  if (!n.IsScalar() || is_quoted(n)) return false;
+  if (!n.IsScalar() || is_quoted(n) ||
+      !untagged_or(n, {"tag:yaml.org,2002:float", "tag:yaml.org,2002:int"}))
+    return false;
   try {
     const double v = n.as<double>();
     if (!std::isfinite(v)) return false;
@@ -182,9 +211,10 @@ bool decode(const YAML::Node& n, double* out) {
 }
 
 bool decode(const YAML::Node& n, int* out) {
-  if (!n.IsScalar() || is_quoted(n)) return false;
+  if (!n.IsScalar() || is_quoted(n) || !untagged_or(n, {"tag:yaml.org,2002:int"})) return false;
   try {
-    const long long v = n.as<long long>();
+    long long v = 0;
+    if (!leading_zero_decimal(n.Scalar(), &v)) v = n.as<long long>();
     if (v < std::numeric_limits<int>::min() || v > std::numeric_limits<int>::max()) return false;
     *out = static_cast<int>(v);
     return true;
@@ -194,8 +224,15 @@ bool decode(const YAML::Node& n, int* out) {
 }
 
 bool decode(const YAML::Node& n, std::uint64_t* out) {
-  if (!n.IsScalar() || is_quoted(n) || n.Scalar().empty() || n.Scalar()[0] == '-') return false;
+  if (!n.IsScalar() || is_quoted(n) || !untagged_or(n, {"tag:yaml.org,2002:int"}) ||
+      n.Scalar().empty() || n.Scalar()[0] == '-')
+    return false;
   try {
+    long long v = 0;
+    if (leading_zero_decimal(n.Scalar(), &v)) {
+      *out = static_cast<std::uint64_t>(v);
+      return true;
+    }
     *out = n.as<std::uint64_t>();
     return true;
   } catch (const std::exception&) {
@@ -204,7 +241,7 @@ bool decode(const YAML::Node& n, std::uint64_t* out) {
 }
 
 bool decode(const YAML::Node& n, bool* out) {
-  if (!n.IsScalar() || is_quoted(n)) return false;
+  if (!n.IsScalar() || is_quoted(n) || !untagged_or(n, {"tag:yaml.org,2002:bool"})) return false;
   try {
     *out = n.as<bool>();
     return true;
@@ -1143,6 +1180,7 @@ template <class T, class One>
 bool read_list(Context* ctx, const YAML::Node& n, const std::string& path, std::vector<T>* out,
                const std::string& expected, One one) {
   std::vector<T> values;
+  std::set<T> seen;  // duplicates found in O(n log n): lists of 10^6 values stay fast
   if (n.IsScalar()) {
     T v;
     if (!one(n, path, &v)) return false;
@@ -1161,7 +1199,7 @@ bool read_list(Context* ctx, const YAML::Node& n, const std::string& path, std::
         ok = false;
         continue;
       }
-      if (std::find(values.begin(), values.end(), v) != values.end()) {
+      if (!seen.insert(v).second) {
         ctx->error(index(path, i), e.Mark(), "duplicate entry '" + e.Scalar() + "'",
                    "each value once");
         ok = false;
@@ -1266,7 +1304,7 @@ bool yaml_to_json(Context* ctx, const YAML::Node& n, const std::string& path, Js
     *out = t;
   } else if (t == "true" || t == "false") {
     *out = t == "true";
-  } else if (YAML::convert<long long>::decode(n, i)) {
+  } else if (leading_zero_decimal(t, &i) || YAML::convert<long long>::decode(n, i)) {
     *out = i;
   } else if (YAML::convert<double>::decode(n, d)) {
     if (!std::isfinite(d)) {

@@ -316,6 +316,29 @@ TEST(SpecBad, WrongTypeSaysWhatWasExpected) {
                                         "an integer >= 0"}});
 }
 
+// Integers are decimal as YAML 1.2 reads them (a leading zero is not octal), and a tag says
+// what a scalar is: !!str 42 is a string, refused where a number or a bool is expected.
+TEST(SpecBad, LeadingZeroIsDecimalAndStrTagIsAString) {
+  const ParseResult r = parse_spec_string(
+      "name: s\nseed: 010\ntask: {magnitudes: [017]}\ncontrollers: [ibvs]\n"
+      "noise: {sigma_px: 1, trials: 010}\n", "s.yaml");
+  ASSERT_TRUE(r.spec) << all_errors(r);
+  EXPECT_EQ(r.spec->seed, 10u);
+  EXPECT_EQ(r.spec->noise.trials, 10);
+  EXPECT_EQ(r.spec->task.magnitudes.values, std::vector<double>{17});
+  const ParseResult core_tag = parse_spec_string(
+      "name: s\nseed: !!int 42\ntask: {magnitudes: 30}\ncontrollers: [ibvs]\n", "s.yaml");
+  ASSERT_TRUE(core_tag.spec) << all_errors(core_tag);
+  EXPECT_EQ(core_tag.spec->seed, 42u);
+  EXPECT_EQ(all_errors(parse_spec_string(
+                "name: s\nseed: !!str 42\ntask: {magnitudes: 30}\ncontrollers: [ibvs]\n"
+                "noise: {sigma_px: 1, trials: !!str 3}\ncamera: {undistort: !!str true}\n",
+                "s.yaml")),
+            "s.yaml:2:7: seed: wrong type: got the string \"42\" (expected an integer >= 0)\n"
+            "s.yaml:5:30: noise.trials: wrong type: got the string \"3\" (expected an integer >= 1)\n"
+            "s.yaml:6:21: camera.undistort: wrong type: got the string \"true\" (expected true or false)\n");
+}
+
 TEST(SpecBad, EmptyGrid) {
   expect_errors("empty_grid.yaml",
                 {{4, 15, "task.magnitudes", "empty list", "at least one value"}});
