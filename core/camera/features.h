@@ -8,6 +8,9 @@ namespace vs {
 // The paper's target is the four corners of a square (section 3.4); the hot loop uses
 // fixed-size types for it.
 constexpr int kNumPoints = 4;
+// Targets of their own points have 4 to kMaxTargetPoints (scene/target.h); types sized at run
+// time for them keep storage for this many inside the matrix, never on the heap.
+constexpr int kMaxTargetPoints = 64;
 
 using Features = Eigen::Matrix<double, 2, kNumPoints>;   // pixels, column i = point i
 using Depths = Eigen::Matrix<double, kNumPoints, 1>;     // metres, camera frame z

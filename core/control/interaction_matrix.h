@@ -4,6 +4,10 @@
 // The paper's eq. (6) is the same matrix in pixels (times the focal length) with its sign
 // convention for the feature velocity; vsbench uses the standard form (Chaumette 1998) with
 // the control law v = -Gamma L^+ (s - s*), so that a positive gain always reduces the error.
+//
+// Stacks for any number of points: the paper's four with fixed-size types (Cols = 4, the types
+// below without a suffix), or N up to kMaxTargetPoints at run time (Cols = Eigen::Dynamic,
+// storage for the maximum inside the matrix, never on the heap).
 #pragma once
 
 #include <Eigen/Core>
@@ -13,8 +17,24 @@
 namespace vs {
 
 using InteractionMatrix = Eigen::Matrix<double, 2, 6>;
-using StackedInteraction = Eigen::Matrix<double, 2 * kNumPoints, 6>;
-using StackedError = Eigen::Matrix<double, 2 * kNumPoints, 1>;
+
+// Column count Cols (4, or Eigen::Dynamic) and its compile-time maximum.
+constexpr int max_points_of(int cols) { return cols == Eigen::Dynamic ? kMaxTargetPoints : cols; }
+constexpr int stacked_rows_of(int cols) { return cols == Eigen::Dynamic ? Eigen::Dynamic : 2 * cols; }
+
+template <int Cols>
+using NormalizedPointsOf = Eigen::Matrix<double, 2, Cols, 0, 2, max_points_of(Cols)>;
+template <int Cols>
+using DepthsOf = Eigen::Matrix<double, Cols, 1, 0, max_points_of(Cols), 1>;
+template <int Cols>
+using StackedInteractionOf =
+    Eigen::Matrix<double, stacked_rows_of(Cols), 6, 0, 2 * max_points_of(Cols), 6>;
+template <int Cols>
+using StackedErrorOf = Eigen::Matrix<double, stacked_rows_of(Cols), 1, 0, 2 * max_points_of(Cols), 1>;
+
+// The paper's four points (these are exactly Eigen::Matrix<double, 8, 6> and <8, 1>).
+using StackedInteraction = StackedInteractionOf<kNumPoints>;
+using StackedError = StackedErrorOf<kNumPoints>;
 
 // L of one normalized point at depth Z (metres).
 inline InteractionMatrix interaction_matrix(double x, double y, double Z) {
@@ -25,20 +45,25 @@ inline InteractionMatrix interaction_matrix(double x, double y, double Z) {
   return L;
 }
 
-// The 8x6 stack for all points: rows 2i, 2i+1 belong to point i.
-inline StackedInteraction stacked_interaction(const Eigen::Matrix<double, 2, kNumPoints>& xy,
-                                              const Depths& Z) {
-  StackedInteraction L;
-  for (int i = 0; i < kNumPoints; ++i)
-    L.block<2, 6>(2 * i, 0) = interaction_matrix(xy(0, i), xy(1, i), Z(i));
+// The 2N x 6 stack for all points: rows 2i, 2i+1 belong to point i. Z: the depth of each
+// point (metres), any vector expression of N entries.
+template <int Cols, int MaxCols, class DepthVector>
+StackedInteractionOf<Cols> stacked_interaction(
+    const Eigen::Matrix<double, 2, Cols, 0, 2, MaxCols>& xy, const Eigen::MatrixBase<DepthVector>& Z) {
+  static_assert(MaxCols == max_points_of(Cols), "points of the stack's own types");
+  StackedInteractionOf<Cols> L(2 * xy.cols(), 6);
+  for (int i = 0; i < xy.cols(); ++i)
+    L.template block<2, 6>(2 * i, 0) = interaction_matrix(xy(0, i), xy(1, i), Z(i));
   return L;
 }
 
 // (s - s*) stacked in the same row order.
-inline StackedError stacked_error(const Eigen::Matrix<double, 2, kNumPoints>& s,
-                                  const Eigen::Matrix<double, 2, kNumPoints>& s_goal) {
-  Eigen::Matrix<double, 2, kNumPoints> e = s - s_goal;
-  return Eigen::Map<const StackedError>(e.data());
+template <int Cols, int MaxCols>
+StackedErrorOf<Cols> stacked_error(const Eigen::Matrix<double, 2, Cols, 0, 2, MaxCols>& s,
+                                   const Eigen::Matrix<double, 2, Cols, 0, 2, MaxCols>& s_goal) {
+  static_assert(MaxCols == max_points_of(Cols), "points of the stack's own types");
+  const Eigen::Matrix<double, 2, Cols, 0, 2, MaxCols> e = s - s_goal;
+  return Eigen::Map<const StackedErrorOf<Cols>>(e.data(), 2 * e.cols());
 }
 
 }  // namespace vs

@@ -17,7 +17,6 @@
 
 namespace vs {
 
-constexpr int kMaxTargetPoints = 64;
 // Points of a target, one column per point, metres; storage for kMaxTargetPoints, never on the
 // heap.
 using TargetPoints = Eigen::Matrix<double, 3, Eigen::Dynamic, 0, 3, kMaxTargetPoints>;
