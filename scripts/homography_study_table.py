@@ -3,7 +3,7 @@
 method: over every pose and trial of that sigma, the median and mean of the errors of
 homography.csv (docs/RESULTS.md has the columns), and the failures.
 
-    scripts/homography_study_table.py RESULTS_DIR [RESULTS_DIR ...] [--methods linear,refined]
+    scripts/homography_study_table.py RESULTS_DIR [RESULTS_DIR ...] [--methods linear,refined,refined_transfer]
 
 Standard library only; docs/CONTROLLERS.md (homography study) quotes its output.
 """
@@ -22,7 +22,7 @@ def rows_of(folder):
 def main(argv):
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument("folders", nargs="+")
-    ap.add_argument("--methods", default="linear,refined")
+    ap.add_argument("--methods", default="linear,refined,refined_transfer")
     a = ap.parse_args(argv)
     methods = a.methods.split(",")
     cols = [("transfer_error_px", "transfer px"), ("true_transfer_error_px", "true transfer px"),

@@ -3,6 +3,7 @@
 #include <algorithm>
 
 #include "camera/features.h"
+#include "homography/estimate.h"
 
 namespace vs {
 namespace {
@@ -44,7 +45,11 @@ std::optional<OptionProblem> IbvsOptions::problem() const {
 bool IbvsOptions::IsValid(std::string* why) const { return report(problem(), why); }
 
 const std::vector<std::string>& HomographyOptions::homographies() {
-  static const std::vector<std::string> w = {"linear", "refined", "opencv"};
+  static const std::vector<std::string> w = [] {
+    std::vector<std::string> names;
+    for (HomographyMethod m : homography_methods()) names.push_back(homography_method_name(m));
+    return names;
+  }();
   return w;
 }
 const std::vector<std::string>& HomographyOptions::first_normals() {

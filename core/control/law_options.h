@@ -36,7 +36,8 @@ struct IbvsOptions {
 // The homography of the laws built on one (hvs, 2.5d, kd; section 2.2) and the choice among
 // the decomposition's solutions.
 struct HomographyOptions {
-  std::string homography = "linear";  // "linear" (normalized DLT), "refined" (+ Ceres), "opencv"
+  // "linear" (normalized DLT), "refined" / "refined_transfer" (+ Ceres), "opencv"
+  std::string homography = "linear";
   // First iteration: "goal_axis" (the normal closest to the goal optical axis) or
   // "goal_normal" (closest to the known goal normal n*). Later iterations: the previous normal.
   std::string first_normal = "goal_axis";

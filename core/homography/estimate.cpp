@@ -17,14 +17,22 @@ const char* homography_method_name(HomographyMethod m) {
   switch (m) {
     case HomographyMethod::kLinear: return "linear";
     case HomographyMethod::kRefined: return "refined";
+    case HomographyMethod::kRefinedTransfer: return "refined_transfer";
     case HomographyMethod::kOpenCV: return "opencv";
   }
   return "?";
 }
 
+const std::vector<HomographyMethod>& homography_methods() {
+  static const std::vector<HomographyMethod> all = {HomographyMethod::kLinear,
+                                                    HomographyMethod::kRefined,
+                                                    HomographyMethod::kRefinedTransfer,
+                                                    HomographyMethod::kOpenCV};
+  return all;
+}
+
 bool parse_homography_method(const std::string& s, HomographyMethod* out) {
-  for (HomographyMethod m :
-       {HomographyMethod::kLinear, HomographyMethod::kRefined, HomographyMethod::kOpenCV})
+  for (HomographyMethod m : homography_methods())
     if (s == homography_method_name(m)) {
       *out = m;
       return true;
@@ -188,11 +196,13 @@ HomographyStatus dlt(const Eigen::Ref<const Eigen::Matrix2Xd>& goal,
   return H->allFinite() ? HomographyStatus::kOk : HomographyStatus::kDegenerate;
 }
 
-// Symmetric transfer residuals (forward f - pi(H f*), backward f* - pi(adj(H) f)), with 8 of
-// the 9 entries of H free: the entry of largest magnitude in the initial estimate is held
-// fixed, which removes the scale gauge without ever dividing by a near-zero entry.
-template <int kResiduals>
-struct SymmetricTransferCost {
+// Transfer residuals, forward f - pi(H f*) and, for the symmetric cost, backward
+// f* - pi(adj(H) f), with 8 of the 9 entries of H free: the entry of largest magnitude in the
+// initial estimate is held fixed, which removes the scale gauge without ever dividing by a
+// near-zero entry.
+template <int kResiduals, bool kSymmetric>
+struct TransferCost {
+  static constexpr int kPerPoint = kSymmetric ? 4 : 2;
   const double* goal;     // column i at goal + gs * i
   const double* current;
   long gs, cs;            // outer strides
@@ -200,7 +210,7 @@ struct SymmetricTransferCost {
   int fixed;
   double fixed_value;
 
-  int NumResiduals() const { return 4 * n; }
+  int NumResiduals() const { return kPerPoint * n; }
 
   template <typename T>
   bool operator()(const T* p, T* r) const {
@@ -213,23 +223,33 @@ struct SymmetricTransferCost {
     for (int i = 0; i < n; ++i) {
       const T gx(goal[gs * i]), gy(goal[gs * i + 1]), cx(current[cs * i]), cy(current[cs * i + 1]);
       const T fw = m[6] * gx + m[7] * gy + m[8];
-      r[4 * i + 0] = (m[0] * gx + m[1] * gy + m[2]) / fw - cx;
-      r[4 * i + 1] = (m[3] * gx + m[4] * gy + m[5]) / fw - cy;
-      const T bw = a[6] * cx + a[7] * cy + a[8];
-      r[4 * i + 2] = (a[0] * cx + a[1] * cy + a[2]) / bw - gx;
-      r[4 * i + 3] = (a[3] * cx + a[4] * cy + a[5]) / bw - gy;
+      r[kPerPoint * i + 0] = (m[0] * gx + m[1] * gy + m[2]) / fw - cx;
+      r[kPerPoint * i + 1] = (m[3] * gx + m[4] * gy + m[5]) / fw - cy;
+      if constexpr (kSymmetric) {
+        const T bw = a[6] * cx + a[7] * cy + a[8];
+        r[4 * i + 2] = (a[0] * cx + a[1] * cy + a[2]) / bw - gx;
+        r[4 * i + 3] = (a[3] * cx + a[4] * cy + a[5]) / bw - gy;
+      }
     }
     return true;
   }
 };
 
-template <int kResiduals>
+// The cost refine<kSymmetric> minimizes, as a root mean square.
+template <bool kSymmetric>
+double refined_cost(const Eigen::Matrix3d& H, const Eigen::Ref<const Eigen::Matrix2Xd>& goal,
+                    const Eigen::Ref<const Eigen::Matrix2Xd>& current) {
+  return kSymmetric ? symmetric_transfer_error(H, goal, current)
+                    : transfer_error(H, goal, current);
+}
+
+template <int kResiduals, bool kSymmetric>
 void refine(const Eigen::Ref<const Eigen::Matrix2Xd>& goal,
             const Eigen::Ref<const Eigen::Matrix2Xd>& current, Eigen::Matrix3d* H) {
-  using Cost = SymmetricTransferCost<kResiduals>;
+  using Cost = TransferCost<kResiduals, kSymmetric>;
   // Already at round-off (always the case for 4 points in general position, where the DLT
   // interpolates): nothing for LM to do, skip its set-up.
-  if (symmetric_transfer_error(*H, goal, current) < 1e-13) return;
+  if (refined_cost<kSymmetric>(*H, goal, current) < 1e-13) return;
   Eigen::Matrix<double, 9, 1> h = Eigen::Map<const Eigen::Matrix<double, 9, 1>>(
       Eigen::Matrix<double, 3, 3, Eigen::RowMajor>(*H).data());
   int fixed = 0;
@@ -257,7 +277,7 @@ void refine(const Eigen::Ref<const Eigen::Matrix2Xd>& goal,
   for (int i = 0, k = 0; i < 9; ++i) hr(i) = (i == fixed) ? h(fixed) : x(k++);
   const Eigen::Matrix3d Hr = Eigen::Map<const Eigen::Matrix<double, 3, 3, Eigen::RowMajor>>(hr.data());
   // Accept the refinement only if it did not make the error worse (LM never should).
-  if (symmetric_transfer_error(Hr, goal, current) <= symmetric_transfer_error(*H, goal, current))
+  if (refined_cost<kSymmetric>(Hr, goal, current) <= refined_cost<kSymmetric>(*H, goal, current))
     *H = Hr;
 }
 
@@ -321,6 +341,17 @@ double symmetric_transfer_error(const Eigen::Matrix3d& H,
   return std::sqrt(sum / (2.0 * static_cast<double>(goal.cols())));
 }
 
+double transfer_error(const Eigen::Matrix3d& H, const Eigen::Ref<const Eigen::Matrix2Xd>& goal,
+                      const Eigen::Ref<const Eigen::Matrix2Xd>& current) {
+  double sum = 0;
+  for (int i = 0; i < goal.cols(); ++i) {
+    const Eigen::Vector3d f = H * goal.col(i).homogeneous();
+    if (f.z() == 0) return std::numeric_limits<double>::infinity();
+    sum += (f.hnormalized() - current.col(i)).squaredNorm();
+  }
+  return std::sqrt(sum / static_cast<double>(goal.cols()));
+}
+
 HomographyStatus estimate_homography(const Eigen::Ref<const Eigen::Matrix2Xd>& goal,
                                      const Eigen::Ref<const Eigen::Matrix2Xd>& current,
                                      HomographyMethod method, Eigen::Matrix3d* H,
@@ -332,11 +363,13 @@ HomographyStatus estimate_homography(const Eigen::Ref<const Eigen::Matrix2Xd>& g
                                                             : dlt(goal, current, H, solver);
   if (st != HomographyStatus::kOk) return st;
   if (!normalize_euclidean(goal, H)) return HomographyStatus::kDegenerate;
-  if (method == HomographyMethod::kRefined) {
+  if (method == HomographyMethod::kRefined || method == HomographyMethod::kRefinedTransfer) {
+    const bool symmetric = method == HomographyMethod::kRefined;
     if (goal.cols() == 4)
-      refine<16>(goal, current, H);
+      symmetric ? refine<16, true>(goal, current, H) : refine<8, false>(goal, current, H);
     else
-      refine<Eigen::Dynamic>(goal, current, H);
+      symmetric ? refine<Eigen::Dynamic, true>(goal, current, H)
+                : refine<Eigen::Dynamic, false>(goal, current, H);
     if (!normalize_euclidean(goal, H)) return HomographyStatus::kDegenerate;
   }
   return HomographyStatus::kOk;

@@ -18,19 +18,29 @@
 //    the symmetric transfer error sum_i |pi(H f*_i) - f_i|^2 + |pi(H^-1 f_i) - f*_i|^2. With
 //    4 points the DLT is already its minimum (zero), so refinement changes nothing beyond
 //    round-off; it matters for N > 4 points, where the DLT minimizes an algebraic error.
+//  - kRefinedTransfer: the DLT result refined the same way on the transfer error in the current
+//    image alone, sum_i |pi(H f*_i) - f_i|^2 (Hartley & Zisserman, Multiple View Geometry, 2nd
+//    ed., eq. 4.6). When the goal features are exact, as vsbench's are (a stored reference
+//    image), and the current ones carry Gaussian noise, this is the maximum-likelihood cost;
+//    the symmetric cost of kRefined also fits the exact goal points to the current image's
+//    noise (docs/CONTROLLERS.md, the homography study, measures the difference).
 //  - kOpenCV: cv::findHomography(goal, current, 0) (plain least squares; OpenCV runs its own
 //    LM refinement only for N > 4).
 #pragma once
 
 #include <Eigen/Core>
 #include <string>
+#include <vector>
 
 namespace vs {
 
-enum class HomographyMethod { kLinear, kRefined, kOpenCV };
+enum class HomographyMethod { kLinear, kRefined, kRefinedTransfer, kOpenCV };
 
-const char* homography_method_name(HomographyMethod m);  // "linear", "refined", "opencv"
+// "linear", "refined", "refined_transfer", "opencv"
+const char* homography_method_name(HomographyMethod m);
 bool parse_homography_method(const std::string& s, HomographyMethod* out);
+// Every method, in the order above (the spec's choices and the study's default list).
+const std::vector<HomographyMethod>& homography_methods();
 
 // How the 4-point homography and the decomposition (decompose.h) are solved. kReference: the
 // paths above (the 8x8 LU / eigen-solver DLT, the 3x3 SVD of the decomposition), the default and
@@ -39,7 +49,8 @@ bool parse_homography_method(const std::string& s, HomographyMethod* out);
 // decomposition from a closed-form symmetric eigen-solve of H^T H, falling back to the reference
 // where singular values nearly repeat or H is nearly a rotation. Same solutions to round-off
 // (tests/unit/homography_closed_form_test.cpp states the bounds), different last digits, so a
-// choice of results, not only of speed (docs/PERFORMANCE.md). Applies to kLinear and kRefined;
+// choice of results, not only of speed (docs/PERFORMANCE.md). Applies to kLinear and the refined
+// methods;
 // N != 4 and kOpenCV estimate as kReference does.
 enum class HomographySolver { kReference, kClosedForm };
 
@@ -71,5 +82,10 @@ bool normalize_euclidean(const Eigen::Ref<const Eigen::Matrix2Xd>& goal, Eigen::
 double symmetric_transfer_error(const Eigen::Matrix3d& H,
                                 const Eigen::Ref<const Eigen::Matrix2Xd>& goal,
                                 const Eigen::Ref<const Eigen::Matrix2Xd>& current);
+
+// Transfer error in the current image: the root mean square over points of |pi(H f*_i) - f_i|,
+// i.e. sqrt(cost / N) of kRefinedTransfer's cost. +inf if a point maps to infinity.
+double transfer_error(const Eigen::Matrix3d& H, const Eigen::Ref<const Eigen::Matrix2Xd>& goal,
+                      const Eigen::Ref<const Eigen::Matrix2Xd>& current);
 
 }  // namespace vs

@@ -33,8 +33,7 @@ struct HomographyStudyConfig {
   std::vector<double> sigmas_px;  // pixel noise standard deviations
   int trials = 100;
   std::uint64_t seed = 2003;
-  std::vector<HomographyMethod> methods = {HomographyMethod::kLinear, HomographyMethod::kRefined,
-                                           HomographyMethod::kOpenCV};
+  std::vector<HomographyMethod> methods = homography_methods();
   Target target;  // planar (the true n and d are its plane's)
   Intrinsics intrinsics;
   FirstNormal first_normal = FirstNormal::kGoalAxis;

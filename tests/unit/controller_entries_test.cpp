@@ -160,7 +160,7 @@ TEST(ControllerEntries, OptionsIsValidGuardsTheFactory) {
   EXPECT_NE(make_controller("ibvs", o, &why), nullptr);
   EXPECT_EQ(make_controller("kd", o, &why), nullptr);
   EXPECT_EQ(why, "kd: homography: unknown value 'ransac' (expected one of: linear, refined, "
-                 "opencv)");
+                 "refined_transfer, opencv)");
   o = ControllerOptions();
   o.reference_point = 4;
   EXPECT_EQ(make_controller("2.5d", o, &why), nullptr);

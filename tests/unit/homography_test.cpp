@@ -328,6 +328,92 @@ TEST(HomographyRefine, LowersMeanSymmetricTransferErrorOnOverdeterminedNoisyPoin
   EXPECT_EQ(worse, 0);
 }
 
+// A 4 x 4 grid on the paper's 0.2 m square, 1.4 m in front of the goal camera.
+Eigen::Matrix<double, 3, 16> sixteen_points() {
+  Eigen::Matrix<double, 3, 16> P;
+  for (int r = 0; r < 4; ++r)
+    for (int c = 0; c < 4; ++c) P.col(4 * r + c) = Eigen::Vector3d(-0.1 + c / 15.0, -0.1 + r / 15.0, 1.4);
+  return P;
+}
+
+// Goal image exact, current image of the camera at T with Gaussian pixel noise (seeded), both
+// in normalized coordinates; `exact` is the noise-free current image.
+template <int N>
+void images(const Eigen::Matrix<double, 3, N>& P, const Pose& T, double sigma_px, int seed,
+            Eigen::Matrix<double, 2, N>* g, Eigen::Matrix<double, 2, N>* c,
+            Eigen::Matrix<double, 2, N>* exact) {
+  const Intrinsics K;
+  std::mt19937_64 rng(seed);
+  std::normal_distribution<double> noise(0.0, sigma_px);
+  for (int i = 0; i < N; ++i) {
+    g->col(i) = K.normalize(K.project(P.col(i)));
+    const Eigen::Vector2d px = K.project(T.R.transpose() * (P.col(i) - T.t));
+    exact->col(i) = K.normalize(px);
+    const Eigen::Vector2d noisy = px + Eigen::Vector2d(noise(rng), noise(rng));
+    c->col(i) = K.normalize(noisy);
+  }
+}
+
+TEST(HomographyRefineTransfer, RecoversTheTrueHomographyFromExactPoints) {
+  const Eigen::Matrix<double, 3, 16> P = sixteen_points();
+  for (double deg : {10.0, 40.0, 70.0}) {
+    const Pose T = task_pose(TaskKind::kFeatureRotation, deg);
+    Eigen::Matrix<double, 2, 16> g, c, exact;
+    images<16>(P, T, 0.0, 1, &g, &c, &exact);
+    Eigen::Matrix3d Hl, Ht;
+    ASSERT_EQ(estimate_homography(g, c, HomographyMethod::kLinear, &Hl), HomographyStatus::kOk);
+    ASSERT_EQ(estimate_homography(g, c, HomographyMethod::kRefinedTransfer, &Ht),
+              HomographyStatus::kOk);
+    // Both Euclidean-normalized (estimate.h): the same matrix, not only up to scale.
+    EXPECT_LT((Hl - Ht).cwiseAbs().maxCoeff(), 1e-10) << deg;
+    EXPECT_LT(transfer_error(Ht, g, exact) * Intrinsics().focal_px, 1e-9) << deg;
+  }
+}
+
+// With the goal image exact and Gaussian noise in the current image only, the transfer error
+// in the current image is the maximum-likelihood cost (Hartley & Zisserman, eq. 4.6). Its
+// minimizer must (a) never have a higher cost than the DLT it starts from, (b) put the exact
+// goal points closer to the exact current points than the symmetric refinement does, whose
+// backward half fits the exact goal points to the current image's noise (paired on the same
+// noise, beyond 5 standard errors), and (c) stay within 1 % of the Hartley-normalized DLT,
+// which at these noise levels is already close to the maximum-likelihood estimate (measured:
+// 0.09 % apart, about two standard errors, so no ordering between the two is asserted;
+// docs/CONTROLLERS.md, the homography study, has the per-sigma numbers).
+TEST(HomographyRefineTransfer, IsCloserToTheTruthThanTheSymmetricRefinementOnSixteenNoisyPoints) {
+  const Eigen::Matrix<double, 3, 16> P = sixteen_points();
+  const double f = Intrinsics().focal_px;
+  const int trials = 2000;
+  double sum_gain = 0, sum_gain2 = 0, sum_lin = 0, sum_ml = 0, sum_sym = 0;
+  int worse_cost = 0;
+  for (int trial = 0; trial < trials; ++trial) {
+    const Pose T = task_pose(TaskKind::kFeatureRotation, 10 + (trial % 7) * 10);
+    Eigen::Matrix<double, 2, 16> g, c, exact;
+    images<16>(P, T, 0.8, 5000 + trial, &g, &c, &exact);
+    Eigen::Matrix3d Hl, Ht, Hs;
+    ASSERT_EQ(estimate_homography(g, c, HomographyMethod::kLinear, &Hl), HomographyStatus::kOk);
+    ASSERT_EQ(estimate_homography(g, c, HomographyMethod::kRefinedTransfer, &Ht),
+              HomographyStatus::kOk);
+    ASSERT_EQ(estimate_homography(g, c, HomographyMethod::kRefined, &Hs), HomographyStatus::kOk);
+    worse_cost += transfer_error(Ht, g, c) > transfer_error(Hl, g, c) + 1e-15;
+    const double el = transfer_error(Hl, g, exact) * f, et = transfer_error(Ht, g, exact) * f;
+    const double es = transfer_error(Hs, g, exact) * f;
+    sum_lin += el;
+    sum_ml += et;
+    sum_sym += es;
+    sum_gain += es - et;
+    sum_gain2 += (es - et) * (es - et);
+  }
+  const double gain = sum_gain / trials;
+  const double se = std::sqrt(std::max(0.0, sum_gain2 / trials - gain * gain) / trials);
+  std::printf("16 points, sigma 0.8 px, %d trials: RMS distance of H f* to the exact points: "
+              "linear %.4f px, refined_transfer %.4f px, refined %.4f px (paired gain of "
+              "refined_transfer over refined %.5f +- %.5f px)\n",
+              trials, sum_lin / trials, sum_ml / trials, sum_sym / trials, gain, se);
+  EXPECT_EQ(worse_cost, 0);
+  EXPECT_GT(gain, 5 * se);
+  EXPECT_LT(std::abs(sum_ml - sum_lin), 0.01 * sum_lin);
+}
+
 TEST(HomographyStudy, RowsAndZeroNoiseExactness) {
   HomographyStudyConfig cfg;
   for (const TaskCase& tc : all_tasks())
@@ -335,7 +421,7 @@ TEST(HomographyStudy, RowsAndZeroNoiseExactness) {
   cfg.sigmas_px = {0.0, 0.5};
   cfg.trials = 3;
   const std::vector<HomographyStudyRow> rows = run_homography_study(cfg);
-  ASSERT_EQ(rows.size(), cfg.poses.size() * 2 * 3 * 3);
+  ASSERT_EQ(rows.size(), cfg.poses.size() * 2 * 3 * homography_methods().size());
   for (const HomographyStudyRow& r : rows) {
     ASSERT_FALSE(r.failed) << r.task << " " << r.magnitude;
     if (r.sigma_px == 0) {
@@ -353,11 +439,15 @@ TEST(HomographyStudy, RowsAndZeroNoiseExactness) {
       EXPECT_GT(r.true_transfer_error_px, 0);
     }
   }
-  // Common random numbers: the three methods of one (pose, sigma, trial) saw the same noise,
-  // so linear and refined (both exact interpolants of 4 points) agree to round-off.
-  for (size_t i = 0; i + 2 < rows.size(); i += 3) {
-    EXPECT_EQ(rows[i].method, HomographyMethod::kLinear);
+  // Common random numbers: the methods of one (pose, sigma, trial) saw the same noise, so
+  // linear and both refinements (all exact interpolants of 4 points) agree to round-off.
+  const size_t m = homography_methods().size();
+  for (size_t i = 0; i + m - 1 < rows.size(); i += m) {
+    ASSERT_EQ(rows[i].method, HomographyMethod::kLinear);
+    ASSERT_EQ(rows[i + 1].method, HomographyMethod::kRefined);
+    ASSERT_EQ(rows[i + 2].method, HomographyMethod::kRefinedTransfer);
     EXPECT_NEAR(rows[i].rotation_error_deg, rows[i + 1].rotation_error_deg, 1e-6);
+    EXPECT_NEAR(rows[i].rotation_error_deg, rows[i + 2].rotation_error_deg, 1e-6);
   }
   // The same configuration gives the same rows (but time).
   const std::vector<HomographyStudyRow> again = run_homography_study(cfg);
