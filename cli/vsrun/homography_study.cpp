@@ -118,7 +118,8 @@ std::string homography_summary_csv(const HomographyStudyConfig& cfg, const std::
 }  // namespace
 
 int run_homography_study_spec(const spec::Spec& s, const RunArgs& args) {
-  const HomographyStudyConfig cfg = study_config(s);
+  HomographyStudyConfig cfg = study_config(s);
+  cfg.stop = args.stop;
   ResultsDir dir(args.out_root, s.name, args.force);
   if (!dir.ok()) {
     std::cerr << "vsrun: " << dir.error() << '\n';
@@ -127,6 +128,10 @@ int run_homography_study_spec(const spec::Spec& s, const RunArgs& args) {
   const auto t0 = std::chrono::steady_clock::now();
   const std::vector<HomographyStudyRow> rows = run_homography_study(cfg);
   const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  if (args.stop && args.stop->load()) {  // staging is removed as `dir` goes: nothing written
+    std::cerr << "vsrun: " << s.name << ": interrupted, nothing written\n";
+    return 130;
+  }
 
   const std::string resolved = spec::to_yaml_string(s);
   Manifest m;

@@ -478,6 +478,14 @@ int commit_sweep(ResultsDir& dir, const spec::Spec& s, const SweepPlan& plan,
 
 // One servo study (or one shard of it): lock, journal, gains, sweep, files, commit, report.
 int run_one(const spec::Spec& s, const RunArgs& args) {
+  // The homography study has no episodes to share out or journal: it runs whole, in one go.
+  if (s.study == "homography" && (!args.shard.whole() || args.resume)) {
+    std::cerr << "vsrun: " << s.name << ": --" << (args.resume ? "resume" : "shard")
+              << " is for servo studies; a homography study runs whole (run it without "
+              << (args.resume ? "--resume, with --force to replace its results" : "--shard")
+              << ")\n";
+    return 2;
+  }
   const StudyPaths paths = study_paths(s, args);
   // One vsrun per study (or shard) at a time, from the first check to the commit.
   StudyLock lock;

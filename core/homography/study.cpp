@@ -66,6 +66,7 @@ void run_on_target(const HomographyStudyConfig& cfg, std::vector<HomographyStudy
 
     for (size_t s = 0; s < cfg.sigmas_px.size(); ++s) {
       for (int trial = 0; trial < cfg.trials; ++trial) {
+        if (cfg.stop && cfg.stop->load()) return;
         const std::uint64_t seed = splitmix64(
             splitmix64(splitmix64(splitmix64(cfg.seed) ^ p) ^ s) ^ static_cast<std::uint64_t>(trial));
         PixelNoise noise(cfg.sigmas_px[s], seed);

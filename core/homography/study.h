@@ -10,6 +10,8 @@
 // index, sigma index, trial) only.
 #pragma once
 
+#include <atomic>
+
 #include <cstdint>
 #include <string>
 #include <vector>
@@ -37,6 +39,9 @@ struct HomographyStudyConfig {
   Target target;  // planar (the true n and d are its plane's)
   Intrinsics intrinsics;
   FirstNormal first_normal = FirstNormal::kGoalAxis;
+  // Checked before every trial: once set, the study returns what it has (the caller, told by
+  // the flag, discards it). Null: runs to the end.
+  const std::atomic<bool>* stop = nullptr;
 };
 
 // One estimation call. Errors are NaN when `failed` (no H, no decomposition, or no visible

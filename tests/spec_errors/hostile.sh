@@ -20,7 +20,7 @@ Y
 # and an expectation selecting 100 000 listed magnitudes (duplicates looked for in each list)
 echo "expect: [{id: listed, outcome: success, where: {magnitude: [$(seq -s, 0 3 299997)]}}]" >> million.yaml
 # A bound, not a timing: correct code takes about a second; the scan took about 15 minutes.
-timeout 60 "$VSRUN" validate million.yaml > million.out 2> million.err; rc=$?
+timeout -k 5 60 "$VSRUN" validate million.yaml > million.out 2> million.err; rc=$?
 check "10^6 selection against 10^6 grid validates within 60 s (rc $rc)" [ "$rc" = 0 ]
 
 cat > far.yaml <<'Y'
@@ -35,5 +35,30 @@ Y
 check "a value off the grid: exit 2" [ "$rc" = 2 ]
 check "a value off the grid: file:line:column and key" \
   grep -qF "far.yaml:6:21: record[0].magnitude[1]: magnitude 2000000.5 is not on task.magnitudes" far.err
+
+# The homography study runs whole: --shard, --resume and slurm are refused (exit 2, nothing
+# written), and SIGTERM/SIGINT end it with 143/130 and nothing written (it takes ~10 s whole).
+cat > hs.yaml <<'Y'
+name: hs
+study: homography
+target: {square: {half_size_m: 0.1, n_per_side: 4}}
+task: {kind: feature_rotation, magnitudes: {from: 10, to: 80, step: 10}}
+noise: {sigma_px: {from: 0.0, to: 0.8, step: 0.2}, trials: 3000}
+Y
+"$VSRUN" hs.yaml --out out --shard 1/2 --quiet --no-plots 2> hs_shard.err; rc=$?
+check "homography --shard: exit 2" [ "$rc" = 2 ]
+check "homography --shard: says why" grep -qF "hs: --shard is for servo studies" hs_shard.err
+"$VSRUN" hs.yaml --out out --resume --force --quiet --no-plots 2> hs_resume.err; rc=$?
+check "homography --resume: exit 2" [ "$rc" = 2 ]
+check "homography --resume: says why" grep -qF "hs: --resume is for servo studies" hs_resume.err
+"$VSRUN" slurm hs.yaml --tasks 3 --out out 2> hs_slurm.err; rc=$?
+check "homography slurm: exit 2" [ "$rc" = 2 ]
+check "homography slurm: says why" grep -qF "hs is a homography study" hs_slurm.err
+check "homography --shard/--resume/slurm: nothing written" [ -z "$(ls -A out 2>/dev/null)" ]
+timeout --preserve-status -s TERM 1 "$VSRUN" hs.yaml --out out --quiet --no-plots 2> hs_term.err; rc=$?
+check "homography SIGTERM: exit 143 (rc $rc)" [ "$rc" = 143 ]
+timeout --preserve-status -s INT 1 "$VSRUN" hs.yaml --out out --quiet --no-plots 2> hs_int.err; rc=$?
+check "homography SIGINT: exit 130 (rc $rc)" [ "$rc" = 130 ]
+check "homography interrupted: nothing written" [ -z "$(ls -A out 2>/dev/null)" ]
 
 exit $fail
