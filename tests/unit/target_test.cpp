@@ -221,8 +221,10 @@ TEST(TargetSpec, ErrorsNameFileLineColumn) {
 // measured points, must lower that error in every trial (LM starts from the DLT and keeps it
 // only if it does not get worse). It does not follow that the motion is closer to the truth:
 // the goal points are noise-free, so the symmetric cost also weighs residuals in the exact goal
-// image; measured here, refined's mean rotation, translation and true transfer errors are within
-// a few percent of the linear DLT's (docs/CONTROLLERS.md, homography study), and are not asserted.
+// image; in the study, refined's mean rotation, translation and normal errors are 16-25 % higher
+// than the linear DLT's and its true transfer error 3-4 % higher (docs/CONTROLLERS.md, homography
+// study), so nothing about them is asserted here (homography_test.cpp's HomographyRefineTransfer
+// compares the refinements against the truth).
 TEST(HomographyStudyN, RefinementBeatsTheLinearDltOnEightAndSixteenPoints) {
   for (int shape = 0; shape < 2; ++shape) {
     HomographyStudyConfig cfg;
