@@ -10,21 +10,18 @@
 #include "control/controller.h"
 #include "results/tables.h"
 #include "spec/spec_yaml.h"
+#include "spec_parse_helpers.h"
 #include "sweep/sweep.h"
 
 namespace vs {
 namespace {
 
+using spec::test::all_errors;
+
 using spec::ControllerEntry;
 using spec::ParseResult;
 
 const std::string kBadDir = std::string(VS_SOURCE_DIR) + "/tests/unit/spec_bad/";
-
-std::string all_errors(const ParseResult& r) {
-  std::string s;
-  for (const auto& e : r.errors) s += e.str() + "\n";
-  return s;
-}
 
 const char* kVariants = R"(name: variants
 task: {magnitudes: [30, 90]}

@@ -10,11 +10,16 @@
 #include "plant/puma560_model.h"
 #include "plant/puma560_plant.h"
 #include "spec/spec_yaml.h"
+#include "spec_parse_helpers.h"
 #include "sweep/plant_factory.h"
 #include "sweep/sweep.h"
 
 namespace vs {
 namespace {
+
+using spec::test::all_errors;
+using spec::test::parse_ok;
+using spec::test::one_error;
 
 constexpr double kDeg = M_PI / 180.0;
 
@@ -23,26 +28,6 @@ task: {kind: optical_axis_rotation, magnitudes: 30}
 controllers: [ibvs, hvs]
 plant: {kind: puma560}
 )";
-
-std::string all_errors(const spec::ParseResult& r) {
-  std::string s;
-  for (const auto& e : r.errors) s += e.str() + "\n";
-  return s;
-}
-
-spec::Spec parse_ok(const std::string& text) {
-  const spec::ParseResult r = spec::parse_spec_string(text, "t.yaml");
-  EXPECT_TRUE(r.errors.empty()) << all_errors(r);
-  return r.spec ? *r.spec : spec::Spec{};
-}
-
-// The one error of `text`, as "t.yaml:line:col: path: message (expected ...)".
-std::string one_error(const std::string& text, const std::vector<std::string>& sets = {}) {
-  const spec::ParseResult r = spec::parse_spec_string(text, "t.yaml", sets);
-  EXPECT_EQ(r.errors.size(), 1u) << all_errors(r);
-  EXPECT_FALSE(r.spec);
-  return r.errors.empty() ? "" : r.errors[0].str();
-}
 
 std::string arm_with(const std::string& plant_body, const std::string& extra = "") {
   return "name: arm\ntask: {kind: optical_axis_rotation, magnitudes: 30}\ncontrollers: ibvs\n" +

@@ -6,19 +6,16 @@
 #include <string>
 
 #include "spec/spec_yaml.h"
+#include "spec_parse_helpers.h"
 #include "sweep/sweep.h"
 
 namespace vs {
 namespace {
 
+using spec::test::all_errors;
+
 using spec::ControllerEntry;
 using spec::ParseResult;
-
-std::string all_errors(const ParseResult& r) {
-  std::string s;
-  for (const auto& e : r.errors) s += e.str() + "\n";
-  return s;
-}
 
 const char* kSpec = R"(name: py
 task: {magnitudes: [30]}

@@ -12,29 +12,15 @@
 #include "homography/study.h"
 #include "scene/task.h"
 #include "spec/spec_yaml.h"
+#include "spec_parse_helpers.h"
 #include "sweep/sweep.h"
 
 namespace vs {
 namespace {
 
-std::string all_errors(const spec::ParseResult& r) {
-  std::string s;
-  for (const spec::SpecError& e : r.errors) s += e.str() + "\n";
-  return s;
-}
-
-spec::Spec parse_ok(const std::string& text) {
-  const spec::ParseResult r = spec::parse_spec_string(text, "t.yaml");
-  EXPECT_TRUE(r.spec) << all_errors(r);
-  return r.spec ? *r.spec : spec::Spec{};
-}
-
-std::string one_error(const std::string& text) {
-  const spec::ParseResult r = spec::parse_spec_string(text, "t.yaml");
-  EXPECT_EQ(r.errors.size(), 1u) << all_errors(r);
-  EXPECT_FALSE(r.spec);
-  return r.errors.empty() ? "" : r.errors[0].str();
-}
+using spec::test::all_errors;
+using spec::test::parse_ok;
+using spec::test::one_error;
 
 const std::string kServo = "name: s\ntask: {magnitudes: 30}\ncontrollers: [ibvs, pcsh]\n";
 const std::string kStudy = "name: h\ntask: {kind: feature_rotation, magnitudes: 30}\n"
