@@ -1,5 +1,9 @@
 #include "camera/lens.h"
 
+#include <Eigen/Eigenvalues>
+#include <algorithm>
+#include <cmath>
+#include <limits>
 #include <opencv2/calib3d.hpp>
 
 namespace vs {
@@ -23,7 +27,23 @@ double fold_radius(const Distortion& d) {
     const double r = 1e-4 * i, r2 = r * r;
     if (!(1 + r2 * (3 * d.k1 + r2 * (5 * d.k2 + r2 * 7 * d.k3)) > 0)) return r;
   }
-  return std::numeric_limits<double>::infinity();
+  // Beyond r = 10 (wide-angle lenses, whose image corners lie there): the smallest root
+  // s = r^2 > 100 of the derivative 1 + 3 k1 s + 5 k2 s^2 + 7 k3 s^3, from the eigenvalues of
+  // its companion matrix; none: the map never folds.
+  const double c[4] = {1, 3 * d.k1, 5 * d.k2, 7 * d.k3};
+  int degree = 3;
+  while (degree > 0 && c[degree] == 0) --degree;
+  double fold_s = std::numeric_limits<double>::infinity();
+  if (degree > 0) {
+    Eigen::MatrixXd companion = Eigen::MatrixXd::Zero(degree, degree);
+    for (int i = 1; i < degree; ++i) companion(i, i - 1) = 1;
+    for (int i = 0; i < degree; ++i) companion(i, degree - 1) = -c[i] / c[degree];
+    const Eigen::VectorXcd roots = companion.eigenvalues();
+    for (int i = 0; i < degree; ++i)
+      if (std::abs(roots[i].imag()) <= 1e-9 * std::abs(roots[i]) && roots[i].real() > 100)
+        fold_s = std::min(fold_s, roots[i].real());
+  }
+  return std::sqrt(fold_s);
 }
 
 Lens::Lens(const Intrinsics& K, const Distortion& d, bool undistort)

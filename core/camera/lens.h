@@ -78,7 +78,9 @@ class Lens {
 };
 
 // The normalized radius r > 0 where d/dr [r (1 + k1 r^2 + k2 r^4 + k3 r^6)] first reaches 0
-// (scanned in steps of 1e-4 up to r = 10, i.e. 84 deg off the axis); infinity when it does not.
+// (scanned in steps of 1e-4 up to r = 10, i.e. 84 deg off the axis; beyond, the derivative's
+// root solved exactly, so that a wide-angle image's corners are covered); infinity when it
+// does not.
 double fold_radius(const Distortion& d);
 // r (1 + k1 r^2 + k2 r^4 + k3 r^6): the distorted radius of normalized radius r.
 double distorted_radius(const Distortion& d, double r);

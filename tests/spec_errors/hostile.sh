@@ -36,6 +36,20 @@ check "a value off the grid: exit 2" [ "$rc" = 2 ]
 check "a value off the grid: file:line:column and key" \
   grep -qF "far.yaml:6:21: record[0].magnitude[1]: magnitude 2000000.5 is not on task.magnitudes" far.err
 
+# A wide-angle lens whose radial map folds beyond normalized radius 10, inside the image
+# (its corner is at r = 20): refused.
+cat > wide.yaml <<'Y'
+name: wide
+camera: {focal_length_m: 0.0002, image_size_px: [640, 480], principal_point_px: [319.5, 239.5],
+         distortion: {k1: -0.001}}
+task: {kind: optical_axis_rotation, magnitudes: [10]}
+controllers: [ibvs]
+Y
+"$VSRUN" validate wide.yaml > wide.out 2> wide.err; rc=$?
+check "wide-angle fold inside the image: exit 2" [ "$rc" = 2 ]
+check "wide-angle fold inside the image: file:line:column and key" \
+  grep -qF "wide.yaml:3:22: camera.distortion: the radial distortion folds over at normalized radius 18.2574" wide.err
+
 # The homography study runs whole: --shard, --resume and slurm are refused (exit 2, nothing
 # written), and SIGTERM/SIGINT end it with 143/130 and nothing written (it takes ~10 s whole).
 cat > hs.yaml <<'Y'

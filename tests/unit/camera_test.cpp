@@ -113,6 +113,14 @@ TEST(Lens, FoldRadiusIsWhereTheRadialMapStopsIncreasing) {
   const Distortion d{-0.5, 0, 0, 0, 0};
   EXPECT_NEAR(fold_radius(d), 1.0 / std::sqrt(1.5), 1e-4);
   EXPECT_TRUE(std::isinf(fold_radius(Distortion{0.1, 0, 0, 0, 0})));
+  // Beyond r = 10 (a wide-angle lens): 1 + 3 k1 r^2 = 0 at r = sqrt(1 / 0.003) = 18.257...
+  const double wide = fold_radius(Distortion{-0.001, 0, 0, 0, 0});
+  EXPECT_NEAR(wide, std::sqrt(1 / 0.003), 1e-9);
+  const double h = 1e-6;  // the derivative of the radial map changes sign there
+  EXPECT_GT(distorted_radius(Distortion{-0.001, 0, 0, 0, 0}, wide) -
+                distorted_radius(Distortion{-0.001, 0, 0, 0, 0}, wide - h), 0);
+  EXPECT_LT(distorted_radius(Distortion{-0.001, 0, 0, 0, 0}, wide + h) -
+                distorted_radius(Distortion{-0.001, 0, 0, 0, 0}, wide), 0);
   const Lens lens(vga(), d, true);
   EXPECT_TRUE(lens.in_field(Eigen::Vector3d(0.8, 0, 1)));
   EXPECT_FALSE(lens.in_field(Eigen::Vector3d(0.83, 0, 1)));
