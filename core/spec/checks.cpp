@@ -214,8 +214,9 @@ void check_episode_count(Context* ctx, const Spec& s) {
                   "at most " + std::to_string(kMaxEpisodes) + " (split the study into specs)");
 }
 
-// task.distribution.<part>: uniform's bounds in order (rotation angles at most 180 deg), and
-// each kind's keys only with that kind.
+// task.distribution.<part>: uniform's bounds in order, and normal's |mean| and sigma, at most
+// `max_value` (1000 m, 180 deg) so that every draw is a finite pose; each kind's keys only
+// with that kind.
 void check_magnitude_distribution(Context* ctx, const MagnitudeDistributionSpec& d,
                                   const std::string& path, double max_value) {
   const std::pair<const char*, const char*> keys[] = {
@@ -224,6 +225,14 @@ void check_magnitude_distribution(Context* ctx, const MagnitudeDistributionSpec&
     if (ctx->present(join(path, key)) && d.kind != kind)
       ctx->error_at(join(path, key), join(path, key) + " is only used with kind: " + kind,
                     join(path, "kind") + ": " + kind + ", or no " + join(path, key));
+  if (d.kind == "normal") {
+    if (std::abs(d.mean) > max_value)
+      ctx->error_at(join(path, "mean"), "mean " + format_number(d.mean) + " is out of range",
+                    "in " + format_number(-max_value) + ".." + format_number(max_value));
+    if (d.sigma > max_value)
+      ctx->error_at(join(path, "sigma"), "sigma " + format_number(d.sigma) + " is out of range",
+                    "at most " + format_number(max_value));
+  }
   if (d.kind != "uniform") return;
   if (d.max < d.min)
     ctx->error_at(join(path, "max"), "max " + format_number(d.max) + " is below min " +

@@ -50,6 +50,20 @@ check "wide-angle fold inside the image: exit 2" [ "$rc" = 2 ]
 check "wide-angle fold inside the image: file:line:column and key" \
   grep -qF "wide.yaml:3:22: camera.distortion: the radial distortion folds over at normalized radius 18.2574" wide.err
 
+# A normal distribution of poses is bounded like the uniform one (1000 m, 180 deg).
+cat > normal.yaml <<'Y'
+name: normal
+task: {kind: random_pose, count: 2, distribution: {translation_m: {kind: normal, mean: 0, sigma: 1e308},
+       rotation_deg: {kind: normal, mean: 1e300, sigma: 1}}}
+controllers: [ibvs]
+Y
+"$VSRUN" validate normal.yaml > normal.out 2> normal.err; rc=$?
+check "unbounded normal distribution: exit 2" [ "$rc" = 2 ]
+check "normal sigma: file:line:column and key" \
+  grep -qF "normal.yaml:2:98: task.distribution.translation_m.sigma: sigma 1e+308 is out of range" normal.err
+check "normal mean: file:line:column and key" \
+  grep -qF "task.distribution.rotation_deg.mean: mean 1e+300 is out of range (expected in -180..180)" normal.err
+
 # The homography study runs whole: --shard, --resume and slurm are refused (exit 2, nothing
 # written), and SIGTERM/SIGINT end it with 143/130 and nothing written (it takes ~10 s whole).
 cat > hs.yaml <<'Y'
