@@ -17,6 +17,7 @@ import matplotlib
 matplotlib.use("Agg")   # files only, never a display
 
 from . import contract, figures, grids, style, summary  # noqa: E402
+from .cpu import idle_cpus  # noqa: E402
 
 
 def _parser():
@@ -226,33 +227,6 @@ def _run_job(k):
         return k, paths
     fig = job.builder(*job.args, **job.kwargs)
     return k, [_WRITER.save(fig, job.stem)]
-
-
-def _cpu_times():
-    """(idle, total) jiffies of all CPUs from /proc/stat, or None where there is none."""
-    try:
-        with open("/proc/stat", encoding="ascii") as f:
-            v = [int(x) for x in f.readline().split()[1:9]]
-    except (OSError, ValueError):
-        return None
-    return v[3] + v[4], sum(v)   # idle + iowait; user nice system idle iowait irq softirq steal
-
-
-# Sampled when vsplot starts; default_jobs() compares with a second sample before drawing.
-_CPU_AT_IMPORT = _cpu_times()
-
-
-def idle_cpus():
-    """CPUs left idle while vsplot read the results (this process busy on one of them): from
-    /proc/stat since the import of this module; else the CPUs less the 1-minute load average."""
-    n = os.cpu_count() or 1
-    now = _cpu_times()
-    if _CPU_AT_IMPORT and now and now[1] - _CPU_AT_IMPORT[1] >= 10 * n:
-        return n * (now[0] - _CPU_AT_IMPORT[0]) / (now[1] - _CPU_AT_IMPORT[1])
-    try:
-        return max(0.0, n - 1 - os.getloadavg()[0])
-    except OSError:
-        return 0.0
 
 
 def default_jobs(cpus=None, idle=None):

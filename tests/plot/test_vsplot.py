@@ -558,3 +558,18 @@ def test_default_jobs_draw_in_parallel_only_on_idle_cpus():
     assert default_jobs(cpus=1, idle=1.0) == 1     # at most the CPUs it may use
     assert 0.0 <= idle_cpus() <= os.cpu_count()
     assert 1 <= default_jobs() <= 4
+
+
+def test_idle_cpu_window_starts_before_the_heavy_imports():
+    # The idle-CPU sample must span matplotlib's and pandas' imports (half a second), or the
+    # window is too short and default_jobs() falls back to a load average that still counts the
+    # sweep vsrun has just run (one drawing process on an idle machine).
+    import subprocess
+    import sys
+    cli = os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "..", "cli")
+    src = open(os.path.join(cli, "vsplot"), encoding="utf-8").read()
+    assert src.index("import vsplot_lib.cpu") < src.index("import matplotlib")
+    probe = ("import sys; sys.path.insert(0, sys.argv[1]); import vsplot_lib.cpu; "
+             "heavy = [m for m in ('matplotlib', 'pandas', 'numpy') if m in sys.modules]; "
+             "sys.exit(1 if heavy or vsplot_lib.cpu._AT_START is None else 0)")
+    assert subprocess.run([sys.executable, "-c", probe, cli]).returncode == 0
