@@ -13,7 +13,9 @@
 #include "control/controller.h"
 #include "geometry/angles.h"
 #include "plant/puma560_model.h"
+#include "plant/puma560_plant.h"
 #include "scene/target.h"
+#include "scene/task.h"
 #include "spec/grid_value.h"
 
 namespace vs::spec::detail {
@@ -301,6 +303,37 @@ void check_random_poses(Context* ctx, const Spec& s) {
                   " was redrawn 1000 times: the distribution almost never puts the whole target "
                   "in front of the camera and on the image", "a distribution of starts the "
                   "camera sees (smaller translations or rotations)");
+}
+
+// kinds pose and poses: every listed start is one the camera sees (every point of the target in
+// front of it and on the image), the condition random poses are redrawn on; from any other
+// start every episode ends at iteration 0 (depth, or feature_lost) and measures nothing.
+void check_listed_starts(Context* ctx, const Spec& s) {
+  const TaskSpec& t = s.task;
+  if (t.kind != TaskKind::kPose && t.kind != TaskKind::kPoses) return;
+  const Lens lens = lens_of(s.camera);
+  const Target target = target_of(s.target);
+  const TargetPoints P = target.all_points_goal();
+  Task task;
+  task.kind = t.kind;
+  for (int k = 0; k < 3; ++k) {  // as sweep's task_of converts them
+    task.pose_translation_m(k) = t.pose_translation_m[k];
+    task.pose_theta_u_rad(k) = rad_from_deg(t.pose_theta_u_deg[k]);
+  }
+  for (const RigidSpec& r : t.poses)
+    task.poses.push_back(Puma560Config::pose_of(r.translation_m, r.theta_u_deg));
+  for (size_t i = 0; i < t.magnitudes.values.size(); ++i) {
+    const double m = t.magnitudes.values[i];
+    if (target_in_view(lens, P, initial_camera_pose(task, m, target))) continue;
+    const bool listed = t.kind == TaskKind::kPoses;
+    const std::string where = listed ? elem_path(ctx, "task.poses", i)
+                              : ctx->present("task.magnitudes") ? elem_path(ctx, "task.magnitudes", i)
+                                                                : std::string("task.pose");
+    ctx->error_at(where, (listed ? "pose " + std::to_string(i) : "magnitude " + format_number(m)) +
+                  " starts the camera where a point of the target is behind it or off the image",
+                  "a start the camera sees (the whole target in front of it and on the image)");
+    return;
+  }
 }
 
 // task: the pose task's one implied magnitude, the keys of one kind only, and starts in front
@@ -699,6 +732,7 @@ void check_spec(Context* ctx, Spec* s) {
   // The checks that simulate the camera, on an otherwise valid spec.
   if (ctx->errors.empty()) check_goal_on_image(ctx, *s);
   if (ctx->errors.empty()) check_random_poses(ctx, *s);
+  if (ctx->errors.empty()) check_listed_starts(ctx, *s);
 }
 
 // random_poses_of (spec_yaml.h); validation draws them to find a distribution that cannot give

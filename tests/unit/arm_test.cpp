@@ -19,7 +19,6 @@
 namespace vs {
 namespace {
 
-constexpr double kDeg = M_PI / 180.0;
 
 JointVector from(const double (&q)[6]) {
   JointVector v;

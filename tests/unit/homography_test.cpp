@@ -21,7 +21,6 @@ namespace vs {
 namespace {
 
 using Xy = Eigen::Matrix<double, 2, kNumPoints>;
-constexpr double kDeg = M_PI / 180.0;
 
 struct Scene {
   Xy goal, current;
