@@ -70,7 +70,19 @@ class Context {
     const Override* ov = nullptr;
     for (const Override& o : overrides)
       if (path_within(path, o.path)) ov = &o;  // the last --set of a path wins, as applied
-    if (ov) {
+    // A node without a position in or under a map a --set created (`--set target.circle.n=5`
+    // or `--set target.circle.radius_m=0.1` in a spec without target:, whose errors are at
+    // target.circle and target.circle.n): that --set, at its start.
+    const Override* creator = nullptr;
+    if (!ov && !has_mark)
+      for (std::string p = path; !p.empty() && !creator; p = parent_path(p))
+        for (const Override& o : overrides)
+          if (path_within(o.path, p)) creator = &o;
+    if (creator) {
+      e->file = "--set";
+      e->line = 1;
+      e->column = 1;
+    } else if (ov) {
       e->file = "--set";
       e->line = has_mark ? m.line + 1 : 1;
       e->column = has_mark ? ov->offset + m.column + 1 : 1;

@@ -316,6 +316,21 @@ TEST(PoseTasks, StartsTheCameraCannotSeeAreRefused) {
             "target in front of it and on the image))");
 }
 
+// An error in a map that a --set created (the spec has no such section) is the --set's, not the
+// file's first character; an error in the file's own map stays the file's.
+TEST(Overrides, ErrorsInMapsASetCreatedNameTheSet) {
+  const std::string spec = "name: p\ncontrollers: ibvs\ntask: {magnitudes: 30}\n";
+  EXPECT_EQ(one_error(spec, {"task.pose.translation_m=[0,0,1]"}),
+            "--set:1:1: task.pose: task.pose is only used with kind: pose (expected no task.pose "
+            "for kind optical_axis_rotation)");
+  EXPECT_EQ(one_error(spec, {"camera.distortion.k1=0.1"}),
+            "--set:1:1: camera.distortion: a distorted lens needs a finite image (expected "
+            "camera.image_size_px: [width, height] > 0)");
+  EXPECT_EQ(one_error(spec + "camera: {distortion: {k1: 0.1}}\n", {"noise.trials=3"}),
+            "t.yaml:4:22: camera.distortion: a distorted lens needs a finite image (expected "
+            "camera.image_size_px: [width, height] > 0)");
+}
+
 TEST(PoseTasks, BadKeysAreRefusedWithTheirPositions) {
   EXPECT_EQ(one_error("name: p\ncontrollers: ibvs\ntask: {kind: poses, magnitudes: [0], poses: [{}]}\n"),
             "t.yaml:3:33: task.magnitudes: task.magnitudes is implied by kind poses (the pose "
