@@ -68,14 +68,7 @@ echo "iterations: reference $(sum reference iterations), closed_form $(sum close
 [ "$CG" = 1 ] || exit 0
 command -v valgrind >/dev/null || { echo "(no valgrind: instruction counts skipped)"; exit 0; }
 echo "== 2. instructions per servo iteration over the BM_Sweep grid (callgrind, 1 thread)"
-cat >"$out/bm_sweep.yaml" <<'EOF'
-name: bm_sweep
-task: {kind: optical_axis_rotation, magnitudes: {from: 30, to: 210, step: 15}}
-controllers: [ibvs]
-depth: [true]
-noise: {sigma_px: [0.0, 0.4, 0.8], trials: 4}
-gains: auto
-EOF
+cp "$ROOT/bench/bm_sweep.yaml" "$out/bm_sweep.yaml"
 declare -A per=()
 for law in ibvs hvs 2.5d kd; do
   for solver in reference closed_form; do

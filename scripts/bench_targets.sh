@@ -51,15 +51,7 @@ echo "== machine: $(nproc) cores, $(grep -m1 'model name' /proc/cpuinfo | cut -d
 echo "== A = $BUILD ($(git -C "$(cd "$BUILD/.." && pwd)" rev-parse --short HEAD)), B = baseline $BASE ($(git -C "$(cd "$BASE/.." && pwd)" rev-parse --short HEAD))"
 
 echo "== instruction counts (callgrind, 1 thread)"
-# BM_Sweep's sweep (bench/bench_sweep.cpp): task 1, 30-210 deg every 15, sigma 0/0.4/0.8, 4 trials.
-cat >"$out/bm_sweep.yaml" <<'EOF'
-name: bm_sweep
-task: {kind: optical_axis_rotation, magnitudes: {from: 30, to: 210, step: 15}}
-controllers: [ibvs]
-depth: [true]
-noise: {sigma_px: [0.0, 0.4, 0.8], trials: 4}
-gains: auto
-EOF
+cp "$ROOT/bench/bm_sweep.yaml" "$out/bm_sweep.yaml"
 declare -A per_iter=()
 for law in ibvs hvs 2.5d kd pcsh; do
   for side in A B; do

@@ -266,6 +266,9 @@ PoseDistribution pose_distribution_of(const TaskSpec& t) {
 }
 
 
+// The farthest a start may put the camera from the goal, m: listed, scaled or drawn.
+constexpr double kMaxStartDistanceM = 1e3;
+
 // task kinds poses and random_pose: their keys only with them, the implied magnitudes (the
 // pose indices), and random poses that can be drawn.
 void validate_indexed_poses(Context* ctx, Spec* s) {
@@ -288,7 +291,7 @@ void validate_indexed_poses(Context* ctx, Spec* s) {
   for (int i = 0; i < n; ++i) t.magnitudes.values.push_back(i);
   if (t.kind != TaskKind::kRandomPose || n < 1) return;
   check_magnitude_distribution(ctx, t.distribution.translation_m,
-                               "task.distribution.translation_m", 1e3);
+                               "task.distribution.translation_m", kMaxStartDistanceM);
   check_magnitude_distribution(ctx, t.distribution.rotation_deg,
                                "task.distribution.rotation_deg", 180);
 }
@@ -324,14 +327,23 @@ void check_listed_starts(Context* ctx, const Spec& s) {
     task.poses.push_back(Puma560Config::pose_of(r.translation_m, r.theta_u_deg));
   for (size_t i = 0; i < t.magnitudes.values.size(); ++i) {
     const double m = t.magnitudes.values[i];
-    if (target_in_view(lens, P, initial_camera_pose(task, m, target))) continue;
+    const Pose T = initial_camera_pose(task, m, target);
+    // Farther than random poses may be drawn (task.distribution), a start loses the target to
+    // round-off: every projection ~1e-300 of the image.
+    const bool near = T.t.stableNorm() <= kMaxStartDistanceM;  // no overflow at 1e308
+    if (near && target_in_view(lens, P, T)) continue;
     const bool listed = t.kind == TaskKind::kPoses;
     const std::string where = listed ? elem_path(ctx, "task.poses", i)
                               : ctx->present("task.magnitudes") ? elem_path(ctx, "task.magnitudes", i)
                                                                 : std::string("task.pose");
-    ctx->error_at(where, (listed ? "pose " + std::to_string(i) : "magnitude " + format_number(m)) +
-                  " starts the camera where a point of the target is behind it or off the image",
-                  "a start the camera sees (the whole target in front of it and on the image)");
+    const std::string start = listed ? "pose " + std::to_string(i) : "magnitude " + format_number(m);
+    if (!near)
+      ctx->error_at(where, start + " starts the camera " + format_number(T.t.stableNorm()) +
+                    " m from the goal", "at most " + format_number(kMaxStartDistanceM) + " m");
+    else
+      ctx->error_at(where, start + " starts the camera where a point of the target is behind it "
+                    "or off the image",
+                    "a start the camera sees (the whole target in front of it and on the image)");
     return;
   }
 }

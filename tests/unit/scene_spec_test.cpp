@@ -288,32 +288,30 @@ TEST(ExplicitPoses, EachPoseIsOneMagnitude) {
 // points off a finite image) is refused at its pose or magnitude: every episode from it would end
 // at iteration 0 and measure nothing.
 TEST(PoseTasks, StartsTheCameraCannotSeeAreRefused) {
+  const std::string unseen =
+      " starts the camera where a point of the target is behind it or off the image (expected a "
+      "start the camera sees (the whole target in front of it and on the image))";
+  const std::string second = "t.yaml:7:7: task.poses[1]: pose 1" + unseen;
   const std::string head = "name: p\ncontrollers: ibvs\ntask:\n  kind: poses\n  poses:\n"
                            "    - {translation_m: [0.1, 0, 0.2], theta_u_deg: [0, 0, 30]}\n";
-  for (const char* bad : {"[0, 0, 1.4]", "[0, 0, 3]"})
-    EXPECT_EQ(one_error(head + "    - {translation_m: " + bad + "}\n"),
-              "t.yaml:7:7: task.poses[1]: pose 1 starts the camera where a point of the target is "
-              "behind it or off the image (expected a start the camera sees (the whole target in "
-              "front of it and on the image))")
-        << bad;
-  EXPECT_EQ(one_error(head + "    - {theta_u_deg: [0, 180, 0]}\n"),
-            "t.yaml:7:7: task.poses[1]: pose 1 starts the camera where a point of the target is "
-            "behind it or off the image (expected a start the camera sees (the whole target in "
-            "front of it and on the image))");
+  // On the target plane, behind it, facing away.
+  for (const char* bad : {"{translation_m: [0, 0, 1.4]}", "{translation_m: [0, 0, 3]}",
+                          "{theta_u_deg: [0, 180, 0]}"})
+    EXPECT_EQ(one_error(head + "    - " + bad + "\n"), second) << bad;
   // On a 640x480 image a sideways translation of 0.5 m puts the square off it; on the paper's
   // infinite image plane the same start is fine.
   parse_ok(head + "    - {translation_m: [0.5, 0, 0]}\n");
   EXPECT_EQ(one_error(head + "    - {translation_m: [0.5, 0, 0]}\ncamera: {image_size_px: [640, 480], "
                       "principal_point_px: [319.5, 239.5]}\n"),
-            "t.yaml:7:7: task.poses[1]: pose 1 starts the camera where a point of the target is "
-            "behind it or off the image (expected a start the camera sees (the whole target in "
-            "front of it and on the image))");
+            second);
+  // Farther than random poses may be drawn (its projections would be lost to round-off).
+  EXPECT_EQ(one_error(head + "    - {translation_m: [2000, 0, 0]}\n"),
+            "t.yaml:7:7: task.poses[1]: pose 1 starts the camera 2000 m from the goal (expected "
+            "at most 1000 m)");
   // kind pose: the magnitude that scales the pose behind the target.
   EXPECT_EQ(one_error("name: p\ncontrollers: ibvs\ntask: {kind: pose, pose: {translation_m: "
                       "[0, 0, 0.5]}, magnitudes: [1, 2, 3]}\n"),
-            "t.yaml:3:75: task.magnitudes[2]: magnitude 3 starts the camera where a point of the "
-            "target is behind it or off the image (expected a start the camera sees (the whole "
-            "target in front of it and on the image))");
+            "t.yaml:3:75: task.magnitudes[2]: magnitude 3" + unseen);
 }
 
 // An error in a map that a --set created (the spec has no such section) is the --set's, not the
