@@ -370,11 +370,9 @@ bool link_tree(const fs::path& src, const fs::path& dst, std::string* error) {
   return true;
 }
 
-}  // namespace
-
 // Why `dest` cannot take the merged results without --force: files merge did not write.
 // Merged results (manifest.json), and vsplot's figures/ drawn from them, are merge's own.
-static std::string foreign_files(const fs::path& dest) {
+std::string foreign_files(const fs::path& dest) {
   std::error_code ec;
   const bool merged = fs::exists(dest / "manifest.json", ec);
   std::vector<std::string> foreign;
@@ -391,53 +389,33 @@ static std::string foreign_files(const fs::path& dest) {
   return join(foreign);
 }
 
-bool write_merged(const std::string& results_folder, const MergedFiles& files, bool force,
-                  std::string* error) {
-  fs::path dest = fs::path(results_folder).lexically_normal();
-  if (dest.filename().empty()) dest = dest.parent_path();
-  // The folder is results/<name>: its last part is the spec's name, one safe path component,
-  // never `.` or `..` (which would make the staging folder and the exchange act on the
-  // results root or its parent).
+// Whether `dest` may take the merged results of spec `name`: it is results/<name> (its last
+// part is the spec's name, one safe path component, never `.` or `..`, which would make the
+// staging folder and the exchange act on the results root or its parent), a place results may
+// be written, and without --force holds neither merged results nor files merge did not write.
+Problem merge_destination_problem(const fs::path& dest, const std::string& name,
+                               const std::string& results_folder, bool force) {
   const std::string base = dest.filename().string();
-  if (base.empty() || base == "." || base == ".." || base != files.name) {
-    *error = results_folder + " is not the results folder of '" + files.name +
-             "' (expected a path ending in /" + files.name + ")";
-    return false;
-  }
-  const std::string problem = destination_problem(dest.string());
-  if (!problem.empty()) {
-    *error = problem;
-    return false;
-  }
+  if (base.empty() || base == "." || base == ".." || base != name)
+    return results_folder + " is not the results folder of '" + name +
+           "' (expected a path ending in /" + name + ")";
+  if (const std::string problem = destination_problem(dest.string()); !problem.empty())
+    return problem;
+  if (force) return "";
   std::error_code ec;
-  if (fs::exists(dest / "manifest.json", ec) && !force) {
-    *error = dest.string() + " already holds merged results (use --force to replace them)";
-    return false;
-  }
-  const std::string foreign = foreign_files(dest);
-  if (!foreign.empty() && !force) {
-    *error = dest.string() + " holds files merge did not write (" + foreign +
-             "); move them, or use --force to replace them";
-    return false;
-  }
-  const fs::path parent = dest.has_parent_path() ? dest.parent_path() : fs::path(".");
-  const std::string prefix = "." + base + ".merge-";
+  if (fs::exists(dest / "manifest.json", ec))
+    return dest.string() + " already holds merged results (use --force to replace them)";
+  if (const std::string foreign = foreign_files(dest); !foreign.empty())
+    return dest.string() + " holds files merge did not write (" + foreign +
+           "); move them, or use --force to replace them";
+  return "";
+}
 
-  // Staging folders of merges that were killed are removed here.
-  remove_stale_staging(parent.string(), prefix, dest.string());
-  const fs::path staging = parent / (prefix + std::to_string(::getpid()));
-  if (::mkdir(staging.c_str(), 0755) != 0) {
-    *error = "cannot create " + staging.string() + ": " + std::strerror(errno);
-    return false;
-  }
-  struct Cleanup {
-    fs::path p;
-    ~Cleanup() {
-      std::error_code e;
-      if (!p.empty()) fs::remove_all(p, e);
-    }
-  } cleanup{staging};
-
+// Writes the merged files into `staging`: the contents, the trajectories linked from their
+// shards, manifest.json listing them all, and shards/ linked from `dest`.
+bool stage_merged(const fs::path& staging, const fs::path& dest, const MergedFiles& files,
+                  std::string* error) {
+  std::error_code ec;
   Manifest manifest = files.manifest;
   for (const auto& [rel, content] : files.contents) {
     const fs::path p = staging / rel;
@@ -453,8 +431,38 @@ bool write_merged(const std::string& results_folder, const MergedFiles& files, b
   }
   if (!write_new_file((staging / "manifest.json").string(), manifest_json(manifest), error))
     return false;
-  if (!link_tree(dest / "shards", staging / "shards", error)) return false;
+  return link_tree(dest / "shards", staging / "shards", error);
+}
 
+}  // namespace
+
+bool write_merged(const std::string& results_folder, const MergedFiles& files, bool force,
+                  std::string* error) {
+  fs::path dest = fs::path(results_folder).lexically_normal();
+  if (dest.filename().empty()) dest = dest.parent_path();
+  if (const Problem p = merge_destination_problem(dest, files.name, results_folder, force);
+      !p.empty()) {
+    *error = p;
+    return false;
+  }
+  const fs::path parent = dest.has_parent_path() ? dest.parent_path() : fs::path(".");
+  const std::string prefix = "." + dest.filename().string() + ".merge-";
+
+  // Staging folders of merges that were killed are removed here.
+  remove_stale_staging(parent.string(), prefix, dest.string());
+  const fs::path staging = parent / (prefix + std::to_string(::getpid()));
+  if (::mkdir(staging.c_str(), 0755) != 0) {
+    *error = "cannot create " + staging.string() + ": " + std::strerror(errno);
+    return false;
+  }
+  struct Cleanup {
+    fs::path p;
+    ~Cleanup() {
+      std::error_code e;
+      if (!p.empty()) fs::remove_all(p, e);
+    }
+  } cleanup{staging};
+  if (!stage_merged(staging, dest, files, error)) return false;
   if (!commit_folder(staging.string(), dest.string(), true, error)) return false;
   cleanup.p.clear();  // commit_folder removed the old folder
   return true;

@@ -247,109 +247,164 @@ std::vector<TrialCopy> split_identical_trials(const SweepPlan& plan,
   return copies;
 }
 
+// The grid indices this run executes (opts.select: a shard's slice, or what a journal lacks).
+std::vector<std::int64_t> selected_episodes(const SweepPlan& plan, const SweepRunOptions& opts) {
+  const std::int64_t n = static_cast<std::int64_t>(plan.episodes.size());
+  std::vector<std::int64_t> queue;
+  queue.reserve(n);
+  for (std::int64_t i = 0; i < n; ++i)
+    if (!opts.select || opts.select(i)) queue.push_back(i);
+  return queue;
+}
+
+// The pieces one worker thread owns, so that no mutable state is shared in the loop: the plant,
+// and a controller per entry and a sensor per sigma_px, each built at its first episode.
+class ThreadPieces {
+ public:
+  explicit ThreadPieces(const SweepSetup& setup) : setup_(setup), plant_(setup.make_plant()) {}
+
+  Controller& controller(const std::string& entry) {
+    std::unique_ptr<Controller>& c = controllers_[entry];
+    if (!c) c = make_bound_controller(setup_, entry);
+    return *c;
+  }
+  FeatureSensor& sensor(double sigma_px) {
+    std::unique_ptr<FeatureSensor>& s = sensors_[sigma_px];
+    if (!s) s = setup_.make_sensor(sigma_px);
+    return *s;
+  }
+  Plant& plant() { return *plant_; }
+
+ private:
+  const SweepSetup& setup_;
+  std::unique_ptr<Plant> plant_;
+  std::map<std::string, std::unique_ptr<Controller>> controllers_;
+  std::map<double, std::unique_ptr<FeatureSensor>> sensors_;
+};
+
+// The episodes of one run on a pool of threads, and what the threads share: the queue they take
+// episodes from, the counters, and per grid index the result, whether the episode ran and the
+// iterations it simulated (each written by one thread, read after the join).
+class EpisodePool {
+ public:
+  EpisodePool(const SweepPlan& plan, const SweepRunOptions& opts,
+              const std::vector<std::int64_t>& queue, SweepOutput* out)
+      : plan_(plan), opts_(opts), queue_(queue), out_(out), setup_(plan.setup.episode),
+        ran_(plan.episodes.size(), 0), simulated_(plan.episodes.size(), 0) {
+    // An episode stops within an iteration of opts.stop; one that was stopped is discarded.
+    setup_.cancel = opts.stop;
+  }
+
+  // Runs the queue on `threads` threads (on this one when 1). The first exception a worker
+  // throws (std::bad_alloc) stops the others, and is rethrown once every thread has stopped.
+  void run(int threads) {
+    if (threads == 1) {
+      work_or_fail();
+    } else {
+      std::vector<std::thread> pool;
+      for (int t = 0; t < threads; ++t) pool.emplace_back([this] { work_or_fail(); });
+      for (std::thread& th : pool) th.join();
+    }
+    if (failure_) std::rethrow_exception(failure_);
+  }
+
+  // The copies of noise-free trials, in grid order, once their trial 0 has run. A copy counts
+  // the iterations its trial 0 simulated, as if it had run, and took no time (wall_us 0).
+  void copy_trials(const std::vector<TrialCopy>& copies) {
+    for (const TrialCopy& c : copies) {
+      if (!ran_[c.source]) continue;
+      EpisodeResult r = out_->results[c.source];
+      r.wall_us = 0;
+      ran_[c.copy] = 1;
+      iterations_.fetch_add(simulated_[c.source], std::memory_order_relaxed);
+      report(plan_.episodes[c.copy], r);
+    }
+  }
+
+  std::int64_t done() const { return done_.load(); }
+  std::int64_t iterations() const { return iterations_.load(); }
+
+ private:
+  bool stopped() const { return opts_.stop && opts_.stop->load(std::memory_order_relaxed); }
+
+  void work_or_fail() {
+    try {
+      work();
+    } catch (...) {
+      std::lock_guard<std::mutex> lock(failure_mutex_);
+      if (!failure_) failure_ = std::current_exception();
+      failed_.store(true);
+    }
+  }
+
+  // One thread: episodes from the queue until it is empty, the run is stopped or a thread failed.
+  void work() {
+    ThreadPieces pieces(plan_.setup);
+    ThreadObserver tobs;
+    for (;;) {
+      if (stopped() || failed_.load()) return;
+      const std::int64_t k = next_.fetch_add(1);
+      if (k >= static_cast<std::int64_t>(queue_.size())) return;
+      const Episode& ep = plan_.episodes[queue_[k]];
+      Trajectory traj;
+      tobs.sink = ep.record ? &traj : nullptr;
+      tobs.forward = opts_.observer ? opts_.observer->episode_observer(ep) : nullptr;
+      tobs.iterations = 0;
+      const EpisodeResult r = run_episode(ep, setup_, pieces.controller(ep.controller),
+                                          pieces.plant(), pieces.sensor(ep.sigma_px), &tobs);
+      if (stopped()) return;
+      ran_[ep.id] = 1;
+      simulated_[ep.id] = tobs.iterations;
+      iterations_.fetch_add(tobs.iterations, std::memory_order_relaxed);
+      if (ep.record) {
+        std::lock_guard<std::mutex> lock(trajectory_mutex_);
+        out_->trajectories[ep.id] = std::move(traj);
+      }
+      report(ep, r);
+    }
+  }
+
+  // Keeps the result of an episode that ran (or was copied) and tells the observer.
+  void report(const Episode& ep, const EpisodeResult& r) {
+    out_->results[ep.id] = r;
+    const std::int64_t d = done_.fetch_add(1) + 1;
+    if (opts_.observer) opts_.observer->on_episode_done(ep, r, d);
+  }
+
+  const SweepPlan& plan_;
+  const SweepRunOptions& opts_;
+  const std::vector<std::int64_t>& queue_;
+  SweepOutput* out_;
+  EpisodeSetup setup_;
+  std::vector<char> ran_;
+  std::vector<std::int64_t> simulated_;
+  std::atomic<std::int64_t> next_{0}, done_{0}, iterations_{0};
+  std::mutex trajectory_mutex_;
+  std::atomic<bool> failed_{false};
+  std::exception_ptr failure_;
+  std::mutex failure_mutex_;
+};
+
 }  // namespace
 
 SweepOutput run_sweep(const SweepPlan& plan, const SweepRunOptions& opts) {
   const auto t0 = std::chrono::steady_clock::now();
-  SweepOutput out;
-  const std::int64_t n = static_cast<std::int64_t>(plan.episodes.size());
-  out.results.resize(n);
-
   // Every entry builds a controller before any episode runs (a worker thread cannot report).
   for (const auto& entry : plan.setup.controllers) make_bound_controller(plan.setup, entry.first);
 
-  std::vector<std::int64_t> queue;  // grid indices this run executes
-  queue.reserve(n);
-  for (std::int64_t i = 0; i < n; ++i)
-    if (!opts.select || opts.select(i)) queue.push_back(i);
+  std::vector<std::int64_t> queue = selected_episodes(plan, opts);
   const std::vector<TrialCopy> copies = split_identical_trials(plan, &queue);
   const std::int64_t total = static_cast<std::int64_t>(queue.size() + copies.size());
-
   const int threads = std::max(1, std::min<int>(opts.threads, std::max<std::int64_t>(1, queue.size())));
-  if (opts.observer) {
-    SweepInfo info{opts.name, opts.sha256, total, threads};
-    opts.observer->on_sweep_start(info);
-  }
+  if (opts.observer) opts.observer->on_sweep_start(SweepInfo{opts.name, opts.sha256, total, threads});
 
-  // Per grid index, each written by one thread and read after the join: whether the episode
-  // ran, and the iterations it simulated (its copies count them too, as if they had run).
-  std::vector<char> ran(n, 0);
-  std::vector<std::int64_t> simulated(n, 0);
-  std::atomic<std::int64_t> next{0}, done{0}, iterations{0};
-  std::mutex traj_mutex;
-  // An episode stops within an iteration of opts.stop; one that was stopped is discarded.
-  EpisodeSetup setup = plan.setup.episode;
-  setup.cancel = opts.stop;
-  auto stopped = [&] { return opts.stop && opts.stop->load(std::memory_order_relaxed); };
-  // The first exception of a worker (std::bad_alloc) stops the others and is rethrown.
-  std::atomic<bool> failed{false};
-  std::exception_ptr failure;
-  std::mutex failure_mutex;
-  auto worker_loop = [&] {
-    // Each thread owns its controllers, plant and sensors: no shared mutable state in the loop.
-    std::map<std::string, std::unique_ptr<Controller>> controllers;
-    std::unique_ptr<Plant> plant = plan.setup.make_plant();
-    std::map<double, std::unique_ptr<FeatureSensor>> sensors;
-    ThreadObserver tobs;
-    for (;;) {
-      if (stopped() || failed.load()) return;
-      const std::int64_t k = next.fetch_add(1);
-      if (k >= static_cast<std::int64_t>(queue.size())) return;
-      const Episode& ep = plan.episodes[queue[k]];
-      auto& ctrl = controllers[ep.controller];
-      if (!ctrl) ctrl = make_bound_controller(plan.setup, ep.controller);
-      auto& sensor = sensors[ep.sigma_px];
-      if (!sensor) sensor = plan.setup.make_sensor(ep.sigma_px);
-
-      Trajectory traj;
-      tobs.sink = ep.record ? &traj : nullptr;
-      tobs.forward = opts.observer ? opts.observer->episode_observer(ep) : nullptr;
-      tobs.iterations = 0;
-      EpisodeResult r = run_episode(ep, setup, *ctrl, *plant, *sensor, &tobs);
-      if (stopped()) return;
-      out.results[ep.id] = r;
-      ran[ep.id] = 1;
-      simulated[ep.id] = tobs.iterations;
-      iterations.fetch_add(tobs.iterations, std::memory_order_relaxed);
-      if (ep.record) {
-        std::lock_guard<std::mutex> lock(traj_mutex);
-        out.trajectories[ep.id] = std::move(traj);
-      }
-      const std::int64_t d = done.fetch_add(1) + 1;
-      if (opts.observer) opts.observer->on_episode_done(ep, r, d);
-    }
-  };
-  auto worker = [&] {
-    try {
-      worker_loop();
-    } catch (...) {
-      std::lock_guard<std::mutex> lock(failure_mutex);
-      if (!failure) failure = std::current_exception();
-      failed.store(true);
-    }
-  };
-  if (threads == 1) {
-    worker();
-  } else {
-    std::vector<std::thread> pool;
-    for (int t = 0; t < threads; ++t) pool.emplace_back(worker);
-    for (auto& th : pool) th.join();
-  }
-  if (failure) std::rethrow_exception(failure);
-  // The copies of noise-free trials, in grid order, once their trial 0 has run.
-  for (const TrialCopy& c : copies) {
-    if (!ran[c.source]) continue;
-    const Episode& ep = plan.episodes[c.copy];
-    EpisodeResult r = out.results[c.source];
-    r.wall_us = 0;
-    out.results[ep.id] = r;
-    ran[c.copy] = 1;
-    iterations.fetch_add(simulated[c.source], std::memory_order_relaxed);
-    const std::int64_t d = done.fetch_add(1) + 1;
-    if (opts.observer) opts.observer->on_episode_done(ep, r, d);
-  }
-  out.done = done.load();
-  out.iterations = iterations.load();
+  SweepOutput out;
+  out.results.resize(plan.episodes.size());
+  EpisodePool pool(plan, opts, queue, &out);
+  pool.run(threads);
+  pool.copy_trials(copies);
+  out.done = pool.done();
+  out.iterations = pool.iterations();
   out.interrupted = out.done < total;
   out.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   if (opts.observer) opts.observer->on_sweep_end(out.done, out.wall_s, out.interrupted);
