@@ -1,5 +1,6 @@
 #include "results/episodes_reader.h"
 
+#include <array>
 #include <charconv>
 #include <cstdint>
 #include <map>
@@ -38,8 +39,100 @@ bool to_int(std::string_view s, Int* v) {
   return r.ec == std::errc() && r.ptr == s.data() + s.size();
 }
 
-using Key = std::tuple<std::string, double, int, double, int>;  // controller, magnitude, depth,
-                                                                // sigma_px, trial
+// The columns read back: the identification columns and the outcome, then the metrics in table
+// order.
+enum Col { kController, kTask, kMagnitude, kDepth, kSigma, kTrial, kSeed, kOutcome, kNumIdCols };
+constexpr int kNumCols = kNumIdCols + kNumMetrics;
+
+const char* column_name(int c) {
+  static const char* const kIdNames[kNumIdCols] = {
+      "controller", "task", "magnitude", "depth", "sigma_px", "trial", "seed", "outcome"};
+  return c < kNumIdCols ? kIdNames[c] : metric_table()[c - kNumIdCols].name;
+}
+
+// One row's fields by column, wherever the header put them.
+struct Row {
+  const std::vector<std::string_view>& fields;
+  const std::array<int, kNumCols>& pos;
+  std::string_view operator[](int c) const { return fields[pos[c]]; }
+};
+
+// Where each column is in the header, or which one it lacks.
+bool find_columns(const std::vector<std::string_view>& header, std::array<int, kNumCols>* pos,
+                  std::string* why) {
+  for (int c = 0; c < kNumCols; ++c) {
+    (*pos)[c] = -1;
+    for (std::size_t k = 0; k < header.size(); ++k)
+      if (header[k] == column_name(c)) (*pos)[c] = static_cast<int>(k);
+    if ((*pos)[c] < 0) {
+      *why = std::string("no column '") + column_name(c) + "' in the header";
+      return false;
+    }
+  }
+  return true;
+}
+
+// The plan's episodes by what identifies them in a row.
+class GridIndex {
+ public:
+  explicit GridIndex(const std::vector<Episode>& plan) {
+    for (const Episode& e : plan)
+      index_.emplace(Key{e.controller, e.magnitude, static_cast<int>(e.depth), e.sigma_px, e.trial},
+                     e.id);
+  }
+
+  // The id of the row's episode in the grid, or why it has none.
+  bool find(const Row& row, std::int64_t* id, std::string* why) const {
+    Key key;
+    std::get<0>(key) = std::string(row[kController]);
+    DepthMode depth;
+    const char* bad = nullptr;
+    if (!to_double(row[kMagnitude], &std::get<1>(key))) bad = "bad magnitude";
+    else if (!parse_depth_mode(std::string(row[kDepth]), &depth)) bad = "bad depth";
+    else if (!to_double(row[kSigma], &std::get<3>(key))) bad = "bad sigma_px";
+    else if (!to_int(row[kTrial], &std::get<4>(key))) bad = "bad trial";
+    if (bad) {
+      *why = bad;
+      return false;
+    }
+    std::get<2>(key) = static_cast<int>(depth);
+    const auto it = index_.find(key);
+    if (it == index_.end()) {
+      *why = "episode " + std::string(row[kController]) + " magnitude " +
+             std::string(row[kMagnitude]) + " depth " + std::string(row[kDepth]) + " sigma_px " +
+             std::string(row[kSigma]) + " trial " + std::string(row[kTrial]) +
+             " is not in the spec's grid";
+      return false;
+    }
+    *id = it->second;
+    return true;
+  }
+
+ private:
+  using Key = std::tuple<std::string, double, int, double, int>;  // controller, magnitude,
+                                                                  // depth, sigma_px, trial
+  std::map<Key, std::int64_t> index_;
+};
+
+// The row's outcome and metrics, each parsed whole in its metric's type.
+bool read_result(const Row& row, EpisodeResult* r, std::string* why) {
+  if (!parse_outcome(std::string(row[kOutcome]), &r->outcome)) {
+    *why = "bad outcome";
+    return false;
+  }
+  for (const MetricInfo& m : metric_table()) {
+    const std::string_view text = row[kNumIdCols + static_cast<int>(m.id)];
+    double v = 0;
+    std::int64_t count = 0;
+    const bool parsed = m.type == MetricType::kReal ? to_double(text, &v) : to_int(text, &count);
+    if (!parsed || (m.type == MetricType::kInt && (count < INT32_MIN || count > INT32_MAX))) {
+      *why = std::string("bad ") + m.name;
+      return false;
+    }
+    set_metric_value(r, m.id, m.type == MetricType::kReal ? v : static_cast<double>(count));
+  }
+  return true;
+}
 
 }  // namespace
 
@@ -47,91 +140,43 @@ bool read_episodes_csv(const std::string& text, const std::string& source,
                        const std::vector<Episode>& plan, std::vector<EpisodeRow>* rows,
                        std::string* error) {
   rows->clear();
-  std::map<Key, std::int64_t> index;
-  for (const Episode& e : plan)
-    index.emplace(Key{e.controller, e.magnitude, static_cast<int>(e.depth), e.sigma_px, e.trial},
-                  e.id);
+  const GridIndex index(plan);
   std::vector<char> seen(plan.size(), 0);
-
-  // The identification columns and the outcome, then the metrics in table order.
-  enum Col { kController, kTask, kMagnitude, kDepth, kSigma, kTrial, kSeed, kOutcome, kNumIdCols };
-  static const char* const kIdNames[kNumIdCols] = {
-      "controller", "task", "magnitude", "depth", "sigma_px", "trial", "seed", "outcome"};
-  constexpr int kNumCols = kNumIdCols + kNumMetrics;
-  auto column_name = [](int c) -> const char* {
-    return c < kNumIdCols ? kIdNames[c] : metric_table()[c - kNumIdCols].name;
-  };
-  int pos[kNumCols];
-
+  std::array<int, kNumCols> pos;
   std::string_view all(text);
   int line_no = 0;
   std::size_t width = 0;
+  std::string why;
   auto fail = [&](const std::string& msg) {
     *error = source + ":" + std::to_string(line_no) + ": " + msg;
     return false;
   };
   while (!all.empty()) {
     const std::size_t nl = all.find('\n');
-    if (nl == std::string_view::npos) {
-      ++line_no;
-      return fail("last line is not terminated (truncated file?)");
-    }
-    const std::string_view line = all.substr(0, nl);
-    all.remove_prefix(nl + 1);
     ++line_no;
-    const std::vector<std::string_view> cols = split(line);
+    if (nl == std::string_view::npos) return fail("last line is not terminated (truncated file?)");
+    const std::vector<std::string_view> fields = split(all.substr(0, nl));
+    all.remove_prefix(nl + 1);
     if (line_no == 1) {
-      width = cols.size();
-      for (int c = 0; c < kNumCols; ++c) {
-        pos[c] = -1;
-        for (std::size_t k = 0; k < cols.size(); ++k)
-          if (cols[k] == column_name(c)) pos[c] = static_cast<int>(k);
-        if (pos[c] < 0) return fail(std::string("no column '") + column_name(c) + "' in the header");
-      }
+      width = fields.size();
+      if (!find_columns(fields, &pos, &why)) return fail(why);
       continue;
     }
-    if (cols.size() != width)
+    if (fields.size() != width)
       return fail("expected " + std::to_string(width) + " columns, found " +
-                  std::to_string(cols.size()));
-    auto col = [&](int c) { return cols[pos[c]]; };
-
-    Key key;
-    std::get<0>(key) = std::string(col(kController));
-    DepthMode depth;
-    if (!to_double(col(kMagnitude), &std::get<1>(key))) return fail("bad magnitude");
-    if (!parse_depth_mode(std::string(col(kDepth)), &depth)) return fail("bad depth");
-    std::get<2>(key) = static_cast<int>(depth);
-    if (!to_double(col(kSigma), &std::get<3>(key))) return fail("bad sigma_px");
-    if (!to_int(col(kTrial), &std::get<4>(key))) return fail("bad trial");
-    const auto it = index.find(key);
-    if (it == index.end())
-      return fail("episode " + std::string(col(kController)) + " magnitude " +
-                  std::string(col(kMagnitude)) + " depth " + std::string(col(kDepth)) +
-                  " sigma_px " + std::string(col(kSigma)) + " trial " +
-                  std::string(col(kTrial)) + " is not in the spec's grid");
-    const Episode& ep = plan[it->second];
+                  std::to_string(fields.size()));
+    const Row row{fields, pos};
+    EpisodeRow out;
+    if (!index.find(row, &out.id, &why)) return fail(why);
+    const Episode& ep = plan[out.id];
     std::uint64_t seed;
-    if (!to_int(col(kSeed), &seed)) return fail("bad seed");
-    if (col(kTask) != ep.task || seed != ep.seed)
+    if (!to_int(row[kSeed], &seed)) return fail("bad seed");
+    if (row[kTask] != ep.task || seed != ep.seed)
       return fail("task or seed differs from the spec's episode " + std::to_string(ep.id));
     if (seen[ep.id]) return fail("episode " + std::to_string(ep.id) + " appears twice");
     seen[ep.id] = 1;
-
-    EpisodeRow row;
-    row.id = ep.id;
-    EpisodeResult& r = row.result;
-    if (!parse_outcome(std::string(col(kOutcome)), &r.outcome)) return fail("bad outcome");
-    for (const MetricInfo& m : metric_table()) {
-      const std::string_view text = col(kNumIdCols + static_cast<int>(m.id));
-      double v = 0;
-      std::int64_t count = 0;
-      if (m.type == MetricType::kReal ? !to_double(text, &v) : !to_int(text, &count))
-        return fail(std::string("bad ") + m.name);
-      if (m.type == MetricType::kInt && (count < INT32_MIN || count > INT32_MAX))
-        return fail(std::string("bad ") + m.name);
-      set_metric_value(&r, m.id, m.type == MetricType::kReal ? v : static_cast<double>(count));
-    }
-    rows->push_back(row);
+    if (!read_result(row, &out.result, &why)) return fail(why);
+    rows->push_back(out);
   }
   if (line_no == 0) return fail("empty file (no header)");
   return true;

@@ -89,6 +89,89 @@ struct Fields {
   }
 };
 
+// The fields every manifest has: who wrote it, of which spec, the files beside it.
+void read_common(Fields* f, Manifest* out) {
+  f->str("name", &out->name);
+  f->str("version", &out->version);
+  f->str("spec_sha256", &out->spec_sha256);
+  f->str("study", &out->study, false);
+  f->number("wall_s", &out->wall_s);
+  if (const nlohmann::json* spec = f->get("spec", true)) {
+    if (spec->is_object()) out->spec = *spec;
+    else f->wrong("spec", "an object");
+  }
+  if (f->why.empty() && !is_sha256(out->spec_sha256)) f->why = "'spec_sha256' is not a sha256";
+  if (const nlohmann::json* files = f->get("files", true)) {
+    if (!files->is_object()) f->wrong("files", "an object");
+    else
+      for (const auto& [path, sha] : files->items()) {
+        if (!sha.is_string() || !is_sha256(sha.get<std::string>())) {
+          f->wrong("files", "a map of file to sha256");
+          break;
+        }
+        out->files[path] = sha.get<std::string>();
+      }
+  }
+}
+
+// law_code: the code from outside the core the spec names (optional).
+void read_law_code(Fields* f, Manifest* out) {
+  const nlohmann::json* laws = f->get("law_code", false);
+  if (!laws) return;
+  bool good = laws->is_array();
+  for (std::size_t i = 0; good && i < laws->size(); ++i) {
+    const nlohmann::json& c = (*laws)[i];
+    good = c.is_object() && c.value("entry", nlohmann::json()).is_string() &&
+           c.value("file", nlohmann::json()).is_string() &&
+           is_sha256(c.value("sha256", std::string()));
+    if (good)
+      out->law_code.push_back({c["entry"].get<std::string>(), c["file"].get<std::string>(),
+                               c["sha256"].get<std::string>()});
+  }
+  if (!good) f->wrong("law_code", "a list of {entry, file, sha256}");
+}
+
+// The fields of a sweep of episodes: gains, counts and timings.
+void read_sweep_fields(Fields* f, Manifest* out) {
+  if (const nlohmann::json* g = f->get("gains", true)) {
+    if (g->is_object()) out->gains = *g;
+    else f->wrong("gains", "an object");
+  }
+  f->integer("threads", &out->threads);
+  f->integer("episodes", &out->episodes);
+  f->integer("iterations", &out->iterations);
+  f->integer("resumed_episodes", &out->resumed_episodes);
+  const nlohmann::json* t = f->get("timings", true);
+  if (!t) return;
+  if (!t->is_object()) {
+    f->wrong("timings", "an object");
+    return;
+  }
+  Fields tf{*t, ""};
+  tf.number("gain_tuning_s", &out->timings.gain_tuning_s);
+  tf.number("sweep_s", &out->timings.sweep_s);
+  tf.number("episodes_per_s", &out->timings.episodes_per_s);
+  tf.number("us_per_iteration_per_thread", &out->timings.us_per_iteration_per_thread);
+  if (f->why.empty() && !tf.why.empty()) f->why = "timings: " + tf.why;
+}
+
+// shard: set in a shard's folder only.
+void read_shard(Fields* f, Manifest* out) {
+  const nlohmann::json* sh = f->get("shard", false);
+  if (!sh) return;
+  if (!sh->is_object()) {
+    f->wrong("shard", "an object");
+    return;
+  }
+  Manifest::Shard s;
+  Fields sf{*sh, ""};
+  sf.integer("index", &s.index);
+  sf.integer("count", &s.count);
+  sf.integer("grid_episodes", &s.grid_episodes);
+  if (f->why.empty() && !sf.why.empty()) f->why = "shard: " + sf.why;
+  out->shard = s;
+}
+
 }  // namespace
 
 bool read_manifest(const std::string& text, const std::string& label, Manifest* out,
@@ -110,77 +193,11 @@ bool read_manifest(const std::string& text, const std::string& label, Manifest* 
     return fail("manifest_version " + j["manifest_version"].dump() + ", this vsrun reads " +
                 std::to_string(Manifest::kFormatVersion));
   Fields f{j, ""};
-  f.str("name", &out->name);
-  f.str("version", &out->version);
-  f.str("spec_sha256", &out->spec_sha256);
-  f.str("study", &out->study, false);
-  f.number("wall_s", &out->wall_s);
-  if (const nlohmann::json* spec = f.get("spec", true)) {
-    if (spec->is_object()) out->spec = *spec;
-    else f.wrong("spec", "an object");
-  }
-  if (f.why.empty() && !is_sha256(out->spec_sha256)) f.why = "'spec_sha256' is not a sha256";
-  if (const nlohmann::json* files = f.get("files", true)) {
-    if (!files->is_object()) f.wrong("files", "an object");
-    else
-      for (const auto& [path, sha] : files->items()) {
-        if (!sha.is_string() || !is_sha256(sha.get<std::string>())) {
-          f.wrong("files", "a map of file to sha256");
-          break;
-        }
-        out->files[path] = sha.get<std::string>();
-      }
-  }
-  if (const nlohmann::json* laws = f.get("law_code", false)) {
-    bool good = laws->is_array();
-    for (std::size_t i = 0; good && i < laws->size(); ++i) {
-      const nlohmann::json& c = (*laws)[i];
-      good = c.is_object() && c.value("entry", nlohmann::json()).is_string() &&
-             c.value("file", nlohmann::json()).is_string() &&
-             is_sha256(c.value("sha256", std::string()));
-      if (good)
-        out->law_code.push_back({c["entry"].get<std::string>(), c["file"].get<std::string>(),
-                                 c["sha256"].get<std::string>()});
-    }
-    if (!good) f.wrong("law_code", "a list of {entry, file, sha256}");
-  }
-  if (out->study.empty()) {
-    if (const nlohmann::json* g = f.get("gains", true)) {
-      if (g->is_object()) out->gains = *g;
-      else f.wrong("gains", "an object");
-    }
-    f.integer("threads", &out->threads);
-    f.integer("episodes", &out->episodes);
-    f.integer("iterations", &out->iterations);
-    f.integer("resumed_episodes", &out->resumed_episodes);
-    if (const nlohmann::json* t = f.get("timings", true)) {
-      if (!t->is_object()) {
-        f.wrong("timings", "an object");
-      } else {
-        Fields tf{*t, ""};
-        tf.number("gain_tuning_s", &out->timings.gain_tuning_s);
-        tf.number("sweep_s", &out->timings.sweep_s);
-        tf.number("episodes_per_s", &out->timings.episodes_per_s);
-        tf.number("us_per_iteration_per_thread", &out->timings.us_per_iteration_per_thread);
-        if (f.why.empty() && !tf.why.empty()) f.why = "timings: " + tf.why;
-      }
-    }
-  } else {
-    f.integer("calls", &out->calls);
-  }
-  if (const nlohmann::json* sh = f.get("shard", false)) {
-    if (!sh->is_object()) {
-      f.wrong("shard", "an object");
-    } else {
-      Manifest::Shard s;
-      Fields sf{*sh, ""};
-      sf.integer("index", &s.index);
-      sf.integer("count", &s.count);
-      sf.integer("grid_episodes", &s.grid_episodes);
-      if (f.why.empty() && !sf.why.empty()) f.why = "shard: " + sf.why;
-      out->shard = s;
-    }
-  }
+  read_common(&f, out);
+  read_law_code(&f, out);
+  if (out->study.empty()) read_sweep_fields(&f, out);
+  else f.integer("calls", &out->calls);
+  read_shard(&f, out);
   if (!f.why.empty()) return fail("malformed: " + f.why);
   return true;
 }
