@@ -71,7 +71,10 @@ bool parse_episode_table(const std::string& text, const std::string& source, Epi
     return false;
   }
   out->columns = split(line);
-  for (const char* k : kKeyColumns)
+  // The key columns, and iterations: every comparison pairs them (Wilcoxon's test on iterations).
+  std::vector<const char*> required(std::begin(kKeyColumns), std::end(kKeyColumns));
+  required.push_back("iterations");
+  for (const char* k : required)
     if (column(*out, k) < 0) {
       *error = source + ":1: no column '" + k + "' (not an episodes.csv)";
       return false;
@@ -99,107 +102,141 @@ std::vector<std::string> table_controllers(const EpisodeTable& t) {
   return names;
 }
 
-bool compare_controllers(const EpisodeTable& a, const std::string& ca, const EpisodeTable& b,
-                         const std::string& cb, Comparison* out, std::string* error) {
-  // Metrics: iterations first, then every other non-key numeric column both tables have.
+namespace {
+
+// Metrics: iterations first, then every other non-key numeric column both tables have.
+std::vector<std::string> shared_metrics(const EpisodeTable& a, const EpisodeTable& b) {
   std::vector<std::string> metrics = {"iterations"};
   for (const std::string& c : a.columns)
     if (!is_key(c) && c != "iterations" && column(b, c) >= 0 &&
         std::find(std::begin(kNotMetrics), std::end(kNotMetrics), c) == std::end(kNotMetrics))
       metrics.push_back(c);
+  return metrics;
+}
 
-  struct Side {
-    const EpisodeTable* t;
-    std::string controller;
-    std::map<Key, const std::vector<std::string>*> rows;
-    std::vector<Key> order;
-  };
-  Side sides[2] = {{&a, ca, {}, {}}, {&b, cb, {}, {}}};
-  for (Side& s : sides) {
-    const EpisodeTable& t = *s.t;
-    const int cc = column(t, "controller"), task = column(t, "task"), mag = column(t, "magnitude"),
-              dep = column(t, "depth"), sig = column(t, "sigma_px"), tr = column(t, "trial");
-    for (const auto& r : t.rows) {
-      if (r[cc] != s.controller) continue;
-      const Key k{r[task], r[mag], r[dep], r[sig], r[tr]};
-      if (!s.rows.emplace(k, &r).second) {
-        *error = t.source + ": controller '" + s.controller + "' has two episodes of " + k.text();
-        return false;
-      }
-      s.order.push_back(k);
-    }
-    if (s.rows.empty()) {
-      std::string known;
-      for (const std::string& n : table_controllers(t)) known += (known.empty() ? "" : ", ") + n;
-      *error = t.source + ": no controller '" + s.controller + "' (it has: " + known + ")";
+// One side of the comparison: a controller's episodes of a table, by what pairs them.
+struct Side {
+  const EpisodeTable* table;
+  std::string controller;
+  std::map<Key, const std::vector<std::string>*> rows;
+  std::vector<Key> order;  // the table's order
+
+  const std::string& at(const Key& k, int col) const { return (*rows.at(k))[col]; }
+};
+
+// The rows of the side's controller, each episode once; false when it has none or one twice.
+bool collect_side(Side* s, std::string* error) {
+  const EpisodeTable& t = *s->table;
+  const int cc = column(t, "controller"), task = column(t, "task"), mag = column(t, "magnitude"),
+            dep = column(t, "depth"), sig = column(t, "sigma_px"), tr = column(t, "trial");
+  for (const auto& r : t.rows) {
+    if (r[cc] != s->controller) continue;
+    const Key k{r[task], r[mag], r[dep], r[sig], r[tr]};
+    if (!s->rows.emplace(k, &r).second) {
+      *error = t.source + ": controller '" + s->controller + "' has two episodes of " + k.text();
       return false;
     }
+    s->order.push_back(k);
   }
+  if (s->rows.empty()) {
+    std::string known;
+    for (const std::string& n : table_controllers(t)) known += (known.empty() ? "" : ", ") + n;
+    *error = t.source + ": no controller '" + s->controller + "' (it has: " + known + ")";
+    return false;
+  }
+  return true;
+}
+
+// The two sides pair one to one: the same episodes, each with the same seed (noise draws).
+bool check_pairing(const Side (&sides)[2], std::string* error) {
   for (int s = 0; s < 2; ++s)
     for (const Key& k : sides[s].order)
       if (!sides[1 - s].rows.count(k)) {
-        *error = "the grids differ: " + sides[s].t->source + " (" + sides[s].controller +
-                 ") has " + k.text() + ", " + sides[1 - s].t->source + " (" +
+        *error = "the grids differ: " + sides[s].table->source + " (" + sides[s].controller +
+                 ") has " + k.text() + ", " + sides[1 - s].table->source + " (" +
                  sides[1 - s].controller + ") has not (" + std::to_string(sides[0].rows.size()) +
                  " vs " + std::to_string(sides[1].rows.size()) + " episodes)";
         return false;
       }
-  const int seed_a = column(a, "seed"), seed_b = column(b, "seed");
+  const int seed_a = column(*sides[0].table, "seed"), seed_b = column(*sides[1].table, "seed");
   for (const Key& k : sides[0].order)
-    if ((*sides[0].rows[k])[seed_a] != (*sides[1].rows[k])[seed_b]) {
-      *error = "the seeds differ at " + k.text() + " (" + (*sides[0].rows[k])[seed_a] + " vs " +
-               (*sides[1].rows[k])[seed_b] + "): not the same noise draws";
+    if (sides[0].at(k, seed_a) != sides[1].at(k, seed_b)) {
+      *error = "the seeds differ at " + k.text() + " (" + sides[0].at(k, seed_a) + " vs " +
+               sides[1].at(k, seed_b) + "): not the same noise draws";
       return false;
     }
+  return true;
+}
 
-  out->cells.clear();
+// The episodes grouped by grid cell (task, magnitude, depth, sigma), cells and trials in order.
+std::vector<std::vector<Key>> cells_of(const std::vector<Key>& order) {
   std::map<std::tuple<std::string, std::string, std::string, std::string>, std::size_t> cell_of;
   std::vector<std::vector<Key>> members;
-  for (const Key& k : sides[0].order) {
+  for (const Key& k : order) {
     const auto id = std::make_tuple(k.task, k.magnitude, k.depth, k.sigma);
     auto [it, fresh] = cell_of.emplace(id, members.size());
     if (fresh) members.emplace_back();
     members[it->second].push_back(k);
   }
+  return members;
+}
+
+// One cell's paired episodes: success rates, discordant pairs, each metric's means and, on a
+// noisy cell, the paired tests.
+CellComparison compare_cell(const std::vector<Key>& keys, const Side (&sides)[2],
+                            const std::vector<std::string>& metrics) {
+  const EpisodeTable &a = *sides[0].table, &b = *sides[1].table;
+  CellComparison c;
+  c.task = keys[0].task;
+  c.depth = keys[0].depth;
+  number(keys[0].magnitude, &c.magnitude);
+  number(keys[0].sigma, &c.sigma_px);
+  c.n = static_cast<int>(keys.size());
   const int out_a = column(a, "outcome"), out_b = column(b, "outcome");
-  for (const std::vector<Key>& keys : members) {
-    CellComparison c;
-    c.task = keys[0].task;
-    c.depth = keys[0].depth;
-    number(keys[0].magnitude, &c.magnitude);
-    number(keys[0].sigma, &c.sigma_px);
-    c.n = static_cast<int>(keys.size());
-    std::vector<double> it_a, it_b;
-    for (const Key& k : keys) {
-      const bool sa = success((*sides[0].rows[k])[out_a]), sb = success((*sides[1].rows[k])[out_b]);
-      c.success_a += sa;
-      c.success_b += sb;
-      c.a_only += sa && !sb;
-      c.b_only += sb && !sa;
-    }
-    c.success_a /= c.n;
-    c.success_b /= c.n;
-    for (const std::string& m : metrics) {
-      MetricDifference d{m, 0, 0};
-      const int ma = column(a, m), mb = column(b, m);
-      int na = 0, nb = 0;
-      for (const Key& k : keys) {
-        double va = 0, vb = 0;
-        if (number((*sides[0].rows[k])[ma], &va)) d.mean_a += va, ++na;
-        if (number((*sides[1].rows[k])[mb], &vb)) d.mean_b += vb, ++nb;
-        if (m == "iterations") it_a.push_back(va), it_b.push_back(vb);
-      }
-      if (na) d.mean_a /= na;
-      if (nb) d.mean_b /= nb;
-      c.metrics.push_back(d);
-    }
-    if (c.sigma_px > 0) {
-      c.tested = true;
-      c.mcnemar_p = mcnemar_exact_p(c.a_only, c.b_only);
-      c.iterations_test = wilcoxon_signed_rank(it_b, it_a);
-    }
-    out->cells.push_back(std::move(c));
+  for (const Key& k : keys) {
+    const bool sa = success(sides[0].at(k, out_a)), sb = success(sides[1].at(k, out_b));
+    c.success_a += sa;
+    c.success_b += sb;
+    c.a_only += sa && !sb;
+    c.b_only += sb && !sa;
   }
+  c.success_a /= c.n;
+  c.success_b /= c.n;
+  std::vector<double> it_a, it_b;
+  for (const std::string& m : metrics) {
+    MetricDifference d{m, 0, 0};
+    const int ma = column(a, m), mb = column(b, m);
+    int na = 0, nb = 0;
+    for (const Key& k : keys) {
+      double va = 0, vb = 0;
+      if (number(sides[0].at(k, ma), &va)) d.mean_a += va, ++na;
+      if (number(sides[1].at(k, mb), &vb)) d.mean_b += vb, ++nb;
+      if (m == "iterations") it_a.push_back(va), it_b.push_back(vb);
+    }
+    if (na) d.mean_a /= na;
+    if (nb) d.mean_b /= nb;
+    c.metrics.push_back(d);
+  }
+  if (c.sigma_px > 0) {
+    c.tested = true;
+    c.mcnemar_p = mcnemar_exact_p(c.a_only, c.b_only);
+    c.iterations_test = wilcoxon_signed_rank(it_b, it_a);
+  }
+  return c;
+}
+
+}  // namespace
+
+bool compare_controllers(const EpisodeTable& a, const std::string& ca, const EpisodeTable& b,
+                         const std::string& cb, Comparison* out, std::string* error) {
+  Side sides[2] = {{&a, ca, {}, {}}, {&b, cb, {}, {}}};
+  for (Side& s : sides)
+    if (!collect_side(&s, error)) return false;
+  if (!check_pairing(sides, error)) return false;
+  const std::vector<std::string> metrics = shared_metrics(a, b);
+  out->cells.clear();
+  for (const std::vector<Key>& keys : cells_of(sides[0].order))
+    out->cells.push_back(compare_cell(keys, sides, metrics));
   out->label_a = ca;
   out->label_b = cb;
   return true;

@@ -151,6 +151,12 @@ TEST(PairedComparison, RefusesGridsThatDoNotPair) {
   EpisodeTable bad;
   EXPECT_FALSE(parse_episode_table("a,b\n1,2\n", "bad.csv", &bad, &err));
   EXPECT_EQ(err, "bad.csv:1: no column 'controller' (not an episodes.csv)");
+  // Every comparison reads iterations (its first metric, the paired test's data).
+  EXPECT_FALSE(parse_episode_table(
+      "controller,task,magnitude,depth,sigma_px,trial,seed,outcome,final_error_px\n"
+      "x,oar,30,true,0,0,11,converged,0.5\n",
+      "no_iterations.csv", &bad, &err));
+  EXPECT_EQ(err, "no_iterations.csv:1: no column 'iterations' (not an episodes.csv)");
 }
 
 }  // namespace
