@@ -33,6 +33,51 @@ extern "C" void on_signal(int sig) {
 int interrupted_exit(int rc) {
   return rc == 130 && g_signal.load() == SIGTERM ? 128 + SIGTERM : rc;
 }
+
+// The options of `vsrun SPEC...` as given: --lcm-url and --shard are checked once parsed.
+struct RunOptionsText {
+  std::vector<std::string> specs;
+  std::string lcm_url, shard;
+};
+
+void add_run_options(CLI::App& app, vs::cli::RunArgs* args, RunOptionsText* text) {
+  app.add_option("specs", text->specs, "spec files (YAML) to run")->check(CLI::ExistingFile);
+  app.add_option("--out", args->out_root, "results root folder (results/<name>/ is written)")
+      ->capture_default_str();
+  app.add_option("--threads,-j", args->threads, "worker threads (default: all cores)")
+      ->check(CLI::PositiveNumber);
+  app.add_flag("--force", args->force, "replace an existing results folder");
+  app.add_flag("--quiet,-q", args->quiet, "no progress bar");
+  app.add_flag("--no-plots", args->no_plots, "do not draw figures with vsplot");
+  app.add_option("--set", args->overrides, "override a spec field: key.path=value (repeatable)");
+  app.add_flag("--no-telemetry", args->no_telemetry, "do not publish LCM telemetry");
+  app.add_option("--lcm-url", text->lcm_url,
+                 std::string("LCM URL for telemetry (same as --set telemetry.url=...; default ") +
+                     vs::spec::kDefaultTelemetryUrl + ")");
+  app.add_option("--lcm-log", args->lcm_log,
+                 "write telemetry to this LCM log file (created; an existing one only with --force)");
+  app.add_flag("--resume", args->resume,
+               "finish an interrupted run of the same spec (episodes already journaled are kept)");
+  app.add_option("--shard", text->shard,
+                 "run slice K of N of the grid (K/N, or 'slurm' for the job array's task)");
+}
+
+// --lcm-url as the --set it stands for, and --shard read; false (with the message) on a bad shard.
+bool apply_run_options(const RunOptionsText& text, vs::cli::RunArgs* args) {
+  if (!text.lcm_url.empty()) {
+    std::string quoted = "\"";
+    for (char c : text.lcm_url)
+      quoted += (c == '"' || c == '\\') ? std::string("\\") + c : std::string(1, c);
+    args->overrides.push_back("telemetry.url=" + quoted + "\"");
+  }
+  std::string err;
+  if (!text.shard.empty() && !vs::parse_shard(text.shard, &args->shard, &err)) {
+    std::cerr << "vsrun: " << err << '\n';
+    return false;
+  }
+  return true;
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -44,28 +89,8 @@ int main(int argc, char** argv) {
 
   vs::cli::RunArgs args;
   args.threads = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
-  std::vector<std::string> specs;
-  app.add_option("specs", specs, "spec files (YAML) to run")->check(CLI::ExistingFile);
-  app.add_option("--out", args.out_root, "results root folder (results/<name>/ is written)")
-      ->capture_default_str();
-  app.add_option("--threads,-j", args.threads, "worker threads (default: all cores)")
-      ->check(CLI::PositiveNumber);
-  app.add_flag("--force", args.force, "replace an existing results folder");
-  app.add_flag("--quiet,-q", args.quiet, "no progress bar");
-  app.add_flag("--no-plots", args.no_plots, "do not draw figures with vsplot");
-  app.add_option("--set", args.overrides, "override a spec field: key.path=value (repeatable)");
-  app.add_flag("--no-telemetry", args.no_telemetry, "do not publish LCM telemetry");
-  std::string lcm_url;
-  app.add_option("--lcm-url", lcm_url,
-                 std::string("LCM URL for telemetry (same as --set telemetry.url=...; default ") +
-                     vs::spec::kDefaultTelemetryUrl + ")");
-  app.add_option("--lcm-log", args.lcm_log,
-                 "write telemetry to this LCM log file (created; an existing one only with --force)");
-  app.add_flag("--resume", args.resume,
-               "finish an interrupted run of the same spec (episodes already journaled are kept)");
-  std::string shard_text;
-  app.add_option("--shard", shard_text,
-                 "run slice K of N of the grid (K/N, or 'slurm' for the job array's task)");
+  RunOptionsText run_text;
+  add_run_options(app, &args, &run_text);
 
   auto* validate = app.add_subcommand("validate", "check specs without running them");
   std::vector<std::string> validate_specs;
@@ -83,19 +108,7 @@ int main(int argc, char** argv) {
     const int rc = app.exit(e);
     return rc == 0 ? 0 : 2;
   }
-
-  if (!lcm_url.empty()) {
-    std::string quoted = "\"";
-    for (char c : lcm_url) quoted += (c == '"' || c == '\\') ? std::string("\\") + c : std::string(1, c);
-    args.overrides.push_back("telemetry.url=" + quoted + "\"");
-  }
-  if (!shard_text.empty()) {
-    std::string err;
-    if (!vs::parse_shard(shard_text, &args.shard, &err)) {
-      std::cerr << "vsrun: " << err << '\n';
-      return 2;
-    }
-  }
+  if (!apply_run_options(run_text, &args)) return 2;
   // validate writes nothing: SIGINT/SIGTERM end it at once (the shell reports 130/143).
   if (validate->parsed()) return vs::cli::validate_specs(validate_specs, args);
   // Interrupts are honoured anywhere (tuning, an episode, writing, figures): the flag is
@@ -107,11 +120,11 @@ int main(int argc, char** argv) {
   if (slurm_cmd.app->parsed()) return slurm_cmd.run();
   if (report_cmd.app->parsed()) return report_cmd.run();
   if (compare_cmd.app->parsed()) return compare_cmd.run();
-  if (specs.empty()) {
+  if (run_text.specs.empty()) {
     std::cerr << "vsrun: no spec given (try vsrun --help)\n";
     return 2;
   }
 
   args.progress = !args.quiet && ::isatty(STDERR_FILENO);
-  return interrupted_exit(vs::cli::run_specs(specs, args));
+  return interrupted_exit(vs::cli::run_specs(run_text.specs, args));
 }

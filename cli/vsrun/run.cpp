@@ -476,30 +476,9 @@ int commit_sweep(ResultsDir& dir, const spec::Spec& s, const SweepPlan& plan,
   return 0;
 }
 
-// One servo study (or one shard of it): lock, journal, gains, sweep, files, commit, report.
-int run_one(const spec::Spec& s, const RunArgs& args) {
-  // The homography study has no episodes to share out or journal: it runs whole, in one go.
-  if (s.study == "homography" && (!args.shard.whole() || args.resume)) {
-    std::cerr << "vsrun: " << s.name << ": --" << (args.resume ? "resume" : "shard")
-              << " is for servo studies; a homography study runs whole (run it without "
-              << (args.resume ? "--resume, with --force to replace its results" : "--shard")
-              << ")\n";
-    return 2;
-  }
-  const StudyPaths paths = study_paths(s, args);
-  // One vsrun per study (or shard) at a time, from the first check to the commit.
-  StudyLock lock;
-  std::string err;
-  if (!lock.acquire(args.out_root, paths.lock_name, &err)) {
-    std::cerr << "vsrun: " << err << '\n';
-    return 2;
-  }
-  if (const std::string problem = destination_problem(paths.study); !problem.empty()) {
-    std::cerr << "vsrun: " << problem << '\n';
-    return 2;
-  }
-  if (s.study == "homography") return run_homography_study_spec(s, args);
-
+// A sweep of episodes (or one shard of it), its lock held: journal, gains, sweep, files,
+// commit, report.
+int run_servo_study(const spec::Spec& s, const RunArgs& args, const StudyPaths& paths) {
   SweepPlan plan = make_plan(s);
   bind_external_laws(s, &plan);
   bind_python_laws(s, &plan);
@@ -522,7 +501,7 @@ int run_one(const spec::Spec& s, const RunArgs& args) {
     std::cerr << "vsrun: " << dir.error() << '\n';
     return 2;
   }
-  std::string lcm_url;
+  std::string lcm_url, err;
   if (!args.lcm_log.empty() && !open_lcm_log(args.lcm_log, args.force, &lcm_url, &err)) {
     std::cerr << "vsrun: " << err << '\n';
     return 2;
@@ -562,15 +541,39 @@ int run_one(const spec::Spec& s, const RunArgs& args) {
   std::vector<spec::Verdict> verdicts;
   const Manifest m = sweep_manifest(s, args, id, gains, out, share, tuning_s);
   if (const int rc = commit_sweep(dir, s, plan, out, args, id, m, &verdicts)) return rc;
-  journal.reset();
-  std::error_code ec;
-  fs::remove(paths.journal, ec);
+  discard_journal();  // the results are in place: nothing is left to resume
 
   const int rc = report_run(s, plan, out, shard, dir.destination(), verdicts);
   if (shard.whole() && !args.no_plots &&
       draw_figures(dir.destination(), args.quiet, args.stop) == FiguresDrawn::kInterrupted)
     return 130;
   return rc;
+}
+
+// One study (or one shard of it): its lock, then the homography study or the sweep.
+int run_one(const spec::Spec& s, const RunArgs& args) {
+  // The homography study has no episodes to share out or journal: it runs whole, in one go.
+  if (s.study == "homography" && (!args.shard.whole() || args.resume)) {
+    std::cerr << "vsrun: " << s.name << ": --" << (args.resume ? "resume" : "shard")
+              << " is for servo studies; a homography study runs whole (run it without "
+              << (args.resume ? "--resume, with --force to replace its results" : "--shard")
+              << ")\n";
+    return 2;
+  }
+  const StudyPaths paths = study_paths(s, args);
+  // One vsrun per study (or shard) at a time, from the first check to the commit.
+  StudyLock lock;
+  std::string err;
+  if (!lock.acquire(args.out_root, paths.lock_name, &err)) {
+    std::cerr << "vsrun: " << err << '\n';
+    return 2;
+  }
+  if (const std::string problem = destination_problem(paths.study); !problem.empty()) {
+    std::cerr << "vsrun: " << problem << '\n';
+    return 2;
+  }
+  if (s.study == "homography") return run_homography_study_spec(s, args);
+  return run_servo_study(s, args, paths);
 }
 
 }  // namespace
