@@ -1092,83 +1092,88 @@ double round12(double v) {
   return std::strtod(buf, nullptr);
 }
 
+// A grid written as a list: each value once, each within the bound.
+bool read_grid_list(Context* ctx, const YAML::Node& n, const std::string& path, Grid* out, Bound b) {
+  if (n.size() == 0) {
+    ctx->error(path, n.Mark(), "empty list", "at least one value");
+    return false;
+  }
+  std::vector<double> values;
+  bool ok = true;
+  std::set<double> seen;
+  for (size_t i = 0; i < n.size(); ++i) {
+    double v;
+    const YAML::Node e = n[i];
+    ctx->marks[index(path, i)] = e.Mark();
+    if (!read_number(ctx, e, index(path, i), &v, b)) {
+      ok = false;
+    } else if (!seen.insert(v).second) {
+      // A value twice would run (and count) its episodes twice.
+      ctx->error(index(path, i), e.Mark(), "duplicate value " + format_number(v), "each value once");
+      ok = false;
+    } else {
+      values.push_back(v);
+    }
+  }
+  if (ok) out->values = values;
+  return ok;
+}
+
+// A grid written as {from, to, step}: a step towards `to`, at most kMaxGridValues values, both
+// ends within the bound.
+bool read_grid_range(Context* ctx, const YAML::Node& n, const std::string& path, Grid* out, Bound b) {
+  double from = 0, to = 0, step = 0;
+  const size_t before = ctx->errors.size();
+  Reader range(ctx, n, path);  // the same machinery: unknown keys, types, required keys
+  range.number("from", from, any(), true);
+  range.number("to", to, any(), true);
+  range.number("step", step, any(), true);
+  range.finish();
+  if (ctx->errors.size() != before) return false;
+  const std::string step_path = join(path, "step");
+  if (step == 0) {
+    ctx->error_at(step_path, "step is 0", "a non-zero step");
+    return false;
+  }
+  if ((to - from) * step < 0) {
+    ctx->error_at(step_path,
+                  "step " + format_number(step) + " goes away from 'to' (from " +
+                      format_number(from) + " to " + format_number(to) + ")",
+                  std::string("a ") + (to > from ? "positive" : "negative") + " step");
+    return false;
+  }
+  // Inclusive of `to` when it lies on the grid within 1e-9 of a step.
+  const double steps = std::floor((to - from) / step + 1e-9);
+  if (!(steps < kMaxGridValues)) {
+    ctx->error_at(path, "the range has " + format_number(steps + 1) + " values",
+                  "at most " + std::to_string(kMaxGridValues) + " values");
+    return false;
+  }
+  std::vector<double> values;
+  for (int i = 0; i <= static_cast<int>(steps); ++i) values.push_back(round12(from + i * step));
+  // A bound holds on the whole range if it holds at both ends (values are monotonic).
+  for (const char* end : {"from", "to"}) {
+    const double v = std::string(end) == "from" ? values.front() : values.back();
+    if (!b.ok(v)) {
+      ctx->error_at(join(path, end), format_number(v) + " is out of range", "a number" + b.text());
+      return false;
+    }
+  }
+  out->values = values;
+  return true;
+}
+
 bool read_grid(Context* ctx, const YAML::Node& n, const std::string& path, Grid* out, Bound b) {
-  const std::string each = b.kind == Bound::kAny ? "" : ", each" + b.text();
-  const std::string expected = "a number, a list of numbers, or {from, to, step}" + each;
   if (n.IsScalar()) {
     double v;
     if (!read_number(ctx, n, path, &v, b)) return false;
     out->values = {v};
     return true;
   }
-  if (n.IsSequence()) {
-    if (n.size() == 0) {
-      ctx->error(path, n.Mark(), "empty list", "at least one value");
-      return false;
-    }
-    std::vector<double> values;
-    bool ok = true;
-    std::set<double> seen;
-    for (size_t i = 0; i < n.size(); ++i) {
-      double v;
-      const YAML::Node e = n[i];
-      ctx->marks[index(path, i)] = e.Mark();
-      if (!read_number(ctx, e, index(path, i), &v, b)) {
-        ok = false;
-      } else if (!seen.insert(v).second) {
-        // A value twice would run (and count) its episodes twice.
-        ctx->error(index(path, i), e.Mark(), "duplicate value " + format_number(v), "each value once");
-        ok = false;
-      } else {
-        values.push_back(v);
-      }
-    }
-    if (ok) out->values = values;
-    return ok;
-  }
-  if (n.IsMap()) {
-    double from = 0, to = 0, step = 0;
-    const size_t before = ctx->errors.size();
-    Reader range(ctx, n, path);  // the same machinery: unknown keys, types, required keys
-    range.number("from", from, any(), true);
-    range.number("to", to, any(), true);
-    range.number("step", step, any(), true);
-    range.finish();
-    if (ctx->errors.size() != before) return false;
-    const std::string step_path = join(path, "step");
-    if (step == 0) {
-      ctx->error_at(step_path, "step is 0", "a non-zero step");
-      return false;
-    }
-    if ((to - from) * step < 0) {
-      ctx->error_at(step_path,
-                    "step " + format_number(step) + " goes away from 'to' (from " +
-                        format_number(from) + " to " + format_number(to) + ")",
-                    std::string("a ") + (to > from ? "positive" : "negative") + " step");
-      return false;
-    }
-    // Inclusive of `to` when it lies on the grid within 1e-9 of a step.
-    const double steps = std::floor((to - from) / step + 1e-9);
-    if (!(steps < kMaxGridValues)) {
-      ctx->error_at(path, "the range has " + format_number(steps + 1) + " values",
-                    "at most " + std::to_string(kMaxGridValues) + " values");
-      return false;
-    }
-    std::vector<double> values;
-    for (int i = 0; i <= static_cast<int>(steps); ++i) values.push_back(round12(from + i * step));
-    // A bound holds on the whole range if it holds at both ends (values are monotonic).
-    for (const char* end : {"from", "to"}) {
-      const double v = std::string(end) == "from" ? values.front() : values.back();
-      if (!b.ok(v)) {
-        ctx->error_at(join(path, end), format_number(v) + " is out of range",
-                      "a number" + b.text());
-        return false;
-      }
-    }
-    out->values = values;
-    return true;
-  }
-  ctx->error(path, n.Mark(), got(n), expected);
+  if (n.IsSequence()) return read_grid_list(ctx, n, path, out, b);
+  if (n.IsMap()) return read_grid_range(ctx, n, path, out, b);
+  const std::string each = b.kind == Bound::kAny ? "" : ", each" + b.text();
+  ctx->error(path, n.Mark(), got(n), "a number, a list of numbers, or {from, to, step}" + each);
   return false;
 }
 
@@ -1744,11 +1749,75 @@ void read_custom(Context* ctx, const YAML::Node& n, const std::string& path, Out
             });
 }
 
+// An expectation's one condition (outcome:, success_rate: or metric:) sets its kind; none, or
+// a second, is an error. `before`: the errors before the item was read (no "no condition" on
+// an item already in error). The conditions found, in that order.
+std::vector<std::string> read_condition(Context* ctx, const std::string& p, size_t before,
+                                        Expectation* e) {
+  using K = Expectation::Kind;
+  std::vector<std::string> conditions;
+  for (const char* c : {"outcome", "success_rate", "metric"})
+    if (ctx->present(join(p, c))) conditions.push_back(c);
+  if (conditions.empty() && ctx->errors.size() == before) {
+    ctx->error_at(p, "the expectation has no condition", "one of outcome:, success_rate: or metric:");
+  } else if (conditions.size() > 1) {
+    ctx->error_at(join(p, conditions[1]),
+                  "a second condition ('" + conditions[0] + "' is already given)",
+                  "one condition per expectation");
+  } else if (!conditions.empty()) {
+    e->kind = conditions[0] == "outcome"        ? K::kOutcome
+              : conditions[0] == "success_rate" ? K::kSuccessRate
+                                                : K::kMetric;
+  }
+  return conditions;
+}
+
+// The bounds of the expectation's condition: min/max/mean only on a metric, either min:/max:
+// or mean:, at least one bound, min <= max.
+void check_bounds(Context* ctx, const std::string& p, const std::string& condition,
+                  size_t before, Expectation* e) {
+  using K = Expectation::Kind;
+  const bool has_min = ctx->present(join(p, "min")), has_max = ctx->present(join(p, "max"));
+  const bool has_mean = ctx->present(join(p, "mean"));
+  if (e->kind != K::kMetric) {
+    for (const char* k : {"min", "max", "mean"})
+      if (ctx->present(join(p, k)))
+        ctx->error_at(join(p, k), std::string("'") + k + "' is only used with metric:",
+                      condition == "success_rate" ? "success_rate: {min, max}" : "outcome: [words]");
+  } else if (has_mean && (has_min || has_max)) {
+    ctx->error_at(join(p, has_min ? "min" : "max"),
+                  "bounds on every value and on the mean in one expectation",
+                  "either min:/max: or mean: {min, max}");
+  } else if (!has_mean && !has_min && !has_max) {
+    ctx->error_at(join(p, "metric"), "the metric has no bound", "min:, max:, or mean: {min, max}");
+  }
+  e->mean = has_mean;
+  const std::string bounds = e->kind == K::kSuccessRate ? join(p, "success_rate")
+                             : has_mean                 ? join(p, "mean")
+                                                        : p;
+  if (e->kind != K::kOutcome && ctx->present(bounds) && !e->min && !e->max &&
+      (e->kind == K::kSuccessRate || has_mean) && ctx->errors.size() == before)
+    ctx->error_at(bounds, "no bound given", "{min: X}, {max: Y} or both");
+  if (e->min && e->max && *e->min > *e->max)
+    ctx->error_at(join(bounds, "max"),
+                  "max " + format_number(*e->max) + " is below min " + format_number(*e->min),
+                  "min <= max");
+}
+
+// A known difference has a reason, and only a known difference has one.
+void check_status(Context* ctx, const std::string& p, const Expectation& e) {
+  if (e.status == "known_difference" && e.reason.empty())
+    ctx->error_at(ctx->present(join(p, "status")) ? join(p, "status") : p,
+                  "a known difference needs a reason", "reason: why vsbench differs");
+  if (e.status != "known_difference" && ctx->present(join(p, "reason")))
+    ctx->error_at(join(p, "reason"), "reason is only used with status: known_difference",
+                  "status: known_difference");
+}
+
 void read_custom(Context* ctx, const YAML::Node& n, const std::string& path,
                  std::vector<Expectation>* out) {
   if (!n.IsSequence())
     return ctx->error(path, n.Mark(), got(n), "a list of {id, where, <condition>}");
-  using K = Expectation::Kind;
   std::set<std::string> ids;
   for (size_t i = 0; i < n.size(); ++i) {
     const YAML::Node item = n[i];
@@ -1758,55 +1827,9 @@ void read_custom(Context* ctx, const YAML::Node& n, const std::string& path,
     const size_t before = ctx->errors.size();
     read_map(ctx, item, p, &e);
     if (!item.IsMap()) continue;
-    // Exactly one condition.
-    std::vector<std::string> conditions;
-    for (const char* c : {"outcome", "success_rate", "metric"})
-      if (ctx->present(join(p, c))) conditions.push_back(c);
-    if (conditions.empty() && ctx->errors.size() == before) {
-      ctx->error_at(p, "the expectation has no condition",
-                    "one of outcome:, success_rate: or metric:");
-    } else if (conditions.size() > 1) {
-      ctx->error_at(join(p, conditions[1]),
-                    "a second condition ('" + conditions[0] + "' is already given)",
-                    "one condition per expectation");
-    } else if (!conditions.empty()) {
-      e.kind = conditions[0] == "outcome" ? K::kOutcome
-               : conditions[0] == "success_rate" ? K::kSuccessRate : K::kMetric;
-    }
-    const bool has_min = ctx->present(join(p, "min")), has_max = ctx->present(join(p, "max"));
-    const bool has_mean = ctx->present(join(p, "mean"));
-    if (conditions.size() == 1) {
-      if (e.kind != K::kMetric) {
-        for (const char* k : {"min", "max", "mean"})
-          if (ctx->present(join(p, k)))
-            ctx->error_at(join(p, k), std::string("'") + k + "' is only used with metric:",
-                          conditions[0] == "success_rate" ? "success_rate: {min, max}"
-                                                          : "outcome: [words]");
-      } else if (has_mean && (has_min || has_max)) {
-        ctx->error_at(join(p, has_min ? "min" : "max"),
-                      "bounds on every value and on the mean in one expectation",
-                      "either min:/max: or mean: {min, max}");
-      } else if (!has_mean && !has_min && !has_max) {
-        ctx->error_at(join(p, "metric"), "the metric has no bound",
-                      "min:, max:, or mean: {min, max}");
-      }
-      e.mean = has_mean;
-      const std::string bounds = e.kind == K::kSuccessRate ? join(p, "success_rate")
-                                 : has_mean ? join(p, "mean") : p;
-      if (e.kind != K::kOutcome && ctx->present(bounds) && !e.min && !e.max &&
-          (e.kind == K::kSuccessRate || has_mean) && ctx->errors.size() == before)
-        ctx->error_at(bounds, "no bound given", "{min: X}, {max: Y} or both");
-      if (e.min && e.max && *e.min > *e.max)
-        ctx->error_at(join(bounds, "max"),
-                      "max " + format_number(*e.max) + " is below min " + format_number(*e.min),
-                      "min <= max");
-    }
-    if (e.status == "known_difference" && e.reason.empty())
-      ctx->error_at(ctx->present(join(p, "status")) ? join(p, "status") : p,
-                    "a known difference needs a reason", "reason: why vsbench differs");
-    if (e.status != "known_difference" && ctx->present(join(p, "reason")))
-      ctx->error_at(join(p, "reason"), "reason is only used with status: known_difference",
-                    "status: known_difference");
+    const std::vector<std::string> conditions = read_condition(ctx, p, before, &e);
+    if (conditions.size() == 1) check_bounds(ctx, p, conditions[0], before, &e);
+    check_status(ctx, p, e);
     if (!e.id.empty() && !ids.insert(e.id).second)
       ctx->error_at(join(p, "id"), "duplicate id '" + e.id + "'", "a unique id");
     // Where the selection was written, for the evaluator's "empty selection" error.
