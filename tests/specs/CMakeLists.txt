@@ -45,3 +45,8 @@ add_test(NAME gains_tuned_once
   COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/gains_tuned_once.sh $<TARGET_FILE:vsrun>
           ${PROJECT_SOURCE_DIR} ${CMAKE_BINARY_DIR}/gains-tuned-once)
 set_tests_properties(gains_tuned_once PROPERTIES TIMEOUT 300)
+
+# The comparison of expected tables can fail (and refuses a file that could compare nothing).
+add_test(NAME compare_table_checks
+  COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/compare_table_checks.sh $<TARGET_FILE:vs_compare_table>
+          ${CMAKE_BINARY_DIR}/compare-table-checks)

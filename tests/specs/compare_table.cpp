@@ -4,7 +4,10 @@
 //   # key: controller,task,magnitude,depth,sigma_px     (columns that identify a row)
 //   # tolerance: mean_iterations=0,success_rate=0,mean_final_error_px=1e-6   (absolute)
 // Every expected row must exist in ACTUAL with each listed column within its tolerance
-// (columns without a tolerance must match as text). Exit 0 if all match, 1 otherwise.
+// (columns without a tolerance must match as text). Exit 0 if all match, 1 otherwise; 2 when
+// the expected file cannot say anything (no rows, a row of the wrong width, a tolerance on a
+// column it does not have or that is no number, a key repeated), so that it never passes by
+// comparing nothing.
 #include <cmath>
 #include <cstdlib>
 #include <fstream>
@@ -22,6 +25,14 @@ std::vector<std::string> split(const std::string& s, char sep) {
   std::string item;
   while (std::getline(ss, item, sep)) out.push_back(item);
   return out;
+}
+
+// A whole field read as a number ("nan" included); false for text or an empty field.
+bool number(const std::string& s, double* v) {
+  if (s.empty()) return false;
+  char* end = nullptr;
+  *v = std::strtod(s.c_str(), &end);
+  return end == s.c_str() + s.size();
 }
 
 std::string trim(std::string s) {
@@ -59,7 +70,12 @@ bool load(const std::string& path, Table* t) {
       } else if (body.rfind("tolerance:", 0) == 0) {
         for (auto& kv : split(body.substr(10), ',')) {
           auto p = split(kv, '=');
-          if (p.size() == 2) t->tolerance[trim(p[0])] = std::atof(p[1].c_str());
+          double tol = 0;
+          if (p.size() != 2 || !number(trim(p[1]), &tol) || !(tol >= 0)) {
+            std::cerr << path << ": tolerance '" << trim(kv) << "' is not column=number\n";
+            return false;
+          }
+          t->tolerance[trim(p[0])] = tol;
         }
       }
       continue;
@@ -67,7 +83,17 @@ bool load(const std::string& path, Table* t) {
     if (t->header.empty()) t->header = split(line, ',');
     else t->rows.push_back(split(line, ','));
   }
-  return !t->header.empty();
+  if (t->header.empty()) {
+    std::cerr << path << ": no header\n";
+    return false;
+  }
+  for (std::size_t i = 0; i < t->rows.size(); ++i)
+    if (t->rows[i].size() != t->header.size()) {
+      std::cerr << path << ": row " << i + 1 << " has " << t->rows[i].size() << " fields, the header "
+                << t->header.size() << '\n';
+      return false;
+    }
+  return true;
 }
 
 }  // namespace
@@ -83,9 +109,18 @@ int main(int argc, char** argv) {
     std::cerr << argv[1] << ": no '# key:' line\n";
     return 2;
   }
+  if (exp.rows.empty()) {
+    std::cerr << argv[1] << ": no expected rows\n";
+    return 2;
+  }
   for (const auto& k : exp.keys)
     if (exp.col(k) < 0 || act.col(k) < 0) {
       std::cerr << "key column '" << k << "' missing\n";
+      return 2;
+    }
+  for (const auto& [name, tol] : exp.tolerance)
+    if (exp.col(name) < 0) {
+      std::cerr << argv[1] << ": tolerance for '" << name << "', which is no column of the table\n";
       return 2;
     }
   auto key_of = [](const Table& t, const std::vector<std::string>& row, const std::vector<std::string>& keys) {
@@ -94,7 +129,17 @@ int main(int argc, char** argv) {
     return k;
   };
   std::map<std::string, const std::vector<std::string>*> index;
-  for (const auto& r : act.rows) index[key_of(act, r, exp.keys)] = &r;
+  for (const auto& r : act.rows)
+    if (!index.emplace(key_of(act, r, exp.keys), &r).second) {
+      std::cerr << argv[2] << ": two rows of " << key_of(act, r, exp.keys) << '\n';
+      return 2;
+    }
+  std::map<std::string, int> expected_keys;
+  for (const auto& r : exp.rows)
+    if (++expected_keys[key_of(exp, r, exp.keys)] == 2) {
+      std::cerr << argv[1] << ": two rows of " << key_of(exp, r, exp.keys) << '\n';
+      return 2;
+    }
 
   int failures = 0;
   for (const auto& r : exp.rows) {
@@ -118,8 +163,9 @@ int main(int argc, char** argv) {
       auto tol = exp.tolerance.find(name);
       bool ok;
       if (tol != exp.tolerance.end()) {
-        const double w = std::atof(want.c_str()), g = std::atof(got.c_str());
-        ok = std::abs(w - g) <= tol->second || (std::isnan(w) && std::isnan(g));
+        double w = 0, g = 0;
+        ok = number(want, &w) && number(got, &g) &&
+             (std::abs(w - g) <= tol->second || (std::isnan(w) && std::isnan(g)));
       } else {
         ok = want == got;
       }
