@@ -1,6 +1,7 @@
 """Fixtures for the vsplot tests: a synthetic results folder written to the contract (failures
-placed deterministically, see synthetic.py), and a small real one made by running vsrun when
-the binary exists (VSRUN, else the newest build*/cli/vsrun of the repository)."""
+placed deterministically, see synthetic.py), and a small real one made by running vsrun
+(VSRUN, else the newest build*/cli/vsrun of the repository; without one the tests that need it
+fail, saying so)."""
 
 import glob
 import os
@@ -82,7 +83,8 @@ telemetry: {enabled: false}
 def vsrun_dir(tmp_path_factory):
     vsrun = find_vsrun()
     if vsrun is None:
-        pytest.skip("vsrun not built (ctest sets VSRUN; or build build*/cli/vsrun)")
+        pytest.fail("no vsrun: these tests need it (ctest sets VSRUN; by hand, build "
+                    "build*/cli/vsrun or set VSRUN)")
     root = tmp_path_factory.mktemp("vsrun")
     spec = root / "plot_smoke.yaml"
     spec.write_text(VSRUN_SPEC)

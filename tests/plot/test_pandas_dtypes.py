@@ -53,7 +53,8 @@ def test_depth_true_alone_is_still_a_string(tmp_path):
     would read the column as booleans and e[e.depth == ...] would select nothing)."""
     vsrun = find_vsrun()
     if vsrun is None:
-        pytest.skip("vsrun not built (ctest sets VSRUN; or build build*/cli/vsrun)")
+        pytest.fail("no vsrun: these tests need it (ctest sets VSRUN; by hand, build "
+                    "build*/cli/vsrun or set VSRUN)")
     spec = tmp_path / "only_true.yaml"
     spec.write_text(VSRUN_SPEC.replace("name: plot_smoke", "name: only_true")
                     .replace("depth: [true, goal]", "depth: [true]"))
