@@ -81,7 +81,9 @@ if [[ $mode == --update ]]; then
   (( status == 0 )) || exit 1
   {
     echo "# sha256 of each paper spec's episode table on its reduced grid (results_unchanged.grid),"
-    echo "# wall-time column removed. Regenerate: tests/specs/results_unchanged.sh VSRUN . OUT --update"
+    echo "# wall-time column removed, copied from a run of vsrun: it finds a change of results and backs"
+    echo "# none (what does: tests/specs/README.md). Regenerate on purpose only, saying why:"
+    echo "#   tests/specs/results_unchanged.sh VSRUN . OUT --update"
     for stem in $(printf '%s\n' "${!got[@]}" | sort); do echo "${got[$stem]} $stem"; done
   } > "$digest_file"
   changed=0
