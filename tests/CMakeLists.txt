@@ -23,12 +23,12 @@ if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/fuzz/CMakeLists.txt)
   add_subdirectory(fuzz)
 endif()
 
-# vsplot (Python) tests; skipped with a message when the project venv is missing.
+# vsplot (Python) tests; without the project venv a test that fails saying so.
 if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/plot/CMakeLists.txt)
   add_subdirectory(plot)
 endif()
 
-# The vsbench Python package and Python laws (pytest); skipped with a message without the venv.
+# The vsbench Python package and Python laws (pytest); without the venv a test that fails saying so.
 if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/python/CMakeLists.txt)
   add_subdirectory(python)
 endif()

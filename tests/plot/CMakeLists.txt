@@ -4,9 +4,12 @@
 if(NOT DEFINED VS_PYTHON)
   set(VS_PYTHON ${PROJECT_SOURCE_DIR}/.venv/bin/python)
 endif()
+# Without the venv the test is still there and fails, saying what is missing: a checkout does not
+# pass its tests by running fewer of them.
 if(NOT EXISTS ${VS_PYTHON})
-  message(STATUS "vsplot tests not registered: ${VS_PYTHON} not found (create the venv: "
-                 "python3 -m venv .venv && .venv/bin/pip install -r cli/requirements-plot.txt pytest)")
+  set(_why "vsplot_tests: no ${VS_PYTHON}: create the venv (./vs setup, or python3 -m venv .venv && .venv/bin/pip install -r cli/requirements-plot.txt pytest), then run cmake again")
+  message(STATUS "${_why}")
+  add_test(NAME vsplot_tests COMMAND sh -c "echo \"$0\" >&2; exit 1" "${_why}")
   return()
 endif()
 add_test(NAME vsplot_tests COMMAND ${VS_PYTHON} -m pytest -q -p no:cacheprovider ${CMAKE_CURRENT_SOURCE_DIR})

@@ -2,8 +2,11 @@
 if(NOT DEFINED VS_PYTHON)
   set(VS_PYTHON ${PROJECT_SOURCE_DIR}/.venv/bin/python)
 endif()
+# Without the venv the test is still there and fails, saying what is missing (tests/plot too).
 if(NOT EXISTS ${VS_PYTHON} OR NOT TARGET vsrun)
-  message(STATUS "vsbench Python tests not registered: ${VS_PYTHON} or vsrun missing (./vs setup)")
+  set(_why "vsbench_python_tests: ${VS_PYTHON} or vsrun missing: ./vs setup, then run cmake again")
+  message(STATUS "${_why}")
+  add_test(NAME vsbench_python_tests COMMAND sh -c "echo \"$0\" >&2; exit 1" "${_why}")
   return()
 endif()
 add_test(NAME vsbench_python_tests
