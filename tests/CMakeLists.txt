@@ -14,6 +14,9 @@ if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/specs/CMakeLists.txt)
   add_subdirectory(specs)
 endif()
 
+# The module graph held by the build: includes it allows compile, the others fail.
+add_subdirectory(layering)
+
 # Plugins: loader errors and the out-of-tree example (tests/plugins/CMakeLists.txt).
 add_subdirectory(plugins)
 add_subdirectory(compare)
