@@ -3,8 +3,11 @@
 # tuned for an earlier spec when everything tuning reads agrees) give the same tuned gains and the
 # same episode table (but wall_us) as each spec run alone (which tunes from scratch). The set mixes
 # specs that share tuned gains (sections 4.1, 4.2, 4.5: same camera, target, options, halting
-# rules) with entries that must not (4.1's hvs_refined, 2.5d_refined, kd_refined: homography:
-# refined, tuned on their own options).
+# rules) with one that must not: 4.1 again with options.interaction: desired, an option tuning
+# reads. Its IBVS tunes to other gains than 4.1's (checked), so a reuse across the option would
+# change its table and gains from its run alone. (4.1's hvs_refined, 2.5d_refined and kd_refined
+# are keyed apart too, but tune to the linear laws' gains: noise-free, the DLT is exact, so they
+# could not show a wrong reuse.)
 #
 #   gains_tuned_once.sh VSRUN SOURCE_DIR OUT_DIR          exit 0: identical; 1: not
 set -u
@@ -15,6 +18,14 @@ specs=(sec4_1_optical_axis_rotation_noise sec4_2_optical_axis_translation_noise
        sec4_5_optical_axis_rotation_depth)
 paths=()
 for s in "${specs[@]}"; do paths+=("$src/specs/paper/$s.yaml"); done
+desired=sec4_1_desired_interaction
+sed -e "s/^name: sec4_1_optical_axis_rotation_noise$/name: $desired/" \
+    -e 's/^gains: auto$/gains: auto\noptions: {interaction: desired}/' \
+    "$src/specs/paper/sec4_1_optical_axis_rotation_noise.yaml" > "$out/$desired.yaml" || exit 1
+grep -q '^options: {interaction: desired}$' "$out/$desired.yaml" ||
+  { echo "gains_tuned_once: could not derive $desired from sec4_1 (its gains: line?)" >&2; exit 1; }
+specs+=("$desired")
+paths+=("$out/$desired.yaml")
 sets=(--set 'expect=[]' --set 'task.magnitudes=[0.1,0.5]' --set 'noise.trials=1' --set 'noise.sigma_px=[0,0.5]')
 common=(--force --no-plots --quiet --no-telemetry --threads 2)
 "$vsrun" "${paths[@]}" "${sets[@]}" --out "$out/together" "${common[@]}" > "$out/together.log" 2>&1 ||
@@ -37,11 +48,8 @@ for s in "${specs[@]}"; do
   [[ $(gains "$out/together/$s/manifest.json") == "$(gains "$out/alone/$s/manifest.json")" ]] ||
     { echo "gains_tuned_once: $s: tuned gains differ when run with the other specs" >&2; status=1; }
 done
-# The refined entries' options differ, so their gains must not all be those of the linear laws.
-entry_gains() {
-  python3 -c 'import json,sys; g = json.load(open(sys.argv[1]))["gains"]; print(json.dumps([g[k] for k in sys.argv[2:]], sort_keys=True))' "$@"
-}
-m=$out/together/${specs[0]}/manifest.json
-[[ $(entry_gains "$m" hvs 2.5d kd) != "$(entry_gains "$m" hvs_refined 2.5d_refined kd_refined)" ]] ||
-  echo "gains_tuned_once: note: refined and linear homography tuned to the same gains" >&2
+# The check above can see a reuse across options only if the option changes the tuned gains.
+ibvs_gains() { python3 -c 'import json,sys; print(json.load(open(sys.argv[1]))["gains"]["ibvs"]["gains"])' "$1"; }
+[[ $(ibvs_gains "$out/alone/${specs[0]}/manifest.json") != "$(ibvs_gains "$out/alone/$desired/manifest.json")" ]] ||
+  { echo "gains_tuned_once: interaction: desired tunes IBVS to the gains of interaction: current; pick an option that changes them" >&2; status=1; }
 exit $status
