@@ -111,7 +111,7 @@ std::optional<std::string> tuning_key(const spec::Spec& s, const std::string& na
 }
 
 // Gains per controller: explicit ones from the spec, or tuned by simulation (section 3.4).
-// Controllers are tuned concurrently (each tuning is independent and deterministic), and each
+// The DOFs of all controllers are tuned side by side on the threads (tune_gains), and each
 // (law, options, work cell, tuning settings) once per vsrun: the specs of one invocation that
 // agree on everything tuning reads (tuning_key) reuse its gains.
 // When `stop` is set meanwhile, tuning stops at once and the gains mean nothing (the run
@@ -140,27 +140,16 @@ nlohmann::json resolve_gains(const spec::Spec& s, SweepPlan* plan, int threads,
   }
   GainTuning t(s.gains);
   t.cancel = stop;
-  std::atomic<std::size_t> next{0};
-  std::mutex failure_mutex;
-  std::atomic<bool> failed{false};
-  std::exception_ptr failure;  // a law that throws while tuned (run_sweep's rule)
-  auto work = [&] {
-    try {
-      for (std::size_t i; !failed && (i = next.fetch_add(1)) < jobs.size();)
-        if (jobs[i].tune && !jobs[i].cached)
-          jobs[i].tuned = tune_gains(plan->setup.controllers.at(jobs[i].name).make,
-                                     plan->setup.controllers.at(jobs[i].name).options,
-                                     plan->setup.episode, t);
-    } catch (...) {
-      std::lock_guard<std::mutex> lock(failure_mutex);
-      if (!failed.exchange(true)) failure = std::current_exception();
+  std::vector<GainTuningJob> to_tune;
+  for (const Job& job : jobs)
+    if (job.tune && !job.cached) {
+      const ControllerBinding& b = plan->setup.controllers.at(job.name);
+      to_tune.push_back({b.make, b.options});
     }
-  };
-  std::vector<std::thread> pool;
-  for (int k = 1; k < std::min<int>(threads, static_cast<int>(jobs.size())); ++k) pool.emplace_back(work);
-  work();
-  for (auto& th : pool) th.join();
-  if (failure) std::rethrow_exception(failure);
+  const std::vector<std::array<TunedDof, 6>> tuned = tune_gains(to_tune, plan->setup.episode, t, threads);
+  std::size_t next = 0;
+  for (Job& job : jobs)
+    if (job.tune && !job.cached) job.tuned = tuned[next++];
   for (const Job& job : jobs)
     if (job.key && !job.cached) tuned_before[*job.key] = job.tuned;
 

@@ -9,10 +9,16 @@
 // the gain for which the episode meets the success rule (mean error < halt.converged_px)
 // after `iterations` iterations: the smallest gain that converges within that many. This is
 // done by simulation on the ideal camera with true depth and no noise, per controller.
+//
+// Each DOF's search is independent of the others and deterministic (a registered law is a
+// function of its inputs), so the DOFs of several laws are tuned side by side on threads
+// (tune_gains on a list of laws) and give, on any thread count, the gains each law gets alone.
 #pragma once
 
+#include <array>
 #include <atomic>
 #include <string>
+#include <vector>
 
 #include "control/controller.h"
 #include "episode/episode.h"
@@ -40,12 +46,26 @@ struct TunedDof {
 };
 
 // Tunes all six DOFs of the controller `make` builds (base options: intrinsics, homography,
-// ...). Returns per-DOF results; a DOF that converges for no gain gets the largest stable
-// gain tried.
+// ...). Returns per-DOF results; a DOF that converges within `iterations` for no gain gets the
+// gain tried whose iteration count came closest to it.
 std::array<TunedDof, 6> tune_gains(const ControllerMaker& make, const ControllerOptions& base,
                                    const EpisodeSetup& setup, const GainTuning& tuning);
 // The same for a registered law.
 std::array<TunedDof, 6> tune_gains(const std::string& law, const ControllerOptions& base,
                                    const EpisodeSetup& setup, const GainTuning& tuning);
+
+// One law to tune: how to build it and its base options.
+struct GainTuningJob {
+  ControllerMaker make;
+  ControllerOptions base;
+};
+// Tunes every job's six DOFs, the (job, DOF) searches shared out over `threads` threads (the
+// caller's among them); result k is what tune_gains(jobs[k].make, jobs[k].base, ...) returns,
+// whatever the thread count. The makers are called from several threads at once (as the
+// sweep's workers call them). Throws the first exception a law threw, after every thread has
+// stopped.
+std::vector<std::array<TunedDof, 6>> tune_gains(const std::vector<GainTuningJob>& jobs,
+                                                const EpisodeSetup& setup,
+                                                const GainTuning& tuning, int threads);
 
 }  // namespace vs
