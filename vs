@@ -74,7 +74,8 @@ build() {
   # build [TARGET...]: only those targets (`run` needs vsrun alone), or every target.
   log "configuring and building ${*:-every target} in $BUILD"
   # Configured once: `cmake --build` configures again by itself when a CMakeLists.txt changes;
-  # again here when the Python environment is newer (the Python tests register only with it).
+  # again here when the Python environment is newer (configured without it, the Python tests
+  # only fail, saying what is missing).
   local stamp="$BUILD/.vs_configured"
   if ! grep -qx 'CMAKE_BUILD_TYPE:STRING=Release' "$BUILD/CMakeCache.txt" 2>/dev/null \
      || [ ! -f "$stamp" ] || [ "$ROOT/.venv/.requirements.sha" -nt "$stamp" ]; then
