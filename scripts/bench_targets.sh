@@ -50,6 +50,8 @@ ir_run() {
 echo "== machine: $(nproc) cores, $(grep -m1 'model name' /proc/cpuinfo | cut -d: -f2 | sed 's/^ //'), load $(cut -d' ' -f1-3 /proc/loadavg)"
 echo "== A = $BUILD ($(git -C "$(cd "$BUILD/.." && pwd)" rev-parse --short HEAD)), B = baseline $BASE ($(git -C "$(cd "$BASE/.." && pwd)" rev-parse --short HEAD))"
 
+# BENCH_NO_IR=1: skip the instruction counts (wall times and micro-benchmarks only).
+if [ "${BENCH_NO_IR:-0}" != 1 ]; then
 echo "== instruction counts (callgrind, 1 thread)"
 cp "$ROOT/bench/bm_sweep.yaml" "$out/bm_sweep.yaml"
 declare -A per_iter=()
@@ -93,8 +95,15 @@ read -r sA gA nA < <(ir_run "$BUILD/cli/vsrun" "$out/tune_A" "${paper[@]}" "${sm
 read -r sB gB nB < <(ir_run "$BASE/cli/vsrun" "$out/tune_B" "${paper[@]}" "${small[@]}")
 awk -v a="$gA" -v b="$gB" 'BEGIN {printf "gain tuning, 3 specs sharing gains, IBVS: A %.4g, B %.4g instructions (A/B %.3f)\n", a, b, a / b}'
 
+fi
+
 if [ "$WALL" = 1 ]; then
   echo "== wall time (median of $RUNS, A and B interleaved; load average before each run in brackets)"
+  # With the kernel's session groups on, the cores are shared per login session, not per
+  # thread: on a shared machine a second thread then gains vsrun no CPU, and the scaling line
+  # below measures the share, not the code.
+  [ "$(cat /proc/sys/kernel/sched_autogroup_enabled 2>/dev/null)" = 1 ] &&
+    echo "(sched_autogroup_enabled = 1: other sessions' load caps this one's CPU share whatever its thread count)"
   set_five=("$ROOT"/specs/paper/sec4_[1-8]_*.yaml)
   run_set() {  # vsrun threads controllers -> "us_per_iteration"
     local d=$out/w
