@@ -90,6 +90,12 @@ constexpr std::size_t kMaxErrors = 50;
 constexpr int kMaxIterations = 100000;
 constexpr int kMaxTuningIterations = 10000;
 constexpr int kMaxPoses = 100000;       // task.poses entries, task.count
+// The camera's and the target's finite ranges (docs/SPEC.md says why these).
+constexpr double kMinFocalLengthM = 1e-4, kMaxFocalLengthM = 10;
+constexpr double kMinPixelSizeM = 1e-7, kMaxPixelSizeM = 1e-2;
+constexpr double kMaxPrincipalPointPx = 1e6;
+constexpr double kMinTargetLengthM = 1e-6, kMaxTargetLengthM = 1e3;
+constexpr double kMaxSigmaPx = 1e3;  // noise.sigma_px, as noise.quantization_px
 
 // Where errors go, and where each path was in the YAML: spec/yaml_context.h.
 using detail::Context;
@@ -789,9 +795,11 @@ template <class A> void visit(A& a, Spec& s) {
 }
 
 template <class A> void visit(A& a, CameraSpec& c) {
-  a.number("focal_length_m", c.focal_length_m, gt(0));
-  a.number("pixel_size_m", c.pixel_size_m, gt(0));
-  a.number("principal_point_px", c.principal_point_px);
+  // Finite ranges (docs/SPEC.md, camera): focal_length_m / pixel_size_m and every pixel stay
+  // far from overflow and denormals.
+  a.number("focal_length_m", c.focal_length_m, in(kMinFocalLengthM, kMaxFocalLengthM));
+  a.number("pixel_size_m", c.pixel_size_m, in(kMinPixelSizeM, kMaxPixelSizeM));
+  a.number("principal_point_px", c.principal_point_px, in(-kMaxPrincipalPointPx, kMaxPrincipalPointPx));
   a.number("image_size_px", c.image_size_px, ge(0));
   a.sub("distortion", c.distortion);
   a.flag("undistort", c.undistort);
@@ -811,8 +819,8 @@ template <class A> void visit(A& a, DistortionSpec& d) {
 // sets the shape; the writer writes that shape's key alone).
 template <class A> void visit(A& a, TargetSpec& t) {
   if (!A::kWriting || t.shape == TargetShape::kPaperSquare)
-    a.number("half_size_m", t.half_size_m, gt(0));
-  a.number("depth_m", t.depth_m, gt(0));
+    a.number("half_size_m", t.half_size_m, in(kMinTargetLengthM, kMaxTargetLengthM));
+  a.number("depth_m", t.depth_m, in(kMinTargetLengthM, kMaxTargetLengthM));
   if (!A::kWriting || t.shape == TargetShape::kGrid)
     a.sub("square", t.square, false, "a map with n_per_side (and half_size_m)");
   if (!A::kWriting || t.shape == TargetShape::kCircle)
@@ -822,12 +830,12 @@ template <class A> void visit(A& a, TargetSpec& t) {
 }
 
 template <class A> void visit(A& a, TargetGridSpec& g) {
-  a.number("half_size_m", g.half_size_m, gt(0));
+  a.number("half_size_m", g.half_size_m, in(kMinTargetLengthM, kMaxTargetLengthM));
   a.number("n_per_side", g.n_per_side, in(3, kMaxGridSide), true);
 }
 
 template <class A> void visit(A& a, TargetCircleSpec& c) {
-  a.number("radius_m", c.radius_m, gt(0));
+  a.number("radius_m", c.radius_m, in(kMinTargetLengthM, kMaxTargetLengthM));
   a.number("n", c.n, in(kMinTargetPoints, kMaxTargetPoints), true);
 }
 
@@ -880,7 +888,7 @@ template <class A> void visit(A& a, PoseView& p) {
 
 template <class A> void visit(A& a, NoiseSpec& n) {
   a.pick("kind", n.kind, words({"gaussian", "uniform_quantization", "gaussian_with_outliers"}));
-  a.grid("sigma_px", n.sigma_px, ge(0), false);
+  a.grid("sigma_px", n.sigma_px, in(0, kMaxSigmaPx), false);
   a.number("trials", n.trials, ge(1));
   // Kind-specific keys: the writer leaves out what the kind does not use.
   if (!A::kWriting || n.kind == "uniform_quantization")
@@ -1618,7 +1626,7 @@ void read_custom(Context* ctx, const YAML::Node& n, const std::string& path,
     std::array<double, 3> x{};
     for (size_t k = 0; k < 3; ++k) {
       ctx->marks[index(p, k)] = e[k].Mark();
-      read_number(ctx, e[k], index(p, k), &x[k], any());
+      read_number(ctx, e[k], index(p, k), &x[k], in(-kMaxTargetLengthM, kMaxTargetLengthM));
     }
     points.push_back(x);
   }
@@ -2099,14 +2107,28 @@ bool load_one_document(Context* ctx, const std::string& text, YAML::Node* root) 
   }
 }
 
+// The tags of YAML's core schema, which the reader honours (`!!str 42` is a string), and none:
+// any other (`!foo`, `!!binary`) would be read as if it were not there.
+bool standard_tag(const std::string& tag) {
+  if (tag.empty() || tag == "?" || tag == "!") return true;  // untagged: made by --set, plain, quoted
+  static const char* const kCore[] = {"str", "int", "float", "bool", "null", "seq", "map"};
+  const std::string prefix = "tag:yaml.org,2002:";
+  if (tag.compare(0, prefix.size(), prefix) != 0) return false;
+  for (const char* t : kCore)
+    if (tag.compare(prefix.size(), std::string::npos, t) == 0) return true;
+  return false;
+}
+
 // The nodes the spec expands to, each alias counted every time it is used (so that a few
-// anchors cannot make the reader visit millions of nodes), and their nesting.
+// anchors cannot make the reader visit millions of nodes), their nesting, and their tags.
 bool check_expansion(Context* ctx, const YAML::Node& root) {
   std::size_t nodes = 0;
+  bool ok = true;
   struct Walk {
     Context* ctx;
     std::size_t* nodes;
-    bool operator()(const YAML::Node& n, int depth) const {
+    bool& ok;
+    bool operator()(const YAML::Node& n, int depth, const std::string& path) const {
       if (++*nodes > kMaxNodes) {
         ctx->error("", n.Mark(), "the spec expands to more than " + std::to_string(kMaxNodes) +
                                      " YAML nodes (aliases count each time they are used)",
@@ -2118,17 +2140,26 @@ bool check_expansion(Context* ctx, const YAML::Node& root) {
                    "at most " + std::to_string(kMaxNesting) + " levels of lists and maps");
         return false;
       }
+      if (!standard_tag(n.Tag())) {  // reported, and the walk goes on: every such tag is one
+        ctx->error(path, n.Mark(), "the tag '" + n.Tag() + "' is not one of YAML's core schema",
+                   "no tag, or one of !!str, !!int, !!float, !!bool, !!null, !!seq, !!map");
+        ok = false;
+      }
       if (n.IsSequence()) {
+        size_t i = 0;
         for (const YAML::Node& e : n)
-          if (!(*this)(e, depth + 1)) return false;
+          if (!(*this)(e, depth + 1, index(path, i++))) return false;
       } else if (n.IsMap()) {
-        for (auto it = n.begin(); it != n.end(); ++it)
-          if (!(*this)(it->first, depth + 1) || !(*this)(it->second, depth + 1)) return false;
+        for (auto it = n.begin(); it != n.end(); ++it) {
+          const std::string at =
+              join(path, it->first.IsScalar() ? it->first.Scalar() : std::string("?"));
+          if (!(*this)(it->first, depth + 1, at) || !(*this)(it->second, depth + 1, at)) return false;
+        }
       }
       return true;
     }
   };
-  return Walk{ctx, &nodes}(root, 0);
+  return Walk{ctx, &nodes, ok}(root, 0, "") && ok;
 }
 
 }  // namespace
@@ -2140,12 +2171,19 @@ ParseResult parse_spec_string(const std::string& yaml_text, const std::string& f
   ctx.file = filename;
   try {
     YAML::Node root;
-    if (!check_input(&ctx, yaml_text) || !load_one_document(&ctx, yaml_text, &root) ||
-        !check_expansion(&ctx, root)) {
+    if (!check_input(&ctx, yaml_text) || !load_one_document(&ctx, yaml_text, &root)) {
       result.errors = ctx.errors;
       return result;
     }
+    // The limits on nodes, nesting and tags hold for the spec with its overrides: a --set value
+    // is YAML too, with anchors and aliases of its own.
     for (const std::string& o : overrides) apply_override(&ctx, &root, o);
+    if (!check_expansion(&ctx, root)) {
+      sort_errors(&ctx.errors);
+      limit_errors(&ctx.errors, filename);
+      result.errors = ctx.errors;
+      return result;
+    }
     ctx.marks[""] = root.Mark();
     Spec spec;
     if (!root.IsMap()) {

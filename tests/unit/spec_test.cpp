@@ -311,7 +311,7 @@ TEST(SpecBad, UnknownKeySuggestsTheNearest) {
 
 TEST(SpecBad, WrongTypeSaysWhatWasExpected) {
   expect_errors("wrong_type.yaml", {{5, 19, "camera.focal_length_m", "wrong type: got 'abc'",
-                                     "a number > 0"}});
+                                     "a number in 0.0001..10"}});
   expect_errors("quoted_number.yaml", {{2, 7, "seed", "wrong type: got the string \"42\"",
                                         "an integer >= 0"}});
 }
@@ -346,7 +346,7 @@ TEST(SpecBad, EmptyGrid) {
 
 TEST(SpecBad, NegativeSigma) {
   expect_errors("negative_sigma.yaml", {{4, 28, "noise.sigma_px[2]", "-0.1 is out of range",
-                                         "a number >= 0"}});
+                                         "a number in 0..1000"}});
 }
 
 TEST(SpecBad, RangeStepZeroWrongDirectionTooMany) {
@@ -378,7 +378,7 @@ TEST(SpecBad, OutOfRangeValues) {
   expect_errors("trials_zero.yaml",
                 {{6, 11, "noise.trials", "0 is out of range", "an integer >= 1"}});
   expect_errors("focal_negative.yaml", {{4, 26, "camera.focal_length_m",
-                                         "-0.0078 is out of range", "a number > 0"}});
+                                         "-0.0078 is out of range", "a number in 0.0001..10"}});
   expect_errors("halt_ranges.yaml",
                 {{5, 17, "halt.converged_px", "0 is out of range", "a number > 0"},
                  {6, 18, "halt.steady_window", "65 is out of range", "an integer in 1..64"},
@@ -528,7 +528,7 @@ TEST(SpecSet, BadOverridesAreReportedAgainstTheSetArgument) {
     const auto e = errors({"noise.sigma_px=[0, -1]"});
     ASSERT_EQ(e.size(), 1u);
     EXPECT_EQ(e[0].str(),
-              "--set:1:20: noise.sigma_px[1]: -1 is out of range (expected a number >= 0)");
+              "--set:1:20: noise.sigma_px[1]: -1 is out of range (expected a number in 0..1000)");
   }
   {
     const auto e = errors({"noise.trails=5"});

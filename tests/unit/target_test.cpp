@@ -152,7 +152,7 @@ TEST(TargetSpec, ErrorsNameFileLineColumn) {
   EXPECT_EQ(one_error(kStudy + "target: {circle: {n: 3}}\n"),
             "t.yaml:4:22: target.circle.n: 3 is out of range (expected an integer in 4..64)");
   EXPECT_EQ(one_error(kStudy + "target: {circle: {n: 8, radius_m: 0}}\n"),
-            "t.yaml:4:35: target.circle.radius_m: 0 is out of range (expected a number > 0)");
+            "t.yaml:4:35: target.circle.radius_m: 0 is out of range (expected a number in 1e-06..1000)");
   EXPECT_EQ(one_error(kStudy + "target: {points: [[0, 0, 0], [1, 0, 0], [0, 1, 0]]}\n"),
             "t.yaml:4:18: target.points: 3 points (expected a list of 4 to 64 points [x, y, z] "
             "(m, target frame))");
@@ -162,7 +162,7 @@ TEST(TargetSpec, ErrorsNameFileLineColumn) {
             "[x, y, z] of 3 numbers (m))");
   EXPECT_EQ(one_error(kStudy + "target: {points: [[0, 0, 0], [0.1, 0, 0], [0, 0.1, x], "
                                "[0.1, 0.1, 0]]}\n"),
-            "t.yaml:4:52: target.points[2][2]: wrong type: got 'x' (expected a number)");
+            "t.yaml:4:52: target.points[2][2]: wrong type: got 'x' (expected a number in -1000..1000)");
   EXPECT_EQ(one_error(kStudy + "target: {points: [[0, 0, 0], [0.1, 0, 0], [0, 0.1, -2], "
                                "[0.1, 0.1, 0]]}\n"),
             "t.yaml:4:43: target.points[2]: point 2 is at z = -0.6 m in the goal frame "

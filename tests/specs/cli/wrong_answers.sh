@@ -18,9 +18,9 @@ Y
 grep -q "zero.yaml:4:.*gains.ibvs\[5\]: the gain of wz is 0" err.txt; rc=$?; check "... named at the gain ($(cat err.txt))" 0 $rc
 sed 's/0.1, 0.1, 0.1, 0.1, 0.1, 0\]/0, 0, 0, 0, 0, 0.1]/' zero.yaml > other_zero.yaml
 "$VSRUN" validate other_zero.yaml >/dev/null 2>&1; check "zero gains for DOFs the task does not displace are fine" 0 $?
-# A focal length that makes every feature 0 px.
-printf 'name: tiny\ntask: {kind: optical_axis_rotation, magnitudes: [30]}\ncontrollers: [ibvs]\ncamera: {focal_length_m: 1e-308}\n' > tiny.yaml
-"$VSRUN" validate tiny.yaml 2>err.txt >/dev/null; check "focal length 1e-308" 2 $?
+# A focal length that makes every feature 0 px (the shortest lens on the largest pixels).
+printf 'name: tiny\ntask: {kind: optical_axis_rotation, magnitudes: [30]}\ncontrollers: [ibvs]\ncamera: {focal_length_m: 0.0001, pixel_size_m: 0.01}\n' > tiny.yaml
+"$VSRUN" validate tiny.yaml 2>err.txt >/dev/null; check "focal length 0.01 px" 2 $?
 grep -q "tiny.yaml:4:26: camera.focal_length_m: the target's corners are" err.txt; rc=$?; check "... named ($(cat err.txt))" 0 $rc
 
 # 15. A --set index past any list says so (not "wrong type").
