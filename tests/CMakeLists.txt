@@ -54,6 +54,12 @@ add_test(NAME spec_hostile
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/spec_errors/hostile.sh
          $<TARGET_FILE:vsrun> ${CMAKE_CURRENT_BINARY_DIR}/hostile_scratch)
 
+# Hostile specs refused with one error each: the lens' undistortion, degenerate goal images,
+# finite ranges, tags, --set aliases, follow-on errors (core/spec/checks.cpp, spec_yaml.cpp).
+add_test(NAME spec_hostile_input
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/spec_errors/hostile_input.sh
+         $<TARGET_FILE:vsrun> ${CMAKE_CURRENT_BINARY_DIR}/hostile_input_scratch)
+
 # Targets of N points: the new keys' errors (exit 2, file:line:column, nothing written) and the
 # homography study on a 16-point grid without controllers: (core/spec/spec_yaml.cpp).
 add_test(NAME spec_targets

@@ -145,6 +145,9 @@ int run_homography_study_spec(const spec::Spec& s, const RunArgs& args) {
   bool ok = dir.write("homography.csv", homography_csv(rows)) &&
             dir.write("summary.csv", homography_summary_csv(cfg, task_name(s.task.kind), rows)) &&
             dir.write("resolved_spec.yaml", resolved);
+  // The poses the study measured at, as the servo study lists them (kinds poses, random_pose).
+  if (const std::string poses = initial_poses_csv(s); !poses.empty())
+    ok = ok && dir.write("poses.csv", poses);
   m.files = dir.written();
   ok = ok && dir.write("manifest.json", manifest_json(m));
   if (!ok || !dir.commit()) {

@@ -589,6 +589,12 @@ int validate_specs(const std::vector<std::string>& paths, const RunArgs& args) {
 int run_specs(const std::vector<std::string>& paths, const RunArgs& args) {
   std::vector<spec::Spec> specs;
   if (!parse_all(paths, args, &specs)) return 2;  // every spec is checked before any runs
+  // A signal while the specs were read and checked: nothing has been created yet, so nothing
+  // is (no results root, no journal).
+  if (args.stop && args.stop->load()) {
+    std::cerr << "vsrun: interrupted while checking the specs; nothing written\n";
+    return 130;
+  }
   // Two specs of one name would write one folder: refused before anything runs.
   std::map<std::string, std::string> seen;
   for (std::size_t i = 0; i < specs.size(); ++i)

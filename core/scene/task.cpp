@@ -47,10 +47,15 @@ Pose initial_camera_pose(const Task& task, double magnitude, const Target& targe
     case TaskKind::kFeatureRotation: {
       // Target rotated by Rf about its centre c: P' = c + Rf (P - c). The camera pose that
       // sees the unrotated target as the camera at the goal sees P' is T = {Rf^T, c - Rf^T c}.
+      // The centre is the centroid of the points: the axis then lies in the feature point
+      // plane, as Task 4 of section 3.1 has it ("an axis perpendicular to the optical axis and
+      // lying in the feature point plane"), for a target off the optical axis or off the
+      // target frame's z = 0 too. The paper's square: its centre (0, 0, depth_m), exactly.
       const Eigen::Vector3d axis =
           task.feature_axis == 'x' ? Eigen::Vector3d::UnitX() : Eigen::Vector3d::UnitY();
       const Eigen::Matrix3d Rf = rotation(axis, rad_from_deg(magnitude));
-      const Eigen::Vector3d c(0, 0, target.depth_m);
+      Eigen::Vector3d c(0, 0, target.depth_m);
+      if (target.points_target_m.cols() > 0) c += target.points_target_m.rowwise().mean();
       T.R = Rf.transpose();
       T.t = c - Rf.transpose() * c;
       break;

@@ -18,7 +18,8 @@ enum class TaskKind {
   kOpticalAxisTranslation,  // magnitude: metres along z, positive = toward the target (-1..1)
   kCameraYRotation,         // magnitude: degrees about the camera's own y axis (10..80)
   kFeatureRotation,         // magnitude: degrees, the target rotated about an in-plane axis
-                            // through its centre perpendicular to the optical axis (10..80)
+                            // through the centroid of its points, perpendicular to the
+                            // optical axis (10..80)
   kPose,                    // magnitude: scale factor applied to an explicit pose's twist
   kPoses,                   // magnitude: index 0..N-1 into a list of explicit poses
   kRandomPose,              // magnitude: index 0..K-1 into K poses drawn from a distribution

@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <map>
+#include <mutex>
 #include <set>
 #include <string>
 #include <vector>
@@ -10,6 +12,7 @@
 #include <Eigen/Eigenvalues>
 
 #include "camera/lens.h"
+#include "camera/lens_check.h"
 #include "control/controller.h"
 #include "geometry/angles.h"
 #include "plant/puma560_model.h"
@@ -24,15 +27,22 @@ namespace {
 
 constexpr int kMaxEpisodes = 10000000;  // controllers x magnitudes x depth x sigma x trials
 constexpr double kMaxRecordedRows = 2000000;
+// How far, px, an undistorted image pixel may be from the pinhole projection (docs/SPEC.md
+// says why: far below noise and the convergence threshold, far above a converged iteration).
+constexpr double kMaxUndistortionErrorPx = 1e-3;
+// How far, px, the farthest goal image point must be from the others' line (docs/SPEC.md).
+constexpr double kMinGoalImageSpreadPx = 1.0;
 
-// Whether `v` is a value of `sorted_grid` (ascending). How far a grid value may be from `v`
-// and still be it grows with that value's distance from `v` on either side, so only the
-// nearest value below and the nearest above can be it: a binary search, not a scan, so that
-// selections of 10^6 values against a grid of 10^6 stay O(n log n).
 bool on_grid(const std::vector<double>& sorted_grid, double v) {
-  const auto above = std::lower_bound(sorted_grid.begin(), sorted_grid.end(), v);
-  if (above != sorted_grid.end() && same_grid_value(v, *above)) return true;
-  return above != sorted_grid.begin() && same_grid_value(v, *std::prev(above));
+  return on_sorted_grid(sorted_grid, v);
+}
+
+// Whether the spec has an error at or under `path` already: a check across fields that reads
+// that key would only repeat it as another error (a typo in task.kind is not also "task.
+// feature_axis is only used with kind: feature_rotation").
+bool erred(const Context* ctx, const std::string& path) {
+  return std::any_of(ctx->errors.begin(), ctx->errors.end(),
+                     [&](const SpecError& e) { return path_within(e.key_path, path); });
 }
 
 template <class T> std::vector<T> sorted(std::vector<T> v) {
@@ -185,10 +195,12 @@ void validate_controllers(Context* ctx, Spec* s) {
   for (const std::string& c : names) keys.push_back(c);
   for (const std::string& c : controller_names())
     if (!named.count(c)) keys.push_back(c);
+  // An entry refused in controllers is no name for gains to be wrong about.
+  const bool entries_known = !erred(ctx, "controllers");
   for (const auto& [k, mark] : ctx->gains_entry_keys)
     if (!named.count(k)) {
       s->gains.explicit_gains.erase(k);
-      ctx->error(join("gains", k), mark, unknown_value("key", k, keys), one_of(keys));
+      if (entries_known) ctx->error(join("gains", k), mark, unknown_value("key", k, keys), one_of(keys));
     }
 }
 
@@ -224,7 +236,7 @@ void check_magnitude_distribution(Context* ctx, const MagnitudeDistributionSpec&
   const std::pair<const char*, const char*> keys[] = {
       {"min", "uniform"}, {"max", "uniform"}, {"mean", "normal"}, {"sigma", "normal"}};
   for (const auto& [key, kind] : keys)
-    if (ctx->present(join(path, key)) && d.kind != kind)
+    if (ctx->present(join(path, key)) && d.kind != kind && !erred(ctx, join(path, "kind")))
       ctx->error_at(join(path, key), join(path, key) + " is only used with kind: " + kind,
                     join(path, "kind") + ": " + kind + ", or no " + join(path, key));
   if (d.kind == "normal") {
@@ -268,17 +280,21 @@ PoseDistribution pose_distribution_of(const TaskSpec& t) {
 
 // The farthest a start may put the camera from the goal, m: listed, scaled or drawn.
 constexpr double kMaxStartDistanceM = 1e3;
+// The largest rotation a start may give the camera, deg: a full turn (a larger one is a
+// rotation by less, written so that its angle loses digits).
+constexpr double kMaxStartRotationDeg = 360;
 
 // task kinds poses and random_pose: their keys only with them, the implied magnitudes (the
 // pose indices), and random poses that can be drawn.
 void validate_indexed_poses(Context* ctx, Spec* s) {
   TaskSpec& t = s->task;
   const std::string kind = task_name(t.kind);
-  if (ctx->present("task.poses") && t.kind != TaskKind::kPoses)
+  const bool kind_known = !erred(ctx, "task.kind");  // else the kind's keys are not judged
+  if (ctx->present("task.poses") && t.kind != TaskKind::kPoses && kind_known)
     ctx->error_at("task.poses", "task.poses is only used with kind: poses",
                   "no task.poses for kind " + kind);
   for (const char* key : {"count", "distribution"})
-    if (ctx->present(std::string("task.") + key) && t.kind != TaskKind::kRandomPose)
+    if (ctx->present(std::string("task.") + key) && t.kind != TaskKind::kRandomPose && kind_known)
       ctx->error_at(std::string("task.") + key, std::string("task.") + key +
                     " is only used with kind: random_pose", "no task." + std::string(key) +
                     " for kind " + kind);
@@ -310,15 +326,19 @@ void check_random_poses(Context* ctx, const Spec& s) {
 
 // kinds pose and poses: every listed start is one the camera sees (every point of the target in
 // front of it and on the image), the condition random poses are redrawn on; from any other
-// start every episode ends at iteration 0 (depth, or feature_lost) and measures nothing.
+// start every episode ends at iteration 0 (depth, or feature_lost) and measures nothing. The
+// homography study holds every kind's poses to it: it estimates from the points as imaged, and a
+// point behind the camera or off a finite image has no image to estimate from.
 void check_listed_starts(Context* ctx, const Spec& s) {
   const TaskSpec& t = s.task;
-  if (t.kind != TaskKind::kPose && t.kind != TaskKind::kPoses) return;
+  const bool study_poses = s.study == "homography" && t.kind != TaskKind::kRandomPose;
+  if (t.kind != TaskKind::kPose && t.kind != TaskKind::kPoses && !study_poses) return;
   const Lens lens = lens_of(s.camera);
   const Target target = target_of(s.target);
   const TargetPoints P = target.all_points_goal();
   Task task;
   task.kind = t.kind;
+  task.feature_axis = t.feature_axis;
   for (int k = 0; k < 3; ++k) {  // as sweep's task_of converts them
     task.pose_translation_m(k) = t.pose_translation_m[k];
     task.pose_theta_u_rad(k) = rad_from_deg(t.pose_theta_u_deg[k]);
@@ -335,7 +355,8 @@ void check_listed_starts(Context* ctx, const Spec& s) {
     const bool listed = t.kind == TaskKind::kPoses;
     const std::string where = listed ? elem_path(ctx, "task.poses", i)
                               : ctx->present("task.magnitudes") ? elem_path(ctx, "task.magnitudes", i)
-                                                                : std::string("task.pose");
+                              : t.kind == TaskKind::kPose ? std::string("task.pose")
+                                                          : std::string("task");
     const std::string start = listed ? "pose " + std::to_string(i) : "magnitude " + format_number(m);
     if (!near)
       ctx->error_at(where, start + " starts the camera " + format_number(T.t.stableNorm()) +
@@ -348,6 +369,39 @@ void check_listed_starts(Context* ctx, const Spec& s) {
   }
 }
 
+// The rotation of a start written as a scaled or listed theta u is at most a full turn
+// (kMaxStartRotationDeg): a scale of 1e308 would make its angle infinite, and a rotation vector
+// beyond a turn is one of less written so that its angle has lost digits. (The rotation kinds'
+// magnitudes are angles themselves, any finite number of degrees.)
+void check_rotation_magnitudes(Context* ctx, const Spec& s) {
+  const TaskSpec& t = s.task;
+  const std::string bound = format_number(kMaxStartRotationDeg);
+  if (t.kind == TaskKind::kPose) {
+    const double per_unit_deg = Eigen::Map<const Eigen::Vector3d>(t.pose_theta_u_deg.data()).stableNorm();
+    for (size_t i = 0; i < t.magnitudes.values.size(); ++i) {
+      const double m = t.magnitudes.values[i];
+      if (!(std::abs(m) * per_unit_deg <= kMaxStartRotationDeg)) {
+        const std::string where = ctx->present("task.magnitudes")
+                                      ? elem_path(ctx, "task.magnitudes", i) : std::string("task.pose");
+        ctx->error_at(where, "magnitude " + format_number(m) + " rotates the camera by " +
+                      format_number(std::abs(m) * per_unit_deg) + " deg, more than a full turn",
+                      "|magnitude| x |pose.theta_u_deg| at most " + bound + " deg");
+        return;
+      }
+    }
+  }
+  if (t.kind == TaskKind::kPoses)
+    for (size_t i = 0; i < t.poses.size(); ++i) {
+      const double angle = Eigen::Map<const Eigen::Vector3d>(t.poses[i].theta_u_deg.data()).stableNorm();
+      if (!(angle <= kMaxStartRotationDeg)) {
+        ctx->error_at(join(index("task.poses", i), "theta_u_deg"), "pose " + std::to_string(i) +
+                      " rotates the camera by " + format_number(angle) +
+                      " deg, more than a full turn", "|theta_u_deg| at most " + bound + " deg");
+        return;
+      }
+    }
+}
+
 // task: the pose task's one implied magnitude, the keys of one kind only, and starts in front
 // of the target.
 void validate_task(Context* ctx, Spec* s) {
@@ -355,10 +409,11 @@ void validate_task(Context* ctx, Spec* s) {
   if (t.kind == TaskKind::kPose && s->task.magnitudes.values.empty())
     s->task.magnitudes.values = {1.0};
   validate_indexed_poses(ctx, s);
-  if (ctx->present("task.pose") && t.kind != TaskKind::kPose)
+  const bool kind_known = !erred(ctx, "task.kind");  // else the kind's keys are not judged
+  if (ctx->present("task.pose") && t.kind != TaskKind::kPose && kind_known)
     ctx->error_at("task.pose", "task.pose is only used with kind: pose",
                   "no task.pose for kind " + std::string(task_name(t.kind)));
-  if (ctx->present("task.feature_axis") && t.kind != TaskKind::kFeatureRotation)
+  if (ctx->present("task.feature_axis") && t.kind != TaskKind::kFeatureRotation && kind_known)
     ctx->error_at("task.feature_axis", "task.feature_axis is only used with kind: feature_rotation",
                   "no task.feature_axis for kind " + std::string(task_name(t.kind)));
   if (t.kind == TaskKind::kOpticalAxisTranslation) {
@@ -377,8 +432,15 @@ void validate_task(Context* ctx, Spec* s) {
                              : "magnitudes < the nearest point's depth ") + format_number(nearest));
         break;
       }
+      if (m < -kMaxStartDistanceM) {
+        ctx->error_at(elem_path(ctx, "task.magnitudes", i), "magnitude " + format_number(m) +
+                      " m starts the camera more than " + format_number(kMaxStartDistanceM) +
+                      " m from the goal", "magnitudes >= " + format_number(-kMaxStartDistanceM));
+        break;
+      }
     }
   }
+  check_rotation_magnitudes(ctx, *s);
 }
 
 void check_image_size(Context* ctx, const Spec& s) {
@@ -409,12 +471,21 @@ void check_goal_on_image(Context* ctx, const Spec& s) {
 void check_distortion(Context* ctx, const Spec& s) {
   const DistortionSpec& ds = s.camera.distortion;
   const Distortion d{ds.k1, ds.k2, ds.p1, ds.p2, ds.k3};
-  if (!d.any()) return;
+  if (!d.any()) {
+    // Features as the image has them (undistort: false) differ from the pinhole's only by a
+    // distortion: without one the key says nothing, and most likely the distortion was lost.
+    if (!s.camera.undistort && ctx->present("camera.undistort") && !erred(ctx, "camera.distortion"))
+      ctx->error_at("camera.undistort", "camera.undistort: false leaves the image pixels "
+                    "distorted, and camera.distortion gives no distortion",
+                    "a non-zero camera.distortion, or no camera.undistort");
+    return;
+  }
   if (s.study != "servo")
     return ctx->error_at("camera.distortion", "the homography study measures the pinhole "
                          "projection: camera.distortion is only used with study: servo",
                          "study: servo, or no camera.distortion");
   const auto& sz = s.camera.image_size_px;
+  if (erred(ctx, "camera.image_size_px")) return;  // no image to fit the lens over
   if (sz[0] <= 0 || sz[1] <= 0)
     return ctx->error_at("camera.distortion", "a distorted lens needs a finite image",
                          "camera.image_size_px: [width, height] > 0");
@@ -424,10 +495,26 @@ void check_distortion(Context* ctx, const Spec& s) {
   const double corner = std::hypot(du, dv) / s.camera.focal_px();  // normalized radius
   const double fold = fold_radius(d);
   if (std::isfinite(fold) && distorted_radius(d, fold) <= corner)
-    ctx->error_at("camera.distortion", "the radial distortion folds over at normalized radius " +
-                  format_number(std::round(fold * 1e4) / 1e4) + ", inside the image (its corner "
-                  "is at " + format_number(std::round(corner * 1e4) / 1e4) + ")",
-                  "coefficients whose radial map increases out to the image's corners");
+    return ctx->error_at("camera.distortion", "the radial distortion folds over at normalized "
+                         "radius " + format_number(std::round(fold * 1e4) / 1e4) + ", inside the "
+                         "image (its corner is at " + format_number(std::round(corner * 1e4) / 1e4) +
+                         ")", "coefficients whose radial map increases out to the image's corners");
+  // The features handed on are the measured pixels undistorted: the undistortion must invert
+  // the distortion wherever the camera images a point, the goal's points among them.
+  if (!s.camera.undistort) return;
+  const UndistortionRoundTrip trip = undistortion_round_trip(lens_of(s.camera), target_points_in(s));
+  if (!(trip.worst_px <= kMaxUndistortionErrorPx))
+    ctx->error_at("camera.distortion", "undistorting the image does not give back the pinhole "
+                  "projection: at image pixel (" +
+                  format_number(std::round(trip.worst_image_px.x() * 10) / 10) + ", " +
+                  format_number(std::round(trip.worst_image_px.y() * 10) / 10) + ") it " +
+                  (std::isfinite(trip.worst_px)
+                       ? "is " + format_number(std::round(trip.worst_px * 1e3) / 1e3) + " px off"
+                       : std::string("gives no finite pixel")) +
+                  " (cv::undistortPoints does not converge there)",
+                  "coefficients whose undistortion is within " +
+                  format_number(kMaxUndistortionErrorPx) + " px over the image, or "
+                  "camera.undistort: false");
 }
 
 // noise: a kind's own keys only with that kind.
@@ -441,7 +528,7 @@ void check_noise_keys(Context* ctx, const Spec& s) {
       {"outlier_probability", "gaussian_with_outliers"},
       {"outlier_px", "gaussian_with_outliers"}};
   for (const auto& [key, kind] : keys)
-    if (ctx->present(std::string("noise.") + key) && s.noise.kind != kind)
+    if (ctx->present(std::string("noise.") + key) && s.noise.kind != kind && !erred(ctx, "noise.kind"))
       ctx->error_at(std::string("noise.") + key, std::string("noise.") + key +
                     " is only used with kind: " + kind, "noise.kind: " + std::string(kind) +
                     ", or no noise." + key);
@@ -450,7 +537,7 @@ void check_noise_keys(Context* ctx, const Spec& s) {
 void check_gains_given(Context* ctx, const Spec& s) {
   if (s.gains.automatic) return;
   for (const std::string& c : s.controller_names())
-    if (!s.gains.explicit_gains.count(c))
+    if (!s.gains.explicit_gains.count(c) && !erred(ctx, join("gains", c)))
       ctx->error_at("gains", "no gains for controller '" + c + "' and auto is false",
                     "gains." + c + ": [6 gains], or auto");
 }
@@ -467,7 +554,10 @@ void check_task_can_move(Context* ctx, const Spec& s) {
     case TaskKind::kOpticalAxisRotation: needed[5] = true; break;
     case TaskKind::kOpticalAxisTranslation: needed[2] = true; break;
     case TaskKind::kCameraYRotation: needed[4] = true; break;
-    case TaskKind::kFeatureRotation: needed[s.task.feature_axis == 'x' ? 3 : 4] = true; break;
+    case TaskKind::kFeatureRotation:
+      if (!erred(ctx, "task.feature_axis"))  // else which axis is not known
+        needed[s.task.feature_axis == 'x' ? 3 : 4] = true;
+      break;
     case TaskKind::kPose:
       for (int i = 0; i < 3; ++i) {
         needed[i] = s.task.pose_translation_m[i] != 0;
@@ -525,16 +615,70 @@ void check_task_can_move(Context* ctx, const Spec& s) {
                   "pixel_size_m * target.half_size_m / target.depth_m >= 1)");
 }
 
+// The first of `paths` the spec writes; the last when it writes none.
+std::string first_present(const Context* ctx, const std::vector<std::string>& paths) {
+  for (const std::string& p : paths)
+    if (ctx->present(p)) return p;
+  return paths.back();
+}
+
+// The excursion rule halts an episode once a feature is farther than halt.excursion_px from the
+// principal point: a goal whose features lie there already would halt every episode as it
+// nears the goal.
+void check_goal_within_excursion(Context* ctx, const Spec& s) {
+  if (s.study != "servo") return;
+  const Lens lens = lens_of(s.camera);
+  const TargetPoints P = target_points_in(s);
+  if (!(P.row(2).array() > 0).all()) return;  // refused at the target
+  // The goal features as the controllers get them (Lens::features): the image pixels, or with
+  // undistort the pinhole projection.
+  Eigen::Matrix2Xd px(2, P.cols());
+  if (lens.distorted() && !lens.undistorts()) {
+    lens.image_px(P, px);
+  } else {
+    for (Eigen::Index i = 0; i < P.cols(); ++i) px.col(i) = lens.intrinsics().project(P.col(i));
+  }
+  const Eigen::Vector2d pp(s.camera.principal_point_px[0], s.camera.principal_point_px[1]);
+  const double radius_px = (px.colwise() - pp).colwise().norm().maxCoeff();
+  if (radius_px < s.halt.excursion_px) return;
+  std::string target_key = "target";
+  for (const char* k : {"target.points", "target.circle", "target.square", "target.half_size_m"})
+    if (ctx->present(k)) {
+      target_key = k;
+      break;
+    }
+  ctx->error_at(first_present(ctx, {"halt.excursion_px", target_key, "camera.focal_length_m",
+                                    "camera.pixel_size_m", "halt"}),
+                "at the goal the target's features are up to " +
+                format_number(std::round(radius_px * 10) / 10) + " px from the principal point, "
+                "beyond halt.excursion_px (" + format_number(s.halt.excursion_px) + "): every "
+                "episode nearing the goal would halt as an excursion",
+                "halt.excursion_px above " + format_number(std::ceil(radius_px)) + ", or a " +
+                target_key + " and camera whose goal image is nearer the principal point");
+}
+
 // What a selection (an expectation's where, a record entry) names must be what the spec runs:
 // a selection that matches no episode is an error of the spec, found before anything runs.
 // `path` is the selection's key, e.g. "expect[0].where" or "record[1]".
 
-void check_controllers_run(Context* ctx, const Spec& s, const std::string& path,
-                           const std::vector<std::string>& names) {
+// What the selections are checked against, and which of those keys have errors of their own
+// already (a selection is not checked against a refused key: that would only repeat its error).
+struct SelectionAxes {
+  explicit SelectionAxes(const Context* ctx)
+      : controllers(!erred(ctx, "controllers")), depth(!erred(ctx, "depth")),
+        task_kind(!erred(ctx, "task.kind")),
+        magnitudes(task_kind && !erred(ctx, "task.magnitudes") && !erred(ctx, "task.count") &&
+                   !erred(ctx, "task.poses")),
+        sigma_px(!erred(ctx, "noise.sigma_px")), trials(!erred(ctx, "noise.trials")) {}
+  bool controllers, depth, task_kind, magnitudes, sigma_px, trials;
+};
+
+void check_controllers_run(Context* ctx, const Spec& s, const SelectionAxes& ok,
+                           const std::string& path, const std::vector<std::string>& names) {
   const std::vector<std::string> entries = s.controller_names();
-  // No controllers (the key missing, empty or refused): that error is reported once, where
-  // it is; checking selections against nothing would only repeat it for every entry.
-  if (entries.empty()) return;
+  // No controllers, or some refused (the key missing, empty, or an entry wrong): that error is
+  // reported once, where it is; checking selections against them would only repeat it.
+  if (entries.empty() || !ok.controllers) return;
   const std::set<std::string> known(entries.begin(), entries.end());
   for (size_t k = 0; k < names.size(); ++k) {
     if (known.count(names[k])) continue;
@@ -545,8 +689,9 @@ void check_controllers_run(Context* ctx, const Spec& s, const std::string& path,
   }
 }
 
-void check_depths_run(Context* ctx, const Spec& s, const std::string& path,
-                      const std::vector<DepthMode>& modes) {
+void check_depths_run(Context* ctx, const Spec& s, const SelectionAxes& ok,
+                      const std::string& path, const std::vector<DepthMode>& modes) {
+  if (!ok.depth) return;  // reported there
   for (size_t k = 0; k < modes.size(); ++k)
     if (std::find(s.depth.begin(), s.depth.end(), modes[k]) == s.depth.end()) {
       std::vector<std::string> d;
@@ -579,32 +724,38 @@ void check_filter_on_axis(Context* ctx, const std::string& path, const std::stri
 }
 
 void check_expectation_selections(Context* ctx, const Spec& s) {
+  const SelectionAxes ok(ctx);
   for (size_t i = 0; i < s.expect.size(); ++i) {
     const ExpectationWhere& w = s.expect[i].where;
     const std::string p = join(index("expect", i), "where");
-    check_controllers_run(ctx, s, p, w.controller);
-    check_depths_run(ctx, s, p, w.depth);
-    for (size_t k = 0; k < w.task.size(); ++k)
+    check_controllers_run(ctx, s, ok, p, w.controller);
+    check_depths_run(ctx, s, ok, p, w.depth);
+    for (size_t k = 0; k < w.task.size() && ok.task_kind; ++k)
       if (w.task[k] != task_name(s.task.kind))
         ctx->error_at(elem_path(ctx, join(p, "task"), k),
                       "task '" + w.task[k] + "' is not the spec's task",
                       std::string(task_name(s.task.kind)));
-    check_filter_on_axis(ctx, p, "magnitude", w.magnitude, "task.magnitudes",
-                         s.task.magnitudes.values);
-    check_filter_on_axis(ctx, p, "sigma_px", w.sigma_px, "noise.sigma_px",
-                         s.noise.sigma_px.values);
+    if (ok.magnitudes)
+      check_filter_on_axis(ctx, p, "magnitude", w.magnitude, "task.magnitudes",
+                           s.task.magnitudes.values);
+    if (ok.sigma_px)
+      check_filter_on_axis(ctx, p, "sigma_px", w.sigma_px, "noise.sigma_px",
+                           s.noise.sigma_px.values);
   }
 }
 
 void check_record_selections(Context* ctx, const Spec& s) {
+  const SelectionAxes ok(ctx);
   for (size_t i = 0; i < s.record.size(); ++i) {
     const EpisodeSelector& r = s.record[i];
     const std::string p = index("record", i);
-    check_controllers_run(ctx, s, p, r.controller);
-    check_on_axis(ctx, p, "magnitude", r.magnitude, "task.magnitudes", s.task.magnitudes.values);
-    check_depths_run(ctx, s, p, r.depth);
-    check_on_axis(ctx, p, "sigma_px", r.sigma_px, "noise.sigma_px", s.noise.sigma_px.values);
-    for (size_t k = 0; k < r.trial.size(); ++k)
+    check_controllers_run(ctx, s, ok, p, r.controller);
+    if (ok.magnitudes)
+      check_on_axis(ctx, p, "magnitude", r.magnitude, "task.magnitudes", s.task.magnitudes.values);
+    check_depths_run(ctx, s, ok, p, r.depth);
+    if (ok.sigma_px)
+      check_on_axis(ctx, p, "sigma_px", r.sigma_px, "noise.sigma_px", s.noise.sigma_px.values);
+    for (size_t k = 0; k < r.trial.size() && ok.trials; ++k)
       if (r.trial[k] >= s.noise.trials)
         ctx->error_at(elem_path(ctx, join(p, "trial"), k),
                       "trial " + std::to_string(r.trial[k]) + " is not run (noise.trials is " +
@@ -646,6 +797,35 @@ bool needs_planar_target(const std::string& law) {
   return law == "hvs" || law == "kd" || law == "2.5d";
 }
 
+// The goal image must span the image plane. Points whose goal image lies within a pixel of one
+// line (a target plane through the goal camera centre, d* ~ 0, images as a line) leave the
+// homography and the interaction matrix without a goal to servo to; the pixel is the 1 px the
+// goal features must be from the principal point (check_task_can_move). False when refused.
+bool check_goal_image_spread(Context* ctx, const Spec& s, const std::string& at,
+                             const Target& target) {
+  const double f = s.camera.focal_px();
+  if (!(f > 0) || !std::isfinite(f)) return true;  // the camera's own error
+  const TargetPoints P = target.all_points_goal();
+  const Eigen::Index n = P.cols();
+  Eigen::Matrix2Xd px(2, n);
+  for (Eigen::Index i = 0; i < n; ++i) px.col(i) = f * P.col(i).head<2>() / P(2, i);
+  const Eigen::Vector2d c = px.rowwise().mean();
+  const Eigen::Matrix2d S = (px.colwise() - c) * (px.colwise() - c).transpose();
+  const Eigen::Vector2d across = Eigen::SelfAdjointEigenSolver<Eigen::Matrix2d>(S).eigenvectors().col(0);
+  const double off_px = ((px.colwise() - c).transpose() * across).cwiseAbs().maxCoeff();
+  if (off_px >= kMinGoalImageSpreadPx) return true;
+  ctx->error_at(at, "at the goal the target's points image within " +
+                format_number(std::round(off_px * 1e3) / 1e3) + " px of one line" +
+                (target.planar() ? " (their plane passes " +
+                                       format_number(std::round(target.distance_goal_m() * 1e6) / 1e6) +
+                                       " m from the goal camera centre)"
+                                 : std::string()) +
+                ": the goal image is degenerate",
+                "points whose goal image is at least " + format_number(kMinGoalImageSpreadPx) +
+                " px off their least-squares line (a target plane farther from the goal camera)");
+  return false;
+}
+
 // target: one shape key; points in front of the goal camera, apart, not on one line; what
 // each study and plant can run (the servo loop: 4 points this version; the homography laws: a
 // planar target; the work cell: the paper's square, whose dots it renders).
@@ -671,6 +851,7 @@ void validate_target(Context* ctx, Spec* s) {
                   given + " it is not used", "no target.half_size_m (target.square has its own "
                   "half_size_m)");
   const std::string at = given;
+  if (erred(ctx, at)) return;  // a point, a count or a size refused: the rest would follow from it
   const Target target = target_of(t);
   const int n = target.size();
   if (t.shape == TargetShape::kPoints && static_cast<int>(t.points.size()) == n) {
@@ -703,6 +884,7 @@ void validate_target(Context* ctx, Spec* s) {
     if (!(es.eigenvalues()(1) > 1e-12 * es.eigenvalues()(2)))
       return ctx->error_at(at, "the points lie on one line", "points that span a plane or space");
   }
+  if (!check_goal_image_spread(ctx, *s, at, target)) return;
   if (s->plant.is_puma560())
     ctx->error_at(at, "the puma560 work cell renders the paper's square's dots: " + at +
                   " is only used with plant.kind: kinematic", "no " + at + " with plant.kind: "
@@ -727,7 +909,35 @@ void validate_target(Context* ctx, Spec* s) {
 
 }  // namespace
 
+// The errors that only follow from an unknown kind word (study, plant.kind, task.kind): with
+// the word wrong, no kind's keys are judged, so a key of the intended kind is not also "only
+// used with" another, a homography study written `study: homograpy` is not also missing
+// controllers, and a `kind: random_pse` not also missing magnitudes.
+void drop_errors_of_unknown_kinds(Context* ctx) {
+  std::map<std::string, bool> word_erred;  // chooser path -> it has an error (asked once each)
+  auto unknown = [&](const std::string& chooser) {
+    const auto it = word_erred.find(chooser);
+    return it != word_erred.end() ? it->second : (word_erred[chooser] = erred(ctx, chooser));
+  };
+  std::vector<SpecError> kept;
+  for (const SpecError& e : ctx->errors) {
+    const auto k = ctx->kind_only.find(e.key_path);
+    const bool other_kinds_key = k != ctx->kind_only.end() &&
+                                 k->second.chooser_path != e.key_path &&
+                                 unknown(k->second.chooser_path);
+    const bool study_needs = e.key_path == "controllers" && !ctx->present("controllers") &&
+                             unknown("study");
+    const bool kind_needs = e.key_path == "task.magnitudes" && !ctx->present("task.magnitudes") &&
+                            unknown("task.kind");
+    if (!other_kinds_key && !study_needs && !kind_needs) kept.push_back(e);
+  }
+  ctx->errors = std::move(kept);
+}
+
 void check_spec(Context* ctx, Spec* s) {
+  drop_errors_of_unknown_kinds(ctx);
+  // What a study may run together is judged once the study is known.
+  if (erred(ctx, "study")) return;
   validate_plant(ctx, s);
   validate_target(ctx, s);
   validate_task(ctx, s);
@@ -738,6 +948,7 @@ void check_spec(Context* ctx, Spec* s) {
   check_noise_keys(ctx, *s);
   check_gains_given(ctx, *s);
   check_task_can_move(ctx, *s);
+  check_goal_within_excursion(ctx, *s);
   check_expectation_selections(ctx, *s);
   check_record_selections(ctx, *s);
   check_recorded_rows(ctx, *s);
@@ -747,9 +958,41 @@ void check_spec(Context* ctx, Spec* s) {
   if (ctx->errors.empty()) check_listed_starts(ctx, *s);
 }
 
-// random_poses_of (spec_yaml.h); validation draws them to find a distribution that cannot give
-// a start the camera sees.
-RandomPoses draw_spec_poses(const Spec& s) {
+namespace {
+
+// What a spec's random poses depend on, as numbers: the count, the distribution, the lens and
+// the target's points (the seed is kept apart: 64 bits).
+std::vector<double> pose_draw_inputs(const Spec& s) {
+  const Lens lens = lens_of(s.camera);
+  const Intrinsics& K = lens.intrinsics();
+  const Distortion& d = lens.distortion();
+  std::vector<double> in = {static_cast<double>(s.task.count), K.focal_px, K.u0_px, K.v0_px,
+                            static_cast<double>(K.width_px), static_cast<double>(K.height_px),
+                            d.k1, d.k2, d.p1, d.p2, d.k3};
+  const PoseDistribution pd = pose_distribution_of(s.task);
+  for (const MagnitudeDistribution& m : {pd.translation_m, pd.rotation_rad})
+    in.insert(in.end(), {static_cast<double>(m.kind), m.min, m.max, m.mean, m.sigma});
+  const TargetPoints P = target_of(s.target).all_points_goal();
+  in.push_back(static_cast<double>(P.cols()));
+  in.insert(in.end(), P.data(), P.data() + P.size());
+  return in;
+}
+
+struct LastDraw {
+  std::mutex mutex;
+  bool valid = false;
+  std::uint64_t seed = 0;
+  std::vector<double> inputs;
+  RandomPoses poses;
+  int draws = 0;
+};
+
+LastDraw& last_draw() {
+  static LastDraw last;
+  return last;
+}
+
+RandomPoses draw_poses(const Spec& s) {
   const Lens lens = lens_of(s.camera);
   const Target target = target_of(s.target);
   // The paper's four points keep the fixed-size types the servo loop sees them with.
@@ -760,6 +1003,34 @@ RandomPoses draw_spec_poses(const Spec& s) {
                            random_pose_seed(s.seed), [&](const Pose& T) {
                              return four ? target_in_view(lens, P4, T) : target_in_view(lens, P, T);
                            });
+}
+
+}  // namespace
+
+// random_poses_of (spec_yaml.h). Validation draws the poses (to find a distribution that cannot
+// give a start the camera sees), and the run draws them for its episodes and for poses.csv:
+// the last draw is kept with what it was drawn from, so that one spec's poses are drawn once
+// per process (100 000 poses with redraws take seconds) and a spec that differs in anything
+// the draw reads is drawn afresh. The same poses either way: the draw is a function of those
+// inputs alone.
+RandomPoses draw_spec_poses(const Spec& s) {
+  LastDraw& last = last_draw();
+  std::vector<double> inputs = pose_draw_inputs(s);
+  const std::lock_guard<std::mutex> lock(last.mutex);
+  if (!last.valid || last.seed != s.seed || last.inputs != inputs) {
+    last.poses = draw_poses(s);
+    ++last.draws;
+    last.seed = s.seed;
+    last.inputs = std::move(inputs);
+    last.valid = true;
+  }
+  return last.poses;
+}
+
+int spec_pose_draws() {
+  LastDraw& last = last_draw();
+  const std::lock_guard<std::mutex> lock(last.mutex);
+  return last.draws;
 }
 
 }  // namespace vs::spec::detail

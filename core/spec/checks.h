@@ -22,7 +22,10 @@ std::string depth_word(DepthMode m);
 // on the way (section 3.5).
 void check_spec(Context* ctx, Spec* s);
 
-// The initial poses of a task of kind random_pose (spec_yaml.h random_poses_of).
+// The initial poses of a task of kind random_pose (spec_yaml.h random_poses_of): drawn once per
+// process for a spec, and shared.
 RandomPoses draw_spec_poses(const Spec& s);
+// How many times this process has drawn random poses for draw_spec_poses (a test's view).
+int spec_pose_draws();
 
 }  // namespace vs::spec::detail

@@ -14,19 +14,34 @@ namespace vs::spec {
 
 namespace {
 
-template <class T> bool in_list(const std::vector<T>& list, const T& v) {
-  return list.empty() || std::find(list.begin(), list.end(), v) != list.end();
-}
-
-bool selects(const ExpectationWhere& w, const EpisodeRow& r) {
-  if (!in_list(w.controller, r.controller) || !in_list(w.task, r.task)) return false;
-  if (!w.depth.empty()) {
-    bool found = false;
-    for (DepthMode m : w.depth) found = found || r.depth == depth_name(m);
-    if (!found) return false;
+// An expectation's where: made ready to ask of every row: its lists sorted once, each row
+// looked up by binary search (a where: may list 10^6 magnitudes, the results hold 10^7 rows).
+class Selection {
+ public:
+  explicit Selection(const ExpectationWhere& w)
+      : controller_(w.controller.begin(), w.controller.end()), task_(w.task.begin(), w.task.end()),
+        magnitude_(w.magnitude), sigma_px_(w.sigma_px) {
+    for (DepthMode m : w.depth) depth_.insert(depth_name(m));
+    std::sort(magnitude_.values.begin(), magnitude_.values.end());
+    std::sort(sigma_px_.values.begin(), sigma_px_.values.end());
   }
-  return w.magnitude.matches(r.magnitude) && w.sigma_px.matches(r.sigma_px);
-}
+  bool selects(const EpisodeRow& r) const {
+    return in(controller_, r.controller) && in(task_, r.task) && in(depth_, r.depth) &&
+           matches(magnitude_, r.magnitude) && matches(sigma_px_, r.sigma_px);
+  }
+
+ private:
+  static bool in(const std::set<std::string>& names, const std::string& v) {
+    return names.empty() || names.count(v) != 0;
+  }
+  // ValueFilter::matches, on sorted values.
+  static bool matches(const ValueFilter& f, double v) {
+    if (f.is_range || f.values.empty()) return f.matches(v);
+    return on_sorted_grid(f.values, v);
+  }
+  std::set<std::string> controller_, task_, depth_;
+  ValueFilter magnitude_, sigma_px_;
+};
 
 std::string describe(const EpisodeRow& r) {
   return r.controller + " magnitude " + format_number(r.magnitude) + " depth " + r.depth +
@@ -195,8 +210,9 @@ std::vector<Verdict> evaluate(const std::vector<Expectation>& expectations,
     v.claim = e.claim;
     v.status = e.status;
     std::vector<const EpisodeRow*> sel;
+    const Selection where(e.where);
     for (const EpisodeRow& r : rows)
-      if (selects(e.where, r)) sel.push_back(&r);
+      if (where.selects(r)) sel.push_back(&r);
     v.selected = static_cast<int>(sel.size());
     if (sel.empty()) {
       v.result = Verdict::Result::kEmptySelection;

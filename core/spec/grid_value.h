@@ -3,6 +3,8 @@
 
 #include <algorithm>
 #include <cmath>
+#include <iterator>
+#include <vector>
 
 namespace vs::spec {
 
@@ -13,6 +15,16 @@ namespace vs::spec {
 // grid values to 1e-9 instead: sweep/seeding.h, a hash, not a comparison.)
 inline bool same_grid_value(double a, double b) {
   return std::abs(a - b) <= 1e-9 * std::max(1.0, std::abs(b));
+}
+
+// Whether `v` is a value of `sorted_grid` (ascending). How far a grid value may be from `v`
+// and still be it grows with that value's distance from `v` on either side, so only the
+// nearest value below and the nearest above can be it: a binary search, not a scan, so that
+// selections of 10^6 values against a grid of 10^6 stay O(n log n).
+inline bool on_sorted_grid(const std::vector<double>& sorted_grid, double v) {
+  const auto above = std::lower_bound(sorted_grid.begin(), sorted_grid.end(), v);
+  if (above != sorted_grid.end() && same_grid_value(v, *above)) return true;
+  return above != sorted_grid.begin() && same_grid_value(v, *std::prev(above));
 }
 
 }  // namespace vs::spec
