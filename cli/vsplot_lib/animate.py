@@ -34,12 +34,9 @@ def frame_iterations(n_rows, max_frames):
     return sorted(set(np.linspace(0, n_rows - 1, max_frames).round().astype(int).tolist()))
 
 
-def build(ref, scene=None, max_frames=DEFAULT_FRAMES, row=None):
-    """The figure and a FuncAnimation over it (not yet written)."""
-    traj = ref.data
-    scene = scene or figures.Scene()
-    rows = frame_iterations(len(traj), max_frames)
-    # No layout engine on the figure: it is laid out once, below. (With any engine set, even
+def _panels():
+    """The figure and its image, camera and error axes, titled and labelled for the tests."""
+    # No layout engine on the figure: it is laid out once, in build. (With any engine set, even
     # "none", savefig draws every frame twice, the first time for the layout.)
     fig = Figure(figsize=(10.5, 3.6))
     # An empty column after the 3-D panel: the layout engine does not see the 3-D axes' labels
@@ -52,66 +49,96 @@ def build(ref, scene=None, max_frames=DEFAULT_FRAMES, row=None):
                       (ax_err, "error", "Feature error")):
         a.set_title(t)
         a.set_label(f"panel:{lab}")
+    return fig, ax_img, ax_cam, ax_err
 
-    # Static parts first: the whole episode drawn faintly, so the frame has its final extent.
-    figures._image_plane(ax_img, traj, scene)
-    for line in ax_img.get_lines():
+
+def _image_panel(ax, traj, scene):
+    """The whole episode faintly, and a function showing the features' paths up to row k."""
+    figures._image_plane(ax, traj, scene)
+    for line in ax.get_lines():
         if line.get_marker() in ("None", None, "") and line.get_linestyle() == "-" \
                 and line.get_color() in figures.POINT_COLORS:
             line.set_alpha(0.15)
     u = [traj[f"u{i}"].to_numpy(float) for i in range(4)]
     v = [traj[f"v{i}"].to_numpy(float) for i in range(4)]
-    img_paths = [ax_img.plot([], [], color=figures.POINT_COLORS[i], linewidth=1.4)[0]
+    img_paths = [ax.plot([], [], color=figures.POINT_COLORS[i], linewidth=1.4)[0]
                  for i in range(4)]
-    img_now = ax_img.plot([], [], linestyle="none", marker="o", color="#000000",
-                          markersize=4)[0]
+    img_now = ax.plot([], [], linestyle="none", marker="o", color="#000000",
+                      markersize=4)[0]
 
-    figures._camera_path(ax_cam, traj.iloc[:1], scene)
+    def show(k):
+        for i in range(4):
+            img_paths[i].set_data(u[i][:k + 1], v[i][:k + 1])
+        img_now.set_data([u[i][k] for i in range(4)], [v[i][k] for i in range(4)])
+    return show
+
+
+def _camera_panel(ax, traj, scene):
+    """The scene at the episode's final extent, and a function showing the camera's path up to
+    row k and its frame at row k."""
+    figures._camera_path(ax, traj.iloc[:1], scene)
     centre, half = figures.camera_path_extent(traj, scene)
     cx, cy, cz = figures._view(centre)
-    ax_cam.set_xlim(cx - half, cx + half)
-    ax_cam.set_ylim(cy - half, cy + half)
-    ax_cam.set_zlim(cz - half, cz + half)
+    ax.set_xlim(cx - half, cx + half)
+    ax.set_ylim(cy - half, cy + half)
+    ax.set_zlim(cz - half, cz + half)
     P = traj[["tx", "ty", "tz"]].to_numpy(float)
     TU = traj[["rx", "ry", "rz"]].to_numpy(float)
     L = 0.12 * half
-    cam_path = ax_cam.plot([], [], [], color="#404040", linewidth=1.4)[0]
-    cam_axes = [ax_cam.plot([], [], [], color=c, linewidth=1.6)[0] for c in figures.FRAME_COLORS]
+    cam_path = ax.plot([], [], [], color="#404040", linewidth=1.4)[0]
+    cam_axes = [ax.plot([], [], [], color=c, linewidth=1.6)[0] for c in figures.FRAME_COLORS]
 
+    def show(k):
+        cam_path.set_data_3d(*figures._view(P[:k + 1]))
+        R = figures.rotation_matrix(TU[k])
+        for line, seg in zip(cam_axes, figures._frame_segments(P[k], R, L)):
+            line.set_data_3d(*figures._view(seg))
+    return show
+
+
+def _error_panel(ax, traj):
+    """Axes spanning the whole episode's error, and a function showing the error up to row k."""
     it = traj["iteration"].to_numpy(float)
     e = traj["mean_error_px"].to_numpy(float)
-    ax_err.axhline(1.0, color="#808080", linestyle="--", linewidth=0.8)
+    ax.axhline(1.0, color="#808080", linestyle="--", linewidth=0.8)
     if figures._error_is_wide(e):
-        ax_err.set_yscale("log")
-        ax_err.set_ylim(e.min() / 1.5, e.max() * 1.5)
+        ax.set_yscale("log")
+        ax.set_ylim(e.min() / 1.5, e.max() * 1.5)
     else:
-        ax_err.set_ylim(0, max(float(e.max()), 1.0) * 1.05)
-    ax_err.set_xlim(it[0], max(it[-1], it[0] + 1))
-    ax_err.set_xlabel("Iteration")
-    ax_err.set_ylabel("Mean feature error (px)")
-    ax_err.grid(True)
-    err_line = ax_err.plot([], [], color="#000000")[0]
-    err_now = ax_err.plot([], [], marker="o", color="#000000", markersize=4)[0]
-    text = ax_err.text(0.98, 0.95, "", transform=ax_err.transAxes, ha="right", va="top",
-                       fontsize=8)
+        ax.set_ylim(0, max(float(e.max()), 1.0) * 1.05)
+    ax.set_xlim(it[0], max(it[-1], it[0] + 1))
+    ax.set_xlabel("Iteration")
+    ax.set_ylabel("Mean feature error (px)")
+    ax.grid(True)
+    err_line = ax.plot([], [], color="#000000")[0]
+    err_now = ax.plot([], [], marker="o", color="#000000", markersize=4)[0]
+    text = ax.text(0.98, 0.95, "", transform=ax.transAxes, ha="right", va="top",
+                   fontsize=8)
 
+    def show(k):
+        err_line.set_data(it[:k + 1], e[:k + 1])
+        err_now.set_data([it[k]], [e[k]])
+        text.set_text(f"iteration {int(it[k])}: {e[k]:.3g} px")
+    return show
+
+
+def build(ref, scene=None, max_frames=DEFAULT_FRAMES, row=None):
+    """The figure and a FuncAnimation over it (not yet written)."""
+    traj = ref.data
+    scene = scene or figures.Scene()
+    rows = frame_iterations(len(traj), max_frames)
+    fig, ax_img, ax_cam, ax_err = _panels()
+    # Static parts first: the whole episode drawn faintly, so the frame has its final extent.
+    shows = (_image_panel(ax_img, traj, scene), _camera_panel(ax_cam, traj, scene),
+             _error_panel(ax_err, traj))
     outcome = "" if row is None else f" \u2014 {row['outcome']} after {int(row['iterations'])} it."
     figures._suptitle(fig, f"{style.controller_name(ref.controller)}: "
                            f"{figures._episode_caption(ref, row)}{outcome}",
                       color=style.controller_color(ref.controller))
 
     def update(frame):
-        k = rows[frame]
-        for i in range(4):
-            img_paths[i].set_data(u[i][:k + 1], v[i][:k + 1])
-        img_now.set_data([u[i][k] for i in range(4)], [v[i][k] for i in range(4)])
-        cam_path.set_data_3d(*figures._view(P[:k + 1]))
-        R = figures.rotation_matrix(TU[k])
-        for line, seg in zip(cam_axes, figures._frame_segments(P[k], R, L)):
-            line.set_data_3d(*figures._view(seg))
-        err_line.set_data(it[:k + 1], e[:k + 1])
-        err_now.set_data([it[k]], [e[k]])
-        text.set_text(f"iteration {int(it[k])}: {e[k]:.3g} px")
+        for show in shows:
+            show(rows[frame])
         return []
 
     # Lay the figure out once, on the last frame (the widest tick labels), then keep it: the

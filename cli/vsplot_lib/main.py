@@ -65,21 +65,55 @@ class Job:
     animation: bool = False
 
 
-def plan_jobs(results, cells, mean="all", scale="shared", everything=False,
-              trajectories=True, animation=True):
-    """The figures of a run, grouped in README sections: [(section, [Job])]. Without
-    `everything`, the chosen default set (docs/FIGURES.md)."""
-    plans = grids.plan(results.episodes)
-    tasks = sorted(set(results.episodes["task"]))
-    suffix = (lambda t: f"_{t}") if len(tasks) > 1 else (lambda t: "")
-    scene = contract.scene(results)
-    sections = []
+def _noise_grid_section(p, cells, metrics, first_depth, suffix, mean, scale, everything):
+    """The heat maps of one (task x sigma) grid at one depth mode: (title, [Job])."""
+    tag = f"noise_{p.depth}{suffix(p.task)}"
+    title = (f"Noise grid: {style.task_title(p.task)} \u00d7 \u03c3, "
+             f"{style.depth_name(p.depth)} (Figs. 6-18 kind)")
+    items = []
+    # The default set: the remaining-error map of the first depth mode (true depth
+    # when it was run), success maps of every depth mode.
+    for m in (metrics if everything or p.depth == first_depth[p.task] else []):
+        items.append(Job(title, f"{m}_{tag}",
+                         f"{style.METRIC_TEXT[m].capitalize()} over "
+                         f"{style.task_title(p.task)} and pixel noise, "
+                         f"{style.depth_name(p.depth)}",
+                         figures.noise_map, (cells, p.task, m, p.depth),
+                         dict(mean=mean, scale=scale), cost=1.2))
+    items.append(Job(title, f"success_{tag}",
+                     f"Success rate over {style.task_title(p.task)} and pixel noise, "
+                     f"{style.depth_name(p.depth)}",
+                     figures.success_map, (cells, p.task, p.depth), cost=0.8))
+    return title, items
 
-    over = [Job("Success rate", f"success_overview{suffix(t)}",
-                f"Success rate per controller, {style.task_title(t)}",
-                figures.success_overview, (cells, t), cost=0.6) for t in tasks]
-    sections.append(("Success rate", over))
 
+def _line_section(p, cells, metrics, suffix, mean):
+    """The line plots of one depth-lines plan (one line per depth mode at one sigma, against
+    the magnitude) or one noise-lines plan (against sigma at one magnitude): (title, [Job])."""
+    if p.kind == "depth":
+        tag = f"depth_sigma{grids.fmt_num(p.sigma)}{suffix(p.task)}"
+        cond = f"\u03c3 = {grids.fmt_num(p.sigma)} px"
+        kw = dict(sigma=p.sigma)
+        title = (f"Depth estimation: {style.task_title(p.task)}, {cond} "
+                 f"(Figs. 19-40 kind)")
+    else:
+        tag = f"sigma_mag{grids.fmt_num(p.magnitude)}{suffix(p.task)}"
+        cond = f"magnitude {grids.fmt_num(p.magnitude)}"
+        kw = dict(xaxis="sigma", sigma=None, magnitude=p.magnitude)
+        title = f"Noise at one magnitude: {style.task_title(p.task)}, {cond}"
+    items = []
+    for m in metrics + ["success_rate"]:
+        name = "success" if m == "success_rate" else m
+        text = "success rate" if m == "success_rate" else style.METRIC_TEXT[m]
+        items.append(Job(title, f"{name}_{tag}",
+                         f"{text.capitalize()}, one line per depth mode, {cond}",
+                         figures.depth_lines, (cells, p.task, m),
+                         dict(mean=mean, **kw), cost=1.0))
+    return title, items
+
+
+def _grid_sections(plans, cells, suffix, mean, scale, everything):
+    """One section per grid plan: heat maps for noise grids, line plots for the others."""
     metrics = style.METRIC_NAMES if everything else style.DEFAULT_METRICS
     first_sigma = {}
     for p in plans:
@@ -89,87 +123,76 @@ def plan_jobs(results, cells, mean="all", scale="shared", everything=False,
     for p in plans:
         if p.kind == "noise":
             first_depth.setdefault(p.task, p.depth)
+    sections = []
     for p in plans:
-        items = []
         if p.kind == "noise":
-            tag = f"noise_{p.depth}{suffix(p.task)}"
-            title = (f"Noise grid: {style.task_title(p.task)} \u00d7 \u03c3, "
-                     f"{style.depth_name(p.depth)} (Figs. 6-18 kind)")
-            # The default set: the remaining-error map of the first depth mode (true depth
-            # when it was run), success maps of every depth mode.
-            for m in (metrics if everything or p.depth == first_depth[p.task] else []):
-                items.append(Job(title, f"{m}_{tag}",
-                                 f"{style.METRIC_TEXT[m].capitalize()} over "
-                                 f"{style.task_title(p.task)} and pixel noise, "
-                                 f"{style.depth_name(p.depth)}",
-                                 figures.noise_map, (cells, p.task, m, p.depth),
-                                 dict(mean=mean, scale=scale), cost=1.2))
-            items.append(Job(title, f"success_{tag}",
-                             f"Success rate over {style.task_title(p.task)} and pixel noise, "
-                             f"{style.depth_name(p.depth)}",
-                             figures.success_map, (cells, p.task, p.depth), cost=0.8))
-        else:
-            if p.kind == "depth":
-                if not everything and p.sigma != first_sigma[p.task]:
-                    continue   # the default set: depth lines at the lowest noise level only
-                tag = f"depth_sigma{grids.fmt_num(p.sigma)}{suffix(p.task)}"
-                cond = f"\u03c3 = {grids.fmt_num(p.sigma)} px"
-                kw = dict(sigma=p.sigma)
-                title = (f"Depth estimation: {style.task_title(p.task)}, {cond} "
-                         f"(Figs. 19-40 kind)")
-            else:
-                tag = f"sigma_mag{grids.fmt_num(p.magnitude)}{suffix(p.task)}"
-                cond = f"magnitude {grids.fmt_num(p.magnitude)}"
-                kw = dict(xaxis="sigma", sigma=None, magnitude=p.magnitude)
-                title = f"Noise at one magnitude: {style.task_title(p.task)}, {cond}"
-            for m in metrics + ["success_rate"]:
-                name = "success" if m == "success_rate" else m
-                text = "success rate" if m == "success_rate" else style.METRIC_TEXT[m]
-                items.append(Job(title, f"{name}_{tag}",
-                                 f"{text.capitalize()}, one line per depth mode, {cond}",
-                                 figures.depth_lines, (cells, p.task, m),
-                                 dict(mean=mean, **kw), cost=1.0))
-        sections.append((title, items))
+            sections.append(_noise_grid_section(p, cells, metrics, first_depth, suffix,
+                                                mean, scale, everything))
+            continue
+        if p.kind == "depth" and not everything and p.sigma != first_sigma[p.task]:
+            continue   # the default set: depth lines at the lowest noise level only
+        sections.append(_line_section(p, cells, metrics, suffix, mean))
+    return sections
 
+
+def _recorded_episode_sections(results, scene, everything, animation):
+    """Fig.-1 figures of the recorded episodes: controllers side by side where several ran
+    the same episode, each episode on its own, and one animation."""
+    order = {c: i for i, c in enumerate(style.order_controllers(
+        {r.controller for r in results.trajectories}))}
+    groups = {}
+    for ref in results.trajectories:
+        groups.setdefault(ref.key(), []).append(ref)
+    comps, eps, compared = [], [], set()
+    sec_c = "Recorded episodes, controllers side by side (Fig. 1 kind)"
+    sec_e = "Recorded episodes (Fig. 1 kind, with the camera's path)"
+    for key, refs in sorted(groups.items(), key=lambda kv: str(kv[0])):
+        if len(refs) < 2:
+            continue
+        refs.sort(key=lambda r: order[r.controller])
+        task, mag, depth, sigma, trial = key
+        items = [(r, r.data, contract.episode_row(results, r)) for r in refs]
+        compared.update(r.stem for r in refs)
+        comps.append(Job(sec_c, f"fig1_{task}_{grids.fmt_num(mag)}_{depth}_"
+                                f"{grids.fmt_num(sigma)}_{trial}",
+                         "Contrasting performance (Fig. 1 kind): "
+                         + figures._episode_caption(refs[0], None),
+                         figures.comparison_figure, (items, scene), cost=1.5 + 0.7 * len(refs)))
+    for ref in results.trajectories:
+        if not everything and ref.stem in compared:
+            continue   # the default set: shown in its comparison figure already
+        row = contract.episode_row(results, ref)
+        eps.append(Job(sec_e, f"episode_{ref.stem}",
+                       f"{style.controller_name(ref.controller)}: "
+                       f"{figures._episode_caption(ref, row)}",
+                       figures.trajectory_figure, (ref.data, ref, row, scene), cost=1.2))
+    sections = [(sec_c, comps), (sec_e, eps)]
+    if animation:
+        ref = animated_episode(results)
+        sections.append(("An animated episode", [Job(
+            "An animated episode", f"animation_{ref.stem}",
+            f"{style.controller_name(ref.controller)}: "
+            f"{figures._episode_caption(ref, contract.episode_row(results, ref))}",
+            None, (ref,), dict(scene=scene, row=contract.episode_row(results, ref), mp4=False),
+            cost=4.0, animation=True)]))
+    return sections
+
+
+def plan_jobs(results, cells, mean="all", scale="shared", everything=False,
+              trajectories=True, animation=True):
+    """The figures of a run, grouped in README sections: [(section, [Job])]. Without
+    `everything`, the chosen default set (docs/FIGURES.md)."""
+    plans = grids.plan(results.episodes)
+    tasks = sorted(set(results.episodes["task"]))
+    suffix = (lambda t: f"_{t}") if len(tasks) > 1 else (lambda t: "")
+    scene = contract.scene(results)
+    over = [Job("Success rate", f"success_overview{suffix(t)}",
+                f"Success rate per controller, {style.task_title(t)}",
+                figures.success_overview, (cells, t), cost=0.6) for t in tasks]
+    sections = [("Success rate", over)]
+    sections += _grid_sections(plans, cells, suffix, mean, scale, everything)
     if trajectories and results.trajectories:
-        order = {c: i for i, c in enumerate(style.order_controllers(
-            {r.controller for r in results.trajectories}))}
-        groups = {}
-        for ref in results.trajectories:
-            groups.setdefault(ref.key(), []).append(ref)
-        comps, eps, compared = [], [], set()
-        sec_c = "Recorded episodes, controllers side by side (Fig. 1 kind)"
-        sec_e = "Recorded episodes (Fig. 1 kind, with the camera's path)"
-        for key, refs in sorted(groups.items(), key=lambda kv: str(kv[0])):
-            if len(refs) < 2:
-                continue
-            refs.sort(key=lambda r: order[r.controller])
-            task, mag, depth, sigma, trial = key
-            items = [(r, r.data, contract.episode_row(results, r)) for r in refs]
-            compared.update(r.stem for r in refs)
-            comps.append(Job(sec_c, f"fig1_{task}_{grids.fmt_num(mag)}_{depth}_"
-                                    f"{grids.fmt_num(sigma)}_{trial}",
-                             "Contrasting performance (Fig. 1 kind): "
-                             + figures._episode_caption(refs[0], None),
-                             figures.comparison_figure, (items, scene), cost=1.5 + 0.7 * len(refs)))
-        for ref in results.trajectories:
-            if not everything and ref.stem in compared:
-                continue   # the default set: shown in its comparison figure already
-            row = contract.episode_row(results, ref)
-            eps.append(Job(sec_e, f"episode_{ref.stem}",
-                           f"{style.controller_name(ref.controller)}: "
-                           f"{figures._episode_caption(ref, row)}",
-                           figures.trajectory_figure, (ref.data, ref, row, scene), cost=1.2))
-        sections.append((sec_c, comps))
-        sections.append((sec_e, eps))
-        if animation:
-            ref = animated_episode(results)
-            sections.append(("An animated episode", [Job(
-                "An animated episode", f"animation_{ref.stem}",
-                f"{style.controller_name(ref.controller)}: "
-                f"{figures._episode_caption(ref, contract.episode_row(results, ref))}",
-                None, (ref,), dict(scene=scene, row=contract.episode_row(results, ref), mp4=False),
-                cost=4.0, animation=True)]))
+        sections += _recorded_episode_sections(results, scene, everything, animation)
     return sections
 
 
