@@ -542,6 +542,13 @@ void check_gains_given(Context* ctx, const Spec& s) {
                     "gains." + c + ": [6 gains], or auto");
 }
 
+// The first of `paths` the spec writes; the last when it writes none.
+std::string first_present(const Context* ctx, const std::vector<std::string>& paths) {
+  for (const std::string& p : paths)
+    if (ctx->present(p)) return p;
+  return paths.back();
+}
+
 // A camera that never moves is "steady" at once and counts as a success: gains of zero for a
 // degree of freedom the task displaces, and intrinsics that put every feature within a pixel
 // of the principal point, would make every episode a "success" of a camera that did nothing.
@@ -607,19 +614,14 @@ void check_task_can_move(Context* ctx, const Spec& s) {
         offset_px = std::max(offset_px, P.col(i).head<2>().cwiseAbs().maxCoeff() / P(2, i) *
                                             s.camera.focal_px());
   }
-  if (!(offset_px >= 1.0))
-    ctx->error_at(ctx->present("camera.focal_length_m") ? "camera.focal_length_m" : "camera",
+  // A target refused already (its goal image degenerate, say) is not also one at 0 px.
+  if (!(offset_px >= 1.0) && !erred(ctx, "target"))
+    ctx->error_at(first_present(ctx, {"camera.focal_length_m", "camera.pixel_size_m",
+                                      "target.half_size_m", "target.depth_m", "camera"}),
                   "the target's corners are " + format_number(offset_px) +
                       " px from the principal point at the goal: every feature is (nearly) 0 px",
                   "a camera and target with features at least 1 px apart (focal_length_m / "
                   "pixel_size_m * target.half_size_m / target.depth_m >= 1)");
-}
-
-// The first of `paths` the spec writes; the last when it writes none.
-std::string first_present(const Context* ctx, const std::vector<std::string>& paths) {
-  for (const std::string& p : paths)
-    if (ctx->present(p)) return p;
-  return paths.back();
 }
 
 // The excursion rule halts an episode once a feature is farther than halt.excursion_px from the

@@ -84,6 +84,14 @@ target: {points: [[0, -0.1, -0.2], [0, 0.1, -0.2], [0, -0.1, 0.2], [0, 0.1, 0.25
 task: {kind: feature_rotation, magnitudes: [10]}
 Y
 refused plane_through_camera_h "plane_through_camera_h.yaml:3:18: target.points: at the goal the target's points image within 0 px of one line"
+# A circle of 1 um images as a point: one error, at the target (not also "0 px" at the camera).
+cat > tiny_circle.yaml <<'Y'
+name: tiny_circle
+target: {circle: {n: 64, radius_m: 0.000001}}
+task: {kind: optical_axis_rotation, magnitudes: [10]}
+controllers: [ibvs]
+Y
+refused tiny_circle "tiny_circle.yaml:2:18: target.circle: at the goal the target's points image within 0.001 px of one line"
 
 # --- Goal features beyond halt.excursion_px (79 px at the goal).
 cat > excursion.yaml <<'Y'
