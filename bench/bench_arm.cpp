@@ -77,15 +77,16 @@ void BM_ArmIbvsIteration(benchmark::State& state) {
   int k = 0;
   for (auto _ : state) {
     const vs::Points3 P = vs::points_in_camera(Pg, arm.camera());
-    vs::Features truth;
-    if (cam.measure(P, &truth, &obs.px) != vs::SenseStatus::kOk ||
-        vs::max_error_px(obs.px, goal.px) < 1.0 || k > 300) {
+    vs::Features truth, measured;
+    if (cam.measure(P, &truth, &measured) != vs::SenseStatus::kOk ||
+        vs::max_error_px(measured, vs::Features(goal.px)) < 1.0 || k > 300) {
       state.PauseTiming();  // converged (or lost): start the episode again
       arm.reset(T0);
       k = 0;
       state.ResumeTiming();
       continue;
     }
+    obs.px = measured;
     obs.z_hat_m = P.row(2).transpose();
     obs.iteration = k++;
     vs::Twist tw;

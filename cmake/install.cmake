@@ -7,7 +7,8 @@ include(CMakePackageConfigHelpers)
 
 set(VS_PUBLIC_HEADERS
   control/controller.h control/plugin.h control/law_options.h geometry/twist.h
-  control/depth_estimate.h control/interaction_matrix.h control/least_squares.h camera/features.h
+  control/depth_estimate.h control/interaction_matrix.h control/least_squares.h control/point_count.h
+  camera/features.h
   camera/pinhole.h)
 foreach(h ${VS_PUBLIC_HEADERS})
   get_filename_component(d ${h} DIRECTORY)

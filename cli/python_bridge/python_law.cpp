@@ -152,9 +152,11 @@ class PythonLaw final : public Controller {
   void reset(const Goal& goal) override {
     Gil gil;
     try {
-      // Features are 2 x N column-major: the same bytes as an (N, 2) row-major array.
-      py::array_t<double> px = array_of(goal.px.data(), {kNumPoints, 2});
-      py::array_t<double> z = array_of(goal.z_m.data(), {kNumPoints});
+      // Features are 2 x N column-major: the same bytes as an (N, 2) row-major array; N the
+      // target's points (4 for the paper's square).
+      const py::ssize_t points = goal.px.cols();
+      py::array_t<double> px = array_of(goal.px.data(), {points, py::ssize_t{2}});
+      py::array_t<double> z = array_of(goal.z_m.data(), {points});
       py::array_t<double> n = array_of(goal.normal_goal.data(), {3});
       for (py::array_t<double>* a : {&px, &z, &n}) a->attr("flags").attr("writeable") = false;
       goal_ = g_bridge->goal_cls(px, z, n, goal.distance_m);
@@ -168,8 +170,9 @@ class PythonLaw final : public Controller {
     Gil gil;
     py::object r;
     try {
-      r = command_(g_bridge->obs_cls(array_of(obs.px.data(), {kNumPoints, 2}),
-                                     array_of(obs.z_hat_m.data(), {kNumPoints}), obs.d_hat_m,
+      const py::ssize_t points = obs.px.cols();
+      r = command_(g_bridge->obs_cls(array_of(obs.px.data(), {points, py::ssize_t{2}}),
+                                     array_of(obs.z_hat_m.data(), {points}), obs.d_hat_m,
                                      obs.iteration),
                    goal_);
     } catch (py::error_already_set& e) {

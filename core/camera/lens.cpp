@@ -79,15 +79,4 @@ void Lens::undistort_px(Eigen::Ref<Eigen::Matrix2Xd> px) const {
   px = out;
 }
 
-void Lens::features(const Points3& P_cam, Features* given, Features* image) const {
-  Features img;
-  image_px(P_cam, img);
-  if (image) *image = img;
-  if (distorted() && undistort_) {
-    for (int i = 0; i < kNumPoints; ++i) given->col(i) = K_.project(P_cam.col(i));
-  } else {
-    *given = img;
-  }
-}
-
 }  // namespace vs

@@ -46,10 +46,25 @@ class Lens {
   void undistort_px(Eigen::Ref<Eigen::Matrix2Xd> px) const;
 
   // The features a noise-free measurement gives controllers: the image pixels, or with
-  // `undistort` the pinhole projection. `image` (optional) receives the image pixels.
-  void features(const Points3& P_cam, Features* given, Features* image = nullptr) const;
+  // `undistort` the pinhole projection. `image` (optional) receives the image pixels. Any
+  // number of points (camera/features.h).
+  template <int Cols>
+  void features(const Points3Of<Cols>& P_cam, FeaturesOf<Cols>* given,
+                FeaturesOf<Cols>* image = nullptr) const {
+    const int n = static_cast<int>(P_cam.cols());
+    FeaturesOf<Cols> img(2, n);
+    image_px(P_cam, img);
+    if (image) *image = img;
+    if (distorted() && undistort_) {
+      given->resize(2, n);
+      for (int i = 0; i < n; ++i) given->col(i) = K_.project(P_cam.col(i));
+    } else {
+      *given = img;
+    }
+  }
   // Measured image pixels to the features controllers get (undistorted when the lens says so).
-  void to_given(Features* px) const {
+  template <int Cols>
+  void to_given(FeaturesOf<Cols>* px) const {
     if (distorted() && undistort_) undistort_px(*px);
   }
 

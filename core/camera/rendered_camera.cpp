@@ -5,6 +5,7 @@
 #include <cmath>
 #include <vector>
 
+#include <Eigen/Eigenvalues>
 #include <Eigen/Geometry>
 #include <opencv2/imgproc.hpp>
 
@@ -16,7 +17,8 @@ constexpr double kScale = 1 << kShift;
 }  // namespace
 
 RenderedCamera::RenderedCamera(const Lens& lens, const RenderConfig& cfg)
-    : lens_(lens), K_(lens.intrinsics()), cfg_(cfg), rng_(0) {
+    : lens_(lens), K_(lens.intrinsics()), cfg_(cfg), dots_(std::make_unique<Dots>()),
+      found_(std::make_unique<Found>()), rng_(0) {
   cfg_.rim_vertices = std::clamp(cfg_.rim_vertices, 8, kMaxRimVertices);
   cfg_.supersample = std::clamp(cfg_.supersample, 1, 16);
   const int w = std::max(K_.width_px, 1), h = std::max(K_.height_px, 1);
@@ -28,17 +30,31 @@ void RenderedCamera::reset(std::uint64_t seed) { rng_.seed(seed); }
 
 // Each dot's rim in the image and its bounding box. False when a dot cannot be seen whole: a
 // rim point behind the camera or within border_margin_px of the image edge.
-bool RenderedCamera::project_dots(const Points3& P, Dots* dots) const {
-  // In-plane axes of the target plane, from the square's corners (camera frame).
-  const Eigen::Vector3d e1 = (P.col(1) - P.col(0)).normalized();
-  const Eigen::Vector3d n = (P.col(1) - P.col(0)).cross(P.col(3) - P.col(0)).normalized();
+template <int Cols>
+bool RenderedCamera::project_dots(const Points3Of<Cols>& P, Dots* dots) const {
+  // In-plane axes of the target plane (camera frame): from the square's corners; for N points
+  // the normal of their least-squares plane and the direction from point 0 to point 1 in it.
+  Eigen::Vector3d e1 = (P.col(1) - P.col(0)).normalized();
+  Eigen::Vector3d n;
+  if constexpr (Cols == kNumPoints) {
+    n = (P.col(1) - P.col(0)).cross(P.col(3) - P.col(0)).normalized();
+  } else {
+    const Eigen::Vector3d c = P.rowwise().mean();
+    Eigen::Matrix3d S = Eigen::Matrix3d::Zero();
+    for (int i = 0; i < P.cols(); ++i) S += (P.col(i) - c) * (P.col(i) - c).transpose();
+    Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> es;
+    es.computeDirect(S);
+    n = es.eigenvectors().col(0).normalized();
+    e1 = (e1 - n * n.dot(e1)).normalized();
+  }
   const Eigen::Vector3d e2 = n.cross(e1);
+  dots->n = static_cast<int>(P.cols());
 
   const int W = K_.width_px, H = K_.height_px, m = cfg_.border_margin_px;
   const int nv = cfg_.rim_vertices;
   Eigen::Matrix<double, 3, Eigen::Dynamic, 0, 3, kMaxRimVertices> X(3, nv);
   Eigen::Matrix<double, 2, Eigen::Dynamic, 0, 2, kMaxRimVertices> px(2, nv);
-  for (int i = 0; i < kNumPoints; ++i) {
+  for (int i = 0; i < dots->n; ++i) {
     Eigen::Vector4d& box = dots->box[i];
     box << W, -1, H, -1;
     for (int k = 0; k < nv; ++k) {
@@ -77,7 +93,7 @@ cv::Rect RenderedCamera::render_dots(const Dots& dots) {
   const int S = cfg_.supersample;
   const cv::Scalar dot(cfg_.dot_grey);
   double u_lo = W, u_hi = -1, v_lo = H, v_hi = -1;
-  for (int i = 0; i < kNumPoints; ++i) {
+  for (int i = 0; i < dots.n; ++i) {
     const Eigen::Vector4d& box = dots.box[i];
     u_lo = std::min(u_lo, box[0]);
     u_hi = std::max(u_hi, box[1]);
@@ -133,15 +149,15 @@ void RenderedCamera::add_sensor_noise(cv::Mat roi) {
 }
 
 // Threshold, connected components, and the grey-weighted centroid (image pixels) of each
-// large-enough component in the window `win` of the frame. False unless exactly four.
-bool RenderedCamera::detect_dots(const cv::Rect& win, std::array<Eigen::Vector2d, kNumPoints>* found) {
+// large-enough component in the window `win` of the frame. False unless exactly n.
+bool RenderedCamera::detect_dots(const cv::Rect& win, int n, Found* found) {
   const cv::Mat roi = image_(win);
   cv::threshold(roi, binary_, cfg_.threshold_grey, 255, cv::THRESH_BINARY);
   const int nlab = cv::connectedComponentsWithStats(binary_, labels_, stats_, centroids_, 8, CV_32S);
   int nfound = 0;
   for (int l = 1; l < nlab; ++l) {
     if (stats_.at<int>(l, cv::CC_STAT_AREA) < cfg_.min_area_px) continue;
-    if (nfound == kNumPoints) return false;  // too many blobs
+    if (nfound == n) return false;  // too many blobs
     const int bx0 = std::max(0, stats_.at<int>(l, cv::CC_STAT_LEFT) - 1);
     const int by0 = std::max(0, stats_.at<int>(l, cv::CC_STAT_TOP) - 1);
     const int bx1 = std::min(roi.cols - 1, stats_.at<int>(l, cv::CC_STAT_LEFT) +
@@ -163,20 +179,22 @@ bool RenderedCamera::detect_dots(const cv::Rect& win, std::array<Eigen::Vector2d
     if (!(m00 > 0)) continue;
     (*found)[nfound++] = Eigen::Vector2d(win.x + m10 / m00, win.y + m01 / m00);
   }
-  return nfound == kNumPoints;  // else merged or missing dots
+  return nfound == n;  // else merged or missing dots
 }
 
 namespace {
 
 // Matches blobs to points by nearest projected centre; a blob claimed twice means the matching
 // is ambiguous, i.e. the tracker lost a dot.
-bool match_to_points(const std::array<Eigen::Vector2d, kNumPoints>& found, const Features& truth,
-                     Features* measured) {
-  std::array<bool, kNumPoints> taken{};
-  for (int i = 0; i < kNumPoints; ++i) {
+template <int Cols>
+bool match_to_points(const std::array<Eigen::Vector2d, kMaxTargetPoints>& found,
+                     const FeaturesOf<Cols>& truth, FeaturesOf<Cols>* measured) {
+  const int n = static_cast<int>(truth.cols());
+  std::array<bool, kMaxTargetPoints> taken{};
+  for (int i = 0; i < n; ++i) {
     int best = -1;
     double best_d = 0;
-    for (int j = 0; j < kNumPoints; ++j) {
+    for (int j = 0; j < n; ++j) {
       const double d = (found[j] - truth.col(i)).squaredNorm();
       if (best < 0 || d < best_d) best = j, best_d = d;
     }
@@ -189,21 +207,28 @@ bool match_to_points(const std::array<Eigen::Vector2d, kNumPoints>& found, const
 
 }  // namespace
 
-SenseStatus RenderedCamera::measure(const Points3& P, Features* truth, Features* measured) {
-  Features centres;  // the dots' centres in the image (distorted) pixels
+template <int Cols>
+SenseStatus RenderedCamera::measure_points(const Points3Of<Cols>& P, FeaturesOf<Cols>* truth,
+                                           FeaturesOf<Cols>* measured) {
+  FeaturesOf<Cols> centres;  // the dots' centres in the image (distorted) pixels
   lens_.features(P, truth, &centres);
   *measured = *truth;
   if (!K_.finite()) return SenseStatus::kFeatureLost;
   if (!(P.row(2).array() > 0).all() || !P.allFinite()) return SenseStatus::kFeatureLost;
-  Dots dots;
-  if (!project_dots(P, &dots)) return SenseStatus::kFeatureLost;
-  const cv::Rect win = render_dots(dots);
+  if (!project_dots(P, dots_.get())) return SenseStatus::kFeatureLost;
+  const cv::Rect win = render_dots(*dots_);
   if (cfg_.noise_sigma_grey > 0) add_sensor_noise(image_(win));
-  std::array<Eigen::Vector2d, kNumPoints> found;
-  if (!detect_dots(win, &found)) return SenseStatus::kFeatureLost;
-  if (!match_to_points(found, centres, measured)) return SenseStatus::kFeatureLost;
+  if (!detect_dots(win, static_cast<int>(P.cols()), found_.get())) return SenseStatus::kFeatureLost;
+  if (!match_to_points(*found_, centres, measured)) return SenseStatus::kFeatureLost;
   lens_.to_given(measured);
   return SenseStatus::kOk;
+}
+
+SenseStatus RenderedCamera::measure(const Points3& P, Features* truth, Features* measured) {
+  return measure_points(P, truth, measured);
+}
+SenseStatus RenderedCamera::measure(const Points3N& P, FeaturesN* truth, FeaturesN* measured) {
+  return measure_points(P, truth, measured);
 }
 
 }  // namespace vs

@@ -1,13 +1,14 @@
-// The work cell's camera (section 3.5): the four target points are dots on a black background;
-// each frame renders them into an 8-bit image and the features are the dots' centroids found
-// in that image, so quantization, anti-aliasing and sensor noise are real.
+// The work cell's camera (section 3.5): the target points (the paper's four, or N) are dots on a
+// black background; each frame renders them into an 8-bit image and the features are the dots'
+// centroids found in that image, so quantization, anti-aliasing and sensor noise are real.
 //
 // Pixel coordinates: u = column, v = row of the image, the centre of the top-left pixel at
 // (0, 0) (OpenCV's convention), the same coordinates Intrinsics::project returns. A centred
 // principal point of a 640x480 image is therefore (319.5, 239.5).
 //
 // Rendering: each dot is a disc of radius dot_radius_m in the target plane (the plane through
-// the four points); its rim is sampled in 3-D, projected, and filled as an anti-aliased
+// the square's corners; for N points their least-squares plane); its rim is sampled in 3-D,
+// projected, and filled as an anti-aliased
 // polygon with 8 bits of sub-pixel precision (cv::fillPoly, LINE_AA), so tilted dots are the
 // right ellipses. Detection: threshold, connected components (8-connected) in the window
 // around the dots, and for each component the grey-level-weighted centroid (image moments
@@ -17,11 +18,13 @@
 //
 // kFeatureLost when a dot is behind the camera, when any part of a dot comes within
 // border_margin_px of the image edge (its centroid would be cut), or when the dots do not give
-// exactly four components matched one-to-one (two dots merged, a dot too small to segment).
+// exactly one component per point matched one-to-one (two dots merged, a dot too small to
+// segment).
 #pragma once
 
 #include <array>
 #include <cstdint>
+#include <memory>
 #include <random>
 
 #include <Eigen/Core>
@@ -54,6 +57,7 @@ class RenderedCamera final : public FeatureSensor {
 
   void reset(std::uint64_t seed) override;
   SenseStatus measure(const Points3& P_cam, Features* truth, Features* measured) override;
+  SenseStatus measure(const Points3N& P_cam, FeaturesN* truth, FeaturesN* measured) override;
   const Intrinsics& intrinsics() const override { return K_; }
   const Lens& lens() const override { return lens_; }
 
@@ -63,19 +67,27 @@ class RenderedCamera final : public FeatureSensor {
  private:
   static constexpr int kMaxRimVertices = 256;
   struct Dots {  // each dot's projected rim (pixels) and its box u_lo, u_hi, v_lo, v_hi
-    std::array<Eigen::Vector2d, kMaxRimVertices> rim[kNumPoints];
-    Eigen::Vector4d box[kNumPoints];
+    std::array<Eigen::Vector2d, kMaxRimVertices> rim[kMaxTargetPoints];
+    Eigen::Vector4d box[kMaxTargetPoints];
+    int n = 0;  // dots in use
   };
-  bool project_dots(const Points3& P_cam, Dots* dots) const;
+  using Found = std::array<Eigen::Vector2d, kMaxTargetPoints>;
+  template <int Cols>
+  SenseStatus measure_points(const Points3Of<Cols>& P_cam, FeaturesOf<Cols>* truth,
+                             FeaturesOf<Cols>* measured);
+  template <int Cols>
+  bool project_dots(const Points3Of<Cols>& P_cam, Dots* dots) const;
   cv::Rect render_dots(const Dots& dots);
   void add_sensor_noise(cv::Mat roi);
-  bool detect_dots(const cv::Rect& window, std::array<Eigen::Vector2d, kNumPoints>* found_px);
+  bool detect_dots(const cv::Rect& window, int n, Found* found_px);
 
   Lens lens_;
   Intrinsics K_;
   RenderConfig cfg_;
   cv::Mat image_;
   cv::Rect dirty_;  // the part of image_ drawn into by the last frame
+  std::unique_ptr<Dots> dots_;  // 256 kB for 64 dots of 256 rim vertices: allocated once
+  std::unique_ptr<Found> found_;
   cv::Mat super_, patch_, binary_, labels_, stats_, centroids_;  // reused buffers (no per-frame allocation
                                                   // once the window size has been seen)
   std::mt19937_64 rng_;

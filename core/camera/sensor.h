@@ -22,15 +22,17 @@ class FeatureSensor {
   virtual ~FeatureSensor() = default;
   // Start of an episode: the noise stream restarts from `seed`.
   virtual void reset(std::uint64_t seed) = 0;
-  // Measures the features of points P_cam (camera frame, metres). `truth` receives the exact
-  // features (noise-free, as Lens::features gives them; for metrics), `measured` what the
-  // controller sees.
+  // Measures the features of points P_cam (camera frame, metres): the paper's four points, or
+  // N points at run time (camera/features.h). `truth` receives the exact features (noise-free,
+  // as Lens::features gives them; for metrics), `measured` what the controller sees.
   virtual SenseStatus measure(const Points3& P_cam, Features* truth, Features* measured) = 0;
+  virtual SenseStatus measure(const Points3N& P_cam, FeaturesN* truth, FeaturesN* measured) = 0;
   virtual const Intrinsics& intrinsics() const = 0;  // the true intrinsics
   virtual const Lens& lens() const = 0;              // the true lens
   // The noise-free features of points P_cam as the controller would get them (the goal image).
-  Features noise_free(const Points3& P_cam) const {
-    Features f;
+  template <int Cols>
+  FeaturesOf<Cols> noise_free(const Points3Of<Cols>& P_cam) const {
+    FeaturesOf<Cols> f;
     lens().features(P_cam, &f);
     return f;
   }
@@ -49,10 +51,22 @@ class IdealCamera final : public FeatureSensor {
 
   void reset(std::uint64_t seed) override { noise_ = PixelNoise(noise_model_, seed); }
   SenseStatus measure(const Points3& P_cam, Features* truth, Features* measured) override {
-    Features image;
+    return measure_points(P_cam, truth, measured);
+  }
+  SenseStatus measure(const Points3N& P_cam, FeaturesN* truth, FeaturesN* measured) override {
+    return measure_points(P_cam, truth, measured);
+  }
+  const Intrinsics& intrinsics() const override { return lens_.intrinsics(); }
+  const Lens& lens() const override { return lens_; }
+
+ private:
+  template <int Cols>
+  SenseStatus measure_points(const Points3Of<Cols>& P_cam, FeaturesOf<Cols>* truth,
+                             FeaturesOf<Cols>* measured) {
+    FeaturesOf<Cols> image;
     lens_.features(P_cam, truth, &image);
     if (lens_.intrinsics().finite() || lens_.distorted())
-      for (int i = 0; i < kNumPoints; ++i)
+      for (int i = 0; i < P_cam.cols(); ++i)
         if (!lens_.in_field(P_cam.col(i)) || !lens_.on_image(image.col(i))) {
           *measured = *truth;
           return SenseStatus::kFeatureLost;
@@ -62,10 +76,6 @@ class IdealCamera final : public FeatureSensor {
     lens_.to_given(measured);
     return SenseStatus::kOk;
   }
-  const Intrinsics& intrinsics() const override { return lens_.intrinsics(); }
-  const Lens& lens() const override { return lens_; }
-
- private:
   static NoiseModel gaussian(double sigma_px) {
     NoiseModel m;
     m.sigma_px = sigma_px;

@@ -16,10 +16,13 @@
 
 namespace vs {
 
-// What the goal image tells the controller, fixed for an episode.
+// What the goal image tells the controller, fixed for an episode. A target has N points
+// (4..kMaxTargetPoints; the paper's square 4): one column of px, one entry of z_m per point, in
+// the target's point order, and Observation has the same N.
 struct Goal {
-  Features px;                                              // goal features s*, pixels
-  Depths z_m;                                               // goal depth Z* of each point
+  // The paper's four points until set otherwise.
+  FeaturesN px = Features::Zero();                          // goal features s*, pixels
+  DepthsN z_m = Depths::Zero();                             // goal depth Z* of each point
   Eigen::Vector3d normal_goal = Eigen::Vector3d::UnitZ();   // plane normal n* (goal frame)
   double distance_m = 1.4;                                  // d*: goal camera to the plane
 };
@@ -27,8 +30,8 @@ struct Goal {
 // What the controller is given at one iteration. The depth estimates of each mode are in
 // control/depth_estimate.h.
 struct Observation {
-  Features px;      // measured features s (pixels, noisy)
-  Depths z_hat_m;   // depth estimate of each point, metres (the Z of eq. 6)
+  FeaturesN px = Features::Zero();  // measured features s (pixels, noisy), the goal's N points
+  DepthsN z_hat_m = Depths::Zero(); // depth estimate of each point, metres (the Z of eq. 6)
   double d_hat_m;   // estimate d^ of the goal camera's distance d* to the plane, metres
   int iteration;    // 0 at the initial pose
   DepthMode depth = DepthMode::kTrue;  // the mode z_hat_m and d_hat_m come from

@@ -20,12 +20,12 @@ bool parse_depth_mode(const std::string& s, DepthMode* out) {
   return false;
 }
 
-DepthEstimate::DepthEstimate(DepthMode mode, const Depths& z_goal_m, double d_goal_m,
-                             const Depths& z_initial_m, double d_initial_m)
+DepthEstimate::DepthEstimate(DepthMode mode, const DepthsN& z_goal_m, double d_goal_m,
+                             const DepthsN& z_initial_m, double d_initial_m)
     : mode_(mode), z_goal_m_(z_goal_m), z_initial_m_(z_initial_m), d_goal_m_(d_goal_m),
       d_initial_m_(d_initial_m) {}
 
-Depths DepthEstimate::z_hat_m(const Depths& z_cam_m) const {
+DepthsN DepthEstimate::z_hat_m(const DepthsN& z_cam_m) const {
   switch (mode_) {
     case DepthMode::kTrue: return z_cam_m;
     case DepthMode::kGoal: return z_goal_m_;

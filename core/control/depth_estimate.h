@@ -44,17 +44,18 @@ bool parse_depth_mode(const std::string& s, DepthMode* out);  // a depth_name
 // those of one iteration from the exact current depths (which only the true mode uses).
 class DepthEstimate {
  public:
-  DepthEstimate(DepthMode mode, const Depths& z_goal_m, double d_goal_m, const Depths& z_initial_m,
-                double d_initial_m);
+  // One depth per point of the target (any N), in its point order.
+  DepthEstimate(DepthMode mode, const DepthsN& z_goal_m, double d_goal_m,
+                const DepthsN& z_initial_m, double d_initial_m);
 
   DepthMode mode() const { return mode_; }
   // z_cam_m: the exact depth of each point in the current camera frame.
-  Depths z_hat_m(const Depths& z_cam_m) const;
+  DepthsN z_hat_m(const DepthsN& z_cam_m) const;
   double d_hat_m() const { return mode_ == DepthMode::kInitial ? d_initial_m_ : d_goal_m_; }
 
  private:
   DepthMode mode_;
-  Depths z_goal_m_, z_initial_m_;
+  DepthsN z_goal_m_, z_initial_m_;
   double d_goal_m_, d_initial_m_;
 };
 

@@ -1,6 +1,7 @@
-// Helpers shared by the homography-based controllers (hvs, 2.5d, kd): normalizing measured
-// pixels with the controller's own intrinsics, and building the homography tracker from the
-// options.
+// Helpers shared by the laws: normalizing measured pixels with the controller's own
+// intrinsics, and for the homography-based laws (hvs, 2.5d, kd) building the homography
+// tracker from the options and the per-iteration measurement of H and its decomposition. Every
+// piece takes the column count Cols of camera/features.h (the paper's 4 points, or N).
 #pragma once
 
 #include <Eigen/Core>
@@ -8,15 +9,20 @@
 #include "camera/features.h"
 #include "camera/pinhole.h"
 #include "control/controller.h"
+#include "control/interaction_matrix.h"
 #include "homography/tracker.h"
 
 namespace vs {
 
-using NormalizedPoints = Eigen::Matrix<double, 2, kNumPoints>;  // (X/Z, Y/Z) per point
+using NormalizedPoints = NormalizedPointsOf<kNumPoints>;  // (X/Z, Y/Z) per point
 
-inline NormalizedPoints normalize_points(const Intrinsics& K, const Features& px) {
-  NormalizedPoints xy;
-  for (int i = 0; i < kNumPoints; ++i) xy.col(i) = K.normalize(px.col(i));
+// The first px.cols() points of px (pixels) in normalized coordinates, in the types of Cols
+// points.
+template <int Cols>
+NormalizedPointsOf<Cols> normalize_points(const Intrinsics& K, const FeaturesN& px) {
+  const int n = static_cast<int>(px.cols());
+  NormalizedPointsOf<Cols> xy(2, n);
+  for (int i = 0; i < n; ++i) xy.col(i) = K.normalize(px.col(i));
   return xy;
 }
 
@@ -35,31 +41,32 @@ inline bool make_homography_tracker(const ControllerOptions& o, HomographyTracke
 
 // What hvs, 2.5d and kd share: the goal points in normalized coordinates, the homography
 // tracker (the previous iteration's normal, for the decomposition's choice), and per
-// iteration the measured points, H (goal -> current, eq. 1) and the selected motion
-// {R, t/d, n} (eq. 2).
-class PlanarController : public Controller {
+// iteration the measured points, H (goal -> current, eq. 1, from all N points) and the
+// selected motion {R, t/d, n} (eq. 2).
+template <int Cols>
+class PlanarLaw {
  public:
-  PlanarController(const ControllerOptions& o, const HomographyTracker& tracker)
+  PlanarLaw(const ControllerOptions& o, const HomographyTracker& tracker)
       : gains_(o.gains), K_(o.intrinsics), tracker_(tracker) {}
 
-  void reset(const Goal& goal) override {
-    xy_goal_ = normalize_points(K_, goal.px);
+  void reset(const Goal& goal) {
+    xy_goal_ = normalize_points<Cols>(K_, goal.px);
     tracker_.reset(goal.normal_goal);
   }
 
  protected:
   // False when there is no usable plane-distance estimate or homography (degenerate points,
   // no visible decomposition): the law then answers CommandStatus::kNumerical.
-  bool measure(const Observation& obs, NormalizedPoints* xy, Eigen::Matrix3d* H,
+  bool measure(const Observation& obs, NormalizedPointsOf<Cols>* xy, Eigen::Matrix3d* H,
                PlanarMotion* motion) {
-    *xy = normalize_points(K_, obs.px);
+    *xy = normalize_points<Cols>(K_, obs.px);
     return obs.d_hat_m > 0 && tracker_.update(xy_goal_, *xy, H, motion) == HomographyStatus::kOk;
   }
 
   Gains gains_;
   Intrinsics K_;
   HomographyTracker tracker_;
-  NormalizedPoints xy_goal_;
+  NormalizedPointsOf<Cols> xy_goal_;
 };
 
 }  // namespace vs

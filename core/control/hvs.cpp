@@ -1,5 +1,5 @@
 // Homographic visual servoing (HVS), section 2.2: position-based servoing with the pose taken
-// from the homography (eqs. 1-4).
+// from the homography (eqs. 1-4), estimated from all N points of a planar target.
 //
 // The decomposition (homography/decompose.h) gives R = R_cur_goal and t/d*, the current
 // camera centre in the goal frame over the goal plane distance. Eq. (4) with the goal as the
@@ -20,21 +20,23 @@
 
 #include "control/controller.h"
 #include "control/homography_features.h"
+#include "control/point_count.h"
 #include "geometry/pose.h"
 
 namespace vs {
 namespace {
 
-class Hvs final : public PlanarController {
+template <int Cols>
+class Hvs final : public PlanarLaw<Cols> {
  public:
-  Hvs(const ControllerOptions& o, const HomographyTracker& tracker)
-      : PlanarController(o, tracker) {}
+  Hvs(const ControllerOptions& o, const HomographyTracker& tracker) : PlanarLaw<Cols>(o, tracker) {}
 
-  CommandStatus command(const Observation& obs, const Goal&, Twist* out) override {
-    NormalizedPoints xy;
+  CommandStatus command(const Observation& obs, const Goal&, Twist* out) {
+    const Gains& gains_ = this->gains_;
+    NormalizedPointsOf<Cols> xy;
     Eigen::Matrix3d H;
     PlanarMotion m;
-    if (!measure(obs, &xy, &H, &m)) return CommandStatus::kNumerical;
+    if (!this->measure(obs, &xy, &H, &m)) return CommandStatus::kNumerical;
     const Eigen::Vector3d T = obs.d_hat_m * m.t_over_d;  // goal frame, metres (eq. 4)
     out->v = -gains_.head<3>().cwiseProduct(m.R * T);
     out->w = -gains_.tail<3>().cwiseProduct(theta_u(m.R.transpose()));
@@ -47,7 +49,7 @@ class Hvs final : public PlanarController {
 std::unique_ptr<Controller> make_hvs(const ControllerOptions& o) {
   HomographyTracker t;
   if (!make_homography_tracker(o, &t)) return nullptr;
-  return std::make_unique<Hvs>(o, t);
+  return std::make_unique<PointCountDispatch<Hvs>>(o, t);
 }
 
 }  // namespace vs

@@ -18,14 +18,11 @@ namespace vs {
 
 using InteractionMatrix = Eigen::Matrix<double, 2, 6>;
 
-// Column count Cols (4, or Eigen::Dynamic) and its compile-time maximum.
-constexpr int max_points_of(int cols) { return cols == Eigen::Dynamic ? kMaxTargetPoints : cols; }
+// Rows of the stack of Cols points (camera/features.h: kNumPoints or Eigen::Dynamic).
 constexpr int stacked_rows_of(int cols) { return cols == Eigen::Dynamic ? Eigen::Dynamic : 2 * cols; }
 
 template <int Cols>
 using NormalizedPointsOf = Eigen::Matrix<double, 2, Cols, 0, 2, max_points_of(Cols)>;
-template <int Cols>
-using DepthsOf = Eigen::Matrix<double, Cols, 1, 0, max_points_of(Cols), 1>;
 template <int Cols>
 using StackedInteractionOf =
     Eigen::Matrix<double, stacked_rows_of(Cols), 6, 0, 2 * max_points_of(Cols), 6>;

@@ -25,9 +25,11 @@ bool report(const std::optional<OptionProblem>& p, std::string* why) {
   return !p;
 }
 
-const std::string kPointRange = "0.." + std::to_string(kNumPoints - 1);
+// A point of some target: the options do not know the target, whose size the spec validation
+// checks them against (a point the target has).
+const std::string kPointRange = "0.." + std::to_string(kMaxTargetPoints - 1);
 
-bool is_point(int i) { return i >= 0 && i < kNumPoints; }
+bool is_point(int i) { return i >= 0 && i < kMaxTargetPoints; }
 
 }  // namespace
 

@@ -56,7 +56,7 @@ struct HomographyOptions {
 
 // 2.5D (Malis, eqs. 8-11): the image point whose coordinates and log-depth ratio are servoed.
 struct TwoHalfDOptions {
-  int reference_point = 0;  // 0..3
+  int reference_point = 0;  // a point of the target, 0..N-1
   // The constant depth modes (goal, initial): what the constant replaces in eq. (11). "point"
   // (the paper's reading, docs/SIMULATION.md): the product d^* rho, the depth of the reference
   // point, becomes that point's constant depth estimate; "distance": d^* becomes the mode's
@@ -84,7 +84,8 @@ struct KdOptions {
 
 // PC&SH (Corke & Hutchinson): the segment whose image angle gives wz (eq. 16).
 struct PcshOptions {
-  std::array<int, 2> angle_points = {0, 1};  // two different points in 0..3; 0 -> 1: the top edge
+  // Two different points of the target, in 0..N-1; 0 -> 1: the top edge of the paper's square.
+  std::array<int, 2> angle_points = {0, 1};
 
   static const std::vector<std::string>& keys();
   std::optional<OptionProblem> problem() const;

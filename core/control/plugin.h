@@ -26,7 +26,7 @@
 #include "control/controller.h"
 
 // Bumped whenever Controller, Goal, Observation, ControllerOptions, Twist or this struct change.
-#define VSBENCH_PLUGIN_ABI_VERSION 2
+#define VSBENCH_PLUGIN_ABI_VERSION 3
 #define VSBENCH_PLUGIN_ENTRY vsbench_plugin_entry
 #define VSBENCH_PLUGIN_ENTRY_NAME "vsbench_plugin_entry"
 

@@ -36,27 +36,35 @@
 
 #include "control/controller.h"
 #include "control/homography_features.h"
+#include "control/point_count.h"
 #include "geometry/pose.h"
 
 namespace vs {
 namespace {
 
-class TwoHalfD final : public PlanarController {
+template <int Cols>
+class TwoHalfD final : public PlanarLaw<Cols> {
  public:
   TwoHalfD(const ControllerOptions& o, const HomographyTracker& tracker)
-      : PlanarController(o, tracker), ref_(o.reference_point),
+      : PlanarLaw<Cols>(o, tracker), ref_(o.reference_point),
         constant_point_(o.constant_depth == "point") {}
 
-  void reset(const Goal& goal) override {
-    PlanarController::reset(goal);
-    nms_goal_ = goal.normal_goal.normalized().dot(xy_goal_.col(ref_).homogeneous());
+  void reset(const Goal& goal) {
+    PlanarLaw<Cols>::reset(goal);
+    // A reference point the target does not have (the spec validation refuses it): every
+    // command is then kNumerical.
+    valid_ = ref_ < goal.px.cols();
+    nms_goal_ = valid_ ? goal.normal_goal.normalized().dot(this->xy_goal_.col(ref_).homogeneous()) : 0;
   }
 
-  CommandStatus command(const Observation& obs, const Goal&, Twist* out) override {
-    NormalizedPoints xy;
+  CommandStatus command(const Observation& obs, const Goal&, Twist* out) {
+    const Gains& gains_ = this->gains_;
+    NormalizedPointsOf<Cols> xy;
     Eigen::Matrix3d H;
     PlanarMotion mo;
-    if (!measure(obs, &xy, &H, &mo)) return CommandStatus::kNumerical;
+    if (!valid_) return CommandStatus::kNumerical;
+    if (!this->measure(obs, &xy, &H, &mo)) return CommandStatus::kNumerical;
+    const NormalizedPointsOf<Cols>& xy_goal_ = this->xy_goal_;
 
     const Eigen::Vector3d m = xy.col(ref_).homogeneous(), ms = xy_goal_.col(ref_).homogeneous();
     const double nms = mo.n.dot(ms), nm = (mo.R * mo.n).dot(m);
@@ -83,15 +91,17 @@ class TwoHalfD final : public PlanarController {
   int ref_;
   bool constant_point_;
   double nms_goal_ = 1;  // n*^T m* of the reference point, goal normal (set by reset)
+  bool valid_ = true;    // the target has the reference point
 };
 
 }  // namespace
 
 std::unique_ptr<Controller> make_two_half_d(const ControllerOptions& o) {
   HomographyTracker t;
-  if (!make_homography_tracker(o, &t) || o.reference_point < 0 || o.reference_point >= kNumPoints)
+  if (!make_homography_tracker(o, &t) || o.reference_point < 0 ||
+      o.reference_point >= kMaxTargetPoints)
     return nullptr;
-  return std::make_unique<TwoHalfD>(o, t);
+  return std::make_unique<PointCountDispatch<TwoHalfD>>(o, t);
 }
 
 }  // namespace vs

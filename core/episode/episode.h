@@ -40,13 +40,14 @@ struct EpisodeSetup {
   const std::atomic<bool>* cancel = nullptr;
 };
 
-// What observers see at each iteration (after measuring, before commanding).
+// What observers see at each iteration (after measuring, before commanding). The features have
+// one column per point of the target (the paper's 4, or N), in its point order.
 struct IterationState {
   const Episode* episode;
   int iteration;              // 0 = initial pose
-  Features measured_px;       // what the controller saw
-  Features true_px;           // exact projection
-  Features goal_px;
+  FeaturesN measured_px;      // what the controller saw
+  FeaturesN true_px;          // exact projection
+  FeaturesN goal_px;
   double mean_error_px;       // of measured features
   Twist twist;                // commanded this iteration (zero on the final iteration)
   Pose T_goal_cam;            // true camera pose in the goal frame
@@ -72,7 +73,8 @@ class EpisodeObserver {
   virtual void on_end(const Episode&, const EpisodeResult&) {}
 };
 
-// Runs the servo loop of section 3: measure, check the halting rules, command, move.
+// Runs the servo loop of section 3: measure, check the halting rules, command, move, on the
+// target's N points (the paper's 4 with fixed-size types: camera/features.h).
 // Never throws for numerical trouble: that is the outcome kNumerical.
 EpisodeResult run_episode(const Episode& ep, const EpisodeSetup& setup, Controller& controller,
                           Plant& plant, FeatureSensor& sensor, EpisodeObserver* observer);

@@ -5,8 +5,11 @@
 
 namespace vs {
 
-std::optional<Outcome> HaltMonitor::check(int k, const Features& measured, const Features& goal,
-                                          const Depths& depth_m, double camera_distance_m,
+template <int Cols>
+std::optional<Outcome> HaltMonitor::check(int k, const FeaturesOf<Cols>& measured,
+                                          const FeaturesOf<Cols>& goal,
+                                          const typename NotDeducedDepths<Cols>::type& depth_m,
+                                          double camera_distance_m,
                                           const Intrinsics& K) {
   if (k > 0 || rules_.check_initial) {
     if ((depth_m.array() <= 0.0).any()) return Outcome::kDepth;
@@ -46,5 +49,10 @@ std::optional<Outcome> HaltMonitor::check(int k, const Features& measured, const
   if (k >= rules_.max_iterations) return Outcome::kTimeout;
   return std::nullopt;
 }
+
+template std::optional<Outcome> HaltMonitor::check<kNumPoints>(
+    int, const Features&, const Features&, const Depths&, double, const Intrinsics&);
+template std::optional<Outcome> HaltMonitor::check<Eigen::Dynamic>(
+    int, const FeaturesN&, const FeaturesN&, const DepthsN&, double, const Intrinsics&);
 
 }  // namespace vs

@@ -39,7 +39,9 @@ const MetricInfo* find_metric(std::string_view name) {
 
 // The samples of the kFinal, kMax and kSum metrics ("at each iteration", section 3.2; the
 // initial pose counts).
-std::optional<double> metric_sample(Metric m, const MetricSample& now, const MetricSample* previous) {
+template <int Cols>
+std::optional<double> metric_sample(Metric m, const MetricSampleOf<Cols>& now,
+                                    const MetricSampleOf<Cols>* previous) {
   switch (m) {
     case Metric::final_error_px:
       if (!now.imaged) return std::nullopt;
@@ -86,7 +88,9 @@ void set_metric_value(EpisodeResult* r, Metric m, double v) {
   }
 }
 
-void accumulate_metrics(const MetricSample& now, const MetricSample* previous, EpisodeResult* r) {
+template <int Cols>
+void accumulate_metrics(const MetricSampleOf<Cols>& now, const MetricSampleOf<Cols>* previous,
+                        EpisodeResult* r) {
   for (const MetricInfo& info : metric_table()) {
     if (info.accumulate == Accumulate::kCommands || info.accumulate == Accumulate::kWallClock)
       continue;
@@ -103,5 +107,14 @@ void accumulate_metrics(const MetricSample& now, const MetricSample* previous, E
     }
   }
 }
+
+template std::optional<double> metric_sample(Metric, const MetricSampleOf<kNumPoints>&,
+                                             const MetricSampleOf<kNumPoints>*);
+template std::optional<double> metric_sample(Metric, const MetricSampleOf<Eigen::Dynamic>&,
+                                             const MetricSampleOf<Eigen::Dynamic>*);
+template void accumulate_metrics(const MetricSampleOf<kNumPoints>&,
+                                 const MetricSampleOf<kNumPoints>*, EpisodeResult*);
+template void accumulate_metrics(const MetricSampleOf<Eigen::Dynamic>&,
+                                 const MetricSampleOf<Eigen::Dynamic>*, EpisodeResult*);
 
 }  // namespace vs

@@ -69,21 +69,32 @@ inline const MetricInfo& metric_info(Metric m) { return metric_table()[static_ca
 const MetricInfo* find_metric(std::string_view name);
 
 // What one iteration offers the metrics: the true camera pose and, once the camera has imaged
-// the target, the measured and exact features.
-struct MetricSample {
+// the target, the measured and exact features of its points (Cols of camera/features.h: the
+// paper's 4, or N; every metric over the points is over all N).
+template <int Cols>
+struct MetricSampleOf {
   Pose T_goal_cam;                  // true camera pose in the goal frame
   bool imaged = false;              // measured_px and true_px are this iteration's image
   bool features_found = false;      // the sensor found every feature (measured_px are detections)
-  Features measured_px = Features::Zero();
-  Features true_px = Features::Zero();
-  Features goal_px = Features::Zero();
+  FeaturesOf<Cols> measured_px;
+  FeaturesOf<Cols> true_px;
+  FeaturesOf<Cols> goal_px;
   Eigen::Vector2d principal_point_px = Eigen::Vector2d::Zero();
+
+  MetricSampleOf() : MetricSampleOf(Cols == Eigen::Dynamic ? 0 : Cols) {}
+  explicit MetricSampleOf(int num_points)
+      : measured_px(FeaturesOf<Cols>::Zero(2, num_points)),
+        true_px(FeaturesOf<Cols>::Zero(2, num_points)),
+        goal_px(FeaturesOf<Cols>::Zero(2, num_points)) {}
 };
+using MetricSample = MetricSampleOf<kNumPoints>;
 
 // The value metric `m` samples at this iteration (`previous`: the last sample accumulated, null
 // at the first), or nothing when this iteration has none (no image yet, a lost feature). Only
 // for the kFinal, kMax and kSum metrics.
-std::optional<double> metric_sample(Metric m, const MetricSample& now, const MetricSample* previous);
+template <int Cols>
+std::optional<double> metric_sample(Metric m, const MetricSampleOf<Cols>& now,
+                                    const MetricSampleOf<Cols>* previous);
 
 struct EpisodeResult;  // episode/episode.h: outcome and one field per metric
 
@@ -92,6 +103,8 @@ double metric_value(const EpisodeResult& r, Metric m);
 void set_metric_value(EpisodeResult* r, Metric m, double v);
 
 // Folds one iteration into the kFinal, kMax and kSum metrics of `r`.
-void accumulate_metrics(const MetricSample& now, const MetricSample* previous, EpisodeResult* r);
+template <int Cols>
+void accumulate_metrics(const MetricSampleOf<Cols>& now, const MetricSampleOf<Cols>* previous,
+                        EpisodeResult* r);
 
 }  // namespace vs

@@ -16,8 +16,8 @@ namespace vs {
 struct TrajectoryRow {
   int iteration;
   double mean_error_px;
-  Features measured_px;
-  Features goal_px;
+  FeaturesN measured_px;        // one column per point of the target
+  FeaturesN goal_px;
   Twist twist;                  // commanded at this iteration (camera frame)
   Eigen::Vector3d position_m;   // camera position in the goal frame
   Eigen::Vector3d theta_u_rad;  // camera orientation in the goal frame

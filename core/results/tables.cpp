@@ -102,17 +102,19 @@ std::string trajectory_filename(const Episode& ep) {
 
 void write_trajectory_csv(std::ostream& os, const Trajectory& t) {
   const int nj = t.empty() ? 0 : t.front().num_joints;
+  // One u, v and gu, gv pair per point of the target (the paper's square: 4).
+  const int np = t.empty() ? kNumPoints : static_cast<int>(t.front().goal_px.cols());
   os << "iteration,mean_error_px";
-  for (int i = 0; i < kNumPoints; ++i) os << ",u" << i << ",v" << i;
-  for (int i = 0; i < kNumPoints; ++i) os << ",gu" << i << ",gv" << i;
+  for (int i = 0; i < np; ++i) os << ",u" << i << ",v" << i;
+  for (int i = 0; i < np; ++i) os << ",gu" << i << ",gv" << i;
   os << ",vx,vy,vz,wx,wy,wz,tx,ty,tz,rx,ry,rz";
   for (int j = 0; j < nj; ++j) os << ",q" << (j + 1);
   os << '\n';
   for (const TrajectoryRow& r : t) {
     os << r.iteration << ',' << fmt(r.mean_error_px);
-    for (int i = 0; i < kNumPoints; ++i)
+    for (int i = 0; i < np; ++i)
       os << ',' << fmt(r.measured_px(0, i)) << ',' << fmt(r.measured_px(1, i));
-    for (int i = 0; i < kNumPoints; ++i)
+    for (int i = 0; i < np; ++i)
       os << ',' << fmt(r.goal_px(0, i)) << ',' << fmt(r.goal_px(1, i));
     for (int k = 0; k < 3; ++k) os << ',' << fmt(r.twist.v(k));
     for (int k = 0; k < 3; ++k) os << ',' << fmt(r.twist.w(k));

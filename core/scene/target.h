@@ -19,7 +19,7 @@ namespace vs {
 
 // Points of a target, one column per point, metres; storage for kMaxTargetPoints, never on the
 // heap.
-using TargetPoints = Eigen::Matrix<double, 3, Eigen::Dynamic, 0, 3, kMaxTargetPoints>;
+using TargetPoints = Points3N;
 
 struct Target {
   double half_size_m = 0.1;  // corners at (+-half, +-half); docs/SIMULATION.md on the paper's 0.1 m
@@ -31,7 +31,7 @@ struct Target {
 
   // The paper's corners in the goal frame, in image order: top-left, top-right, bottom-right,
   // bottom-left (x right, y down). PC&SH's angle uses the segment from point 0 to point 1.
-  // A target of other points: them, when there are four (the servo loop's size).
+  // A target of other points: them, when there are four (the fixed 4-point types).
   Points3 points_goal() const {
     if (points_target_m.cols() == kNumPoints) return all_points_goal();
     const double h = half_size_m, z = depth_m;
@@ -47,6 +47,13 @@ struct Target {
     TargetPoints P = points_target_m;
     P.row(2).array() += depth_m;
     return P;
+  }
+  // The points in the goal frame in the types of Cols points (camera/features.h): points_goal()
+  // for a target of four, all_points_goal() for N.
+  template <int Cols>
+  Points3Of<Cols> points_goal_of() const {
+    if constexpr (Cols == kNumPoints) return points_goal();
+    else return all_points_goal();
   }
 
   // The plane n^T X = d in the goal frame through a planar target: unit normal with d > 0

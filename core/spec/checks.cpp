@@ -829,8 +829,8 @@ bool check_goal_image_spread(Context* ctx, const Spec& s, const std::string& at,
 }
 
 // target: one shape key; points in front of the goal camera, apart, not on one line; what
-// each study and plant can run (the servo loop: 4 points this version; the homography laws: a
-// planar target; the work cell: the paper's square, whose dots it renders).
+// each study and plant can run (the homography laws: a planar target; the work cell: the
+// paper's square, whose dots it renders).
 void validate_target(Context* ctx, Spec* s) {
   TargetSpec& t = s->target;
   const std::pair<const char*, TargetShape> shapes[] = {{"target.square", TargetShape::kGrid},
@@ -891,11 +891,6 @@ void validate_target(Context* ctx, Spec* s) {
     ctx->error_at(at, "the puma560 work cell renders the paper's square's dots: " + at +
                   " is only used with plant.kind: kinematic", "no " + at + " with plant.kind: "
                   "puma560");
-  if (s->study == "servo" && n != kNumPoints)
-    ctx->error_at(at, "the servo loop runs targets of " + std::to_string(kNumPoints) +
-                  " points; this target has " + std::to_string(n),
-                  "a target of 4 points (target.points or target.circle.n: 4), or study: "
-                  "homography");
   if (s->study == "servo" && !target.planar())
     for (size_t i = 0; i < s->controllers.size(); ++i) {
       const ControllerEntry& e = s->controllers[i];
@@ -907,6 +902,29 @@ void validate_target(Context* ctx, Spec* s) {
   if (s->study == "homography" && !target.planar())
     ctx->error_at(at, "the homography study needs a planar target: these points are not on one "
                   "plane", "points on one plane");
+}
+
+// The servo loop runs targets of any N points (4..64); the options that name a point (2.5D's
+// reference point, PC&SH's segment) must name one of this target's, spec-wide and per entry.
+void check_point_options(Context* ctx, const Spec& s) {
+  if (s.study != "servo") return;
+  const int n = target_of(s.target).size();
+  const std::string at = "target has " + std::to_string(n) + " points";
+  auto check_points = [&](const std::string& options, const LawOptions& o) {
+    const std::string rp = join(options, "reference_point"), ap = join(options, "angle_points");
+    if (ctx->present(rp) && o.reference_point >= n)
+      ctx->error_at(rp, "point " + std::to_string(o.reference_point) + " is not on the target (the " +
+                    at + ")", "a point of the target, 0.." + std::to_string(n - 1));
+    for (int p : o.angle_points)
+      if (ctx->present(ap) && p >= n) {
+        ctx->error_at(ap, "point " + std::to_string(p) + " is not on the target (the " + at + ")",
+                      "two different points of the target, 0.." + std::to_string(n - 1));
+        break;
+      }
+  };
+  check_points("options", s.options);
+  for (size_t i = 0; i < s.controllers.size(); ++i)
+    check_points(join(index("controllers", i), "options"), s.controllers[i].options);
 }
 
 }  // namespace
@@ -942,6 +960,7 @@ void check_spec(Context* ctx, Spec* s) {
   if (erred(ctx, "study")) return;
   validate_plant(ctx, s);
   validate_target(ctx, s);
+  check_point_options(ctx, *s);
   validate_task(ctx, s);
   check_episode_count(ctx, *s);
   check_image_size(ctx, *s);

@@ -917,10 +917,10 @@ template <class A> void visit(A& a, ControllerSpec& o) {
   a.pick("homography", o.homography, words(HomographyOptions::homographies()));
   a.pick("first_normal", o.first_normal, words(HomographyOptions::first_normals()));
   a.pick("homography_solver", o.homography_solver, words(HomographyOptions::homography_solvers()));
-  a.number("reference_point", o.reference_point, in(0, 3));
+  a.number("reference_point", o.reference_point, in(0, kMaxTargetPoints - 1));
   a.pick("constant_depth", o.constant_depth, words(TwoHalfDOptions::constant_depths()));
   a.pick("jv_depth", o.jv_depth, words(KdOptions::jv_depths()));
-  a.number("angle_points", o.angle_points, in(0, 3));
+  a.number("angle_points", o.angle_points, in(0, kMaxTargetPoints - 1));
 }
 
 // The homography study's options: first_normal alone.

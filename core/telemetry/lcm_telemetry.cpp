@@ -81,7 +81,8 @@ struct StateRecord {
   EpisodeId ep;
   int iteration = 0;
   bool last = false;
-  Features measured_px = Features::Zero(), true_px = Features::Zero(), goal_px = Features::Zero();
+  // One column per point of the target (state_t's num_points).
+  FeaturesN measured_px = Features::Zero(), true_px = Features::Zero(), goal_px = Features::Zero();
   double mean_error_px = 0;
   Twist twist;
   Pose T_goal_cam;
@@ -354,10 +355,10 @@ class LcmTelemetry final : public SweepObserver {
     fill_id(m, r.ep);
     m.iteration = r.iteration;
     m.last = r.last;
-    m.num_points = kNumPoints;
-    auto put = [](std::vector<std::vector<double>>& dst, const Features& f) {
-      dst.resize(kNumPoints);
-      for (int i = 0; i < kNumPoints; ++i) dst[i].assign({f(0, i), f(1, i)});
+    m.num_points = static_cast<int>(r.measured_px.cols());
+    auto put = [&m](std::vector<std::vector<double>>& dst, const FeaturesN& f) {
+      dst.resize(m.num_points);
+      for (int i = 0; i < m.num_points; ++i) dst[i].assign({f(0, i), f(1, i)});
     };
     put(m.measured_px, r.measured_px);
     put(m.true_px, r.true_px);

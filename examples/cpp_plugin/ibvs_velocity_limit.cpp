@@ -11,6 +11,12 @@
 // (large rotations about the optical axis, where IBVS retreats) the limit bites; near the
 // goal the law is IBVS itself.
 //
+// Any target: the goal and each observation carry the target's N points (4 for the paper's
+// square, up to vs::kMaxTargetPoints). The law is written once for the column count Cols of
+// camera/features.h and vs::PointCountDispatch (control/point_count.h) runs it with the paper's
+// fixed 4-point types on a 4-point target (the built-in ibvs's arithmetic, digit for digit) and
+// with run-time N types, whose storage lies inside the matrix, on any other.
+//
 // Options (the spec entry's `options:`):
 //   v_max_m    largest translation per iteration, metres (default: no limit)
 //   w_max_rad  largest rotation per iteration, radians (default: no limit)
@@ -22,6 +28,7 @@
 #include <vsbench/control/interaction_matrix.h>
 #include <vsbench/control/least_squares.h>
 #include <vsbench/control/plugin.h>
+#include <vsbench/control/point_count.h>
 
 namespace {
 
@@ -32,8 +39,11 @@ double limit(const vs::ControllerOptions& o, const std::string& key) {
   return it->second;
 }
 
-class IbvsVelocityLimit final : public vs::Controller {
+template <int Cols>
+class IbvsVelocityLimit final {
  public:
+  using Points = vs::NormalizedPointsOf<Cols>;  // (X/Z, Y/Z), one column per point
+
   explicit IbvsVelocityLimit(const vs::ControllerOptions& o)
       : gains_(o.gains), K_(o.intrinsics), v_max_m_(limit(o, "v_max_m")),
         w_max_rad_(limit(o, "w_max_rad")) {
@@ -42,17 +52,14 @@ class IbvsVelocityLimit final : public vs::Controller {
         throw std::invalid_argument("unknown option '" + key + "' (expected v_max_m, w_max_rad)");
   }
 
-  void reset(const vs::Goal& goal) override {
-    for (int i = 0; i < vs::kNumPoints; ++i) xy_goal_.col(i) = K_.normalize(goal.px.col(i));
-  }
+  void reset(const vs::Goal& goal) { xy_goal_ = normalized(goal.px); }
 
-  vs::CommandStatus command(const vs::Observation& obs, const vs::Goal&, vs::Twist* out) override {
-    Eigen::Matrix<double, 2, vs::kNumPoints> xy;
-    for (int i = 0; i < vs::kNumPoints; ++i) xy.col(i) = K_.normalize(obs.px.col(i));
+  vs::CommandStatus command(const vs::Observation& obs, const vs::Goal&, vs::Twist* out) {
+    const Points xy = normalized(obs.px);
     if (!xy.allFinite() || !(obs.z_hat_m.array() > 0).all()) return vs::CommandStatus::kNumerical;
-    const vs::StackedInteraction L = vs::stacked_interaction(xy, obs.z_hat_m);
+    const vs::StackedInteractionOf<Cols> L = vs::stacked_interaction(xy, obs.z_hat_m);
     const vs::Twist::Vector6d u =
-        vs::pinv_solve<2 * vs::kNumPoints, 6>(L, vs::stacked_error(xy, xy_goal_));
+        vs::pinv_solve<vs::stacked_rows_of(Cols), 6>(L, vs::stacked_error(xy, xy_goal_));
     *out = vs::Twist::from(-gains_.cwiseProduct(u));
     const double v = out->v.norm(), w = out->w.norm();
     double scale = 1.0;
@@ -66,12 +73,20 @@ class IbvsVelocityLimit final : public vs::Controller {
   }
 
  private:
+  Points normalized(const vs::FeaturesN& px) const {
+    Points xy(2, px.cols());
+    for (int i = 0; i < px.cols(); ++i) xy.col(i) = K_.normalize(px.col(i));
+    return xy;
+  }
+
   vs::Gains gains_;
   vs::Intrinsics K_;
   double v_max_m_, w_max_rad_;
-  Eigen::Matrix<double, 2, vs::kNumPoints> xy_goal_;
+  Points xy_goal_;
 };
+
+using IbvsVelocityLimitLaw = vs::PointCountDispatch<IbvsVelocityLimit>;
 
 }  // namespace
 
-VSBENCH_PLUGIN("ibvs_velocity_limit", IbvsVelocityLimit)
+VSBENCH_PLUGIN("ibvs_velocity_limit", IbvsVelocityLimitLaw)

@@ -52,6 +52,27 @@ assert vmax > 0.0099, vmax  # the limit was reached, not just respected
 print(f"ok: {same} episodes identical to ibvs; limited |v| max {vmax:.6f} m, |w| max {wmax:.6f} rad")
 PY
 
+# A target of N points reaches the plugin: on a 3 x 3 grid the unlimited plugin is still the
+# built-in ibvs episode for episode, and its trajectory has one u, v column pair per point.
+"$vsrun" "$spec" --out "$tmp/grid" --no-plots --no-telemetry -q --set 'expect=[]' \
+  --set "controllers[1].plugin=$lib" --set "controllers[2].plugin=$lib" \
+  --set 'target={square: {n_per_side: 3}}' --set 'record=[{controller: ibvs_unlimited, magnitude: 30}]'
+python3 - "$tmp/grid/ibvs_velocity_limit" <<'PY'
+import csv, glob, sys
+d = sys.argv[1]
+rows = list(csv.DictReader(open(f"{d}/episodes.csv")))
+def body(r): return {k: v for k, v in r.items() if k not in ("controller", "wall_us")}
+by = {}
+for r in rows: by.setdefault(r["controller"], []).append(body(r))
+assert len(by["ibvs"]) == len(by["ibvs_unlimited"]) == 50
+assert by["ibvs"] == by["ibvs_unlimited"], "the plugin differs from ibvs on the 9-point grid"
+assert sum(r["outcome"] == "converged" for r in by["ibvs"]) >= 30
+(traj,) = glob.glob(f"{d}/trajectories/ibvs_unlimited_*_0.5_0.csv")
+head = next(csv.reader(open(traj)))
+assert "u8" in head and "gv8" in head and "u9" not in head, head
+print("ok: on a 3 x 3 grid the unlimited plugin is ibvs in all 50 episodes")
+PY
+
 set +e
 out=$("$vsrun" validate "$spec" --set "controllers[1].plugin=$lib" --set "controllers[2].plugin=$lib" \
   --set "controllers[2].options.v_max=0.01" 2>&1)

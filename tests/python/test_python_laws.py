@@ -231,3 +231,29 @@ def test_params_and_module_form_relative_to_the_spec(tmp_path, vsrun):
     # The resolved spec keeps each entry as written.
     text = (tmp_path / "out" / "params" / "resolved_spec.yaml").read_text()
     assert "laws/faulty.py:Params" in text and "laws.faulty:Params" in text and "beta" in text
+
+
+def test_python_law_on_a_nine_point_grid(tmp_path, vsrun):
+    """A target of N points reaches a Python law as (N, 2) pixel and (N,) depth arrays: the
+    numpy mean-IBVS of examples/ on a 3 x 3 grid ends each episode as the built-in law does."""
+    spec = write_spec(tmp_path, "grid", [
+        "{name: builtin, law: ibvs, options: {interaction: mean}}",
+        f"{{name: numpy, python: \"{MEAN_IBVS}:MeanIbvs\"}}"],
+        "target: {square: {n_per_side: 3}}\n"
+        "gains: {auto: false, builtin: 0.15, numpy: 0.15}\n"
+        "record: [{controller: numpy, magnitude: 90, sigma_px: 0.5, trial: 0}]\n")
+    p = vsrun(spec, "--out", tmp_path / "out", "--no-plots", "-q", "--threads", 2)
+    assert p.returncode == 0, p.stderr
+    ep = vsbench.load(tmp_path / "out" / "grid").episodes
+    key = ["magnitude", "depth", "sigma_px", "trial"]
+    a = ep[ep.controller == "builtin"].set_index(key).sort_index()
+    b = ep[ep.controller == "numpy"].set_index(key).sort_index()
+    assert len(a) == len(b) == 4 * 2 * 3
+    assert (a["outcome"] == b["outcome"]).all(), pd.concat([a.outcome, b.outcome], axis=1)
+    assert (a["outcome"] == "converged").sum() >= 3 * 2 * 3  # 30, 90, 150 deg at least
+    same = a["iterations"] == b["iterations"]
+    assert same.mean() >= 0.9
+    assert np.allclose(a.loc[same, "final_error_px"], b.loc[same, "final_error_px"], rtol=1e-6, atol=1e-9)
+    (traj,) = (tmp_path / "out" / "grid" / "trajectories").glob("numpy_*.csv")
+    cols = pd.read_csv(traj, nrows=1).columns
+    assert "u8" in cols and "gv8" in cols and "u9" not in cols

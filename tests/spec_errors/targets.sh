@@ -67,11 +67,11 @@ refused nonplanar_hvs "nonplanar_hvs.yaml:4:18: target.points: controller 'hvs' 
 
 cat > servo_grid.yaml <<'Y'
 name: servo_grid
-controllers: [ibvs]
+controllers: [ibvs, {name: p, law: pcsh, options: {angle_points: [0, 9]}}]
 task: {magnitudes: 30}
 target: {square: {n_per_side: 3}}
 Y
-refused servo_grid "servo_grid.yaml:4:18: target.square: the servo loop runs targets of 4 points; this target has 9"
+refused servo_grid "servo_grid.yaml:2:55: controllers[1].options.angle_points: point 9 is not on the target (the target has 9 points)"
 
 cat > study_controllers.yaml <<'Y'
 name: study_controllers

@@ -115,7 +115,7 @@ TEST(ControllerEntries, SpecErrorsHaveFileLineColumn) {
       path + ":8:37: controllers[4].options.homography: law ibvs has no option 'homography' "
              "(expected one of: interaction)",
       path + ":9:51: controllers[5].options.angle_points: the two points are the same "
-             "(expected two different points in 0..3)",
+             "(expected two different points in 0..63)",
       path + ":10:5: controllers[6]: the entry names no law (expected law: one of ibvs, hvs, "
              "2.5d, kd, pcsh, plugin: path, or python: \"file.py:Class\")",
       path + ":11:34: controllers[7].plugin: a second law ('law' is already given) (expected "
@@ -159,9 +159,9 @@ TEST(ControllerEntries, OptionsIsValidGuardsTheFactory) {
   EXPECT_EQ(why, "kd: homography: unknown value 'ransac' (expected one of: linear, refined, "
                  "refined_transfer, opencv)");
   o = ControllerOptions();
-  o.reference_point = 4;
+  o.reference_point = kMaxTargetPoints;
   EXPECT_EQ(make_controller("2.5d", o, &why), nullptr);
-  EXPECT_EQ(why, "2.5d: reference_point: 4 is out of range (expected an integer in 0..3)");
+  EXPECT_EQ(why, "2.5d: reference_point: 64 is out of range (expected an integer in 0..63)");
   EXPECT_EQ(make_controller("ibsv", ControllerOptions(), &why), nullptr);
   EXPECT_EQ(why, "'ibsv' is not a registered law");
   EXPECT_EQ(controller_option_keys("2.5d"),

@@ -384,9 +384,11 @@ TEST(SpecBad, OutOfRangeValues) {
                  {6, 18, "halt.steady_window", "65 is out of range", "an integer in 1..64"},
                  {7, 19, "halt.max_iterations", "0 is out of range", "an integer in 1..100000"}});
   expect_errors("options_points.yaml",
-                {{5, 20, "options.reference_point", "4 is out of range", "an integer in 0..3"},
+                {{5, 20, "options.reference_point",
+                  "point 4 is not on the target (the target has 4 points)",
+                  "a point of the target, 0..3"},
                  {6, 17, "options.angle_points", "the two points are the same",
-                  "two different points in 0..3"}});
+                  "two different points in 0..63"}});
 }
 
 TEST(SpecBad, RecordSelectorsMustSelectSomething) {

@@ -180,10 +180,7 @@ TEST(TargetSpec, ErrorsNameFileLineColumn) {
                                "[0.1, 0.1, 0.1]]}\n"),
             "t.yaml:4:18: target.points: the homography study needs a planar target: these "
             "points are not on one plane (expected points on one plane)");
-  EXPECT_EQ(one_error(kServo + "target: {square: {n_per_side: 3}}\n"),
-            "t.yaml:4:18: target.square: the servo loop runs targets of 4 points; this target "
-            "has 9 (expected a target of 4 points (target.points or target.circle.n: 4), or "
-            "study: homography)");
+  EXPECT_EQ(parse_ok(kServo + "target: {square: {n_per_side: 3}}\n").target.square.n_per_side, 3);
   EXPECT_EQ(one_error("name: s\ntask: {magnitudes: 30}\ncontrollers: [ibvs, {name: h2, law: "
                       "hvs}]\ntarget: {points: [[0, 0, 0], [0.1, 0, 0], [0, 0.1, 0], "
                       "[0.1, 0.1, 0.1]]}\n"),
