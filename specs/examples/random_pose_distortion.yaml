@@ -3,7 +3,7 @@
 # barrel distortion, the features undistorted before the controllers see them. Each pose is
 # drawn once from the spec's seed (poses.csv in the results folder lists them and how many
 # draws were refused because the camera did not see the whole target).
-# The target is the paper's square; grids of N points are not yet a target kind.
+# The target is the paper's square; random_pose_grid.yaml runs the same on a 3 x 3 grid.
 name: random_pose_distortion
 description: Five laws, 40 random initial poses (5-30 cm, 5-45 deg), 640x480 image, barrel distortion
 seed: 2003

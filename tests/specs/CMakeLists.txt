@@ -19,6 +19,13 @@ foreach(spec ${VS_TEST_SPECS})
   endif()
 endforeach()
 
+# The example of the servo loop on a target of N points (a 3 x 3 grid, random poses, a lens):
+# its expect: entries hold (vsrun exits 3 otherwise).
+add_test(NAME spec_example_random_pose_grid
+  COMMAND $<TARGET_FILE:vsrun> ${PROJECT_SOURCE_DIR}/specs/examples/random_pose_grid.yaml
+          --out ${VS_SPEC_OUT} --force --no-plots --quiet --no-telemetry --threads 2)
+set_tests_properties(spec_example_random_pose_grid PROPERTIES TIMEOUT 300)
+
 # CLI behaviour: exit codes and error messages of vsrun itself (each script sources
 # cli/lib.bash for its checks).
 file(GLOB VS_CLI_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/cli/*.sh)
