@@ -71,7 +71,7 @@ controllers: [ibvs, {name: p, law: pcsh, options: {angle_points: [0, 9]}}]
 task: {magnitudes: 30}
 target: {square: {n_per_side: 3}}
 Y
-refused servo_grid "servo_grid.yaml:2:55: controllers[1].options.angle_points: point 9 is not on the target (the target has 9 points)"
+refused servo_grid "servo_grid.yaml:2:66: controllers[1].options.angle_points: point 9 is not on the target (the target has 9 points)"
 
 cat > study_controllers.yaml <<'Y'
 name: study_controllers

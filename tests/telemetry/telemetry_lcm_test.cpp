@@ -70,6 +70,10 @@ IterationState make_state(const Episode& ep, int k) {
   st.episode = &ep;
   st.iteration = k;
   const double a = static_cast<double>(ep.id) + 0.001 * k;
+  // The paper's four points (IterationState's features have the target's N columns).
+  st.measured_px.resize(2, kNumPoints);
+  st.true_px.resize(2, kNumPoints);
+  st.goal_px.resize(2, kNumPoints);
   for (int i = 0; i < kNumPoints; ++i) {
     st.measured_px.col(i) << a + i, -a - i;
     st.true_px.col(i) << a + i + 0.5, -a - i - 0.5;

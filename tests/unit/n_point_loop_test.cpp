@@ -10,6 +10,7 @@
 #include <string>
 #include <vector>
 
+#include "camera/rendered_camera.h"
 #include "camera/sensor.h"
 #include "control/controller.h"
 #include "control/interaction_matrix.h"
@@ -162,6 +163,34 @@ TEST(NPointSensor, ProjectsEveryPointAndLosesTheOneOffTheImage) {
   // Point 8 (bottom right) moved 0.5 m to the right is at u = 654 px, off the 640 px image.
   P(0, 8) += 0.5;
   EXPECT_EQ(cam.measure(P, &truth, &measured), SenseStatus::kFeatureLost);
+}
+
+// The work cell's camera renders a dot per point of a 3 x 3 grid and finds each: fronto-parallel
+// discs project to circles centred on their centres' images, so every centroid lands on the
+// exact projection (within the tenth of a pixel the 4-dot test holds it to).
+TEST(NPointSensor, TheRenderedCameraFindsEveryDotOfAGrid) {
+  Intrinsics K;
+  K.focal_px = 1200;
+  K.u0_px = 319.5;
+  K.v0_px = 239.5;
+  K.width_px = 640;
+  K.height_px = 480;
+  RenderedCamera cam(K);  // dots of 4 mm radius: 8 px at 0.6 m; the grid's pitch is 51 px
+  cam.reset(1);
+  Target t;
+  t.depth_m = 0.6;
+  t.points_target_m = Target::square_grid(0.0254, 3);
+  Pose T;
+  T.t = Eigen::Vector3d(0.011, -0.004, 0.03);
+  const TargetPoints P = points_in_camera(t.all_points_goal(), T);
+  FeaturesN truth, measured;
+  ASSERT_EQ(cam.measure(P, &truth, &measured), SenseStatus::kOk);
+  ASSERT_EQ(measured.cols(), 9);
+  for (int i = 0; i < 9; ++i) EXPECT_LT((measured.col(i) - truth.col(i)).norm(), 0.1) << i;
+  // Two dots pushed onto one another merge into one blob: eight blobs for nine points, lost.
+  TargetPoints Q = P;
+  Q.col(1) = Q.col(0) + Eigen::Vector3d(0.002, 0, 0);
+  EXPECT_EQ(cam.measure(Q, &truth, &measured), SenseStatus::kFeatureLost);
 }
 
 // The run-time-N types on the paper's 4 points give its fixed-size results digit for digit:
