@@ -55,21 +55,22 @@ def _panels():
 def _image_panel(ax, traj, scene):
     """The whole episode faintly, and a function showing the features' paths up to row k."""
     figures._image_plane(ax, traj, scene)
+    n = figures.point_count(traj)
+    colors = figures.point_colors(n)
     for line in ax.get_lines():
         if line.get_marker() in ("None", None, "") and line.get_linestyle() == "-" \
-                and line.get_color() in figures.POINT_COLORS:
+                and line.get_color() in colors:
             line.set_alpha(0.15)
-    u = [traj[f"u{i}"].to_numpy(float) for i in range(4)]
-    v = [traj[f"v{i}"].to_numpy(float) for i in range(4)]
-    img_paths = [ax.plot([], [], color=figures.POINT_COLORS[i], linewidth=1.4)[0]
-                 for i in range(4)]
+    u = [traj[f"u{i}"].to_numpy(float) for i in range(n)]
+    v = [traj[f"v{i}"].to_numpy(float) for i in range(n)]
+    img_paths = [ax.plot([], [], color=colors[i], linewidth=1.4)[0] for i in range(n)]
     img_now = ax.plot([], [], linestyle="none", marker="o", color="#000000",
                       markersize=4)[0]
 
     def show(k):
-        for i in range(4):
+        for i in range(n):
             img_paths[i].set_data(u[i][:k + 1], v[i][:k + 1])
-        img_now.set_data([u[i][k] for i in range(4)], [v[i][k] for i in range(4)])
+        img_now.set_data([u[i][k] for i in range(n)], [v[i][k] for i in range(n)])
     return show
 
 

@@ -5,6 +5,7 @@ outside the contract raise ContractError, which the command line turns into exit
 """
 
 import json
+import math
 import os
 import re
 from dataclasses import dataclass, field
@@ -22,9 +23,22 @@ EPISODE_COLUMNS = (["controller", "task", "magnitude", "depth", "sigma_px", "tri
 SUMMARY_KEYS = ["controller", "task", "magnitude", "depth", "sigma_px", "n", "success_rate"]
 MANIFEST_KEYS = ["name", "spec", "spec_sha256", "version", "gains", "threads", "episodes",
                  "wall_s"]
-TRAJECTORY_COLUMNS = (["iteration", "mean_error_px"]
-                      + [f"{a}{i}" for i in range(4) for a in ("u", "v")]
-                      + [f"g{a}{i}" for i in range(4) for a in ("u", "v")]
+# A trajectory holds u, v, gu, gv for each of the target's points, 0..N-1 (N >= 4: the paper's
+# square is 4); TRAJECTORY_COLUMNS are those of the first four and the rest.
+def point_columns(n):
+    return ([f"{a}{i}" for i in range(n) for a in ("u", "v")]
+            + [f"g{a}{i}" for i in range(n) for a in ("u", "v")])
+
+
+def point_count(traj):
+    """The number of target points a trajectory holds: its u0, u1, ... columns."""
+    n = 0
+    while f"u{n}" in traj.columns:
+        n += 1
+    return n
+
+
+TRAJECTORY_COLUMNS = (["iteration", "mean_error_px"] + point_columns(4)
                       + ["vx", "vy", "vz", "wx", "wy", "wz", "tx", "ty", "tz", "rx", "ry", "rz"])
 JOINT_COLUMNS = [f"q{i}" for i in range(1, 7)]
 
@@ -192,7 +206,10 @@ def load_trajectory(ref):
         return ref.data
     df = _read_csv(ref.path, "iteration")
     _require_columns(df, TRAJECTORY_COLUMNS, ref.path)
-    cols = TRAJECTORY_COLUMNS + [q for q in JOINT_COLUMNS if q in df.columns]
+    n = point_count(df)
+    _require_columns(df, point_columns(n), ref.path)
+    cols = (TRAJECTORY_COLUMNS + [c for c in point_columns(n) if c not in TRAJECTORY_COLUMNS]
+            + [q for q in JOINT_COLUMNS if q in df.columns])
     _require_numeric(df, cols, ref.path)
     return df
 
@@ -229,10 +246,30 @@ def scene(results):
     try:
         return Scene(half_size_m=float(target.get("half_size_m", 0.1)),
                      depth_m=float(target.get("depth_m", 1.4)),
-                     image_size_px=(int(size[0]), int(size[1])))
-    except (TypeError, ValueError, IndexError):
+                     image_size_px=(int(size[0]), int(size[1])),
+                     points_target_m=target_points(target))
+    except (TypeError, ValueError, IndexError, KeyError):
         raise ContractError(f"{results.folder}/manifest.json: spec.target or "
                             "spec.camera.image_size_px is not numeric")
+
+
+def target_points(target):
+    """A target of its own points as N x 3 in the target frame (metres), in the features'
+    order, as core/scene/target.h makes them; None for the paper's square."""
+    if isinstance(target.get("square"), dict):
+        h = float(target["square"].get("half_size_m", 0.1))
+        n = int(target["square"]["n_per_side"])
+        # Row by row from the top left (x right, y down), the ends at exactly +-h.
+        a = [h * ((2.0 * k - (n - 1)) / (n - 1)) for k in range(n)]
+        return np.array([[a[c], a[r], 0.0] for r in range(n) for c in range(n)], float)
+    if isinstance(target.get("circle"), dict):
+        r = float(target["circle"].get("radius_m", 0.1))
+        n = int(target["circle"]["n"])
+        return np.array([[r * math.cos(2.0 * math.pi * k / n),
+                          r * math.sin(2.0 * math.pi * k / n), 0.0] for k in range(n)], float)
+    if isinstance(target.get("points"), list):
+        return np.array([[float(c) for c in p] for p in target["points"]], float).reshape(-1, 3)
+    return None
 
 
 def episode_row(results, ref):

@@ -23,6 +23,7 @@ from mpl_toolkits.mplot3d.art3d import Poly3DCollection
 import numpy as np
 
 from . import grids, style
+from .contract import point_count
 
 PANEL_W, PANEL_H = 3.3, 2.6   # inches per panel
 MIN_W = 6.4                   # inches, smallest figure width
@@ -368,6 +369,15 @@ def success_overview(cells, task, controllers=None):
 # --- Fig. 1: one recorded episode -------------------------------------------------------
 
 POINT_COLORS = ["#1b9e77", "#d95f02", "#7570b3", "#e7298a"]
+
+
+def point_colors(n):
+    """One colour per target point: the paper's four keep theirs; a target of more points takes
+    n evenly spaced colours of a perceptually ordered colormap, so neighbours differ."""
+    if n <= len(POINT_COLORS):
+        return POINT_COLORS[:n]
+    cmap = matplotlib.colormaps["viridis"]
+    return [matplotlib.colors.to_hex(cmap(k / (n - 1))) for k in range(n)]
 TWIST_COLORS = {"x": "#0072B2", "y": "#D55E00", "z": "#009E73"}
 TWIST_ZERO = 1e-9        # m or rad per iteration: below this a twist component is zero
 TWIST_ZERO_AXIS = 0.01   # the axis half-range then shown
@@ -380,27 +390,40 @@ class Scene:
     half_size_m: float = 0.1
     depth_m: float = 1.4
     image_size_px: tuple = (0, 0)     # (0, 0): the paper's infinite image plane
+    # A target of its own points (target.square, circle or points), N x 3 in the target frame
+    # (metres); None: the paper's square of half_size_m.
+    points_target_m: np.ndarray = None
 
     def target_goal(self):
-        """Corners in the goal frame, in image order (top-left, top-right, bottom-right,
-        bottom-left: x right, y down), 4x3, metres (core/scene/target.h)."""
+        """The target's points in the goal frame, N x 3, metres, in the order of the features
+        (core/scene/target.h): the paper's corners top-left, top-right, bottom-right,
+        bottom-left (x right, y down), or the target's own points."""
+        if self.points_target_m is not None:
+            return np.asarray(self.points_target_m, float) + np.array([0.0, 0.0, self.depth_m])
         h, z = self.half_size_m, self.depth_m
         return np.array([[-h, -h, z], [h, -h, z], [h, h, z], [-h, h, z]], float)
 
+    def is_paper_square(self):
+        return self.points_target_m is None
+
 
 def _image_plane(ax, traj, scene=None):
-    for i in range(4):
+    n = point_count(traj)
+    colors = point_colors(n)
+    for i in range(n):
         u, v = traj[f"u{i}"].to_numpy(), traj[f"v{i}"].to_numpy()
-        ax.plot(u, v, color=POINT_COLORS[i], linewidth=1.0)
-        ax.plot(u[0], v[0], marker="o", markerfacecolor="white", markeredgecolor=POINT_COLORS[i],
+        ax.plot(u, v, color=colors[i], linewidth=1.0)
+        ax.plot(u[0], v[0], marker="o", markerfacecolor="white", markeredgecolor=colors[i],
                 linestyle="none", markersize=5)
         ax.plot(traj[f"gu{i}"].iloc[-1], traj[f"gv{i}"].iloc[-1], marker="*",
                 color="#000000", linestyle="none", markersize=7)
-    # The initial and goal squares (point order 0-1-2-3 is the square's corner order).
-    for prefix, row, st in (("", 0, ":"), ("g", -1, "-")):
-        us = [traj[f"{prefix}u{i}"].iloc[row] for i in (0, 1, 2, 3, 0)]
-        vs = [traj[f"{prefix}v{i}"].iloc[row] for i in (0, 1, 2, 3, 0)]
-        ax.plot(us, vs, color="#808080", linestyle=st, linewidth=0.7)
+    # The initial and goal squares (point order 0-1-2-3 is the square's corner order); a
+    # target of other points has no outline its order would draw (a grid's rows zigzag).
+    if n == 4:
+        for prefix, row, st in (("", 0, ":"), ("g", -1, "-")):
+            us = [traj[f"{prefix}u{i}"].iloc[row] for i in (0, 1, 2, 3, 0)]
+            vs = [traj[f"{prefix}v{i}"].iloc[row] for i in (0, 1, 2, 3, 0)]
+            ax.plot(us, vs, color="#808080", linestyle=st, linewidth=0.7)
     w, h = scene.image_size_px if scene is not None else (0, 0)
     if w > 0 and h > 0:
         # A finite image (the arm's camera): its border, pixel centres at integers (OpenCV).
@@ -466,10 +489,12 @@ def _camera_path(ax, traj, scene, n_frames=6, upto=None):
     centre, half = camera_path_extent(traj, scene)
     L = 0.12 * half
     tgt = scene.target_goal()
-    ax.add_collection3d(Poly3DCollection([list(zip(*_view(tgt)))], facecolor="#BBBBBB",
-                                         edgecolor="#606060", alpha=0.5, linewidth=0.6))
-    for i in range(4):
-        ax.plot(*[[c] for c in _view(tgt[i])], marker="o", color=POINT_COLORS[i],
+    if scene.is_paper_square():
+        ax.add_collection3d(Poly3DCollection([list(zip(*_view(tgt)))], facecolor="#BBBBBB",
+                                             edgecolor="#606060", alpha=0.5, linewidth=0.6))
+    colors = point_colors(len(tgt))
+    for i in range(len(tgt)):
+        ax.plot(*[[c] for c in _view(tgt[i])], marker="o", color=colors[i],
                 linestyle="none", markersize=4)
     # The goal pose: identity in its own frame.
     for k, seg in enumerate(_frame_segments(np.zeros(3), np.eye(3), L)):

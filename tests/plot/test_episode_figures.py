@@ -182,3 +182,71 @@ def test_default_animation_is_a_successful_episode_travelling_farthest(tmp_path)
     assert animated_episode(res).stem.startswith("2.5d_optical_axis_rotation_60")
     res.trajectories = [r for r in res.trajectories if r.stem == far]
     assert animated_episode(res).stem == far
+
+
+N_POINT_SPEC = """name: {name}
+target: {target}
+camera: {{image_size_px: [640, 480], principal_point_px: [319.5, 239.5]}}
+task: {{kind: feature_rotation, magnitudes: [30]}}
+controllers: [ibvs]
+depth: [true]
+noise: {{sigma_px: [0.0], trials: 1}}
+record: [{{controller: ibvs, magnitude: 30, depth: true, sigma_px: 0.0}}]
+telemetry: {{enabled: false}}
+"""
+
+
+@pytest.mark.parametrize("name,target,n", [
+    ("grid", "{square: {half_size_m: 0.1, n_per_side: 3}}", 9),
+    ("circle", "{circle: {radius_m: 0.08, n: 8}}", 8),
+    ("points", "{points: [[-0.1, -0.1, 0], [0.1, -0.1, 0], [0.1, 0.1, 0], [-0.1, 0.1, 0], "
+               "[0, 0, 0.05]]}", 5),
+])
+def test_a_target_of_n_points_is_drawn_with_every_point(tmp_path, name, target, n):
+    """vsrun's N-point trajectories: every point's path in the image plane and every target
+    point in 3-D, where vsrun's own goal image says it is (the scene's points projected through
+    the manifest's pinhole camera give the trajectory's goal features)."""
+    import subprocess
+    from conftest import find_vsrun
+    vsrun = find_vsrun()
+    if vsrun is None:
+        pytest.fail("no vsrun: this test needs it (ctest sets VSRUN)")
+    spec = tmp_path / f"{name}.yaml"
+    spec.write_text(N_POINT_SPEC.format(name=name, target=target))
+    out = tmp_path / "out"
+    subprocess.run([vsrun, str(spec), "--out", str(out), "--quiet", "--no-plots",
+                    "--no-telemetry"], check=True)
+    res = contract.load_results(str(out / name))
+    (ref,) = res.trajectories
+    traj = ref.data
+    assert contract.point_count(traj) == n
+    scene = contract.scene(res)
+    P = scene.target_goal()
+    assert P.shape == (n, 3)
+    cam = res.manifest["spec"]["camera"]
+    f_px = cam["focal_length_m"] / cam["pixel_size_m"]
+    u0, v0 = cam["principal_point_px"]
+    last = traj.iloc[-1]
+    for i in range(n):
+        assert f_px * P[i, 0] / P[i, 2] + u0 == pytest.approx(last[f"gu{i}"], abs=1e-9)
+        assert f_px * P[i, 1] / P[i, 2] + v0 == pytest.approx(last[f"gv{i}"], abs=1e-9)
+    fig = figures.trajectory_figure(traj, ref, None, scene)
+    img = figures.panel_axes(fig)[0]
+    (path,) = [a for a in figures.panel_axes(fig) if a.get_label() == "panel:path"]
+    colors = figures.point_colors(n)
+    assert len(set(colors)) == n
+    # One path per point, through the recorded features.
+    paths = [l for l in img.get_lines() if l.get_linestyle() == "-" and l.get_color() in colors
+             and len(l.get_xdata()) == len(traj)]
+    assert len(paths) == n
+    for i in range(n):
+        (p,) = [l for l in paths if l.get_color() == colors[i]]
+        assert np.allclose(p.get_xdata(), traj[f"u{i}"]) and np.allclose(p.get_ydata(), traj[f"v{i}"])
+    # Every target point in the 3-D view, as (x, z, -y) of the goal frame.
+    dots = [l for l in path.get_lines() if l.get_marker() == "o" and l.get_color() in colors]
+    assert len(dots) == n
+    for i in range(n):
+        (d,) = [l for l in dots if l.get_color() == colors[i]]
+        x, y, z = (float(c[0]) for c in d.get_data_3d())
+        assert (x, y, z) == pytest.approx((P[i, 0], P[i, 2], -P[i, 1]))
+    fig.clf()
