@@ -26,6 +26,28 @@
 
 namespace vs {
 
+// Passes on only DOF j of the wrapped controller's twist: "motion in the remaining degrees of
+// freedom was held at zero" (3.4). Zeroing the other gains is not enough for the partitioned
+// laws, whose coupling terms (e.g. 2.5D's translation compensating the rotation's image motion,
+// eq. 11) move other DOFs whatever their gains.
+class SingleDof final : public Controller {
+ public:
+  SingleDof(std::unique_ptr<Controller> inner, int dof) : inner_(std::move(inner)), dof_(dof) {}
+  void reset(const Goal& g) override { inner_->reset(g); }
+  CommandStatus command(const Observation& obs, const Goal& g, Twist* out) override {
+    const CommandStatus st = inner_->command(obs, g, out);
+    Twist::Vector6d x = out->stacked();
+    for (int k = 0; k < 6; ++k)
+      if (k != dof_) x(k) = 0;
+    *out = Twist::from(x);
+    return st;
+  }
+
+ private:
+  std::unique_ptr<Controller> inner_;
+  int dof_;
+};
+
 // The tuning's parameters are `gains.auto`'s; their defaults live in GainsSpec (spec/spec.h)
 // alone, so `GainTuning{}` tunes as a spec that says only `gains: auto` does.
 struct GainTuning {

@@ -16,33 +16,13 @@
 namespace vs {
 namespace {
 
-// Only DOF j of the law's twist reaches the camera (3.4: "motion in the remaining degrees of
-// freedom was held at zero").
-class OnlyDof final : public Controller {
- public:
-  OnlyDof(std::unique_ptr<Controller> inner, int dof) : inner_(std::move(inner)), dof_(dof) {}
-  void reset(const Goal& g) override { inner_->reset(g); }
-  CommandStatus command(const Observation& obs, const Goal& g, Twist* out) override {
-    const CommandStatus st = inner_->command(obs, g, out);
-    Twist::Vector6d x = out->stacked();
-    for (int k = 0; k < 6; ++k)
-      if (k != dof_) x(k) = 0;
-    *out = Twist::from(x);
-    return st;
-  }
-
- private:
-  std::unique_ptr<Controller> inner_;
-  int dof_;
-};
-
 // Iterations of the whole single-DOF episode (up to 20 x target) at gain g, -1 if it never
 // converges.
 int uncut_iterations(const std::string& law, int j, double g, const GainTuning& t) {
   ControllerOptions o;
   o.gains.setZero();
   o.gains(j) = g;
-  OnlyDof ctrl(make_controller(law, o), j);
+  SingleDof ctrl(make_controller(law, o), j);
   EpisodeSetup s;
   s.halt.max_iterations = 20 * t.iterations;
   s.halt.steady_window = 0;
