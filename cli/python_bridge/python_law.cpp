@@ -76,6 +76,11 @@ void start() {
       g_bridge = new Bridge{m.attr("load_class"), m.attr("make_options"), m.attr("format_exception"),
                             m.attr("GOAL"), m.attr("OBSERVATION"), m.attr("NUMERICAL")};
       py::module_::import("numpy");
+      // pybind11's handle on numpy's C API is a function-local static, set up on first use by
+      // importing numpy's C extension. Set up on a sweep thread it deadlocks: the import lets
+      // the GIL go and a second thread takes it, then waits on the static's guard holding it.
+      // One array made here, on the one thread that starts the interpreter, sets it up first.
+      py::array_t<double> first(std::vector<py::ssize_t>{1});
     } catch (py::error_already_set& e) {
       g_error = "the vsbench Python package cannot be imported by " + g_description + ": " +
                 str_of(e.value()) + " (run ./vs setup, or pip install -e python/ in that environment)";

@@ -201,6 +201,34 @@ def test_gain_tuning_with_a_bug_stops_the_run(tmp_path, vsrun):
     assert nothing_written(out)
 
 
+def test_python_laws_on_threads_that_compete_for_the_cpu_do_not_deadlock(tmp_path):
+    """The first numpy array a run makes sets up pybind11's handle on numpy's C API (a
+    function-local static, by an import that lets the GIL go). Made first by two tuning threads
+    at once it deadlocked: one waited on the static's guard holding the GIL, the other inside
+    the import for the GIL. The stall needs a thread switch during that import, so the CPU is
+    kept busy by other processes; with the deadlock about half of such runs never ended (5 of
+    10 with three busy processes on two cores), so 8 runs that all end within 60 s would
+    otherwise be about 1 in 250."""
+    spec = write_spec(tmp_path, "busy", [faulty("none"), "{name: law2, python: \"" +
+                                         os.path.join(LAWS, "faulty.py") + ":Faulty\", "
+                                         "options: {fault: none}}"])
+    burners = [subprocess.Popen(["/bin/sh", "-c", "while :; do :; done"]) for _ in range(3)]
+    try:
+        for k in range(8):
+            out = tmp_path / f"out{k}"
+            try:
+                p = subprocess.run([vsbench.vsrun_path(), spec, "--out", str(out), "--no-plots",
+                                    "-q", "--threads", "2", "--set", "noise.trials=1"],
+                                   capture_output=True, text=True, timeout=60)
+            except subprocess.TimeoutExpired:
+                pytest.fail(f"run {k} of 8 did not end within 60 s (a deadlock)")
+            assert p.returncode == 0, p.stderr
+    finally:
+        for b in burners:
+            b.kill()
+            b.wait()
+
+
 @pytest.mark.parametrize("target,message", [
     ("nowhere.py:Law", "no such file"),
     (os.path.join(LAWS, "faulty.py") + ":Nope", "has no class 'Nope' (it has: Faulty, Params)"),
