@@ -369,77 +369,68 @@ struct Receiver {
   }
 };
 
-}  // namespace
-
-int main(int argc, char** argv) {
-  CLI::App app{"vsspy: live view of a vsbench sweep's LCM telemetry", "vsspy"};
+struct Options {
   std::string url = vs::spec::kDefaultTelemetryUrl;
   std::string prefix;
   std::string log;
   std::int64_t count = 0;
   double timeout_s = 0;
   bool plain = false;
-  app.add_option("--url", url, "LCM URL to listen on")->capture_default_str();
-  app.add_option("--prefix", prefix, "channel prefix (channels <prefix>VS_STATE, ...)");
-  app.add_option("--log", log, "read an LCM log file (path or file:///path) instead of the network");
-  app.add_option("--count", count, "exit after N messages on our channels")
-      ->check(CLI::NonNegativeNumber);
-  app.add_option("--timeout", timeout_s, "exit after S seconds (exit code 124 if the sweep did not end)")
-      ->check(CLI::NonNegativeNumber);
-  app.add_flag("--plain", plain, "plain lines even on a terminal");
-  try {
-    app.parse(argc, argv);
-  } catch (const CLI::ParseError& e) {
-    const int rc = app.exit(e);
-    return rc == 0 ? 0 : 2;
+};
+
+bool reached_count(const Spy& spy, std::int64_t count) { return count > 0 && spy.messages() >= count; }
+
+// Replays an lcm-logger file as fast as it reads; the exit code.
+int read_log(Spy& spy, const std::string& log, std::int64_t count) {
+  // Read the log directly (not through the file:// provider, which replays in real time).
+  std::string path = log;
+  if (path.rfind("file://", 0) == 0) path = path.substr(7);
+  path = path.substr(0, path.find('?'));
+  lcm::LogFile file(path, "r");
+  if (!file.good()) {
+    std::cerr << "vsspy: cannot read LCM log '" << path << "'\n";
+    return 1;
   }
-
-  Spy spy(prefix, !plain && ::isatty(STDOUT_FILENO));
-  auto reached_count = [&] { return count > 0 && spy.messages() >= count; };
-
-  if (!log.empty()) {
-    // Read the log directly (not through the file:// provider, which replays in real time).
-    std::string path = log;
-    if (path.rfind("file://", 0) == 0) path = path.substr(7);
-    path = path.substr(0, path.find('?'));
-    lcm::LogFile file(path, "r");
-    if (!file.good()) {
-      std::cerr << "vsspy: cannot read LCM log '" << path << "'\n";
-      return 1;
+  while (const lcm::LogEvent* ev = file.readNextEvent()) {
+    spy.handle(ev->channel, ev->data, ev->datalen);
+    spy.draw();
+    if (reached_count(spy, count)) {
+      spy.print_totals("count reached");
+      return 0;
     }
-    while (const lcm::LogEvent* ev = file.readNextEvent()) {
-      spy.handle(ev->channel, ev->data, ev->datalen);
-      spy.draw();
-      if (reached_count()) {
-        spy.print_totals("count reached");
-        return 0;
-      }
-    }
-    spy.print_totals(spy.ended() ? "sweep ended (log)" : "end of log");
-    return 0;
   }
+  spy.print_totals(spy.ended() ? "sweep ended (log)" : "end of log");
+  return 0;
+}
 
-  // A large kernel receive buffer rides out the moments this process is not scheduled (LCM's
-  // recv_buf_size; the kernel caps it at net.core.rmem_max).
+// A large kernel receive buffer rides out the moments this process is not scheduled (LCM's
+// recv_buf_size; the kernel caps it at net.core.rmem_max).
+std::string with_receive_buffer(const std::string& url) {
   std::string listen_url = url;
   if (url.rfind("udpm://", 0) == 0 && url.find("recv_buf_size") == std::string::npos)
     listen_url += (url.find('?') == std::string::npos ? "?" : "&") + std::string("recv_buf_size=4194304");
-  lcm::LCM lcm(listen_url);
+  return listen_url;
+}
+
+// Listens on the network until the sweep ends, the count or the timeout is reached, or a
+// signal stops it; the exit code.
+int listen_live(Spy& spy, const Options& opt) {
+  lcm::LCM lcm(with_receive_buffer(opt.url));
   if (!lcm.good()) {
-    std::cerr << "vsspy: LCM cannot start on '" << url
+    std::cerr << "vsspy: LCM cannot start on '" << opt.url
               << "' (for udpm:// on loopback: ip route replace 224.0.0.0/4 dev lo)\n";
     return 1;
   }
   Receiver rx{&spy};
   for (const char* ch : {"VS_SWEEP", "VS_PROGRESS", "VS_EPISODES", "VS_STATE"})
-    lcm.subscribe(prefix + ch, &Receiver::on_message, &rx);
+    lcm.subscribe(opt.prefix + ch, &Receiver::on_message, &rx);
   std::signal(SIGINT, on_signal);
   std::signal(SIGTERM, on_signal);
   const auto t0 = std::chrono::steady_clock::now();
-  if (plain || !::isatty(STDOUT_FILENO)) {
+  if (opt.plain || !::isatty(STDOUT_FILENO)) {
     // Subscribed: a script (or a test) may start the sweep once it sees this line.
     std::printf("vsspy: listening on %s, channels %sVS_SWEEP|VS_PROGRESS|VS_EPISODES|VS_STATE\n",
-                url.c_str(), prefix.c_str());
+                opt.url.c_str(), opt.prefix.c_str());
     std::fflush(stdout);
   }
   spy.draw(true);
@@ -448,12 +439,12 @@ int main(int argc, char** argv) {
       spy.print_totals("sweep ended");
       return 0;
     }
-    if (reached_count()) {
+    if (reached_count(spy, opt.count)) {
       spy.print_totals("count reached");
       return 0;
     }
     const double elapsed = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-    if (timeout_s > 0 && elapsed >= timeout_s) {
+    if (opt.timeout_s > 0 && elapsed >= opt.timeout_s) {
       spy.print_totals("timeout");
       return 124;
     }
@@ -468,4 +459,29 @@ int main(int argc, char** argv) {
     }
     spy.draw();
   }
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  CLI::App app{"vsspy: live view of a vsbench sweep's LCM telemetry", "vsspy"};
+  Options opt;
+  app.add_option("--url", opt.url, "LCM URL to listen on")->capture_default_str();
+  app.add_option("--prefix", opt.prefix, "channel prefix (channels <prefix>VS_STATE, ...)");
+  app.add_option("--log", opt.log, "read an LCM log file (path or file:///path) instead of the network");
+  app.add_option("--count", opt.count, "exit after N messages on our channels")
+      ->check(CLI::NonNegativeNumber);
+  app.add_option("--timeout", opt.timeout_s, "exit after S seconds (exit code 124 if the sweep did not end)")
+      ->check(CLI::NonNegativeNumber);
+  app.add_flag("--plain", opt.plain, "plain lines even on a terminal");
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::ParseError& e) {
+    const int rc = app.exit(e);
+    return rc == 0 ? 0 : 2;
+  }
+
+  Spy spy(opt.prefix, !opt.plain && ::isatty(STDOUT_FILENO));
+  if (!opt.log.empty()) return read_log(spy, opt.log, opt.count);
+  return listen_live(spy, opt);
 }
