@@ -114,62 +114,61 @@ bool four_point_map(const Eigen::Matrix<double, 3, 4>& g, const Eigen::Matrix<do
   return Hn->allFinite() && Hn->cwiseAbs().maxCoeff() > 0;
 }
 
-HomographyStatus dlt(const Eigen::Ref<const Eigen::Matrix2Xd>& goal,
-                     const Eigen::Ref<const Eigen::Matrix2Xd>& current, Eigen::Matrix3d* H,
-                     HomographySolver solver) {
-  Eigen::Matrix3d Tg, Tc;
-  if (!hartley(goal, &Tg) || !hartley(current, &Tc)) return HomographyStatus::kDegenerate;
-  if (goal.cols() == 4 && (has_collinear_triple(goal, Tg) || has_collinear_triple(current, Tc)))
-    return HomographyStatus::kDegenerate;
-
-  if (goal.cols() == 4 && solver == HomographySolver::kClosedForm) {
-    Eigen::Matrix<double, 3, 4> g, c;
-    for (int i = 0; i < 4; ++i) {
-      g.col(i) = Tg * goal.col(i).homogeneous();
-      c.col(i) = Tc * current.col(i).homogeneous();
-    }
-    Eigen::Matrix3d Hn;
-    if (four_point_map(g, c, &Hn)) {
-      // Tc is a similarity: its inverse in closed form.
-      const double s = Tc(0, 0);
-      Eigen::Matrix3d Tc_inv;
-      Tc_inv << 1 / s, 0, -Tc(0, 2) / s, 0, 1 / s, -Tc(1, 2) / s, 0, 0, 1;
-      *H = Tc_inv * Hn * Tg;
-      if (H->allFinite()) return HomographyStatus::kOk;
-    }
+// The closed-form four-point map in Hartley-normalized coordinates; false if it fails or is not
+// finite (then the linear system decides).
+bool closed_form_four_point(const Eigen::Ref<const Eigen::Matrix2Xd>& goal,
+                            const Eigen::Ref<const Eigen::Matrix2Xd>& current,
+                            const Eigen::Matrix3d& Tg, const Eigen::Matrix3d& Tc, Eigen::Matrix3d* H) {
+  Eigen::Matrix<double, 3, 4> g, c;
+  for (int i = 0; i < 4; ++i) {
+    g.col(i) = Tg * goal.col(i).homogeneous();
+    c.col(i) = Tc * current.col(i).homogeneous();
   }
+  Eigen::Matrix3d Hn;
+  if (!four_point_map(g, c, &Hn)) return false;
+  // Tc is a similarity: its inverse in closed form.
+  const double s = Tc(0, 0);
+  Eigen::Matrix3d Tc_inv;
+  Tc_inv << 1 / s, 0, -Tc(0, 2) / s, 0, 1 / s, -Tc(1, 2) / s, 0, 0, 1;
+  *H = Tc_inv * Hn * Tg;
+  return H->allFinite();
+}
 
-  // Four points (the paper's target): A is 8x9 with a one-dimensional null space, and in
-  // Hartley-normalized coordinates h33 != 0 (it would send the goal centroid, a convex
-  // combination of visible points, to infinity), so h = [h'; 1] with the 8x8 system
-  // A' h' = -a9 gives the null vector exactly, at a twentieth of the eigen-solver's cost.
-  // A badly conditioned A' falls through to the eigen-solver, which also judges degeneracy.
-  if (goal.cols() == 4) {
-    Eigen::Matrix<double, 8, 8> A8;
-    Eigen::Matrix<double, 8, 1> b8;
-    for (int i = 0; i < 4; ++i) {
-      const Eigen::Vector3d g = Tg * goal.col(i).homogeneous();
-      const Eigen::Vector3d c = Tc * current.col(i).homogeneous();
-      Eigen::Matrix<double, 9, 1> r1, r2;
-      r1 << 0, 0, 0, -g, c.y() * g;
-      r2 << g, 0, 0, 0, -c.x() * g;
-      A8.row(2 * i) = r1.head<8>().transpose();
-      A8.row(2 * i + 1) = r2.head<8>().transpose();
-      b8(2 * i) = -r1(8);
-      b8(2 * i + 1) = -r2(8);
-    }
-    const Eigen::PartialPivLU<Eigen::Matrix<double, 8, 8>> lu(A8);
-    if (lu.rcond() > 1e-10) {
-      Eigen::Matrix<double, 9, 1> h;
-      h << lu.solve(b8), 1.0;
-      h.normalize();
-      const Eigen::Matrix3d Hn =
-          Eigen::Map<const Eigen::Matrix<double, 3, 3, Eigen::RowMajor>>(h.data());
-      *H = Tc.inverse() * Hn * Tg;
-      if (H->allFinite()) return HomographyStatus::kOk;
-    }
+// Four points (the paper's target): A is 8x9 with a one-dimensional null space, and in
+// Hartley-normalized coordinates h33 != 0 (it would send the goal centroid, a convex
+// combination of visible points, to infinity), so h = [h'; 1] with the 8x8 system
+// A' h' = -a9 gives the null vector exactly, at a twentieth of the eigen-solver's cost.
+// False for a badly conditioned A' (the eigen-solver then decides, and judges degeneracy).
+bool four_point_system(const Eigen::Ref<const Eigen::Matrix2Xd>& goal,
+                       const Eigen::Ref<const Eigen::Matrix2Xd>& current, const Eigen::Matrix3d& Tg,
+                       const Eigen::Matrix3d& Tc, Eigen::Matrix3d* H) {
+  Eigen::Matrix<double, 8, 8> A8;
+  Eigen::Matrix<double, 8, 1> b8;
+  for (int i = 0; i < 4; ++i) {
+    const Eigen::Vector3d g = Tg * goal.col(i).homogeneous();
+    const Eigen::Vector3d c = Tc * current.col(i).homogeneous();
+    Eigen::Matrix<double, 9, 1> r1, r2;
+    r1 << 0, 0, 0, -g, c.y() * g;
+    r2 << g, 0, 0, 0, -c.x() * g;
+    A8.row(2 * i) = r1.head<8>().transpose();
+    A8.row(2 * i + 1) = r2.head<8>().transpose();
+    b8(2 * i) = -r1(8);
+    b8(2 * i + 1) = -r2(8);
   }
+  const Eigen::PartialPivLU<Eigen::Matrix<double, 8, 8>> lu(A8);
+  if (!(lu.rcond() > 1e-10)) return false;
+  Eigen::Matrix<double, 9, 1> h;
+  h << lu.solve(b8), 1.0;
+  h.normalize();
+  const Eigen::Matrix3d Hn = Eigen::Map<const Eigen::Matrix<double, 3, 3, Eigen::RowMajor>>(h.data());
+  *H = Tc.inverse() * Hn * Tg;
+  return H->allFinite();
+}
 
+// Any number of points: h is the eigenvector of A^T A's smallest eigenvalue.
+HomographyStatus null_vector_dlt(const Eigen::Ref<const Eigen::Matrix2Xd>& goal,
+                                 const Eigen::Ref<const Eigen::Matrix2Xd>& current,
+                                 const Eigen::Matrix3d& Tg, const Eigen::Matrix3d& Tc, Eigen::Matrix3d* H) {
   // Each correspondence gives two rows of A h = 0 (from f x (H f*) = 0, h = H row-major);
   // accumulate A^T A directly so nothing depends on N at run time.
   Eigen::Matrix<double, 9, 9> AtA = Eigen::Matrix<double, 9, 9>::Zero();
@@ -194,6 +193,20 @@ HomographyStatus dlt(const Eigen::Ref<const Eigen::Matrix2Xd>& goal,
   // Undo the normalization: f ~ Tc^-1 Hn Tg f*.
   *H = Tc.inverse() * Hn * Tg;
   return H->allFinite() ? HomographyStatus::kOk : HomographyStatus::kDegenerate;
+}
+
+HomographyStatus dlt(const Eigen::Ref<const Eigen::Matrix2Xd>& goal,
+                     const Eigen::Ref<const Eigen::Matrix2Xd>& current, Eigen::Matrix3d* H,
+                     HomographySolver solver) {
+  Eigen::Matrix3d Tg, Tc;
+  if (!hartley(goal, &Tg) || !hartley(current, &Tc)) return HomographyStatus::kDegenerate;
+  if (goal.cols() == 4 && (has_collinear_triple(goal, Tg) || has_collinear_triple(current, Tc)))
+    return HomographyStatus::kDegenerate;
+  if (goal.cols() == 4 && solver == HomographySolver::kClosedForm &&
+      closed_form_four_point(goal, current, Tg, Tc, H))
+    return HomographyStatus::kOk;
+  if (goal.cols() == 4 && four_point_system(goal, current, Tg, Tc, H)) return HomographyStatus::kOk;
+  return null_vector_dlt(goal, current, Tg, Tc, H);
 }
 
 // Transfer residuals, forward f - pi(H f*) and, for the symmetric cost, backward
