@@ -248,9 +248,9 @@ def scene(results):
                      depth_m=float(target.get("depth_m", 1.4)),
                      image_size_px=(int(size[0]), int(size[1])),
                      points_target_m=target_points(target))
-    except (TypeError, ValueError, IndexError, KeyError):
+    except (TypeError, ValueError, IndexError, KeyError, ZeroDivisionError):
         raise ContractError(f"{results.folder}/manifest.json: spec.target or "
-                            "spec.camera.image_size_px is not numeric")
+                            "spec.camera.image_size_px is not numeric, or not a target vsrun writes")
 
 
 def target_points(target):

@@ -92,6 +92,11 @@ def test_scene_from_manifest(tmp_path):
     sc = contract.scene(res)
     assert (sc.half_size_m, sc.depth_m, sc.image_size_px) == (0.0254, 0.6, (640, 480))
     assert sc.target_goal()[2].tolist() == [0.0254, 0.0254, 0.6]   # bottom-right corner
+    for bad in ({"square": {"n_per_side": 1}}, {"circle": {"n": "x"}}, {"points": [[1, 2]]},
+                {"square": {}}):
+        res.manifest["spec"]["target"] = bad
+        with pytest.raises(contract.ContractError, match="not a target vsrun writes"):
+            contract.scene(res)
 
 
 def test_heat_maps_share_one_scale_by_default(syn):
