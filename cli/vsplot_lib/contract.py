@@ -22,7 +22,7 @@ EPISODE_COLUMNS = (["controller", "task", "magnitude", "depth", "sigma_px", "tri
                    + [m.name for m in metrics.ALL if m.figure or m.name == "wall_us"])
 SUMMARY_KEYS = ["controller", "task", "magnitude", "depth", "sigma_px", "n", "success_rate"]
 MANIFEST_KEYS = ["name", "spec", "spec_sha256", "version", "gains", "threads", "episodes",
-                 "wall_s"]
+                 "wall_s", "target"]
 # A trajectory holds u, v, gu, gv for each of the target's points, 0..N-1 (N >= 4: the paper's
 # square is 4); TRAJECTORY_COLUMNS are those of the first four and the rest.
 def point_columns(n):
@@ -127,6 +127,7 @@ def load_manifest(folder):
     missing = [k for k in MANIFEST_KEYS if k not in manifest]
     if missing:
         raise ContractError(f"{path}: missing required key(s): {', '.join(missing)}")
+    _check_target_points(manifest, path)
     if isinstance(manifest.get("spec"), str):
         # Tolerate the spec embedded as a JSON string.
         try:
@@ -230,46 +231,51 @@ def load_results(folder):
                 ref = parse_trajectory_name(os.path.join(tdir, fn), controllers, tasks)
                 # Read now, so that a broken file is refused before any figure is written.
                 ref.data = load_trajectory(ref)
+                n = point_count(ref.data)
+                if n != len(manifest["target"]["points_m"]):
+                    raise ContractError(
+                        f"{ref.path}: {n} points, but {folder}/manifest.json's target has "
+                        f"{len(manifest['target']['points_m'])}: not the results of one run")
                 trajs.append(ref)
     return Results(folder=folder, manifest=manifest, episodes=episodes, summary=summary,
                    trajectories=trajs)
 
 
 def scene(results):
-    """The target and the image of the run (manifest.json's resolved spec), for the episode
-    figures; the defaults of docs/SPEC.md where a key is absent."""
+    """The target and the image of the run, for the episode figures: the target's points as
+    vsrun wrote them (manifest.json's target.points_m, checked by load_manifest), where the
+    resolved spec places them (target.depth_m) and whether they are the paper's square (no
+    target.square, circle or points); the image size of the resolved spec."""
     from .figures import Scene
     spec = results.manifest.get("spec") if isinstance(results.manifest.get("spec"), dict) else {}
     target = spec.get("target") if isinstance(spec.get("target"), dict) else {}
     camera = spec.get("camera") if isinstance(spec.get("camera"), dict) else {}
     size = camera.get("image_size_px") or [0, 0]
     try:
-        return Scene(half_size_m=float(target.get("half_size_m", 0.1)),
-                     depth_m=float(target.get("depth_m", 1.4)),
+        return Scene(depth_m=float(target.get("depth_m", 1.4)),
                      image_size_px=(int(size[0]), int(size[1])),
-                     points_target_m=target_points(target))
-    except (TypeError, ValueError, IndexError, KeyError, ZeroDivisionError):
-        raise ContractError(f"{results.folder}/manifest.json: spec.target or "
-                            "spec.camera.image_size_px is not numeric, or not a target vsrun writes")
+                     points_target_m=np.array(results.manifest["target"]["points_m"], float),
+                     paper_square=not any(k in target for k in ("square", "circle", "points")))
+    except (TypeError, ValueError, IndexError):
+        raise ContractError(f"{results.folder}/manifest.json: spec.target.depth_m or "
+                            "spec.camera.image_size_px is not numeric")
 
 
-def target_points(target):
-    """A target of its own points as N x 3 in the target frame (metres), in the features'
-    order, as core/scene/target.h makes them; None for the paper's square."""
-    if isinstance(target.get("square"), dict):
-        h = float(target["square"].get("half_size_m", 0.1))
-        n = int(target["square"]["n_per_side"])
-        # Row by row from the top left (x right, y down), the ends at exactly +-h.
-        a = [h * ((2.0 * k - (n - 1)) / (n - 1)) for k in range(n)]
-        return np.array([[a[c], a[r], 0.0] for r in range(n) for c in range(n)], float)
-    if isinstance(target.get("circle"), dict):
-        r = float(target["circle"].get("radius_m", 0.1))
-        n = int(target["circle"]["n"])
-        return np.array([[r * math.cos(2.0 * math.pi * k / n),
-                          r * math.sin(2.0 * math.pi * k / n), 0.0] for k in range(n)], float)
-    if isinstance(target.get("points"), list):
-        return np.array([[float(c) for c in p] for p in target["points"]], float).reshape(-1, 3)
-    return None
+def _check_target_points(manifest, path):
+    """manifest.json's target.points_m: the target's points (target frame, metres, the
+    features' order), at least one, each three finite numbers."""
+    target = manifest.get("target")
+    points = target.get("points_m") if isinstance(target, dict) else None
+    good = isinstance(points, list) and len(points) > 0
+    for p in points if good else []:
+        good = (isinstance(p, list) and len(p) == 3
+                and all(isinstance(c, (int, float)) and not isinstance(c, bool)
+                        and math.isfinite(c) for c in p))
+        if not good:
+            break
+    if not good:
+        raise ContractError(f"{path}: target.points_m is not a list of [x, y, z] points (metres), "
+                            "as vsrun writes the target's points")
 
 
 def episode_row(results, ref):

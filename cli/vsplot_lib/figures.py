@@ -385,26 +385,24 @@ TWIST_ZERO_AXIS = 0.01   # the axis half-range then shown
 
 @dataclass
 class Scene:
-    """What the figures of an episode need to know of the set-up (manifest.json's spec): the
-    target square in the goal frame and the image the features live in."""
-    half_size_m: float = 0.1
+    """What the figures of an episode need to know of the set-up (contract.scene: manifest.json):
+    the target's points and the image the features live in."""
     depth_m: float = 1.4
     image_size_px: tuple = (0, 0)     # (0, 0): the paper's infinite image plane
-    # A target of its own points (target.square, circle or points), N x 3 in the target frame
-    # (metres); None: the paper's square of half_size_m.
+    # The target's points, N x 3 in the target frame (metres), in the order of the features, as
+    # vsrun wrote them (manifest.json's target.points_m); None: no target is drawn.
     points_target_m: np.ndarray = None
+    paper_square: bool = False        # the paper's four corners: drawn as a square
 
     def target_goal(self):
         """The target's points in the goal frame, N x 3, metres, in the order of the features
-        (core/scene/target.h): the paper's corners top-left, top-right, bottom-right,
-        bottom-left (x right, y down), or the target's own points."""
-        if self.points_target_m is not None:
-            return np.asarray(self.points_target_m, float) + np.array([0.0, 0.0, self.depth_m])
-        h, z = self.half_size_m, self.depth_m
-        return np.array([[-h, -h, z], [h, -h, z], [h, h, z], [-h, h, z]], float)
+        (the target frame's origin is depth_m along the goal camera's optical axis)."""
+        if self.points_target_m is None:
+            return np.zeros((0, 3))
+        return np.asarray(self.points_target_m, float) + np.array([0.0, 0.0, self.depth_m])
 
     def is_paper_square(self):
-        return self.points_target_m is None
+        return self.paper_square and self.points_target_m is not None
 
 
 def _image_plane(ax, traj, scene=None):
@@ -419,7 +417,7 @@ def _image_plane(ax, traj, scene=None):
                 color="#000000", linestyle="none", markersize=7)
     # The initial and goal squares (point order 0-1-2-3 is the square's corner order); a
     # target of other points has no outline its order would draw (a grid's rows zigzag).
-    if n == 4:
+    if n == 4 and (scene is None or scene.is_paper_square()):
         for prefix, row, st in (("", 0, ":"), ("g", -1, "-")):
             us = [traj[f"{prefix}u{i}"].iloc[row] for i in (0, 1, 2, 3, 0)]
             vs = [traj[f"{prefix}v{i}"].iloc[row] for i in (0, 1, 2, 3, 0)]

@@ -140,6 +140,7 @@ int run_homography_study_spec(const spec::Spec& s, const RunArgs& args) {
   m.study = "homography";
   m.spec = spec::to_json(s);
   m.spec_sha256 = spec_hash(resolved, {});
+  m.target_points_m = manifest_target_points(spec::target_of(s.target));
   m.calls = static_cast<std::int64_t>(rows.size());
   m.wall_s = wall;
   bool ok = dir.write("homography.csv", homography_csv(rows)) &&

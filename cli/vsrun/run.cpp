@@ -431,6 +431,7 @@ Manifest sweep_manifest(const spec::Spec& s, const RunArgs& args, const SpecIden
   m.spec = spec::to_json(s);
   m.spec_sha256 = id.sha;
   m.law_code = id.law_code;
+  m.target_points_m = manifest_target_points(spec::target_of(s.target));
   m.gains = gains;
   m.threads = threads;
   m.episodes = share.n_owned;

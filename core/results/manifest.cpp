@@ -1,5 +1,7 @@
 #include "results/manifest.h"
 
+#include <cmath>
+
 #include "results/journal.h"
 #include "results/results_dir.h"
 
@@ -12,9 +14,22 @@ std::string spec_hash(const std::string& resolved_yaml, const std::vector<LawCod
   return sha256_hex(text);
 }
 
+std::vector<std::array<double, 3>> manifest_target_points(const Target& target) {
+  // The paper's square has no points of its own: its corners lie on the target frame's z = 0.
+  TargetPoints P = target.points_target_m;
+  if (P.cols() == 0) {
+    P = target.all_points_goal();
+    P.row(2).setZero();
+  }
+  std::vector<std::array<double, 3>> points(static_cast<std::size_t>(P.cols()));
+  for (Eigen::Index i = 0; i < P.cols(); ++i) points[i] = {P(0, i), P(1, i), P(2, i)};
+  return points;
+}
+
 std::string manifest_json(const Manifest& m) {
   nlohmann::json j;
   j["manifest_version"] = m.manifest_version;
+  j["target"] = {{"points_m", m.target_points_m}};
   j["name"] = m.name;
   j["version"] = m.version;
   j["spec"] = m.spec;
@@ -114,6 +129,24 @@ void read_common(Fields* f, Manifest* out) {
   }
 }
 
+// target.points_m: at least one point, each three finite numbers.
+void read_target(Fields* f, Manifest* out) {
+  const nlohmann::json* t = f->get("target", true);
+  if (!t) return;
+  const nlohmann::json* points =
+      t->is_object() && t->contains("points_m") ? &(*t)["points_m"] : nullptr;
+  bool good = points && points->is_array() && !points->empty();
+  for (std::size_t i = 0; good && i < points->size(); ++i) {
+    const nlohmann::json& p = (*points)[i];
+    good = p.is_array() && p.size() == 3;
+    for (std::size_t k = 0; good && k < 3; ++k)
+      good = p[k].is_number() && std::isfinite(p[k].get<double>());
+    if (good)
+      out->target_points_m.push_back({p[0].get<double>(), p[1].get<double>(), p[2].get<double>()});
+  }
+  if (!good) f->wrong("target", "{points_m: [[x, y, z], ...]} (metres)");
+}
+
 // law_code: the code from outside the core the spec names (optional).
 void read_law_code(Fields* f, Manifest* out) {
   const nlohmann::json* laws = f->get("law_code", false);
@@ -195,6 +228,7 @@ bool read_manifest(const std::string& text, const std::string& label, Manifest* 
   Fields f{j, ""};
   read_common(&f, out);
   read_law_code(&f, out);
+  read_target(&f, out);
   if (out->study.empty()) read_sweep_fields(&f, out);
   else f.integer("calls", &out->calls);
   read_shard(&f, out);

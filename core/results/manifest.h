@@ -7,12 +7,15 @@
 // rather than guess at it. docs/RESULTS.md describes the fields.
 #pragma once
 
+#include <array>
 #include <cstdint>
 #include <map>
 #include <nlohmann/json.hpp>
 #include <optional>
 #include <string>
 #include <vector>
+
+#include "scene/target.h"
 
 namespace vs {
 
@@ -30,7 +33,7 @@ struct LawCode {
 std::string spec_hash(const std::string& resolved_yaml, const std::vector<LawCode>& law_code);
 
 struct Manifest {
-  static constexpr int kFormatVersion = 1;
+  static constexpr int kFormatVersion = 2;
 
   int manifest_version = kFormatVersion;
   std::string name;         // the spec's name (the results folder's)
@@ -39,6 +42,10 @@ struct Manifest {
   nlohmann::json spec;      // the resolved spec (spec::to_json)
   std::string spec_sha256;  // spec_hash(resolved_spec.yaml, law_code)
   std::vector<LawCode> law_code;
+  // The target's points (target.points_m): the target frame (scene/target.h: the goal camera's
+  // axes, origin spec.target.depth_m along its optical axis), metres, in the order of the
+  // features (the paper's square's corners top-left, top-right, bottom-right, bottom-left).
+  std::vector<std::array<double, 3>> target_points_m;
   // Sweeps: gains per controller entry ({source, gains, tuning_iterations}), the most threads
   // used, episodes in this folder (a shard's slice), iterations simulated, episodes taken from a
   // journal by --resume.
@@ -60,6 +67,9 @@ struct Manifest {
   // Every file written beside manifest.json, by its path relative to the folder: its sha256.
   std::map<std::string, std::string> files;
 };
+
+// A target's points as the manifest records them (target_points_m).
+std::vector<std::array<double, 3>> manifest_target_points(const Target& target);
 
 // The manifest as manifest.json's text (keys sorted, two-space indent, final newline).
 std::string manifest_json(const Manifest& m);

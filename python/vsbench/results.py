@@ -11,6 +11,7 @@ that counts and figures line up across runs.
 import json
 import os
 
+import numpy as np
 import pandas as pd
 
 # core/episode/outcome.cpp, in its order (the summary's n_<outcome> columns follow it too).
@@ -40,6 +41,24 @@ class Results:
     @property
     def name(self):
         return self.manifest.get("name", os.path.basename(os.path.normpath(self.folder)))
+
+    @property
+    def target_points_m(self):
+        """The target's points as vsrun wrote them (manifest.json's target.points_m): an
+        N x 3 array, metres, in the target frame (the goal camera's axes, its origin
+        spec.target.depth_m along the optical axis), in the order of the features (u0, v0, ...).
+        ValueError when the manifest has none, or points that are not [x, y, z] numbers."""
+        target = self.manifest.get("target")
+        points = target.get("points_m") if isinstance(target, dict) else None
+        good = isinstance(points, list) and len(points) > 0 and all(
+            isinstance(p, list) and len(p) == 3
+            and all(isinstance(c, (int, float)) and not isinstance(c, bool) for c in p)
+            for p in points)
+        P = np.array(points, dtype=float) if good else None
+        if P is None or not np.isfinite(P).all():
+            raise ValueError(f"{os.path.join(self.folder, 'manifest.json')}: target.points_m is "
+                             "not a list of [x, y, z] points (metres), as vsrun writes them")
+        return P
 
     def trajectory(self, filename):
         """A recorded trajectory (trajectories/<filename>) as a DataFrame."""

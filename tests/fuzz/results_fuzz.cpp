@@ -125,6 +125,7 @@ void write_seeds(const fs::path& dir) {
         m.version = VS_VERSION;
         m.spec = vs::spec::to_json(f.spec);
         m.spec_sha256 = f.sha;
+        m.target_points_m = vs::manifest_target_points(vs::spec::target_of(f.spec.target));
         m.gains = {{"ibvs", {{"source", "explicit"}}}};
         m.shard = vs::Manifest::Shard{k, count, n};
         std::map<std::string, std::string> files = {{"episodes.csv", e.str()},

@@ -159,6 +159,9 @@ def write_results(folder, controllers=("ibvs", "2.5d"), task="optical_axis_rotat
         "threads": 2,
         "episodes": len(eps),
         "wall_s": 0.5,
+        # The paper's square of the default target (half side 0.1 m), as vsrun writes it.
+        "target": {"points_m": [[-0.1, -0.1, 0.0], [0.1, -0.1, 0.0], [0.1, 0.1, 0.0],
+                                [-0.1, 0.1, 0.0]]},
     }
     with open(os.path.join(folder, "manifest.json"), "w") as f:
         json.dump(manifest, f, indent=2)

@@ -1,5 +1,6 @@
 """The camera's path in 3-D, the arm's image border, the animation and shared colour scales."""
 
+import json
 import math
 import os
 
@@ -85,18 +86,43 @@ def test_arm_image_plane_draws_the_image_border(tmp_path):
 def test_scene_from_manifest(tmp_path):
     folder = synthetic.write_results(str(tmp_path / "s"), controllers=("ibvs",),
                                      magnitudes=(30, 60), sigmas=(0.0,), depths=("true_depth",),
-                                     trials=1, record=())
+                                     trials=1, record=((30, "true_depth", 0.0, 0),))
     res = contract.load_results(folder)
     res.manifest["spec"]["target"] = {"half_size_m": 0.0254, "depth_m": 0.6}
     res.manifest["spec"]["camera"] = {"image_size_px": [640, 480]}
+    h = 0.0254
+    res.manifest["target"] = {"points_m": [[-h, -h, 0], [h, -h, 0], [h, h, 0], [-h, h, 0]]}
     sc = contract.scene(res)
-    assert (sc.half_size_m, sc.depth_m, sc.image_size_px) == (0.0254, 0.6, (640, 480))
+    assert (sc.depth_m, sc.image_size_px, sc.is_paper_square()) == (0.6, (640, 480), True)
     assert sc.target_goal()[2].tolist() == [0.0254, 0.0254, 0.6]   # bottom-right corner
-    for bad in ({"square": {"n_per_side": 1}}, {"circle": {"n": "x"}}, {"points": [[1, 2]]},
-                {"square": {}}):
-        res.manifest["spec"]["target"] = bad
-        with pytest.raises(contract.ContractError, match="not a target vsrun writes"):
-            contract.scene(res)
+    res.manifest["spec"]["target"] = {"depth_m": 0.6, "circle": {"n": 4}}
+    assert not contract.scene(res).is_paper_square()
+    manifest = os.path.join(folder, "manifest.json")
+    with open(manifest) as f:
+        good = json.load(f)
+    # Points vsrun could not have written: none, not a list, a point of two coordinates, a
+    # coordinate that is not a number (or is not finite), no points at all.
+    for bad in (None, {}, {"points_m": []}, {"points_m": [[1, 2]]}, {"points_m": [[1, 2, "x"]]},
+                {"points_m": [[1, 2, True]]}, {"points_m": [1, 2, 3]}, {"points_m": "[[1,2,3]]"},
+                {"points_m": [[0, 0, float("nan")]]}, "points"):
+        m = dict(good)
+        if bad is None:
+            del m["target"]
+        else:
+            m["target"] = bad
+        with open(manifest, "w") as f:
+            json.dump(m, f)
+        with pytest.raises(contract.ContractError, match="manifest.json"):
+            contract.load_results(folder)
+        if bad is None or bad == {"points_m": [[1, 2]]}:   # the command line: exit 2
+            r = run_vsplot(folder)
+            assert r.returncode == 2 and "manifest.json" in r.stderr, (bad, r.stderr)
+    # Points of another target than the trajectories' (3 here, 4 in every trajectory).
+    m = dict(good, target={"points_m": [[0, 0, 0], [1, 0, 0], [0, 1, 0]]})
+    with open(manifest, "w") as f:
+        json.dump(m, f)
+    with pytest.raises(contract.ContractError, match="manifest.json's target has 3"):
+        contract.load_results(folder)
 
 
 def test_heat_maps_share_one_scale_by_default(syn):
@@ -226,6 +252,9 @@ def test_a_target_of_n_points_is_drawn_with_every_point(tmp_path, name, target, 
     traj = ref.data
     assert contract.point_count(traj) == n
     scene = contract.scene(res)
+    assert not scene.is_paper_square()
+    # The points are vsrun's (manifest.json's target.points_m), not recomputed here.
+    assert np.array_equal(scene.points_target_m, np.array(res.manifest["target"]["points_m"]))
     P = scene.target_goal()
     assert P.shape == (n, 3)
     cam = res.manifest["spec"]["camera"]

@@ -35,6 +35,32 @@ def test_run_dict_spec_and_dtypes(tmp_path):
     assert res.manifest["name"] == "dtypes"
 
 
+def test_target_points_from_the_manifest(tmp_path):
+    """The target's points are the ones vsrun ran: projected through the pinhole camera of
+    the resolved spec they give the goal features of a recorded trajectory."""
+    spec = small_spec("grid")
+    spec["target"] = {"depth_m": 1.2, "square": {"half_size_m": 0.1, "n_per_side": 3}}
+    spec.update(controllers=["ibvs"], gains={"ibvs": [0.1] * 6},
+                noise={"sigma_px": [0], "trials": 1},
+                record=[{"controller": "ibvs", "magnitude": 30, "sigma_px": 0}])
+    res = vsbench.run(spec, out=tmp_path)
+    P = res.target_points_m
+    assert P.shape == (9, 3) and P[0].tolist() == [-0.1, -0.1, 0.0]
+    cam = res.manifest["spec"]["camera"]
+    f_px = cam["focal_length_m"] / cam["pixel_size_m"]
+    u0, v0 = cam["principal_point_px"]
+    traj = res.trajectory(sorted(os.listdir(os.path.join(res.folder, "trajectories")))[0])
+    z = P[:, 2] + 1.2
+    assert np.allclose(f_px * P[:, 0] / z + u0, [traj[f"gu{i}"].iloc[-1] for i in range(9)],
+                       rtol=0, atol=1e-9)
+    assert np.allclose(f_px * P[:, 1] / z + v0, [traj[f"gv{i}"].iloc[-1] for i in range(9)],
+                       rtol=0, atol=1e-9)
+    for bad in ({}, {"points_m": [[1, 2]]}, {"points_m": []}, "x"):
+        res.manifest["target"] = bad
+        with pytest.raises(ValueError, match="manifest.json: target.points_m"):
+            res.target_points_m
+
+
 def test_load_equals_read_csv(tmp_path):
     res = vsbench.run(small_spec("same", depth=[True, "goal"]), out=tmp_path)
     raw = pd.read_csv(os.path.join(res.folder, "summary.csv"))

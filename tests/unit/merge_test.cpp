@@ -115,6 +115,7 @@ void write_shard(const fs::path& folder, const Shard& sh, const Truth& t,
   m.version = "test";
   m.spec = spec::to_json(t.spec);
   m.spec_sha256 = sha_override.empty() ? t.sha : sha_override;
+  m.target_points_m = manifest_target_points(spec::target_of(t.spec.target));
   m.gains = {{"ibvs", {{"source", "explicit"}}}};
   m.threads = 1;
   m.episodes = n;
@@ -451,6 +452,7 @@ TEST(Manifest, RoundTripsAndRefusesOtherVersions) {
   m.spec = {{"name", "n"}};
   m.spec_sha256 = std::string(64, 'c');
   m.law_code = {{"e", "f.py", std::string(64, 'd')}};
+  m.target_points_m = manifest_target_points(Target{});
   m.episodes = 12;
   m.iterations = 345;
   m.threads = 3;
@@ -462,9 +464,9 @@ TEST(Manifest, RoundTripsAndRefusesOtherVersions) {
   ASSERT_TRUE(read_manifest(manifest_json(m), "m.json", &back, &err)) << err;
   EXPECT_EQ(manifest_json(back), manifest_json(m));
   auto j = nlohmann::json::parse(manifest_json(m));
-  j["manifest_version"] = 2;
+  j["manifest_version"] = 1;  // the format before the target's points
   EXPECT_FALSE(read_manifest(j.dump(), "m.json", &back, &err));
-  EXPECT_NE(err.find("m.json: manifest_version 2, this vsrun reads 1"), std::string::npos) << err;
+  EXPECT_NE(err.find("m.json: manifest_version 1, this vsrun reads 2"), std::string::npos) << err;
   j.erase("manifest_version");
   EXPECT_FALSE(read_manifest(j.dump(), "m.json", &back, &err));
   EXPECT_NE(err.find("no manifest_version"), std::string::npos) << err;
@@ -472,6 +474,47 @@ TEST(Manifest, RoundTripsAndRefusesOtherVersions) {
   j["files"]["episodes.csv"] = "short";
   EXPECT_FALSE(read_manifest(j.dump(), "m.json", &back, &err));
   EXPECT_NE(err.find("malformed"), std::string::npos) << err;
+}
+
+// The target's points: the paper's square's corners in the features' order, on the target
+// frame's z = 0; a target of its own points, those exactly; a manifest without them, or with
+// points that are not three finite numbers each, is refused.
+TEST(Manifest, RecordsTheTargetsPoints) {
+  Target square;
+  square.half_size_m = 0.0254;
+  square.depth_m = 0.6;
+  const std::vector<std::array<double, 3>> corners = {
+      {-0.0254, -0.0254, 0}, {0.0254, -0.0254, 0}, {0.0254, 0.0254, 0}, {-0.0254, 0.0254, 0}};
+  EXPECT_EQ(manifest_target_points(square), corners);
+  Target grid;
+  grid.points_target_m = Target::square_grid(0.1, 3);
+  const std::vector<std::array<double, 3>> g = manifest_target_points(grid);
+  ASSERT_EQ(g.size(), 9u);
+  EXPECT_EQ(g[0], (std::array<double, 3>{-0.1, -0.1, 0}));
+  EXPECT_EQ(g[5], (std::array<double, 3>{0.1, 0, 0}));
+
+  Manifest m;
+  m.name = "n";
+  m.version = "1.0";
+  m.spec = {{"name", "n"}};
+  m.spec_sha256 = std::string(64, 'c');
+  m.target_points_m = g;
+  Manifest back;
+  std::string err;
+  ASSERT_TRUE(read_manifest(manifest_json(m), "m.json", &back, &err)) << err;
+  EXPECT_EQ(back.target_points_m, g);
+  const nlohmann::json good = nlohmann::json::parse(manifest_json(m));
+  for (const char* bad : {"null", "[]", "{}", "{\"points_m\": []}", "{\"points_m\": [[1, 2]]}",
+                          "{\"points_m\": [[1, 2, \"x\"]]}", "{\"points_m\": [1, 2, 3]}"}) {
+    nlohmann::json j = good;
+    j["target"] = nlohmann::json::parse(bad);
+    EXPECT_FALSE(read_manifest(j.dump(), "m.json", &back, &err)) << bad;
+    EXPECT_NE(err.find("m.json: malformed: 'target' is not {points_m"), std::string::npos) << err;
+  }
+  nlohmann::json j = good;
+  j.erase("target");
+  EXPECT_FALSE(read_manifest(j.dump(), "m.json", &back, &err));
+  EXPECT_NE(err.find("m.json: malformed: no field 'target'"), std::string::npos) << err;
 }
 
 TEST_F(MergeTest, DuplicatedShardFolder) {

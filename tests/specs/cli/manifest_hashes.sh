@@ -21,7 +21,7 @@ sed 's/^task:/halt: {max_iterations: 400}\ntask:/' h.yaml > h_iters.yaml
 for k in 1 2; do V h.yaml --out good --shard $k/2 || fail "shard $k/2 of h.yaml did not run"; done
 V h_iters.yaml --out other --shard 1/2 || fail "shard 1/2 of h_iters.yaml did not run"
 grep -q '"episodes.csv": "[0-9a-f]\{64\}"' good/h/shards/1-of-2/manifest.json; check "a shard's manifest lists its files' sha256" 0 $?
-grep -q '"manifest_version": 1' good/h/shards/1-of-2/manifest.json; check "... and its format version" 0 $?
+grep -q '"manifest_version": 2' good/h/shards/1-of-2/manifest.json; check "... and its format version" 0 $?
 
 # refused DESCRIPTION PATTERN: merge of the copy in ./t exits 2, says PATTERN, writes nothing.
 refused() {
