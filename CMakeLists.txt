@@ -54,6 +54,7 @@ vs_require(LCM_GEN liblcm-bin "lcm-gen")
 enable_testing()
 add_subdirectory(core)
 add_subdirectory(cli)
+add_subdirectory(python)  # python/vsbench/_contract.py, from the C++ results contract
 add_subdirectory(bench)
 include(cmake/install.cmake)
 add_subdirectory(tests)
