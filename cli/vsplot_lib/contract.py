@@ -4,7 +4,6 @@ Extra columns and keys are tolerated; a missing file, a missing required column,
 outside the contract raise ContractError, which the command line turns into exit code 2.
 """
 
-import json
 import math
 import os
 import re
@@ -14,6 +13,7 @@ import numpy as np
 import pandas as pd
 
 from . import metrics, style
+from vsbench.manifest import ManifestError, read_manifest  # the checkout's package (style.py)
 
 # Required: the identification columns, the paper's figure metrics and the wall time; the other
 # metrics of the table (metrics.py) are checked to be numeric when present.
@@ -21,8 +21,6 @@ EPISODE_COLUMNS = (["controller", "task", "magnitude", "depth", "sigma_px", "tri
                     "outcome"]
                    + [m.name for m in metrics.ALL if m.figure or m.name == "wall_us"])
 SUMMARY_KEYS = ["controller", "task", "magnitude", "depth", "sigma_px", "n", "success_rate"]
-MANIFEST_KEYS = ["name", "spec", "spec_sha256", "version", "gains", "threads", "episodes",
-                 "wall_s", "target"]
 # A trajectory holds u, v, gu, gv for each of the target's points, 0..N-1 (N >= 4: the paper's
 # square is 4); TRAJECTORY_COLUMNS are those of the first four and the rest.
 def point_columns(n):
@@ -114,26 +112,16 @@ def _require_numeric(df, columns, path):
 
 
 def load_manifest(folder):
+    """manifest.json, read by vsbench.read_manifest: the format version and the keys of vsrun's
+    reader (core/results/manifest.h)."""
     path = os.path.join(folder, "manifest.json")
     if not os.path.isfile(path):
         raise ContractError(f"{folder}: not a results folder (no manifest.json)")
     try:
-        with open(path, encoding="utf-8") as f:
-            manifest = json.load(f)
-    except (json.JSONDecodeError, UnicodeDecodeError) as e:
-        raise ContractError(f"{path}: not valid JSON ({e})")
-    if not isinstance(manifest, dict):
-        raise ContractError(f"{path}: expected a JSON object")
-    missing = [k for k in MANIFEST_KEYS if k not in manifest]
-    if missing:
-        raise ContractError(f"{path}: missing required key(s): {', '.join(missing)}")
+        manifest = read_manifest(path)
+    except ManifestError as e:
+        raise ContractError(str(e)) from None
     _check_target_points(manifest, path)
-    if isinstance(manifest.get("spec"), str):
-        # Tolerate the spec embedded as a JSON string.
-        try:
-            manifest["spec"] = json.loads(manifest["spec"])
-        except json.JSONDecodeError:
-            pass
     return manifest
 
 

@@ -5,9 +5,20 @@ has the same colour in every figure of every run. Names outside the tables get a
 stable hash of the name (not from their position in a run), so they too stay consistent.
 """
 
+import os
+import sys
 import zlib
 
 from . import metrics
+
+# vsplot reads the results contract through the vsbench package of this checkout
+# (python/vsbench: the manifest's reader, the outcome words the build generates from the C++
+# table), also when the package is not installed in the interpreter running it.
+_PACKAGE_DIR = os.path.normpath(os.path.join(os.path.dirname(os.path.abspath(__file__)),
+                                             os.pardir, os.pardir, "python"))
+if _PACKAGE_DIR not in sys.path:
+    sys.path.insert(0, _PACKAGE_DIR)
+from vsbench.results import OUTCOMES as _OUTCOMES, SUCCESS_OUTCOMES as _SUCCESS  # noqa: E402
 
 # The five metrics of the paper's section 3.2, in the paper's order of presentation, with the
 # axis label (units in parentheses) used on every figure: the rows of the metric table with a
@@ -20,10 +31,10 @@ DEFAULT_METRICS = ["final_error_px"]
 METRIC_LABEL = {m[0]: m[1] for m in METRICS}
 METRIC_TEXT = {m[0]: m[2] for m in METRICS}
 
-# Outcome words of the contract; success = converged or steady (paper, section 3.4).
-OUTCOMES = ["converged", "steady", "timeout", "retreat", "depth", "excursion", "joint_limit",
-            "feature_lost", "unreachable", "numerical"]
-SUCCESS_OUTCOMES = ("converged", "steady")
+# Outcome words of the contract (core/episode/outcome.h, in its order); success = converged or
+# steady (paper, section 3.4).
+OUTCOMES = list(_OUTCOMES)
+SUCCESS_OUTCOMES = tuple(_SUCCESS)
 
 # Controller display names and colours (colour-blind-safe Okabe-Ito palette).
 CONTROLLER_NAME = {

@@ -437,7 +437,7 @@ def test_not_a_results_folder(tmp_path):
     assert r.returncode == 2 and "no such folder" in r.stderr
     (tmp_path / "manifest.json").write_text("{}")
     r = run_vsplot(str(tmp_path))
-    assert r.returncode == 2 and "missing required key(s): name" in r.stderr
+    assert r.returncode == 2 and "manifest.json: no manifest_version" in r.stderr
     assert "Traceback" not in r.stderr
 
 
