@@ -155,3 +155,18 @@ def test_outcome_words_are_vsruns(run_folder):
     assert list(res.episodes["outcome"].cat.categories) == vsbench.OUTCOMES
     successes = res.summary[[f"n_{o}" for o in _contract.SUCCESS_OUTCOMES]].sum(axis=1)
     assert np.allclose(successes / res.summary["n"], res.summary["success_rate"])
+
+
+def test_a_study_manifest_has_the_study_keys(tmp_path, vsrun):
+    """The homography study writes no gains, threads or timings; its manifest reads, and without
+    its estimation count it is refused."""
+    p = vsrun(os.path.join(REPO, "specs", "examples", "homography_8_points.yaml"), "--set",
+              "noise.trials=2", "--set", "task.magnitudes=[10]", "--out", tmp_path, "--no-plots",
+              "-q")
+    assert p.returncode == 0, p.stderr
+    path = tmp_path / "homography_8_points" / "manifest.json"
+    m = vsbench.read_manifest(path)
+    assert m["study"] == "homography" and set(_contract.MANIFEST_KEYS["study"]) <= set(m)
+    edit_manifest(path.parent, lambda m: m.pop("calls"))
+    with pytest.raises(vsbench.ManifestError, match=f"{path}: missing required key\\(s\\): calls "):
+        vsbench.read_manifest(path)
