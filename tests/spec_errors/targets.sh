@@ -90,10 +90,12 @@ target: {square: {n_per_side: 4}}
 noise: {sigma_px: [0.5], trials: 20}
 Y
 "$VSRUN" validate grid16.yaml --set target.square.n_per_side=1 2> set.err; rc=$?
-check "--set n_per_side=1: exit 2 at --set" [ "$rc" = 2 ] && grep -qF -- "--set:1:26: target.square.n_per_side: 1 is out of range" set.err
+check "--set n_per_side=1: exit 2" [ "$rc" = 2 ]
+check "--set n_per_side=1: the error is at --set" grep -qF -- "--set:1:26: target.square.n_per_side: 1 is out of range" set.err
 
 "$VSRUN" grid16.yaml --set noise.trials=20 --out out --no-plots --quiet; rc=$?
-check "grid16: runs without controllers:, with a --set" [ "$rc" = 0 ] && [ -f out/grid16/homography.csv ]
+check "grid16: runs without controllers:, with a --set" [ "$rc" = 0 ]
+check "grid16: writes homography.csv" [ -f out/grid16/homography.csv ]
 # summary.csv: method,task,magnitude,sigma_px,n,failures,...,mean_transfer_error_px (col 12).
 check "grid16: refined lowers the mean transfer error of linear in every cell" awk -F, '
   NR > 1 { key = $3 "," $4; if ($1 == "linear") lin[key] = $12; if ($1 == "refined") ref[key] = $12 }

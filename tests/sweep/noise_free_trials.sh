@@ -30,7 +30,8 @@ read -r copies bad ran noisy zero same < counts
 check "16 copied trials (2 controllers x 2 magnitudes x 2 depths x trials 1, 2)" [ "$copies" = 16 ]
 check "a copy is its trial 0's row but trial, seed and wall_us" [ "$bad" = 0 ]
 check "copies took no time (wall_us 0)" [ "$ran" = 0 ]
-check "noisy trials ran (wall_us > 0)" [ "$noisy" = 16 ] && [ "$zero" = 0 ]
+check "16 noisy trials" [ "$noisy" = 16 ]
+check "noisy trials ran (wall_us > 0)" [ "$zero" = 0 ]
 check "noisy trials differ from their trial 0" [ "$same" -lt 16 ]
 # A seed is per (magnitude, depth, sigma, trial), shared by the controllers: 24, copies included.
 check "seeds stay per trial" [ "$(tail -n +2 "$E" | cut -d, -f7 | sort -u | wc -l)" = 24 ]
