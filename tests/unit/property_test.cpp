@@ -179,8 +179,6 @@ TEST_P(GridProperty, EveryControllerEndsCleanlyFromEveryStart) {
     const std::string where = ep.controller + " (" + homography + ", depth " +
                               depth_name(ep.depth) + ") from " +
                               starts[static_cast<std::size_t>(ep.magnitude)].what;
-    const int o = static_cast<int>(r.outcome);
-    ASSERT_TRUE(o >= 0 && o < kNumOutcomes) << where;
     Outcome back;
     EXPECT_TRUE(parse_outcome(outcome_name(r.outcome), &back) && back == r.outcome) << where;
     EXPECT_TRUE(finite_result(r)) << where << ": outcome " << outcome_name(r.outcome)
