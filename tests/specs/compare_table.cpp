@@ -96,6 +96,91 @@ bool load(const std::string& path, Table* t) {
   return true;
 }
 
+// The key of a row: its key columns' text, joined.
+std::string key_of(const Table& t, const std::vector<std::string>& row,
+                   const std::vector<std::string>& keys) {
+  std::string k;
+  for (const auto& name : keys) k += row[t.col(name)] + "|";
+  return k;
+}
+
+// False, having said why, when the expected table cannot say anything: no key line, no rows, a
+// key column either table lacks, a tolerance on no column.
+bool expected_table_usable(const Table& exp, const Table& act, const std::string& exp_path) {
+  if (exp.keys.empty()) {
+    std::cerr << exp_path << ": no '# key:' line\n";
+    return false;
+  }
+  if (exp.rows.empty()) {
+    std::cerr << exp_path << ": no expected rows\n";
+    return false;
+  }
+  for (const auto& k : exp.keys)
+    if (exp.col(k) < 0 || act.col(k) < 0) {
+      std::cerr << "key column '" << k << "' missing\n";
+      return false;
+    }
+  for (const auto& [name, tol] : exp.tolerance)
+    if (exp.col(name) < 0) {
+      std::cerr << exp_path << ": tolerance for '" << name << "', which is no column of the table\n";
+      return false;
+    }
+  return true;
+}
+
+// The actual rows by key into *index; false, having said which, when a key is repeated in
+// either table.
+bool index_by_key(const Table& exp, const Table& act, const std::string& exp_path,
+                  const std::string& act_path,
+                  std::map<std::string, const std::vector<std::string>*>* index) {
+  for (const auto& r : act.rows)
+    if (!index->emplace(key_of(act, r, exp.keys), &r).second) {
+      std::cerr << act_path << ": two rows of " << key_of(act, r, exp.keys) << '\n';
+      return false;
+    }
+  std::map<std::string, int> expected_keys;
+  for (const auto& r : exp.rows)
+    if (++expected_keys[key_of(exp, r, exp.keys)] == 2) {
+      std::cerr << exp_path << ": two rows of " << key_of(exp, r, exp.keys) << '\n';
+      return false;
+    }
+  return true;
+}
+
+// The mismatches of one expected row against its actual row, each said on stderr.
+int row_mismatches(const Table& exp, const Table& act, const std::string& act_path,
+                   const std::string& key, const std::vector<std::string>& want_row,
+                   const std::vector<std::string>& got_row) {
+  int failures = 0;
+  for (std::size_t c = 0; c < exp.header.size(); ++c) {
+    const std::string& name = exp.header[c];
+    const int ac = act.col(name);
+    if (ac < 0) {
+      std::cerr << "column '" << name << "' missing in " << act_path << '\n';
+      ++failures;
+      continue;
+    }
+    const std::string& want = want_row[c];
+    const std::string& got = got_row[ac];
+    auto tol = exp.tolerance.find(name);
+    bool ok;
+    if (tol != exp.tolerance.end()) {
+      double w = 0, g = 0;
+      ok = number(want, &w) && number(got, &g) &&
+           (std::abs(w - g) <= tol->second || (std::isnan(w) && std::isnan(g)));
+    } else {
+      ok = want == got;
+    }
+    if (!ok) {
+      std::cerr << key << " " << name << ": expected " << want << ", got " << got;
+      if (tol != exp.tolerance.end()) std::cerr << " (tolerance " << tol->second << ")";
+      std::cerr << '\n';
+      ++failures;
+    }
+  }
+  return failures;
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -105,41 +190,9 @@ int main(int argc, char** argv) {
   }
   Table exp, act;
   if (!load(argv[1], &exp) || !load(argv[2], &act)) return 2;
-  if (exp.keys.empty()) {
-    std::cerr << argv[1] << ": no '# key:' line\n";
-    return 2;
-  }
-  if (exp.rows.empty()) {
-    std::cerr << argv[1] << ": no expected rows\n";
-    return 2;
-  }
-  for (const auto& k : exp.keys)
-    if (exp.col(k) < 0 || act.col(k) < 0) {
-      std::cerr << "key column '" << k << "' missing\n";
-      return 2;
-    }
-  for (const auto& [name, tol] : exp.tolerance)
-    if (exp.col(name) < 0) {
-      std::cerr << argv[1] << ": tolerance for '" << name << "', which is no column of the table\n";
-      return 2;
-    }
-  auto key_of = [](const Table& t, const std::vector<std::string>& row, const std::vector<std::string>& keys) {
-    std::string k;
-    for (const auto& name : keys) k += row[t.col(name)] + "|";
-    return k;
-  };
+  if (!expected_table_usable(exp, act, argv[1])) return 2;
   std::map<std::string, const std::vector<std::string>*> index;
-  for (const auto& r : act.rows)
-    if (!index.emplace(key_of(act, r, exp.keys), &r).second) {
-      std::cerr << argv[2] << ": two rows of " << key_of(act, r, exp.keys) << '\n';
-      return 2;
-    }
-  std::map<std::string, int> expected_keys;
-  for (const auto& r : exp.rows)
-    if (++expected_keys[key_of(exp, r, exp.keys)] == 2) {
-      std::cerr << argv[1] << ": two rows of " << key_of(exp, r, exp.keys) << '\n';
-      return 2;
-    }
+  if (!index_by_key(exp, act, argv[1], argv[2], &index)) return 2;
 
   int failures = 0;
   for (const auto& r : exp.rows) {
@@ -150,32 +203,7 @@ int main(int argc, char** argv) {
       ++failures;
       continue;
     }
-    for (std::size_t c = 0; c < exp.header.size(); ++c) {
-      const std::string& name = exp.header[c];
-      const int ac = act.col(name);
-      if (ac < 0) {
-        std::cerr << "column '" << name << "' missing in " << argv[2] << '\n';
-        ++failures;
-        continue;
-      }
-      const std::string& want = r[c];
-      const std::string& got = (*it->second)[ac];
-      auto tol = exp.tolerance.find(name);
-      bool ok;
-      if (tol != exp.tolerance.end()) {
-        double w = 0, g = 0;
-        ok = number(want, &w) && number(got, &g) &&
-             (std::abs(w - g) <= tol->second || (std::isnan(w) && std::isnan(g)));
-      } else {
-        ok = want == got;
-      }
-      if (!ok) {
-        std::cerr << key << " " << name << ": expected " << want << ", got " << got;
-        if (tol != exp.tolerance.end()) std::cerr << " (tolerance " << tol->second << ")";
-        std::cerr << '\n';
-        ++failures;
-      }
-    }
+    failures += row_mismatches(exp, act, argv[2], key, r, *it->second);
   }
   if (failures) {
     std::cerr << failures << " mismatches\n";

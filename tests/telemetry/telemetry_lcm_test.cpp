@@ -167,11 +167,10 @@ void expect_features(const std::vector<std::vector<double>>& got, const Features
   }
 }
 
-// Every message of the fake sweep of n episodes arrived, in order, with its exact contents
-// (LCM carries doubles bit for bit, so equality is exact).
-void expect_complete_sweep(const Received& r, std::int64_t n, std::int64_t recorded_id,
-                           const std::string& prefix) {
-  const TelemetryChannels ch(prefix);
+// The sweep's START and END on VS_SWEEP, the first and the last message; *sid is their
+// sweep id, which every other message carries.
+void expect_sweep_start_and_end(const Received& r, std::int64_t n, const TelemetryChannels& ch,
+                                std::int64_t* sid) {
   ASSERT_EQ(r.sweeps.size(), 2u);
   EXPECT_EQ(r.other, 0);
   ASSERT_FALSE(r.channel_order.empty());
@@ -188,12 +187,13 @@ void expect_complete_sweep(const Received& r, std::int64_t n, std::int64_t recor
   EXPECT_EQ(end.done, n);
   EXPECT_EQ(end.wall_s, 0.25);
   EXPECT_FALSE(end.interrupted);
-  const std::int64_t sid = start.sweep_id;
-  EXPECT_GT(sid, 0);
-  EXPECT_EQ(end.sweep_id, sid);
+  *sid = start.sweep_id;
+  EXPECT_GT(*sid, 0);
+  EXPECT_EQ(end.sweep_id, *sid);
+}
 
-  // Every episode in exactly one batch, equal to the row; batches numbered 0, 1, ... in
-  // order, each with the running count of rows and at most 128 rows.
+// Batches numbered 0, 1, ... in order, each with the running count of rows and at most 128 rows.
+void expect_episode_batches(const Received& r, std::int64_t sid) {
   std::int64_t rows = 0;
   for (std::size_t b = 0; b < r.batches.size(); ++b) {
     const vsbench::episodes_t& m = r.batches[b];
@@ -205,6 +205,11 @@ void expect_complete_sweep(const Received& r, std::int64_t n, std::int64_t recor
     rows += m.num_episodes;
     EXPECT_EQ(m.episodes_sent, rows);
   }
+}
+
+// Every episode in exactly one batch, its row equal to the fake sweep's episode and result.
+void expect_episode_rows(const Received& r, std::int64_t n, std::int64_t recorded_id,
+                         std::int64_t sid) {
   ASSERT_EQ(r.episodes.size(), static_cast<std::size_t>(n));
   std::map<std::int64_t, const vsbench::episode_t*> by_id;
   std::vector<bool> done_seen(n + 1, false);
@@ -239,8 +244,10 @@ void expect_complete_sweep(const Received& r, std::int64_t n, std::int64_t recor
     EXPECT_EQ(m.max_camera_rotation_deg, res.max_camera_rotation_deg);
     EXPECT_EQ(m.wall_us, res.wall_us);
   }
+}
 
-  // Progress: done never decreases; the last one has the final tallies.
+// Progress: done never decreases; the last one has the final tallies.
+void expect_progress(const Received& r, std::int64_t n, std::int64_t sid) {
   ASSERT_GE(r.progress.size(), 1u);
   for (std::size_t i = 1; i < r.progress.size(); ++i)
     EXPECT_GE(r.progress[i].done, r.progress[i - 1].done);
@@ -263,12 +270,15 @@ void expect_complete_sweep(const Received& r, std::int64_t n, std::int64_t recor
   for (int o = 0; o < kNumOutcomes; ++o) EXPECT_EQ(p.outcomes[o], outcome_name(Outcome(o)));
   ASSERT_EQ(p.num_controllers, 2);
   for (int c = 0; c < 2; ++c) EXPECT_EQ(p.controller_outcome_counts[c], want.at(p.controllers[c]));
+}
 
-  // VS_STATE: every iteration of the recorded episode, in order, nothing else.
+// VS_STATE: every iteration of the recorded episode, in order, nothing else.
+void expect_recorded_states(const Received& r, std::int64_t recorded_id, std::int64_t sid) {
   const Episode rep = make_episode(recorded_id, recorded_id);
   const int iters = iterations_of(recorded_id);
   ASSERT_EQ(r.states.size(), static_cast<std::size_t>(iters + 1));
-  EXPECT_EQ(p.states_sent, iters + 1);
+  ASSERT_FALSE(r.progress.empty());
+  EXPECT_EQ(r.progress.back().states_sent, iters + 1);
   for (int k = 0; k <= iters; ++k) {
     SCOPED_TRACE("iteration " + std::to_string(k));
     const vsbench::state_t& m = r.states[k];
@@ -302,6 +312,22 @@ void expect_complete_sweep(const Received& r, std::int64_t n, std::int64_t recor
     ASSERT_EQ(m.num_joints, st.num_joints);
     for (int j = 0; j < m.num_joints; ++j) EXPECT_EQ(m.joints_rad[j], st.joints_rad[j]);
   }
+}
+
+// Every message of the fake sweep of n episodes arrived, in order, with its exact contents
+// (LCM carries doubles bit for bit, so equality is exact). A part's fatal failure ends the
+// check, as the later parts read what it asserted.
+void expect_complete_sweep(const Received& r, std::int64_t n, std::int64_t recorded_id,
+                           const std::string& prefix) {
+  std::int64_t sid = 0;
+  expect_sweep_start_and_end(r, n, TelemetryChannels(prefix), &sid);
+  if (testing::Test::HasFatalFailure()) return;
+  expect_episode_batches(r, sid);
+  expect_episode_rows(r, n, recorded_id, sid);
+  if (testing::Test::HasFatalFailure()) return;
+  expect_progress(r, n, sid);
+  if (testing::Test::HasFatalFailure()) return;
+  expect_recorded_states(r, recorded_id, sid);
 }
 
 std::string temp_path(const std::string& name) {
@@ -658,11 +684,10 @@ std::vector<std::vector<std::string>> read_csv(const std::string& path) {
 
 double num(const std::string& s) { return std::strtod(s.c_str(), nullptr); }
 
-TEST(TelemetryMulticast, RealVsrunMatchesEpisodesCsvAndTrajectory) {
-  ASSERT_TRUE(file_exists(VS_VSRUN)) << VS_VSRUN << " not built (vs_telemetry_tests depends on it)";
-  const std::string name = "tele_e2e_" + std::to_string(getpid());
-  const std::string spec = write_small_spec(name), out = temp_path("results");
-  const std::string log = temp_path("vsrun.lcmlog");
+// Runs vsrun on `spec` into `out` while lcm-logger, in another process, writes what it hears
+// on the multicast URL to `log`; *r is what the logger received.
+void run_vsrun_under_logger(const std::string& spec, const std::string& out,
+                            const std::string& log, Received* r) {
   // One worker thread leaves a core to the logger (UDP is lossy when the receiver starves).
   const std::string url = std::string(kMulticastUrl) + "&recv_buf_size=4194304";
   Child logger{spawn({VS_LCM_LOGGER, "-q", "-f", "--lcm-url=" + url,
@@ -687,9 +712,13 @@ TEST(TelemetryMulticast, RealVsrunMatchesEpisodesCsvAndTrajectory) {
   EXPECT_EQ(slurp(err).find("warning"), std::string::npos) << slurp(err);
   std::this_thread::sleep_for(std::chrono::milliseconds(300));
   logger.stop();
+  *r = read_log(log, "");
+}
 
-  const Received r = read_log(log, "");
-  const auto rows = read_csv(out + "/" + name + "/episodes.csv");
+// Each row of episodes.csv (the spec's 12 episodes) is one VS_EPISODE message, field for field.
+void expect_episodes_match_csv(const Received& r,
+                               const std::vector<std::vector<std::string>>& rows,
+                               const std::string& name) {
   ASSERT_GE(rows.size(), 2u);
   const auto& head = rows[0];
   auto col = [&](const std::string& c) {
@@ -706,7 +735,6 @@ TEST(TelemetryMulticast, RealVsrunMatchesEpisodesCsvAndTrajectory) {
   ASSERT_EQ(r.episodes.size(), n);  // every episode result arrived
   ASSERT_FALSE(r.progress.empty());
   EXPECT_EQ(r.progress.back().done, static_cast<std::int64_t>(n));
-  // Each row of episodes.csv is one VS_EPISODE message, field for field.
   std::size_t matched = 0;
   for (std::size_t i = 1; i < rows.size(); ++i) {
     const auto& row = rows[i];
@@ -729,9 +757,11 @@ TEST(TelemetryMulticast, RealVsrunMatchesEpisodesCsvAndTrajectory) {
     }
   }
   EXPECT_EQ(matched, n);
+}
 
-  // VS_STATE: the recorded episode's trajectory file, row for row.
-  const auto traj = read_csv(out + "/" + name + "/trajectories/ibvs_optical_axis_rotation_90_true_depth_0.5_1.csv");
+// VS_STATE: the recorded episode's trajectory file, row for row.
+void expect_states_match_trajectory(const Received& r,
+                                    const std::vector<std::vector<std::string>>& traj) {
   ASSERT_GE(traj.size(), 2u);
   ASSERT_EQ(r.states.size(), traj.size() - 1);
   const auto& th = traj[0];
@@ -762,6 +792,21 @@ TEST(TelemetryMulticast, RealVsrunMatchesEpisodesCsvAndTrajectory) {
       EXPECT_NEAR(m.camera_theta_u_rad[j], num(row[tcol(ru[j])]), 1e-12);
     }
   }
+}
+
+TEST(TelemetryMulticast, RealVsrunMatchesEpisodesCsvAndTrajectory) {
+  ASSERT_TRUE(file_exists(VS_VSRUN)) << VS_VSRUN << " not built (vs_telemetry_tests depends on it)";
+  const std::string name = "tele_e2e_" + std::to_string(getpid());
+  const std::string spec = write_small_spec(name), out = temp_path("results");
+  const std::string log = temp_path("vsrun.lcmlog");
+  Received r;
+  run_vsrun_under_logger(spec, out, log, &r);
+  if (HasFatalFailure()) return;
+  expect_episodes_match_csv(r, read_csv(out + "/" + name + "/episodes.csv"), name);
+  if (HasFatalFailure()) return;
+  expect_states_match_trajectory(
+      r, read_csv(out + "/" + name +
+                  "/trajectories/ibvs_optical_axis_rotation_90_true_depth_0.5_1.csv"));
   std::remove(log.c_str());
 }
 
