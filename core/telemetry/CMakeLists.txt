@@ -102,12 +102,17 @@ if(VS_TELEMETRY_TEST_SOURCES AND TARGET GTest::gtest_main)
             --gtest_filter=TelemetryNoRoute.*)
   set_tests_properties(telemetry.multicast telemetry.no_route PROPERTIES SKIP_RETURN_CODE 77)
   # The example Python listener over multicast, with the generated Python types (the venv of
-  # ./vs; not registered without it).
+  # ./vs). Without the venv the test is still there and fails, saying what is missing (as
+  # tests/plot and tests/python do): a checkout does not pass its tests by running fewer.
   set(VS_TELEMETRY_PYTHON ${PROJECT_SOURCE_DIR}/.venv/bin/python)
   if(EXISTS ${VS_TELEMETRY_PYTHON})
     add_test(NAME telemetry.python_listener
       COMMAND sh ${VS_TELEMETRY_TEST_DIR}/in_netns.sh route sh ${VS_TELEMETRY_TEST_DIR}/python_listener.sh
               ${VS_TELEMETRY_PYTHON} $<TARGET_FILE:vsrun> ${PROJECT_SOURCE_DIR})
     set_tests_properties(telemetry.python_listener PROPERTIES SKIP_RETURN_CODE 77)
+  else()
+    set(_why "telemetry.python_listener: no ${VS_TELEMETRY_PYTHON}: create the venv (./vs setup, or python3 -m venv .venv && .venv/bin/pip install -r cli/requirements-plot.txt pytest), then run cmake again")
+    message(STATUS "${_why}")
+    add_test(NAME telemetry.python_listener COMMAND sh -c "echo \"$0\" >&2; exit 1" "${_why}")
   endif()
 endif()
