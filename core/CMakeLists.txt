@@ -58,6 +58,9 @@ vs_module(plant      USES geometry LIBS PkgConfig::ODE)
 vs_module(episode    USES control plant scene)
 target_include_directories(vs_episode PUBLIC ${VS_GENERATED_DIR})  # episode/metric_table.inc
 target_include_directories(vs_episode_headers PRIVATE ${VS_GENERATED_DIR})
+# A row of metrics.csv without its case in metric_sample()'s switch (episode/metrics.cpp) fails
+# the build: as a warning the metric would build and be 0 in every episode.
+target_compile_options(vs_episode PRIVATE -Werror=switch)
 vs_module(spec       USES episode LIBS yaml-cpp nlohmann_json::nlohmann_json)
 vs_module(results    USES episode LIBS OpenSSL::Crypto nlohmann_json::nlohmann_json)
 vs_module(sweep      USES results spec LIBS nlohmann_json::nlohmann_json Threads::Threads)

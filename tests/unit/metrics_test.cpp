@@ -122,5 +122,33 @@ TEST(Metrics, PathLengthsAgainstTheTrajectory) {
   }
 }
 
+// A metric accumulated from samples whose metric_sample() case is missing would be 0 in every
+// episode: at an iteration offering everything (imaged, every feature found, a previous sample,
+// a camera moved and turned, features off their goals and moving), each such metric samples a
+// value, and not 0.
+TEST(Metrics, EverySampledMetricSamplesAValue) {
+  MetricSample previous, now;
+  previous.T_goal_cam = Pose{rotation(Eigen::Vector3d::UnitZ(), 0.1), {0.01, 0.02, -0.3}};
+  now.T_goal_cam = Pose{rotation(Eigen::Vector3d(1, 2, 3).normalized(), 0.2), {0.02, 0.01, -0.2}};
+  for (MetricSample* s : {&previous, &now}) {
+    s->imaged = s->features_found = true;
+    s->goal_px << -80, 80, 80, -80, -80, -80, 80, 80;
+    s->principal_point_px << 1, 2;
+  }
+  previous.measured_px = previous.true_px = previous.goal_px.array() * 1.5;
+  now.true_px = now.goal_px.array() * 1.2;
+  now.measured_px = now.true_px.array() + 0.5;
+  int sampled = 0;
+  for (const MetricInfo& m : metric_table()) {
+    if (m.accumulate == Accumulate::kCommands || m.accumulate == Accumulate::kWallClock) continue;
+    ++sampled;
+    const std::optional<double> v = metric_sample(m.id, now, &previous);
+    ASSERT_TRUE(v.has_value()) << m.name << ": no metric_sample() case in episode/metrics.cpp?";
+    EXPECT_TRUE(std::isfinite(*v)) << m.name;
+    EXPECT_NE(*v, 0.0) << m.name;
+  }
+  EXPECT_GT(sampled, 0);
+}
+
 }  // namespace
 }  // namespace vs
