@@ -4,6 +4,7 @@
 #include <sys/stat.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <cerrno>
 #include <cstdint>
 #include <cmath>
@@ -13,6 +14,7 @@
 #include <cstring>
 #include <fstream>
 #include <sstream>
+#include <vector>
 
 namespace vs {
 
@@ -32,9 +34,39 @@ bool write_all(int fd, const std::string& s) {
   return true;
 }
 
-// Bumped whenever the record line changes (a metric added to episode/metrics.csv changes it):
-// a journal of another version is refused and the sweep starts over.
-constexpr int kJournalVersion = 2;
+// The layout of the header and record lines. Which metrics a record holds is not part of it:
+// the header names them (journal_metrics), so a journal written with other metrics is refused
+// by name at load, not read as records that all fail to parse.
+constexpr int kJournalVersion = 3;
+
+// The metrics of a record, in order, as the header names them: "iterations,final_error_px,...".
+std::string journal_metrics() {
+  std::string names;
+  for (const MetricInfo& m : metric_table()) names += (names.empty() ? "" : ",") + std::string(m.name);
+  return names;
+}
+
+// Empty when the header names this vsrun's metrics in its order; else what differs, in words.
+std::string metrics_differ(const std::string& journal_names) {
+  if (journal_names == journal_metrics()) return "";
+  std::vector<std::string> theirs, ours;
+  std::stringstream ss(journal_names);
+  for (std::string name; std::getline(ss, name, ',');) theirs.push_back(name);
+  for (const MetricInfo& m : metric_table()) ours.push_back(m.name);
+  // The names of `a` that `b` lacks, comma-separated.
+  auto missing = [](const std::vector<std::string>& a, const std::vector<std::string>& b) {
+    std::string names;
+    for (const std::string& n : a)
+      if (std::find(b.begin(), b.end(), n) == b.end()) names += (names.empty() ? "" : ", ") + n;
+    return names;
+  };
+  const std::string lacks = missing(ours, theirs), extra = missing(theirs, ours);
+  std::string what;
+  if (!lacks.empty()) what = "lacks the metrics " + lacks;
+  if (!extra.empty())
+    what += (what.empty() ? "" : " and ") + ("records metrics this vsrun does not (" + extra + ")");
+  return what.empty() ? "records this vsrun's metrics in another order" : what;
+}
 
 // One record line: id, outcome, every metric; anything else (a torn or foreign line) is false.
 bool parse_record(const std::string& line, long long* id, EpisodeResult* r) {
@@ -126,7 +158,8 @@ std::unique_ptr<Journal> Journal::create(const std::string& path, const std::str
     return nullptr;
   }
   std::unique_ptr<Journal> j(new Journal(fd));
-  if (!write_all(fd, "vsbench-journal " + std::to_string(kJournalVersion) + " " + sha256 + " " + std::to_string(episodes) + "\n")) {
+  if (!write_all(fd, "vsbench-journal " + std::to_string(kJournalVersion) + " " + sha256 + " " +
+                        std::to_string(episodes) + " " + journal_metrics() + "\n")) {
     *error = "cannot write the journal " + path + ": " + std::strerror(errno);
     return nullptr;
   }
@@ -198,10 +231,10 @@ bool Journal::load(const std::string& path, const std::string& sha256, std::int6
   std::string header;
   std::getline(f, header);
   std::istringstream hs(header);
-  std::string magic, sha;
+  std::string magic, sha, metrics;
   int version = 0;
   long long n = -1;
-  hs >> magic >> version >> sha >> n;
+  hs >> magic >> version >> sha >> n >> metrics;
   if (magic != "vsbench-journal") {
     *error = path + " is not a vsbench journal";
     return false;
@@ -210,6 +243,12 @@ bool Journal::load(const std::string& path, const std::string& sha256, std::int6
     *error = "the journal " + path + " has format " + std::to_string(version) + ", this vsrun " +
              "writes " + std::to_string(kJournalVersion) +
              ": rerun without --resume (and with --force) to start over";
+    return false;
+  }
+  if (const std::string differ = metrics_differ(metrics); !differ.empty()) {
+    *error = "the journal " + path + " " + differ + " (it was written by a vsrun recording " +
+             (metrics.empty() ? std::string("no metrics") : metrics) + "; this one records " +
+             journal_metrics() + "): rerun without --resume (and with --force) to start over";
     return false;
   }
   if (sha != sha256 || n != episodes) {

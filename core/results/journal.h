@@ -2,9 +2,11 @@
 // results folder, so an interrupted sweep (SIGINT, SIGTERM, SIGKILL, power loss) can be resumed
 // with `vsrun --resume` and finish with the same results as a run that never stopped.
 //
-// Format: a header line "vsbench-journal 2 <spec sha256> <episodes>", then one line per
-// episode: "<id> <outcome> <metric>..." with every metric of episode/metrics.csv, in table
-// order, as a hex float (exact, the counts too). Lines are
+// Format: a header line "vsbench-journal 3 <spec sha256> <episodes> <metric>,<metric>,...",
+// naming every metric of episode/metrics.csv in table order, then one line per episode:
+// "<id> <outcome> <metric>..." with those metrics, as hex floats (exact, the counts too). A
+// journal whose header names other metrics (a vsrun with a metric added or removed) is refused
+// by load(), as is one of another spec. Lines are
 // written with one write(2) each on an O_APPEND descriptor (a crash leaves at most one torn
 // last line, which load() ignores) and fdatasync'ed at most every `sync_interval_s` seconds.
 #pragma once

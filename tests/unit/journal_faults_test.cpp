@@ -177,5 +177,50 @@ TEST(JournalFaults, ADifferentSpecIsRefused) {
   fs::remove(path);
 }
 
+// A journal written by a vsrun recording other metrics (one added to or removed from
+// episode/metrics.csv since) holds records of another layout: it is refused, naming the journal
+// and the metrics that differ, instead of every record being dropped and --resume quietly
+// rerunning the whole sweep. The journal of an earlier format (no metric names) is refused too.
+TEST(JournalFaults, AJournalOfOtherMetricsIsRefusedByName) {
+  const std::string path = scratch("metrics");
+  std::string err;
+  {
+    auto j = Journal::create(path, "abc", 10, &err);
+    ASSERT_TRUE(j) << err;
+    j->append(0, result(5, 0.25));
+  }
+  std::string text;
+  ASSERT_TRUE(read_regular_file(path, &text, &err)) << err;
+  const std::string header = text.substr(0, text.find('\n'));
+  const std::string records = text.substr(text.find('\n'));
+  std::string ours;  // the header's list of metrics, from the table
+  for (const MetricInfo& m : metric_table()) ours += (ours.empty() ? "" : ",") + std::string(m.name);
+  ASSERT_EQ(header, "vsbench-journal 3 abc 10 " + ours);
+  std::map<std::int64_t, EpisodeResult> done;
+  ASSERT_TRUE(Journal::load(path, "abc", 10, &done, &err)) << err;
+  ASSERT_EQ(done.size(), 1u);
+
+  const std::string last = metric_table().back().name;
+  const std::string without_last = ours.substr(0, ours.rfind(','));
+  struct Case { std::string header, says; };
+  for (const Case& c : {Case{"vsbench-journal 3 abc 10 " + without_last, "lacks the metrics " + last},
+                        Case{"vsbench-journal 3 abc 10 " + ours + ",old_metric_px",
+                             "records metrics this vsrun does not (old_metric_px)"},
+                        Case{"vsbench-journal 3 abc 10 " + last + "," + without_last, "another order"},
+                        Case{"vsbench-journal 3 abc 10", "recording no metrics"},
+                        Case{"vsbench-journal 2 abc 10", "has format 2"}}) {
+    SCOPED_TRACE(c.header);
+    std::ofstream(path, std::ios::trunc) << c.header << records;
+    done.clear();
+    err.clear();
+    EXPECT_FALSE(Journal::load(path, "abc", 10, &done, &err));
+    EXPECT_NE(err.find(path), std::string::npos) << err;
+    EXPECT_NE(err.find(c.says), std::string::npos) << err;
+    EXPECT_NE(err.find("rerun without --resume"), std::string::npos) << err;
+    EXPECT_TRUE(done.empty());
+  }
+  fs::remove(path);
+}
+
 }  // namespace
 }  // namespace vs

@@ -89,7 +89,9 @@ V seed8.yaml --out "$R" --resume 2>err.txt >/dev/null; check "--resume without a
 grep -q "no journal" err.txt; check "... says so" 0 $?
 cmp -s seed7.manifest "$R/hs_res/manifest.json"; check "... seed 7 results kept" 0 $?
 # With a journal of seed 8 but finished results of seed 7: refused without --force.
-printf 'vsbench-journal 2 %s 2\n' "$("$VSRUN" seed8.yaml --out "$S/probe" --no-plots -q >/dev/null; grep -o '"spec_sha256": "[0-9a-f]*"' "$S/probe/hs_res/manifest.json" | cut -d'"' -f4)" > "$R/.hs_res.journal"
+# (The journal header names the metrics of a record: episodes.csv's columns after the outcome.)
+printf 'vsbench-journal 3 %s 2 %s\n' "$("$VSRUN" seed8.yaml --out "$S/probe" --no-plots -q >/dev/null; grep -o '"spec_sha256": "[0-9a-f]*"' "$S/probe/hs_res/manifest.json" | cut -d'"' -f4)" \
+  "$(head -1 "$S/probe/hs_res/episodes.csv" | cut -d, -f9-)" > "$R/.hs_res.journal"
 V seed8.yaml --out "$R" --resume 2>err.txt >/dev/null; check "--resume over another spec's results" 2 $?
 grep -q "another spec" err.txt; check "... says so" 0 $?
 cmp -s seed7.manifest "$R/hs_res/manifest.json"; check "... seed 7 results kept" 0 $?
@@ -110,7 +112,7 @@ for _ in $(seq 100); do [ -s "$R/.hs_long.journal" ] && break; sleep 0.1; done
 V long.yaml --out "$R" --force 2>err.txt >/dev/null; check "second run of one study" 2 $?
 grep -q "PID $first" err.txt; rc=$?; check "... names the first's PID ($(cat err.txt))" 0 $rc
 V long.yaml --out "$R" --resume 2>/dev/null >/dev/null; check "second run with --resume" 2 $?
-head -c 200 "$R/.hs_long.journal" | head -1 | grep -q "^vsbench-journal [0-9][0-9]* [0-9a-f]* 42000$"; check "first journal header intact" 0 $?
+head -c 1000 "$R/.hs_long.journal" | head -1 | grep -q "^vsbench-journal [0-9][0-9]* [0-9a-f]* 42000 [a-z_,]*$"; check "first journal header intact" 0 $?
 kill -INT $first; wait $first; check "first run interrupted" 130 $?
 rm -f "$R/.hs_long.journal"
 
