@@ -10,10 +10,10 @@
 #include <fstream>
 #include <iostream>
 #include <map>
-#include <nlohmann/json.hpp>
 #include <sstream>
 
 #include "expect_io.h"
+#include "results/manifest.h"
 #include "subcommands.h"
 
 namespace fs = std::filesystem;
@@ -87,18 +87,21 @@ int read_folders(const std::string& root, std::vector<Folder>* out) {
     const fs::path manifest = entry.path() / "manifest.json";
     if (!fs::exists(csv) || !fs::exists(manifest)) continue;
     Folder f;
-    try {
-      const auto m = nlohmann::json::parse(read_file(manifest));
-      f.name = m.value("name", entry.path().filename().string());
-      f.version = m.value("version", "");
-      if (m.contains("spec")) {
-        f.paper = m["spec"].value("paper", "");
-        f.description = m["spec"].value("description", "");
-      }
-    } catch (const std::exception& e) {
-      std::cerr << "vsrun report: " << manifest.string() << ": " << e.what() << '\n';
+    Manifest m;
+    std::string why;
+    if (!read_manifest(read_file(manifest), manifest.string(), &m, &why)) {
+      std::cerr << "vsrun report: " << why << '\n';
       return 2;
     }
+    f.name = m.name;
+    f.version = m.version;
+    // The resolved spec's paper section and description (empty when it has none).
+    const auto text = [&](const char* key) {
+      const auto it = m.spec.find(key);
+      return it != m.spec.end() && it->is_string() ? it->get<std::string>() : std::string();
+    };
+    f.paper = text("paper");
+    f.description = text("description");
     auto rows = parse_csv(read_file(csv));
     if (rows.empty() || rows[0].size() < 7 || rows[0][0] != "id") {
       std::cerr << "vsrun report: " << csv.string() << " is not an expectations.csv\n";
