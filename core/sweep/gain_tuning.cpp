@@ -2,8 +2,11 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <exception>
 #include <mutex>
+#include <stdexcept>
+#include <string>
 #include <thread>
 
 #include "camera/sensor.h"
@@ -22,8 +25,18 @@ int iterations_for(const ControllerMaker& make, const ControllerOptions& base,
   ControllerOptions o = base;
   o.gains.setZero();
   o.gains(j) = g;  // the other gains zero too, so no DOF is driven by its own error
-  auto inner = make(o, nullptr);
-  if (!inner) return -1;
+  std::string why;
+  auto inner = make(o, &why);
+  // A law that refuses the tuning's gains cannot be tuned: an error, not "did not converge"
+  // (which would leave it an arbitrary gain, 0 when it refuses every one).
+  if (!inner) {
+    static const char* kDof[6] = {"vx", "vy", "vz", "wx", "wy", "wz"};
+    char gain[32];
+    std::snprintf(gain, sizeof gain, "%g", g);
+    throw std::runtime_error("gain tuning: the controller refuses the options of the tuning of " +
+                             std::string(kDof[j]) + " (its gain " + gain +
+                             ", the other five 0): " + (why.empty() ? "no reason given" : why));
+  }
   SingleDof ctrl(std::move(inner), j);
   EpisodeSetup s = setup;
   s.cancel = cancel;

@@ -141,5 +141,37 @@ TEST(GainTuning, ALawThatThrowsStopsTheTuningWithItsException) {
     EXPECT_THROW(tune_gains(jobs, EpisodeSetup{}, GainTuning{}, threads), std::runtime_error) << threads;
 }
 
+// A law that refuses the options the tuning gives it (here: any gain that is 0, and the tuning
+// zeroes five of the six) stops the tuning with its reason, on any thread count, instead of
+// getting a gain it never ran with.
+TEST(GainTuning, ALawThatRefusesTheTuningsGainsStopsItWithItsReason) {
+  const ControllerMaker refuses = [](const ControllerOptions& o, std::string* why)
+      -> std::unique_ptr<Controller> {
+    if ((o.gains.array() == 0).any()) {
+      if (why) *why = "every gain must be nonzero";
+      return nullptr;
+    }
+    return make_controller("ibvs", o, why);
+  };
+  const ControllerMaker ibvs = [](const ControllerOptions& o, std::string* why) {
+    return make_controller("ibvs", o, why);
+  };
+  for (const std::vector<GainTuningJob>& jobs :
+       {std::vector<GainTuningJob>{{refuses, {}}},
+        std::vector<GainTuningJob>{{ibvs, {}}, {refuses, {}}}}) {
+    for (int threads : {1, 2}) {
+      SCOPED_TRACE(std::to_string(jobs.size()) + " jobs on " + std::to_string(threads) + " threads");
+      try {
+        tune_gains(jobs, EpisodeSetup{}, GainTuning{}, threads);
+        ADD_FAILURE() << "tuned a law that refuses every gain the tuning tries";
+      } catch (const std::runtime_error& e) {
+        const std::string what = e.what();
+        EXPECT_NE(what.find("gain tuning: the controller refuses"), std::string::npos) << what;
+        EXPECT_NE(what.find("every gain must be nonzero"), std::string::npos) << what;
+      }
+    }
+  }
+}
+
 }  // namespace
 }  // namespace vs
