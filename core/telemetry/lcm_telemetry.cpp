@@ -14,6 +14,7 @@
 #include <chrono>
 #include <condition_variable>
 #include <cstdio>
+#include <cstdlib>
 #include <cstring>
 #include <random>
 #include <thread>
@@ -485,17 +486,27 @@ class LcmTelemetry final : public SweepObserver {
   Clock::time_point next_send_{};
 };
 
+const std::string kUdpmScheme = "udpm://";
+
+// The group and port a udpm:// URL names ("udpm://GROUP:PORT?..."); each one the URL leaves out
+// keeps the value *host or *port has.
+void read_udpm_address(const std::string& url, std::string* host, int* port) {
+  std::string addr = url.substr(kUdpmScheme.size());
+  addr = addr.substr(0, addr.find_first_of("?/"));
+  const std::size_t colon = addr.find(':');
+  if (colon != 0 && !addr.empty()) *host = addr.substr(0, colon);
+  if (colon != std::string::npos) *port = std::atoi(addr.substr(colon + 1).c_str());
+}
+
 // udpm:// needs a multicast route; LCM's own check prints a page to stderr. Ask the kernel
 // first (connect() on a UDP socket sends nothing) so the warning is ours and says how to fix it.
 bool multicast_route_ok(const std::string& url, std::string* why) {
-  const std::string scheme = "udpm://";
-  if (url.compare(0, scheme.size(), scheme) != 0) return true;
-  std::string addr = url.substr(scheme.size());
-  addr = addr.substr(0, addr.find_first_of("?/"));
-  std::string host = addr.substr(0, addr.find(':'));
-  int port = 7667;
-  if (addr.find(':') != std::string::npos) port = std::atoi(addr.substr(addr.find(':') + 1).c_str());
-  if (host.empty()) host = "239.255.76.67";  // LCM's own group for a URL without a host
+  if (url.compare(0, kUdpmScheme.size(), kUdpmScheme) != 0) return true;
+  // What the URL leaves out is LCM's own group and port, the ones the default URL names.
+  std::string host;
+  int port = 0;
+  read_udpm_address(spec::kDefaultTelemetryUrl, &host, &port);
+  read_udpm_address(url, &host, &port);
   sockaddr_in sa{};
   sa.sin_family = AF_INET;
   sa.sin_port = htons(static_cast<std::uint16_t>(port));

@@ -20,31 +20,38 @@
 
 namespace vs::telemetry {
 
+// The defaults are the spec's telemetry: section's (spec::TelemetrySpec), so each exists once.
 struct TelemetryConfig {
-  bool enabled = true;
-  std::string url = spec::kDefaultTelemetryUrl;  // ttl=0: nothing leaves the host
-  std::string channel_prefix;                    // channels are <prefix>VS_STATE, ...
   // Which episodes stream VS_STATE: those the spec records, every Nth episode (id % every_n
   // == 0), or none.
-  enum class StateMode { recorded, every_n, none } state = StateMode::recorded;
-  int every_n = 1000;
+  enum class StateMode { recorded, every_n, none };
+  // The spec's word for it; words other than recorded | every_n | none (which the spec
+  // validation refuses) are `recorded`.
+  static StateMode state_mode(const std::string& word) {
+    return word == "every_n" ? StateMode::every_n
+           : word == "none"  ? StateMode::none
+                             : StateMode::recorded;
+  }
+
+  bool enabled = spec::TelemetrySpec{}.enabled;
+  std::string url = spec::TelemetrySpec{}.url;  // ttl=0: nothing leaves the host
+  std::string channel_prefix = spec::TelemetrySpec{}.channel_prefix;  // <prefix>VS_STATE, ...
+  StateMode state = state_mode(spec::TelemetrySpec{}.state);
+  int every_n = spec::TelemetrySpec{}.every_n;
   // Average cap on VS_STATE messages per second. Episodes are streamed whole or not at all:
   // a selected episode starts streaming only while the budget is positive (it may then run it
   // into debt by its own length), otherwise it is skipped and counted (progress_t). The burst
   // is two seconds of budget. <= 0: no limit.
-  double max_state_rate_hz = 200.0;
+  double max_state_rate_hz = spec::TelemetrySpec{}.max_state_rate_hz;
 };
 
-// The spec's telemetry: section. `state` strings other than recorded | every_n | none (which
-// the spec validation refuses) map to `recorded`.
+// The spec's telemetry: section.
 inline TelemetryConfig config_from_spec(const spec::TelemetrySpec& s) {
   TelemetryConfig c;
   c.enabled = s.enabled;
   c.url = s.url;
   c.channel_prefix = s.channel_prefix;
-  c.state = s.state == "every_n" ? TelemetryConfig::StateMode::every_n
-            : s.state == "none"  ? TelemetryConfig::StateMode::none
-                                 : TelemetryConfig::StateMode::recorded;
+  c.state = TelemetryConfig::state_mode(s.state);
   c.every_n = s.every_n;
   c.max_state_rate_hz = s.max_state_rate_hz;
   return c;

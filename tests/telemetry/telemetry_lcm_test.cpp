@@ -344,6 +344,18 @@ TelemetryConfig file_config(const std::string& path) {
   return c;
 }
 
+// The publisher's defaults are the spec's: a spec without telemetry: gets what a default
+// TelemetryConfig does.
+TEST(TelemetryLocal, ConfigDefaultsAreTheSpecs) {
+  const TelemetryConfig from_spec = config_from_spec(spec::TelemetrySpec{}), plain;
+  EXPECT_EQ(from_spec.enabled, plain.enabled);
+  EXPECT_EQ(from_spec.url, plain.url);
+  EXPECT_EQ(from_spec.channel_prefix, plain.channel_prefix);
+  EXPECT_EQ(from_spec.state, plain.state);
+  EXPECT_EQ(from_spec.every_n, plain.every_n);
+  EXPECT_EQ(from_spec.max_state_rate_hz, plain.max_state_rate_hz);
+}
+
 // --- In-process, through the file:// provider. ---
 
 TEST(TelemetryLocal, EveryMessageArrivesWithItsContents) {
@@ -856,17 +868,24 @@ TEST(TelemetryMulticast, FastSweepLosesNoEpisode) {
 // --- No multicast route (a namespace with loopback only, as on a fresh machine). ---
 
 TEST(TelemetryNoRoute, OneWarningSaysHowToFixItAndTheSweepRuns) {
-  TelemetryConfig c;
-  c.url = kMulticastUrl;
-  std::string warning;
-  testing::internal::CaptureStderr();
-  auto obs = make_lcm_telemetry(c, &warning);
-  const std::string err = testing::internal::GetCapturedStderr();
-  EXPECT_EQ(err, "");
-  EXPECT_NE(warning.find("ip route replace 224.0.0.0/4 dev lo"), std::string::npos) << warning;
-  EXPECT_NE(warning.find("continues"), std::string::npos) << warning;
-  std::printf("warning: %s\n", warning.c_str());
-  run_fake_sweep(*obs, 10, 3);
+  // A URL without a group or port means LCM's own, 239.255.76.67:7667 (LCM's udpm provider).
+  for (const std::string url : {std::string(kMulticastUrl), std::string("udpm://?ttl=0"),
+                                std::string("udpm://:7667?ttl=0")}) {
+    SCOPED_TRACE(url);
+    TelemetryConfig c;
+    c.url = url;
+    std::string warning;
+    testing::internal::CaptureStderr();
+    auto obs = make_lcm_telemetry(c, &warning);
+    const std::string err = testing::internal::GetCapturedStderr();
+    EXPECT_EQ(err, "");
+    EXPECT_NE(warning.find("no route to the multicast group 239.255.76.67 "), std::string::npos)
+        << warning;
+    EXPECT_NE(warning.find("ip route replace 224.0.0.0/4 dev lo"), std::string::npos) << warning;
+    EXPECT_NE(warning.find("continues"), std::string::npos) << warning;
+    std::printf("warning: %s\n", warning.c_str());
+    run_fake_sweep(*obs, 10, 3);
+  }
 }
 
 // vsrun with no multicast route, and with a URL that cannot work: one warning line each, exit 0,
