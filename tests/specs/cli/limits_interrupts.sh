@@ -65,7 +65,9 @@ printf '%s\n' "$HEAD" > quick.yaml
 VSPLOT=$S/slowplot.sh interrupt INT "figures" 130 -- quick.yaml --out fig -q
 test -f fig/lim/episodes.csv && test -f fig/lim/FIGURES_INCOMPLETE.txt; check "... results complete, figures marked incomplete" 0 $?
 
-# 10. Inputs that used to take minutes and gigabytes are answered at once.
+# 10. Inputs made to cost a reader minutes and gigabytes (an alias expanded a million times,
+# 800,000 keys, 1,000 errors, nesting 5,000 deep, a second document, a NUL byte, /dev/zero) are
+# refused within 20 s and 1.5 GB each, exit 2 at file:line:column, the limit named.
 python3 - <<'P'
 base = "name: bomb\ntask: {kind: optical_axis_rotation, magnitudes: [30, 60]}\ncontrollers: [ibvs]\n"
 open("alias.yaml", "w").write(base + "x: &m [" + ",".join(str(i) for i in range(10000)) + "]\nrecord:\n" +
@@ -90,7 +92,7 @@ grep -q "nesting deeper than 64" <("$VSRUN" validate flow.yaml 2>&1); check "dee
 check "... the first 50 errors and a count" 51 "$(wc -l < err.txt)"
 grep -q "and 950 more errors" err.txt; check "... the count says 950 more" 0 $?
 
-# 11. A value twice in a grid is a spec error (an unsharded run counted it twice).
+# 11. A value twice in a grid is a spec error (its episodes would run and count twice).
 printf 'name: dup\ntask: {kind: optical_axis_rotation, magnitudes: [30, 30, 60]}\ncontrollers: [ibvs]\n' > dup.yaml
 "$VSRUN" validate dup.yaml 2>err.txt >/dev/null; check "duplicate magnitude refused" 2 $?
 grep -q "dup.yaml:2:54: task.magnitudes\[1\]: duplicate value 30" err.txt; rc=$?; check "... at the second one ($(cat err.txt))" 0 $rc

@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
-# Specs that used to give a wrong answer instead of an error: a camera that cannot move (zero
-# gains for the DOF the task displaces, or intrinsics that put every feature at 0 px) reported
-# 100% "success"; a huge --set index said "wrong type".
+# Specs whose run would be a wrong answer are errors: a camera that cannot move (zero gains for
+# the DOF the task displaces, or intrinsics that put every feature at 0 px) would report 100%
+# "success"; a --set index past any list is an error that does not call it a wrong type.
 #   wrong_answers.sh VSRUN TESTS_SPECS_DIR SCRATCH
 set -u
 . "$(dirname "$0")/lib.bash"
