@@ -39,10 +39,10 @@ inline bool make_homography_tracker(const ControllerOptions& o, HomographyTracke
   return true;
 }
 
-// What hvs, 2.5d and kd share: the goal points in normalized coordinates, the homography
-// tracker (the previous iteration's normal, for the decomposition's choice), and per
-// iteration the measured points, H (goal -> current, eq. 1, from all N points) and the
-// selected motion {R, t/d, n} (eq. 2).
+// What hvs, 2.5d and kd share: the goal points in normalized coordinates (and their part of the
+// DLT, fixed for the episode), the homography tracker (the previous iteration's normal, for the
+// decomposition's choice), and per iteration the measured points, H (goal -> current, eq. 1,
+// from all N points) and the selected motion {R, t/d, n} (eq. 2).
 template <int Cols>
 class PlanarLaw {
  public:
@@ -51,6 +51,7 @@ class PlanarLaw {
 
   void reset(const Goal& goal) {
     xy_goal_ = normalize_points<Cols>(K_, goal.px);
+    goal_homography_ = prepare_homography_goal(xy_goal_);
     tracker_.reset(goal.normal_goal);
   }
 
@@ -60,13 +61,15 @@ class PlanarLaw {
   bool measure(const Observation& obs, NormalizedPointsOf<Cols>* xy, Eigen::Matrix3d* H,
                PlanarMotion* motion) {
     *xy = normalize_points<Cols>(K_, obs.px);
-    return obs.d_hat_m > 0 && tracker_.update(xy_goal_, *xy, H, motion) == HomographyStatus::kOk;
+    return obs.d_hat_m > 0 &&
+           tracker_.update(goal_homography_, xy_goal_, *xy, H, motion) == HomographyStatus::kOk;
   }
 
   Gains gains_;
   Intrinsics K_;
   HomographyTracker tracker_;
   NormalizedPointsOf<Cols> xy_goal_;
+  HomographyGoal goal_homography_;  // xy_goal_'s share of the DLT, prepared once per goal
 };
 
 }  // namespace vs

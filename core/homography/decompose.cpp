@@ -39,7 +39,10 @@ bool decompose_homography(const Eigen::Matrix3d& H_in, const Eigen::Vector3d& fa
     }
     // Near-repeated singular values or a near-rotation: the reference below.
   }
-  const Eigen::JacobiSVD<Eigen::Matrix3d> svd(H_in, Eigen::ComputeFullU | Eigen::ComputeFullV);
+  // Only the pure rotation needs U. JacobiSVD applies the same rotations to its work matrix
+  // whether or not it accumulates U, so the singular values and V are the same bits without it
+  // (tests/unit/homography_reference_path_test.cpp); U is computed in that branch alone.
+  const Eigen::JacobiSVD<Eigen::Matrix3d> svd(H_in, Eigen::ComputeFullV);
   const Eigen::Vector3d sv = svd.singularValues();
   if (!(sv(1) > 0)) return false;
   const Eigen::Matrix3d H = H_in / sv(1);  // idempotent for a Euclidean homography
@@ -47,7 +50,8 @@ bool decompose_homography(const Eigen::Matrix3d& H_in, const Eigen::Vector3d& fa
 
   if (s1 - s3 < kPureRotation) {
     // H = R: project onto SO(3) (U V^T of its SVD; det is +1 for a Euclidean H near R).
-    Eigen::Matrix3d R = svd.matrixU() * svd.matrixV().transpose();
+    const Eigen::JacobiSVD<Eigen::Matrix3d> svd_uv(H_in, Eigen::ComputeFullU | Eigen::ComputeFullV);
+    Eigen::Matrix3d R = svd_uv.matrixU() * svd_uv.matrixV().transpose();
     if (R.determinant() < 0) return false;
     out->pure_rotation = true;
     out->count = 1;

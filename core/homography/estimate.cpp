@@ -116,14 +116,11 @@ bool four_point_map(const Eigen::Matrix<double, 3, 4>& g, const Eigen::Matrix<do
 
 // The closed-form four-point map in Hartley-normalized coordinates; false if it fails or is not
 // finite (then the linear system decides).
-bool closed_form_four_point(const Eigen::Ref<const Eigen::Matrix2Xd>& goal,
+bool closed_form_four_point(const Eigen::Matrix<double, 3, 4>& g,
                             const Eigen::Ref<const Eigen::Matrix2Xd>& current,
                             const Eigen::Matrix3d& Tg, const Eigen::Matrix3d& Tc, Eigen::Matrix3d* H) {
-  Eigen::Matrix<double, 3, 4> g, c;
-  for (int i = 0; i < 4; ++i) {
-    g.col(i) = Tg * goal.col(i).homogeneous();
-    c.col(i) = Tc * current.col(i).homogeneous();
-  }
+  Eigen::Matrix<double, 3, 4> c;
+  for (int i = 0; i < 4; ++i) c.col(i) = Tc * current.col(i).homogeneous();
   Eigen::Matrix3d Hn;
   if (!four_point_map(g, c, &Hn)) return false;
   // Tc is a similarity: its inverse in closed form.
@@ -139,24 +136,29 @@ bool closed_form_four_point(const Eigen::Ref<const Eigen::Matrix2Xd>& goal,
 // combination of visible points, to infinity), so h = [h'; 1] with the 8x8 system
 // A' h' = -a9 gives the null vector exactly, at a twentieth of the eigen-solver's cost.
 // False for a badly conditioned A' (the eigen-solver then decides, and judges degeneracy).
-bool four_point_system(const Eigen::Ref<const Eigen::Matrix2Xd>& goal,
-                       const Eigen::Ref<const Eigen::Matrix2Xd>& current, const Eigen::Matrix3d& Tg,
-                       const Eigen::Matrix3d& Tc, Eigen::Matrix3d* H) {
+// `g` holds the normalized goal points (HomographyGoal::normalized4).
+bool four_point_system(const Eigen::Matrix<double, 3, 4>& g,
+                       const Eigen::Ref<const Eigen::Matrix2Xd>& current,
+                       const Eigen::Matrix3d& Tg, const Eigen::Matrix3d& Tc, Eigen::Matrix3d* H) {
   Eigen::Matrix<double, 8, 8> A8;
   Eigen::Matrix<double, 8, 1> b8;
   for (int i = 0; i < 4; ++i) {
-    const Eigen::Vector3d g = Tg * goal.col(i).homogeneous();
+    const Eigen::Vector3d gi = g.col(i);
     const Eigen::Vector3d c = Tc * current.col(i).homogeneous();
     Eigen::Matrix<double, 9, 1> r1, r2;
-    r1 << 0, 0, 0, -g, c.y() * g;
-    r2 << g, 0, 0, 0, -c.x() * g;
+    r1 << 0, 0, 0, -gi, c.y() * gi;
+    r2 << gi, 0, 0, 0, -c.x() * gi;
     A8.row(2 * i) = r1.head<8>().transpose();
     A8.row(2 * i + 1) = r2.head<8>().transpose();
     b8(2 * i) = -r1(8);
     b8(2 * i + 1) = -r2(8);
   }
   const Eigen::PartialPivLU<Eigen::Matrix<double, 8, 8>> lu(A8);
-  if (!(lu.rcond() > 1e-10)) return false;
+  constexpr double kMinRcond = 1e-10;
+  // The estimate's decision where a bound already gives it (nearly always: these systems are
+  // well conditioned), the estimate itself where not.
+  const double a_l1 = A8.cwiseAbs().colwise().sum().maxCoeff();
+  if (!rcond_certainly_above(lu, a_l1, kMinRcond) && !(lu.rcond() > kMinRcond)) return false;
   Eigen::Matrix<double, 9, 1> h;
   h << lu.solve(b8), 1.0;
   h.normalize();
@@ -195,17 +197,18 @@ HomographyStatus null_vector_dlt(const Eigen::Ref<const Eigen::Matrix2Xd>& goal,
   return H->allFinite() ? HomographyStatus::kOk : HomographyStatus::kDegenerate;
 }
 
-HomographyStatus dlt(const Eigen::Ref<const Eigen::Matrix2Xd>& goal,
+HomographyStatus dlt(const HomographyGoal& prepared, const Eigen::Ref<const Eigen::Matrix2Xd>& goal,
                      const Eigen::Ref<const Eigen::Matrix2Xd>& current, Eigen::Matrix3d* H,
                      HomographySolver solver) {
-  Eigen::Matrix3d Tg, Tc;
-  if (!hartley(goal, &Tg) || !hartley(current, &Tc)) return HomographyStatus::kDegenerate;
-  if (goal.cols() == 4 && (has_collinear_triple(goal, Tg) || has_collinear_triple(current, Tc)))
-    return HomographyStatus::kDegenerate;
+  const Eigen::Matrix3d& Tg = prepared.T;
+  Eigen::Matrix3d Tc;
+  if (!prepared.usable || !hartley(current, &Tc)) return HomographyStatus::kDegenerate;
+  if (goal.cols() == 4 && has_collinear_triple(current, Tc)) return HomographyStatus::kDegenerate;
   if (goal.cols() == 4 && solver == HomographySolver::kClosedForm &&
-      closed_form_four_point(goal, current, Tg, Tc, H))
+      closed_form_four_point(prepared.normalized4, current, Tg, Tc, H))
     return HomographyStatus::kOk;
-  if (goal.cols() == 4 && four_point_system(goal, current, Tg, Tc, H)) return HomographyStatus::kOk;
+  if (goal.cols() == 4 && four_point_system(prepared.normalized4, current, Tg, Tc, H))
+    return HomographyStatus::kOk;
   return null_vector_dlt(goal, current, Tg, Tc, H);
 }
 
@@ -294,15 +297,12 @@ void refine(const Eigen::Ref<const Eigen::Matrix2Xd>& goal,
     *H = Hr;
 }
 
-HomographyStatus opencv(const Eigen::Ref<const Eigen::Matrix2Xd>& goal,
+HomographyStatus opencv(const HomographyGoal& prepared, const Eigen::Ref<const Eigen::Matrix2Xd>& goal,
                         const Eigen::Ref<const Eigen::Matrix2Xd>& current, Eigen::Matrix3d* H) {
   const int n = static_cast<int>(goal.cols());
-  Eigen::Matrix3d Tg;
-  if (!hartley(goal, &Tg)) return HomographyStatus::kDegenerate;
   Eigen::Matrix3d Tc;
-  if (!hartley(current, &Tc)) return HomographyStatus::kDegenerate;
-  if (n == 4 && (has_collinear_triple(goal, Tg) || has_collinear_triple(current, Tc)))
-    return HomographyStatus::kDegenerate;
+  if (!prepared.usable || !hartley(current, &Tc)) return HomographyStatus::kDegenerate;
+  if (n == 4 && has_collinear_triple(current, Tc)) return HomographyStatus::kDegenerate;
   try {
     cv::Mat src(n, 1, CV_64FC2), dst(n, 1, CV_64FC2);
     for (int i = 0; i < n; ++i) {
@@ -365,15 +365,66 @@ double transfer_error(const Eigen::Matrix3d& H, const Eigen::Ref<const Eigen::Ma
   return std::sqrt(sum / static_cast<double>(goal.cols()));
 }
 
+HomographyGoal prepare_homography_goal(const Eigen::Ref<const Eigen::Matrix2Xd>& goal) {
+  HomographyGoal p;
+  p.num_points = static_cast<int>(goal.cols());
+  if (goal.cols() < 4 || !goal.allFinite() || !hartley(goal, &p.T)) return p;
+  if (goal.cols() == 4) {
+    if (has_collinear_triple(goal, p.T)) return p;
+    for (int i = 0; i < 4; ++i) {
+      const Eigen::Vector3d g = p.T * goal.col(i).homogeneous();
+      p.normalized4.col(i) = g;
+    }
+  }
+  p.usable = true;
+  return p;
+}
+
+bool rcond_certainly_above(const Eigen::PartialPivLU<Eigen::Matrix<double, 8, 8>>& lu, double a_l1,
+                           double min_rcond) {
+  // Eigen's estimate is (1 / est) / |A|_1, est the largest |v|_1 of a few solves v of
+  // (L U) v = x, |x|_1 = 1, with the computed factors. Each computed v solves (L U + F) v = x
+  // with |F| <= gamma |L| |U| (gamma = 3n u for both substitutions; Higham, Accuracy and
+  // Stability of Numerical Algorithms, thm. 9.4), so est <= B / (1 - B |F|_1) for any
+  // B >= |(L U)^-1|_1. For a triangular T, |T^-1| <= M(T)^-1 entrywise, M(T) its comparison
+  // matrix (|diagonal|, -|off-diagonal|; ibid. thm. 8.12), and |M(T)^-1|_1 = max(M(T)^-T e):
+  // one substitution of positive terms, computed to a relative n u. Hence
+  // B = max(M(U)^-T e) max(M(L)^-T e); with B gamma |L|_1 |U|_1 <= 0.1, est <= 1.12 B, and
+  // B |A|_1 <= 1 / (5 min_rcond) gives an estimate above 4 min_rcond. A factor that is not
+  // finite or has a zero pivot fails a comparison below.
+  using Matrix8 = Eigen::Matrix<double, 8, 8>;
+  using Vector8 = Eigen::Matrix<double, 8, 1>;
+  const Matrix8& LU = lu.matrixLU();
+  Matrix8 M = -LU.cwiseAbs();
+  M.diagonal() = LU.diagonal().cwiseAbs();
+  const Vector8 e = Vector8::Ones();
+  const Vector8 y_u = M.triangularView<Eigen::Upper>().transpose().solve(e);
+  const Vector8 y_l = M.triangularView<Eigen::UnitLower>().transpose().solve(e);
+  const double B = y_u.maxCoeff() * y_l.maxCoeff();
+  const double lu_l1 = LU.cwiseAbs().colwise().sum().maxCoeff();  // >= |U|_1, and |L|_1 - 1
+  constexpr double kGamma = 3 * 8 * 1.2e-16;
+  return a_l1 > 0 && B * a_l1 <= 1 / (5 * min_rcond) &&
+         B * kGamma * (1 + lu_l1) * lu_l1 <= 0.1;
+}
+
 HomographyStatus estimate_homography(const Eigen::Ref<const Eigen::Matrix2Xd>& goal,
                                      const Eigen::Ref<const Eigen::Matrix2Xd>& current,
                                      HomographyMethod method, Eigen::Matrix3d* H,
                                      HomographySolver solver) {
-  if (goal.cols() < 4 || goal.cols() != current.cols() || !goal.allFinite() ||
-      !current.allFinite())
+  return estimate_homography(prepare_homography_goal(goal), goal, current, method, H, solver);
+}
+
+HomographyStatus estimate_homography(const HomographyGoal& prepared,
+                                     const Eigen::Ref<const Eigen::Matrix2Xd>& goal,
+                                     const Eigen::Ref<const Eigen::Matrix2Xd>& current,
+                                     HomographyMethod method, Eigen::Matrix3d* H,
+                                     HomographySolver solver) {
+  if (goal.cols() < 4 || goal.cols() != current.cols() || prepared.num_points != goal.cols() ||
+      !prepared.usable || !current.allFinite())
     return HomographyStatus::kDegenerate;
-  HomographyStatus st = method == HomographyMethod::kOpenCV ? opencv(goal, current, H)
-                                                            : dlt(goal, current, H, solver);
+  HomographyStatus st = method == HomographyMethod::kOpenCV
+                            ? opencv(prepared, goal, current, H)
+                            : dlt(prepared, goal, current, H, solver);
   if (st != HomographyStatus::kOk) return st;
   if (!normalize_euclidean(goal, H)) return HomographyStatus::kDegenerate;
   if (method == HomographyMethod::kRefined || method == HomographyMethod::kRefinedTransfer) {

@@ -29,6 +29,7 @@
 #pragma once
 
 #include <Eigen/Core>
+#include <Eigen/LU>
 #include <string>
 #include <vector>
 
@@ -69,6 +70,34 @@ HomographyStatus estimate_homography(const Eigen::Ref<const Eigen::Matrix2Xd>& g
                                      const Eigen::Ref<const Eigen::Matrix2Xd>& current,
                                      HomographyMethod method, Eigen::Matrix3d* H,
                                      HomographySolver solver = HomographySolver::kReference);
+
+// The goal image's share of the DLT, fixed over an episode as the goal image is: its Hartley
+// normalization T_g, whether it admits a homography at all (at least 4 finite points, not all
+// coincident, and with 4 points no 3 collinear), and with 4 points its normalized homogeneous
+// points T_g [x* y* 1]^T. A law prepares it once per goal; estimate_homography() given it
+// computes what it computes from the goal points alone, by the same operations (the same bits).
+struct HomographyGoal {
+  Eigen::Matrix3d T = Eigen::Matrix3d::Identity();  // T_g
+  bool usable = false;
+  int num_points = 0;
+  Eigen::Matrix<double, 3, 4> normalized4 = Eigen::Matrix<double, 3, 4>::Zero();  // 4 points only
+};
+HomographyGoal prepare_homography_goal(const Eigen::Ref<const Eigen::Matrix2Xd>& goal);
+
+// The same as above, with `prepared` = prepare_homography_goal(goal) of these goal points.
+HomographyStatus estimate_homography(const HomographyGoal& prepared,
+                                     const Eigen::Ref<const Eigen::Matrix2Xd>& goal,
+                                     const Eigen::Ref<const Eigen::Matrix2Xd>& current,
+                                     HomographyMethod method, Eigen::Matrix3d* H,
+                                     HomographySolver solver = HomographySolver::kReference);
+
+// True only when lu.rcond() > min_rcond, decided without Eigen's estimator (a few solves), or
+// false when it cannot be decided so (then ask lu.rcond()): an upper bound B of |(L U)^-1|_1
+// from the comparison matrices of the factors, B |A|_1 below 1 / (5 min_rcond).
+// `a_l1` = |A|_1, the norm Eigen's estimate divides by. The 4-point DLT's branch on the
+// condition of its 8x8 system; declared here for its test.
+bool rcond_certainly_above(const Eigen::PartialPivLU<Eigen::Matrix<double, 8, 8>>& lu, double a_l1,
+                           double min_rcond);
 
 // Scales H to the Euclidean homography (middle singular value 1, sum of (H f*_i)_z > 0).
 // Returns false when H is singular (smallest/largest singular value < 1e-10) or not finite.

@@ -5,7 +5,14 @@ namespace vs {
 HomographyStatus HomographyTracker::update(const Eigen::Ref<const Eigen::Matrix2Xd>& goal,
                                            const Eigen::Ref<const Eigen::Matrix2Xd>& current,
                                            Eigen::Matrix3d* H, PlanarMotion* motion) {
-  if (estimate_homography(goal, current, method_, H, solver_) != HomographyStatus::kOk)
+  return update(prepare_homography_goal(goal), goal, current, H, motion);
+}
+
+HomographyStatus HomographyTracker::update(const HomographyGoal& prepared,
+                                           const Eigen::Ref<const Eigen::Matrix2Xd>& goal,
+                                           const Eigen::Ref<const Eigen::Matrix2Xd>& current,
+                                           Eigen::Matrix3d* H, PlanarMotion* motion) {
+  if (estimate_homography(prepared, goal, current, method_, H, solver_) != HomographyStatus::kOk)
     return HomographyStatus::kDegenerate;
   HomographyDecomposition dec;
   if (!decompose_homography(*H, n_prev_, &dec, solver_)) return HomographyStatus::kDegenerate;

@@ -30,6 +30,12 @@ class HomographyTracker {
   HomographyStatus update(const Eigen::Ref<const Eigen::Matrix2Xd>& goal,
                           const Eigen::Ref<const Eigen::Matrix2Xd>& current, Eigen::Matrix3d* H,
                           PlanarMotion* motion);
+  // The same, with `prepared` = prepare_homography_goal(goal) (estimate.h), which a law computes
+  // once per goal instead of at every iteration.
+  HomographyStatus update(const HomographyGoal& prepared,
+                          const Eigen::Ref<const Eigen::Matrix2Xd>& goal,
+                          const Eigen::Ref<const Eigen::Matrix2Xd>& current, Eigen::Matrix3d* H,
+                          PlanarMotion* motion);
 
   const Eigen::Vector3d& previous_normal() const { return n_prev_; }
   HomographyMethod method() const { return method_; }
