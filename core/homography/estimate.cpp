@@ -160,7 +160,7 @@ bool four_point_system(const Eigen::Matrix<double, 3, 4>& g,
   const double a_l1 = A8.cwiseAbs().colwise().sum().maxCoeff();
   if (!rcond_certainly_above(lu, a_l1, kMinRcond) && !(lu.rcond() > kMinRcond)) return false;
   Eigen::Matrix<double, 9, 1> h;
-  h << lu.solve(b8), 1.0;
+  h << lu_solve_as_blocked(lu, b8), 1.0;
   h.normalize();
   const Eigen::Matrix3d Hn = Eigen::Map<const Eigen::Matrix<double, 3, 3, Eigen::RowMajor>>(h.data());
   *H = Tc.inverse() * Hn * Tg;
@@ -405,6 +405,41 @@ bool rcond_certainly_above(const Eigen::PartialPivLU<Eigen::Matrix<double, 8, 8>
   constexpr double kGamma = 3 * 8 * 1.2e-16;
   return a_l1 > 0 && B * a_l1 <= 1 / (5 * min_rcond) &&
          B * kGamma * (1 + lu_l1) * lu_l1 <= 0.1;
+}
+
+Eigen::Matrix<double, 8, 1> lu_solve_as_blocked(
+    const Eigen::PartialPivLU<Eigen::Matrix<double, 8, 8>>& lu, const Eigen::Matrix<double, 8, 1>& b) {
+  // Eigen's triangular_solve_matrix with one right-hand side, kc = 8 and panels of 4: the
+  // columns of a panel update the rows of the panel one after the other (r -= x_i l_ri); the
+  // rows past the panel receive r = -acc + r once, acc = ((0 + l_r0 x0) + l_r1 x1) + ..., as its
+  // gebp kernel accumulates and applies alpha = -1. Each operation below is one of those, in
+  // the same order (no contraction into FMA: the build targets SSE2).
+  constexpr int kPanel = 4;
+  const Eigen::Matrix<double, 8, 8>& LU = lu.matrixLU();
+  Eigen::Matrix<double, 8, 1> x = lu.permutationP() * b;
+  // L y = P b, L unit lower: panels {0..3}, {4..7}.
+  for (int p = 0; p < 8; p += kPanel) {
+    for (int i = p; i < p + kPanel; ++i)
+      for (int r = i + 1; r < p + kPanel; ++r) x(r) -= x(i) * LU(r, i);
+    for (int r = p + kPanel; r < 8 && p == 0; ++r) {
+      double acc = 0;
+      for (int k = p; k < p + kPanel; ++k) acc += LU(r, k) * x(k);
+      x(r) = -acc + x(r);
+    }
+  }
+  // U x = y, U upper: panels {7..4}, {3..0}, each from its last row up.
+  for (int p = 8; p > 0; p -= kPanel) {
+    for (int i = p - 1; i >= p - kPanel; --i) {
+      x(i) *= 1.0 / LU(i, i);
+      for (int r = p - kPanel; r < i; ++r) x(r) -= x(i) * LU(r, i);
+    }
+    for (int r = 0; r < p - kPanel && p == 8; ++r) {
+      double acc = 0;
+      for (int k = p - kPanel; k < p; ++k) acc += LU(r, k) * x(k);
+      x(r) = -acc + x(r);
+    }
+  }
+  return x;
 }
 
 HomographyStatus estimate_homography(const Eigen::Ref<const Eigen::Matrix2Xd>& goal,

@@ -99,6 +99,16 @@ HomographyStatus estimate_homography(const HomographyGoal& prepared,
 bool rcond_certainly_above(const Eigen::PartialPivLU<Eigen::Matrix<double, 8, 8>>& lu, double a_l1,
                            double min_rcond);
 
+// lu.solve(b) as Eigen computes it into a block of run-time size (as `h << lu.solve(b), 1.0`
+// does, which fixes the 4-point DLT's digits), bit for bit: Eigen's blocked triangular solver
+// works on panels of 4 unknowns (SmallPanelWidth, for SSE2 doubles without FMA), substituting
+// within a panel and subtracting the panel's dot product, accumulated from 0, from the rows
+// past it; the upper solve multiplies by the pivot's reciprocal. Only that arithmetic, without
+// the packing and blocking that make Eigen's path cost several times it. Declared here for its
+// test, which holds it to Eigen's own path.
+Eigen::Matrix<double, 8, 1> lu_solve_as_blocked(
+    const Eigen::PartialPivLU<Eigen::Matrix<double, 8, 8>>& lu, const Eigen::Matrix<double, 8, 1>& b);
+
 // Scales H to the Euclidean homography (middle singular value 1, sum of (H f*_i)_z > 0).
 // Returns false when H is singular (smallest/largest singular value < 1e-10) or not finite.
 bool normalize_euclidean(const Eigen::Ref<const Eigen::Matrix2Xd>& goal, Eigen::Matrix3d* H);

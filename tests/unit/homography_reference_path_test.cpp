@@ -1,11 +1,11 @@
-// The default (reference) homography path computes its results from less work than it once did,
-// and must give the same bits: every paper spec's episodes.csv depends on them
-// (tests/specs/results_unchanged.sh). Each shortcut is held here against the computation it
-// replaces, compared bit for bit (not to a tolerance) on random, noisy and degenerate inputs:
+// The default (reference) homography path takes shortcuts that must give the same bits as the
+// plain computation: every paper spec's episodes.csv depends on them
+// (tests/specs/results_unchanged.sh). Each shortcut is held here against the plain computation,
+// compared bit for bit (not to a tolerance) on random, noisy and degenerate inputs:
 //  - the decomposition's SVD without U (JacobiSVD's V and singular values do not depend on U);
 //  - the 8x8 system's condition branch decided by a bound before Eigen's estimate;
 //  - the goal image's normalization prepared once per goal (HomographyGoal);
-//  - the whole 4-point estimate against a copy of the code it replaced.
+//  - the whole 4-point estimate against the plain computation written out here.
 #include <gtest/gtest.h>
 
 #include <Eigen/Eigenvalues>
@@ -178,8 +178,44 @@ TEST(HomographyReferencePath, RcondBoundDecidesTheDltSystemsOfThePaperTarget) {
   EXPECT_GT(decided, 0.999 * n);
 }
 
-// ---- The 4-point estimate as it was before the shortcuts, copied to compare bit for bit.
-namespace before {
+TEST(HomographyReferencePath, LuSolveAsBlockedIsEigensSolveIntoARunTimeSizedBlock) {
+  // The plain DLT writes lu.solve(b8) into the first 8 entries of h by a comma initializer,
+  // i.e. into a block of run-time size, which Eigen solves with its blocked triangular solver
+  // (not the unrolled substitution of a fixed-size vector): that is the arithmetic to
+  // reproduce. Random, ill-conditioned and singular matrices; right-hand sides
+  // with exact and signed zeros, huge and tiny entries, and a NaN.
+  std::mt19937_64 rng(12);
+  std::uniform_real_distribution<double> u(-1, 1);
+  int n = 0, differs_from_fixed_size = 0;
+  for (int k = 0; k < 20000; ++k) {
+    Matrix8 A = Matrix8::Random();
+    if (k % 3 == 1) A *= std::pow(10.0, 6 * u(rng));
+    if (k % 5 == 2) A.col(k % 8) *= 1e-12;
+    if (k % 7 == 3) A.row(k % 8).setZero();
+    if (k % 9 == 4) A = A.cwiseProduct(Matrix8::Random().cwiseSign().cwiseMax(0));  // sparse
+    Vector8 b = Vector8::Random();
+    if (k % 4 == 1) b(k % 8) = 0.0;
+    if (k % 4 == 2) b(k % 8) = -0.0;
+    if (k % 11 == 5) b(k % 8) = 1e300;
+    if (k % 13 == 6) b(k % 8) = 1e-300;
+    if (k % 500 == 7) b(k % 8) = std::nan("");
+    const Eigen::PartialPivLU<Matrix8> lu(A);
+    Eigen::Matrix<double, 9, 1> h;
+    h << lu.solve(b), 1.0;
+    const Vector8 x = lu_solve_as_blocked(lu, b);
+    ASSERT_TRUE(same_bits(x, h.head<8>())) << "A =\n" << A << "\nb = " << b.transpose();
+    const Vector8 fixed = lu.solve(b);
+    if (!same_bits(fixed, x)) ++differs_from_fixed_size;
+    ++n;
+  }
+  EXPECT_EQ(n, 20000);
+  // The two Eigen paths round differently, so the test tells them apart.
+  EXPECT_GT(differs_from_fixed_size, 1000);
+}
+
+// ---- The 4-point estimate without the shortcuts (Eigen's solve into a run-time block, its
+// rcond() estimate, the goal normalized at every call), to compare bit for bit.
+namespace plain {
 
 bool hartley(const Eigen::Ref<const Eigen::Matrix2Xd>& p, Eigen::Matrix3d* T) {
   const Eigen::Vector2d c = p.rowwise().mean();
@@ -252,7 +288,7 @@ bool null_vector_dlt(const Eigen::Ref<const Eigen::Matrix2Xd>& goal,
   return H->allFinite();
 }
 
-// estimate_homography(goal, current, kLinear, H) for 4 points, as it was.
+// estimate_homography(goal, current, kLinear, H) for 4 points, computed plainly.
 HomographyStatus linear4(const Xy& goal, const Xy& current, Eigen::Matrix3d* H) {
   if (!goal.allFinite() || !current.allFinite()) return HomographyStatus::kDegenerate;
   Eigen::Matrix3d Tg, Tc;
@@ -264,7 +300,7 @@ HomographyStatus linear4(const Xy& goal, const Xy& current, Eigen::Matrix3d* H) 
   return normalize_euclidean(goal, H) ? HomographyStatus::kOk : HomographyStatus::kDegenerate;
 }
 
-}  // namespace before
+}  // namespace plain
 
 // Goal and current images of four points: the paper's square and random quadrilaterals, from
 // random poses, with noise, nearly collinear (through the LU's and the collinearity check's
@@ -309,19 +345,19 @@ std::vector<Pair> test_pairs() {
   return out;
 }
 
-TEST(HomographyReferencePath, FourPointEstimateIsTheCodeItReplacedBitForBit) {
+TEST(HomographyReferencePath, FourPointEstimateIsThePlainComputationBitForBit) {
   int ok = 0, degenerate = 0;
   for (const Pair& p : test_pairs()) {
-    Eigen::Matrix3d H_before = Eigen::Matrix3d::Zero(), H = Eigen::Matrix3d::Zero();
-    const HomographyStatus s_before = before::linear4(p.goal, p.current, &H_before);
+    Eigen::Matrix3d H_plain = Eigen::Matrix3d::Zero(), H = Eigen::Matrix3d::Zero();
+    const HomographyStatus s_plain = plain::linear4(p.goal, p.current, &H_plain);
     const HomographyStatus s = estimate_homography(p.goal, p.current, HomographyMethod::kLinear, &H);
-    ASSERT_EQ(s, s_before) << "goal\n" << p.goal << "\ncurrent\n" << p.current;
+    ASSERT_EQ(s, s_plain) << "goal\n" << p.goal << "\ncurrent\n" << p.current;
     if (s != HomographyStatus::kOk) {
       ++degenerate;
       continue;
     }
     ++ok;
-    ASSERT_TRUE(same_bits(H, H_before)) << "goal\n" << p.goal << "\ncurrent\n" << p.current;
+    ASSERT_TRUE(same_bits(H, H_plain)) << "goal\n" << p.goal << "\ncurrent\n" << p.current;
   }
   EXPECT_GT(ok, 4000);
   EXPECT_GT(degenerate, 100);
@@ -358,7 +394,7 @@ TEST(HomographyReferencePath, PreparedGoalGivesTheSameBitsForEveryMethodAndSolve
             HomographyStatus::kDegenerate);
 }
 
-TEST(HomographyReferencePath, TrackerWithPreparedGoalFollowsThePathAsBefore) {
+TEST(HomographyReferencePath, TrackerWithPreparedGoalFollowsThePathOfTheUnpreparedOne) {
   // Along a path of poses the tracker's choice depends on its previous normal: two trackers,
   // one preparing the goal at every update and one given it prepared, stay bit for bit equal.
   const std::vector<Pair> pairs = test_pairs();
