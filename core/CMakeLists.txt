@@ -64,7 +64,7 @@ target_compile_options(vs_episode PRIVATE -Werror=switch)
 vs_module(spec       USES episode LIBS yaml-cpp nlohmann_json::nlohmann_json)
 vs_module(results    USES episode LIBS OpenSSL::Crypto nlohmann_json::nlohmann_json)
 vs_module(sweep      USES results spec LIBS nlohmann_json::nlohmann_json Threads::Threads)
-vs_module(compare)
+vs_module(compare    USES geometry)  # geometry/grid_value.h: grid values pair by value
 
 add_library(vscore INTERFACE)
 target_link_libraries(vscore INTERFACE vs_sweep vs_compare)

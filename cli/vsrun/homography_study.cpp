@@ -11,6 +11,7 @@
 #include <nlohmann/json.hpp>
 #include <sstream>
 
+#include "geometry/grid_value.h"
 #include "homography/study.h"
 #include "results/manifest.h"
 #include "results/results_dir.h"
@@ -82,11 +83,17 @@ std::string homography_summary_csv(const HomographyStudyConfig& cfg, const std::
     Stats rot, tdir, terr, normal, transfer, true_transfer, time;
   };
   std::map<std::tuple<int, int, int>, Cell> cells;  // (magnitude index, sigma index, method)
-  std::map<double, int> mag_index, sigma_index;
-  for (std::size_t i = 0; i < cfg.poses.size(); ++i) mag_index.emplace(cfg.poses[i].magnitude, i);
-  for (std::size_t i = 0; i < cfg.sigmas_px.size(); ++i) sigma_index.emplace(cfg.sigmas_px[i], i);
+  // A row's cell: the grid values its magnitude and sigma are (geometry/grid_value.h).
+  std::vector<double> magnitudes;
+  for (const auto& pose : cfg.poses) magnitudes.push_back(pose.magnitude);
+  auto index_of = [](const std::vector<double>& grid, double v) {
+    for (std::size_t i = 0; i < grid.size(); ++i)
+      if (same_grid_value(v, grid[i])) return static_cast<int>(i);
+    return -1;
+  };
   for (const auto& r : rows) {
-    Cell& c = cells[{mag_index[r.magnitude], sigma_index[r.sigma_px], static_cast<int>(r.method)}];
+    Cell& c = cells[{index_of(magnitudes, r.magnitude), index_of(cfg.sigmas_px, r.sigma_px),
+                     static_cast<int>(r.method)}];
     ++c.n;
     c.failures += r.failed;
     if (r.failed) continue;

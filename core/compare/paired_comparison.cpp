@@ -5,6 +5,10 @@
 #include <map>
 #include <sstream>
 #include <tuple>
+#include <utility>
+#include <vector>
+
+#include "geometry/grid_value.h"
 
 namespace vs {
 namespace {
@@ -114,6 +118,30 @@ std::vector<std::string> shared_metrics(const EpisodeTable& a, const EpisodeTabl
   return metrics;
 }
 
+// The texts of a grid column (magnitude, sigma_px) in both tables, each mapped to one text for
+// its grid value: the texts of numbers that are one grid value (same_grid_value: "0.3" and
+// "0.30000000000000004", 0.1 * 3) map to the same text, so that the tables pair by value, not
+// by spelling.
+using GridTexts = std::map<std::string, std::string>;
+GridTexts grid_texts(const EpisodeTable& a, const EpisodeTable& b, const std::string& name) {
+  GridTexts texts;
+  std::vector<std::pair<double, std::string>> values;
+  for (const EpisodeTable* t : {&a, &b}) {
+    const int c = column(*t, name);
+    for (const auto& r : t->rows) {
+      double v = 0;
+      if (texts.emplace(r[c], r[c]).second && number(r[c], &v)) values.emplace_back(v, r[c]);
+    }
+  }
+  std::sort(values.begin(), values.end());
+  const std::pair<double, std::string>* value = nullptr;  // the grid value of the texts so far
+  for (const auto& text : values) {
+    if (value && same_grid_value(text.first, value->first)) texts[text.second] = value->second;
+    else value = &text;
+  }
+  return texts;
+}
+
 // One side of the comparison: a controller's episodes of a table, by what pairs them.
 struct Side {
   const EpisodeTable* table;
@@ -125,13 +153,14 @@ struct Side {
 };
 
 // The rows of the side's controller, each episode once; false when it has none or one twice.
-bool collect_side(Side* s, std::string* error) {
+bool collect_side(Side* s, const GridTexts& magnitudes, const GridTexts& sigmas_px,
+                  std::string* error) {
   const EpisodeTable& t = *s->table;
   const int cc = column(t, "controller"), task = column(t, "task"), mag = column(t, "magnitude"),
             dep = column(t, "depth"), sig = column(t, "sigma_px"), tr = column(t, "trial");
   for (const auto& r : t.rows) {
     if (r[cc] != s->controller) continue;
-    const Key k{r[task], r[mag], r[dep], r[sig], r[tr]};
+    const Key k{r[task], magnitudes.at(r[mag]), r[dep], sigmas_px.at(r[sig]), r[tr]};
     if (!s->rows.emplace(k, &r).second) {
       *error = t.source + ": controller '" + s->controller + "' has two episodes of " + k.text();
       return false;
@@ -230,8 +259,9 @@ CellComparison compare_cell(const std::vector<Key>& keys, const Side (&sides)[2]
 bool compare_controllers(const EpisodeTable& a, const std::string& ca, const EpisodeTable& b,
                          const std::string& cb, Comparison* out, std::string* error) {
   Side sides[2] = {{&a, ca, {}, {}}, {&b, cb, {}, {}}};
+  const GridTexts magnitudes = grid_texts(a, b, "magnitude"), sigmas_px = grid_texts(a, b, "sigma_px");
   for (Side& s : sides)
-    if (!collect_side(&s, error)) return false;
+    if (!collect_side(&s, magnitudes, sigmas_px, error)) return false;
   if (!check_pairing(sides, error)) return false;
   const std::vector<std::string> metrics = shared_metrics(a, b);
   out->cells.clear();

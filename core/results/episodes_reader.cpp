@@ -1,11 +1,15 @@
 #include "results/episodes_reader.h"
 
+#include <algorithm>
 #include <array>
 #include <charconv>
 #include <cstdint>
 #include <map>
 #include <string_view>
 #include <tuple>
+#include <vector>
+
+#include "geometry/grid_value.h"
 
 namespace vs {
 
@@ -76,9 +80,16 @@ bool find_columns(const std::vector<std::string_view>& header, std::array<int, k
 class GridIndex {
  public:
   explicit GridIndex(const std::vector<Episode>& plan) {
-    for (const Episode& e : plan)
+    for (const Episode& e : plan) {
       index_.emplace(Key{e.controller, e.magnitude, static_cast<int>(e.depth), e.sigma_px, e.trial},
                      e.id);
+      magnitudes_.push_back(e.magnitude);
+      sigmas_px_.push_back(e.sigma_px);
+    }
+    for (std::vector<double>* v : {&magnitudes_, &sigmas_px_}) {
+      std::sort(v->begin(), v->end());
+      v->erase(std::unique(v->begin(), v->end()), v->end());
+    }
   }
 
   // The id of the row's episode in the grid, or why it has none.
@@ -96,7 +107,13 @@ class GridIndex {
       return false;
     }
     std::get<2>(key) = static_cast<int>(depth);
-    const auto it = index_.find(key);
+    // A row's magnitude and sigma are the grid's values they are (same_grid_value), so that a
+    // value written as 0.3 and one computed as 0.1 * 3 find one episode.
+    const double* magnitude = grid_value_of(magnitudes_, std::get<1>(key));
+    const double* sigma_px = grid_value_of(sigmas_px_, std::get<3>(key));
+    if (magnitude) std::get<1>(key) = *magnitude;
+    if (sigma_px) std::get<3>(key) = *sigma_px;
+    const auto it = magnitude && sigma_px ? index_.find(key) : index_.end();
     if (it == index_.end()) {
       *why = "episode " + std::string(row[kController]) + " magnitude " +
              std::string(row[kMagnitude]) + " depth " + std::string(row[kDepth]) + " sigma_px " +
@@ -112,6 +129,7 @@ class GridIndex {
   using Key = std::tuple<std::string, double, int, double, int>;  // controller, magnitude,
                                                                   // depth, sigma_px, trial
   std::map<Key, std::int64_t> index_;
+  std::vector<double> magnitudes_, sigmas_px_;  // the grid's values, ascending, each once
 };
 
 // The row's outcome and metrics, each parsed whole in its metric's type.

@@ -19,7 +19,7 @@
 #include "plant/puma560_plant.h"
 #include "scene/target.h"
 #include "scene/task.h"
-#include "spec/grid_value.h"
+#include "geometry/grid_value.h"
 
 namespace vs::spec::detail {
 

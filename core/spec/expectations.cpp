@@ -7,7 +7,7 @@
 #include <set>
 
 #include "episode/outcome.h"
-#include "spec/grid_value.h"
+#include "geometry/grid_value.h"
 #include "spec/spec_yaml.h"
 
 namespace vs::spec {

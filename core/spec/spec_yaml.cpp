@@ -36,7 +36,7 @@
 #include "plant/puma560_model.h"
 #include "spec/did_you_mean.h"
 #include "spec/checks.h"
-#include "spec/grid_value.h"
+#include "geometry/grid_value.h"
 #include "spec/overrides.h"
 #include "spec/yaml_context.h"
 

@@ -12,7 +12,7 @@
 #include "geometry/angles.h"
 #include "plant/kinematic_plant.h"
 #include "sweep/plant_factory.h"
-#include "spec/grid_value.h"
+#include "geometry/grid_value.h"
 #include "spec/spec_yaml.h"
 #include "sweep/seeding.h"
 
@@ -24,7 +24,7 @@ namespace {
 
 bool near_any(const std::vector<double>& vals, double x) {
   return std::any_of(vals.begin(), vals.end(),
-                     [&](double v) { return spec::same_grid_value(v, x); });
+                     [&](double v) { return same_grid_value(v, x); });
 }
 
 bool selected(const spec::EpisodeSelector& sel, const Episode& ep) {

@@ -132,6 +132,30 @@ TEST(PairedComparison, PairsByCellAndTrial) {
   EXPECT_EQ(x.metrics[1].metric, "final_error_px");
 }
 
+// A grid value written as 0.3 (a spec's list) and computed as 0.1 * 3 (a {from, to, step}
+// range, written 0.30000000000000004) is one cell: the tables pair by value
+// (geometry/grid_value.h), for the magnitude and for sigma_px; 0.3001 is another cell.
+TEST(PairedComparison, AGridValueWrittenOrComputedIsOneCell) {
+  const EpisodeTable a = table("x,oat,0.3,true,0.3,0,11,converged,40,0.5,9\n"
+                               "x,oat,0.3,true,0.3,1,12,converged,41,0.5,9\n", "a.csv");
+  const EpisodeTable b = table("y,oat,0.30000000000000004,true,0.30000000000000004,1,12,"
+                               "converged,50,0.5,9\n"
+                               "y,oat,0.30000000000000004,true,0.30000000000000004,0,11,"
+                               "timeout,300,9,9\n", "b.csv");
+  Comparison c;
+  std::string err;
+  ASSERT_TRUE(compare_controllers(a, "x", b, "y", &c, &err)) << err;
+  ASSERT_EQ(c.cells.size(), 1u);
+  EXPECT_EQ(c.cells[0].n, 2);
+  EXPECT_DOUBLE_EQ(c.cells[0].metrics[0].mean_a, 40.5);
+  EXPECT_DOUBLE_EQ(c.cells[0].metrics[0].mean_b, 175);
+  EXPECT_EQ(c.cells[0].a_only, 1);  // trial 0, paired with b's trial 0
+  const EpisodeTable other = table("y,oat,0.3001,true,0.3,0,11,converged,40,0.5,9\n"
+                                   "y,oat,0.3001,true,0.3,1,12,converged,41,0.5,9\n", "o.csv");
+  EXPECT_FALSE(compare_controllers(a, "x", other, "y", &c, &err));
+  EXPECT_NE(err.find("the grids differ"), std::string::npos) << err;
+}
+
 TEST(PairedComparison, RefusesGridsThatDoNotPair) {
   const EpisodeTable a = table("x,oar,30,true,0,0,11,converged,40,0.5,9\n"
                                "x,oar,60,true,0,0,12,converged,40,0.5,9\n", "a.csv");

@@ -266,6 +266,44 @@ TEST(EpisodesReader, RejectsBadRows) {
   EXPECT_NE(err_of("").find("empty"), std::string::npos);
 }
 
+// 0.3 as a spec writes it and as a {from, to, step} range computes it (0.1 * 3, written
+// 0.30000000000000004) are one grid value (geometry/grid_value.h): a row of either finds the
+// episode of the other, for the magnitude and for sigma_px.
+TEST(EpisodesReader, AGridValueWrittenOrComputedIsOneEpisode) {
+  auto plan_of = [](double v) {
+    std::vector<Episode> plan(2);
+    for (int i = 0; i < 2; ++i) {
+      plan[i].id = i;
+      plan[i].controller = "ibvs";
+      plan[i].task = "optical_axis_translation";
+      plan[i].magnitude = v;
+      plan[i].sigma_px = i == 0 ? 0.0 : v;
+      plan[i].seed = 7 + i;
+    }
+    return plan;
+  };
+  const double written = 0.3, computed = 0.1 * 3;
+  ASSERT_NE(written, computed);
+  for (const auto& [rows_of, plan] : {std::pair{written, computed}, std::pair{computed, written}}) {
+    SCOPED_TRACE(rows_of == written ? "rows of 0.3 against 0.1 * 3" : "rows of 0.1 * 3 against 0.3");
+    std::ostringstream csv;
+    write_episodes_csv(csv, plan_of(rows_of), std::vector<EpisodeResult>(2), nullptr);
+    std::vector<EpisodeRow> rows;
+    std::string err;
+    ASSERT_TRUE(read_episodes_csv(csv.str(), "e.csv", plan_of(plan), &rows, &err)) << err;
+    ASSERT_EQ(rows.size(), 2u);
+    EXPECT_EQ(rows[0].id, 0);
+    EXPECT_EQ(rows[1].id, 1);
+  }
+  // Another value is no episode of the grid.
+  std::ostringstream other;
+  write_episodes_csv(other, plan_of(0.3 + 1e-6), std::vector<EpisodeResult>(2), nullptr);
+  std::vector<EpisodeRow> rows;
+  std::string err;
+  EXPECT_FALSE(read_episodes_csv(other.str(), "e.csv", plan_of(written), &rows, &err));
+  EXPECT_NE(err.find("not in the spec's grid"), std::string::npos) << err;
+}
+
 // Several N, including N larger than the grid (empty shards) and N = 1.
 TEST_F(MergeTest, ShardsMergeToTheWholeRunsFiles) {
   const Truth& t = truth();
