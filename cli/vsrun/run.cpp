@@ -286,12 +286,10 @@ bool open_lcm_log(const std::string& path, bool force, std::string* url, std::st
 
 // The files of a finished sweep, into the staging folder.
 bool write_sweep_files(ResultsDir& dir, const spec::Spec& s, const SweepPlan& plan,
-                       const SweepOutput& out, const Shard& shard,
+                       const SweepOutput& out, const Shard& shard, int threads,
                        std::vector<spec::Verdict>* verdicts) {
   auto owned = [&](std::int64_t i) { return shard.owns(i); };
-  std::ostringstream eps;
-  write_episodes_csv(eps, plan.episodes, out.results, owned);
-  bool ok = dir.write("episodes.csv", eps.str());
+  bool ok = dir.write("episodes.csv", episodes_csv(plan.episodes, out.results, owned, threads));
   if (const std::string poses = initial_poses_csv(s); !poses.empty())
     ok = ok && dir.write("poses.csv", poses);
   if (shard.whole()) {
@@ -450,7 +448,7 @@ Manifest sweep_manifest(const spec::Spec& s, const RunArgs& args, const SpecIden
 int commit_sweep(ResultsDir& dir, const spec::Spec& s, const SweepPlan& plan,
                  const SweepOutput& out, const RunArgs& args, const SpecIdentity& id,
                  Manifest m, std::vector<spec::Verdict>* verdicts) {
-  bool ok = write_sweep_files(dir, s, plan, out, args.shard, verdicts);
+  bool ok = write_sweep_files(dir, s, plan, out, args.shard, args.threads, verdicts);
   ok = ok && dir.write("resolved_spec.yaml", id.resolved);
   m.files = dir.written();  // every file but the manifest itself
   ok = ok && dir.write("manifest.json", manifest_json(m));

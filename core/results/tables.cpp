@@ -1,9 +1,64 @@
 #include "results/tables.h"
 
+#include <algorithm>
 #include <charconv>
 #include <cmath>
+#include <cstring>
+#include <thread>
 
 namespace vs {
+
+namespace {
+
+// fmt(v) into `buf` (at least 32 chars); returns the end.
+char* put_fmt(char* buf, double v) {
+  if (!std::isfinite(v)) {
+    const char* s = std::isnan(v) ? "nan" : (v > 0 ? "inf" : "-inf");
+    const std::size_t n = std::strlen(s);
+    std::memcpy(buf, s, n);
+    return buf + n;
+  }
+  if (v == 0) {
+    *buf = '0';
+    return buf + 1;
+  }
+  return std::to_chars(buf, buf + 32, v).ptr;
+}
+
+// One row of episodes.csv, as write_episodes_csv writes it, appended to `out`.
+void append_episode_row(std::string* out, const Episode& e, const EpisodeResult& r) {
+  char buf[32];
+  const auto number = [&](double v) {
+    out->push_back(',');
+    out->append(buf, put_fmt(buf, v));
+  };
+  const auto count = [&](auto n) {
+    out->push_back(',');
+    out->append(buf, std::to_chars(buf, buf + sizeof buf, n).ptr);
+  };
+  const auto word = [&](const char* w) {
+    out->push_back(',');
+    out->append(w);
+  };
+  out->append(e.controller);
+  word(e.task.c_str());
+  number(e.magnitude);
+  word(depth_name(e.depth));
+  number(e.sigma_px);
+  count(e.trial);
+  count(e.seed);
+  word(outcome_name(r.outcome));
+  for (const MetricInfo& m : metric_table()) {
+    const double v = metric_value(r, m.id);
+    if (m.type == MetricType::kReal)
+      number(v);
+    else
+      count(static_cast<std::int64_t>(v));
+  }
+  out->push_back('\n');
+}
+
+}  // namespace
 
 const std::string& episodes_header() {
   static const std::string header = [] {
@@ -15,27 +70,45 @@ const std::string& episodes_header() {
 }
 
 std::string fmt(double v) {
-  if (!std::isfinite(v)) return std::isnan(v) ? "nan" : (v > 0 ? "inf" : "-inf");
-  if (v == 0) return "0";
-  char buf[64];
-  auto res = std::to_chars(buf, buf + sizeof buf, v);
-  return std::string(buf, res.ptr);
+  char buf[32];
+  return std::string(buf, put_fmt(buf, v));
+}
+
+std::string episodes_csv(const std::vector<Episode>& episodes,
+                         const std::vector<EpisodeResult>& results,
+                         const std::function<bool(std::int64_t)>& include, int threads) {
+  // Each thread formats one contiguous slice of the grid; the slices are joined in order, so
+  // the bytes are those of one thread.
+  const std::size_t n = episodes.size();
+  const std::size_t parts = static_cast<std::size_t>(std::clamp<std::int64_t>(
+      threads, 1, std::max<std::int64_t>(1, static_cast<std::int64_t>(n / 1024))));
+  std::vector<std::string> slices(parts);
+  const auto format = [&](std::size_t k) {
+    const std::size_t begin = n * k / parts, end = n * (k + 1) / parts;
+    std::string& out = slices[k];
+    out.reserve(160 * (end - begin));
+    for (std::size_t i = begin; i < end; ++i)
+      if (!include || include(static_cast<std::int64_t>(i)))
+        append_episode_row(&out, episodes[i], results[i]);
+  };
+  std::vector<std::thread> pool;
+  for (std::size_t k = 1; k < parts; ++k) pool.emplace_back(format, k);
+  format(0);
+  for (std::thread& t : pool) t.join();
+  std::size_t bytes = episodes_header().size() + 1;
+  for (const std::string& s : slices) bytes += s.size();
+  std::string csv;
+  csv.reserve(bytes);
+  csv += episodes_header();
+  csv += '\n';
+  for (const std::string& s : slices) csv += s;
+  return csv;
 }
 
 void write_episodes_csv(std::ostream& os, const std::vector<Episode>& episodes,
                         const std::vector<EpisodeResult>& results,
                         const std::function<bool(std::int64_t)>& include) {
-  os << episodes_header() << '\n';
-  for (std::size_t i = 0; i < episodes.size(); ++i) {
-    if (include && !include(static_cast<std::int64_t>(i))) continue;
-    const Episode& e = episodes[i];
-    const EpisodeResult& r = results[i];
-    os << e.controller << ',' << e.task << ',' << fmt(e.magnitude) << ',' << depth_name(e.depth)
-       << ',' << fmt(e.sigma_px) << ',' << e.trial << ',' << e.seed << ','
-       << outcome_name(r.outcome);
-    for (const MetricInfo& m : metric_table()) os << ',' << format_metric(r, m);
-    os << '\n';
-  }
+  os << episodes_csv(episodes, results, include, 1);
 }
 
 void write_summary_csv(std::ostream& os, const std::vector<Episode>& episodes,

@@ -26,7 +26,12 @@ std::string fmt(double v);
 // One metric of `r` as episodes.csv writes it: fmt() for reals, decimal digits for counts.
 std::string format_metric(const EpisodeResult& r, const MetricInfo& m);
 
-// Writes one CSV row per episode for which `include(index)` is true, in grid order.
+// episodes.csv: one CSV row per episode for which `include(index)` is true, in grid order,
+// formatted on `threads` threads (the same bytes on any number; `include` is called from them).
+std::string episodes_csv(const std::vector<Episode>& episodes,
+                         const std::vector<EpisodeResult>& results,
+                         const std::function<bool(std::int64_t)>& include, int threads);
+// The same, on one thread, to a stream.
 void write_episodes_csv(std::ostream& os, const std::vector<Episode>& episodes,
                         const std::vector<EpisodeResult>& results,
                         const std::function<bool(std::int64_t)>& include);

@@ -135,22 +135,30 @@ SweepPlan make_plan(const spec::Spec& s) {
 
   const std::vector<double>& mags = s.task.magnitudes.values;
   const std::vector<double>& sigmas = s.noise.sigma_px.values;
+  // The initial pose depends on the magnitude alone: computed once per magnitude, not per
+  // episode (a grid has up to 10^7 of them).
+  std::vector<Pose> initial;
+  initial.reserve(mags.size());
+  for (double m : mags) initial.push_back(initial_camera_pose(task, m, target));
+  const std::string task_word = task_name(s.task.kind);
+  plan.episodes.reserve(static_cast<std::size_t>(episode_count(s)));
   std::int64_t id = 0;
   for (const std::string& c : s.controller_names())
-    for (double m : mags)
+    for (std::size_t mi = 0; mi < mags.size(); ++mi)
       for (DepthMode d : s.depth)
         for (double sigma : sigmas)
           for (int trial = 0; trial < s.noise.trials; ++trial) {
+            const double m = mags[mi];
             Episode ep;
             ep.id = id++;
             ep.controller = c;
-            ep.task = task_name(s.task.kind);
+            ep.task = task_word;
             ep.magnitude = m;
             ep.depth = d;
             ep.sigma_px = sigma;
             ep.trial = trial;
             ep.seed = episode_seed(s.seed, m, d, sigma, trial);
-            ep.T_goal_cam_initial = initial_camera_pose(task, m, target);
+            ep.T_goal_cam_initial = initial[mi];
             ep.record = std::any_of(s.record.begin(), s.record.end(),
                                     [&](const spec::EpisodeSelector& sel) { return selected(sel, ep); });
             plan.episodes.push_back(std::move(ep));
