@@ -500,6 +500,7 @@ int run_servo_study(const spec::Spec& s, const RunArgs& args, const StudyPaths& 
     return 1;
   }
   const std::function<void()> discard_journal = [&] {
+    if (journal) journal->stop_syncing();
     journal.reset();
     std::error_code ec;
     fs::remove(paths.journal, ec);
@@ -517,13 +518,14 @@ int run_servo_study(const spec::Spec& s, const RunArgs& args, const StudyPaths& 
   SweepOutput out = unless_a_law_throws(discard_journal, [&] {
     return run_owned_episodes(s, args, plan, id, journaled, journal.get(), lcm_url);
   });
-  journal->sync();
   if (out.interrupted) {
     std::cerr << "vsrun: interrupted after " << out.done + share.resumed << " of "
               << share.n_owned << " episodes; no results written. Finish with: vsrun "
               << "--resume (same spec and options)\n";
     return 130;
   }
+  // The results are written next, and the journal removed once they are in place.
+  journal->stop_syncing();
   for (const auto& [id_, r] : journaled) out.results[id_] = r;
 
   std::vector<spec::Verdict> verdicts;

@@ -6,10 +6,10 @@
 
 #include <algorithm>
 #include <cerrno>
+#include <charconv>
 #include <cstdint>
 #include <cmath>
 #include <chrono>
-#include <cstdio>
 #include <cstdlib>
 #include <cstring>
 #include <fstream>
@@ -19,9 +19,6 @@
 namespace vs {
 
 namespace {
-double now_s() {
-  return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch()).count();
-}
 bool write_all(int fd, const std::string& s) {
   const char* p = s.data();
   std::size_t left = s.size();
@@ -98,6 +95,23 @@ bool parse_record(const std::string& line, long long* id, EpisodeResult* r) {
 
 }  // namespace
 
+void append_hex_float(std::string* line, double v) {
+  // std::to_chars in hex is printf's %a without the "0x" (and without its locale and format
+  // parsing, which cost more than the rest of an episode's bookkeeping).
+  char buf[40];
+  char* p = buf;
+  *p++ = ' ';
+  if (std::isfinite(v)) {
+    if (std::signbit(v)) *p++ = '-';
+    *p++ = '0';
+    *p++ = 'x';
+    p = std::to_chars(p, buf + sizeof buf, std::fabs(v), std::chars_format::hex).ptr;
+  } else {
+    p = std::to_chars(p, buf + sizeof buf, v).ptr;  // inf, -inf, nan, -nan
+  }
+  line->append(buf, p);
+}
+
 bool read_regular_file(const std::string& path, std::string* out, std::string* error) {
   const int fd = ::open(path.c_str(), O_RDONLY | O_CLOEXEC | O_NOFOLLOW | O_NONBLOCK);
   if (fd < 0) {
@@ -157,14 +171,13 @@ std::unique_ptr<Journal> Journal::create(const std::string& path, const std::str
     *error = "cannot create the journal " + path + ": " + std::strerror(errno);
     return nullptr;
   }
-  std::unique_ptr<Journal> j(new Journal(fd));
   if (!write_all(fd, "vsbench-journal " + std::to_string(kJournalVersion) + " " + sha256 + " " +
                         std::to_string(episodes) + " " + journal_metrics() + "\n")) {
     *error = "cannot write the journal " + path + ": " + std::strerror(errno);
+    ::close(fd);
     return nullptr;
   }
-  ::fdatasync(fd);
-  return j;
+  return std::unique_ptr<Journal>(new Journal(fd));  // whose thread syncs the header first
 }
 
 std::unique_ptr<Journal> Journal::append_to(const std::string& path, std::string* error) {
@@ -187,41 +200,54 @@ std::unique_ptr<Journal> Journal::append_to(const std::string& path, std::string
   return std::unique_ptr<Journal>(new Journal(fd));
 }
 
+Journal::Journal(int fd) : fd_(fd), syncer_([this] { sync_every_interval(); }) {}
+
 Journal::~Journal() {
-  if (fd_ >= 0) {
-    ::fdatasync(fd_);
-    ::close(fd_);
+  bool sync_now = true;
+  {
+    std::lock_guard<std::mutex> lock(mu_);
+    stopping_ = true;
+    sync_now = !sync_stopped_;
   }
+  wake_.notify_one();
+  syncer_.join();
+  if (sync_now) ::fdatasync(fd_);
+  ::close(fd_);
+}
+
+void Journal::stop_syncing() {
+  std::lock_guard<std::mutex> lock(mu_);
+  sync_stopped_ = true;
+}
+
+// fdatasync waits for the disk (milliseconds on a virtual disk): done here, outside the lock,
+// a worker thread that finishes an episode meanwhile writes its line without waiting.
+void Journal::sync_every_interval() {
+  std::unique_lock<std::mutex> lock(mu_);
+  do {
+    if (sync_stopped_) continue;
+    lock.unlock();
+    ::fdatasync(fd_);
+    lock.lock();
+  } while (!wake_.wait_for(lock, kSyncInterval, [this] { return stopping_; }));
 }
 
 void Journal::append(std::int64_t id, const EpisodeResult& r) {
-  std::string line = std::to_string(id) + ' ' + std::to_string(static_cast<int>(r.outcome));
-  for (const MetricInfo& m : metric_table()) {
-    char buf[64];
-    std::snprintf(buf, sizeof buf, " %a", metric_value(r, m.id));
-    line += buf;
-  }
+  std::string line;
+  line.reserve(32 * (2 + metric_table().size()));
+  line += std::to_string(id);
+  line += ' ';
+  line += std::to_string(static_cast<int>(r.outcome));
+  for (const MetricInfo& m : metric_table()) append_hex_float(&line, metric_value(r, m.id));
   line += '\n';
   std::lock_guard<std::mutex> lock(mu_);
-  if (fd_ < 0) return;
-  if (!write_all(fd_, line)) {
-    // Disk full or I/O error: stop journaling, so that a torn line can only be the last one
-    // (which load() ignores). The episodes not journaled are rerun by --resume.
-    ::close(fd_);
-    fd_ = -1;
-    return;
-  }
-  const double t = now_s();
-  if (t - last_sync_ > sync_interval_s) {
-    ::fdatasync(fd_);
-    last_sync_ = t;
-  }
+  if (failed_) return;
+  // Disk full or I/O error: stop journaling, so that a torn line can only be the last one
+  // (which load() ignores). The episodes not journaled are rerun by --resume.
+  if (!write_all(fd_, line)) failed_ = true;
 }
 
-void Journal::sync() {
-  std::lock_guard<std::mutex> lock(mu_);
-  if (fd_ >= 0) ::fdatasync(fd_);
-}
+void Journal::sync() { ::fdatasync(fd_); }
 
 bool Journal::load(const std::string& path, const std::string& sha256, std::int64_t episodes,
                    std::map<std::int64_t, EpisodeResult>* done, std::string* error) {

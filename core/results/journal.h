@@ -8,14 +8,19 @@
 // journal whose header names other metrics (a vsrun with a metric added or removed) is refused
 // by load(), as is one of another spec. Lines are
 // written with one write(2) each on an O_APPEND descriptor (a crash leaves at most one torn
-// last line, which load() ignores) and fdatasync'ed at most every `sync_interval_s` seconds.
+// last line, which load() ignores) and fdatasync'ed (the header at once, then every
+// `kSyncInterval` while the sweep runs) by a thread of the journal's own, so that the sweep's
+// threads never wait for the disk.
 #pragma once
 
+#include <chrono>
+#include <condition_variable>
 #include <cstdint>
 #include <map>
 #include <memory>
 #include <mutex>
 #include <string>
+#include <thread>
 
 #include "episode/episode.h"
 
@@ -36,17 +41,35 @@ class Journal {
   static bool load(const std::string& path, const std::string& sha256, std::int64_t episodes,
                    std::map<std::int64_t, EpisodeResult>* done, std::string* error);
 
+  // Syncs what was written (unless syncing was stopped) and closes.
   ~Journal();
   void append(std::int64_t id, const EpisodeResult& r);  // thread-safe
-  void sync();
+  void sync();  // on the disk now (the syncing thread does it every kSyncInterval)
+  // No fdatasync any more, from the thread or the destructor: the sweep is over and its results
+  // are written next (a power loss then may take back the last interval's lines, whose
+  // episodes a resume runs again). On ext4 a journal synced while the results are written
+  // waits for their data too (ordered mode commits it first): 10-100 ms on a virtual disk.
+  void stop_syncing();
 
-  double sync_interval_s = 0.2;
+  // How much a power loss may take back (a crash of the process takes nothing: the lines are
+  // written at once).
+  static constexpr std::chrono::milliseconds kSyncInterval{200};
 
  private:
-  explicit Journal(int fd) : fd_(fd) {}
-  int fd_;
-  std::mutex mu_;
-  double last_sync_ = 0;
+  explicit Journal(int fd);
+  void sync_every_interval();
+
+  const int fd_;
+  std::mutex mu_;            // one write(2) at a time; guards failed_ and stopping_
+  bool failed_ = false;      // a write failed: nothing more is written (see append)
+  bool stopping_ = false;
+  bool sync_stopped_ = false;
+  std::condition_variable wake_;
+  std::thread syncer_;
 };
+
+// Appends " <v>" as the journal writes a metric: a hexadecimal float ("0x1.8p+1", "-0x0p+0",
+// "inf", "nan"), which strtod reads back exactly.
+void append_hex_float(std::string* line, double v);
 
 }  // namespace vs

@@ -7,10 +7,16 @@
 #include <sys/resource.h>
 #include <unistd.h>
 
+#include <cmath>
 #include <cstdio>
+#include <cstdlib>
+#include <cstring>
 #include <filesystem>
 #include <fstream>
+#include <limits>
+#include <random>
 #include <string>
+#include <vector>
 
 #include "results/journal.h"
 
@@ -163,6 +169,60 @@ TEST(JournalFaults, AJournalWhoseWriteFailsStops) {
   ASSERT_TRUE(Journal::load(path, "abc", 10, &done, &err)) << err;
   EXPECT_EQ(done.size(), 2u);
   EXPECT_EQ(done.count(0) + done.count(1), 2u);
+  fs::remove(path);
+}
+
+// Resumed results are the journal's numbers: every double comes back bit for bit, whatever its
+// range (subnormals, the extremes, signed zeros) or kind (infinities, NaN).
+TEST(JournalFaults, EveryMetricComesBackBitForBit) {
+  std::vector<double> values = {0.0, -0.0, 1.0, -1.5, 0.1, 1e-300, -1e300,
+                                std::numeric_limits<double>::denorm_min(),
+                                -std::numeric_limits<double>::denorm_min(),
+                                std::numeric_limits<double>::min(),
+                                std::numeric_limits<double>::max(),
+                                std::numeric_limits<double>::infinity(),
+                                -std::numeric_limits<double>::infinity(),
+                                std::numeric_limits<double>::quiet_NaN()};
+  std::mt19937_64 rng(17);
+  for (int i = 0; i < 2000; ++i) {  // any bit pattern: every exponent, subnormals, NaNs
+    const std::uint64_t bits = rng();
+    double v;
+    std::memcpy(&v, &bits, sizeof v);
+    values.push_back(v);
+  }
+  auto same = [](double a, double b) {
+    return std::isnan(a) ? std::isnan(b) : std::memcmp(&a, &b, sizeof a) == 0;
+  };
+  for (double v : values) {  // the text itself reads back through strtod, as load() reads it
+    std::string text;
+    append_hex_float(&text, v);
+    ASSERT_EQ(text[0], ' ');
+    char* end = nullptr;
+    const double back = std::strtod(text.c_str() + 1, &end);
+    ASSERT_EQ(*end, '\0') << text;
+    EXPECT_TRUE(same(back, v)) << text;
+  }
+  const std::string path = scratch("exact");
+  std::string err;
+  const std::int64_t n = static_cast<std::int64_t>(values.size());
+  {
+    auto j = Journal::create(path, "abc", n, &err);
+    ASSERT_TRUE(j) << err;
+    for (std::int64_t i = 0; i < n; ++i) {
+      EpisodeResult r = result(static_cast<int>(i), values[i]);
+      r.max_camera_distance_m = -values[i];
+      j->append(i, r);
+    }
+  }
+  std::map<std::int64_t, EpisodeResult> done;
+  ASSERT_TRUE(Journal::load(path, "abc", n, &done, &err)) << err;
+  ASSERT_EQ(done.size(), values.size());
+  for (std::int64_t i = 0; i < n; ++i) {
+    EXPECT_EQ(done[i].iterations, i);
+    EXPECT_TRUE(same(done[i].final_error_px, values[i])) << i;
+    EXPECT_TRUE(same(done[i].final_true_error_px, values[i] / 2)) << i;
+    EXPECT_TRUE(same(done[i].max_camera_distance_m, -values[i])) << i;
+  }
   fs::remove(path);
 }
 
