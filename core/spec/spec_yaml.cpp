@@ -2223,10 +2223,13 @@ ParseResult parse_spec_file(const std::string& path, const std::vector<std::stri
     r.errors.push_back(e);
     return r;
   }
-  // At most one byte more than a spec may have (/dev/zero is not read for ever).
-  std::string text(kMaxSpecBytes + 1, '\0');
-  in.read(text.data(), static_cast<std::streamsize>(text.size()));
-  text.resize(static_cast<std::size_t>(in.gcount()));
+  // At most one byte more than a spec may have (/dev/zero is not read for ever), read in
+  // chunks: a buffer of the largest size, zeroed for every file, cost more than parsing it.
+  std::string text;
+  char chunk[1 << 16];
+  while (text.size() <= kMaxSpecBytes && in.read(chunk, sizeof chunk).gcount() > 0)
+    text.append(chunk, static_cast<std::size_t>(in.gcount()));
+  if (text.size() > kMaxSpecBytes + 1) text.resize(kMaxSpecBytes + 1);
   return parse_spec_string(text, path, overrides);
 }
 
