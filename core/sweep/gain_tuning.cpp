@@ -10,6 +10,7 @@
 #include <thread>
 
 #include "camera/sensor.h"
+#include "geometry/angles.h"
 #include "plant/kinematic_plant.h"
 
 namespace vs {
@@ -73,7 +74,7 @@ TunedDof tune_dof(const ControllerMaker& make, const ControllerOptions& base,
   const int limit = 20 * target;
   Eigen::Vector3d v = Eigen::Vector3d::Zero(), w = Eigen::Vector3d::Zero();
   if (j < 3) v(j) = tuning.translation_m;
-  else w(j - 3) = tuning.rotation_deg * M_PI / 180.0;
+  else w(j - 3) = rad_from_deg(tuning.rotation_deg);
   const Pose start{w.norm() > 0 ? rotation(w, w.norm()) : Eigen::Matrix3d::Identity(), v};
   auto iterations_within = [&](double g, int n) {
     return iterations_for(make, base, setup, j, g, start, n, tuning.cancel);
