@@ -211,6 +211,7 @@ Journal::~Journal() {
   }
   wake_.notify_one();
   syncer_.join();
+  flush();
   if (sync_now) ::fdatasync(fd_);
   ::close(fd_);
 }
@@ -221,15 +222,17 @@ void Journal::stop_syncing() {
 }
 
 // fdatasync waits for the disk (milliseconds on a virtual disk): done here, outside the lock,
-// a worker thread that finishes an episode meanwhile writes its line without waiting.
+// a worker thread that finishes an episode meanwhile goes on without waiting.
 void Journal::sync_every_interval() {
   std::unique_lock<std::mutex> lock(mu_);
-  do {
-    if (sync_stopped_) continue;
+  for (bool first = true;; first = false) {
+    if (!first && wake_.wait_for(lock, kSyncInterval, [this] { return stopping_; })) return;
+    const bool sync_now = !sync_stopped_;
     lock.unlock();
-    ::fdatasync(fd_);
+    flush();
+    if (sync_now) ::fdatasync(fd_);
     lock.lock();
-  } while (!wake_.wait_for(lock, kSyncInterval, [this] { return stopping_; }));
+  }
 }
 
 void Journal::append(std::int64_t id, const EpisodeResult& r) {
@@ -240,14 +243,41 @@ void Journal::append(std::int64_t id, const EpisodeResult& r) {
   line += std::to_string(static_cast<int>(r.outcome));
   for (const MetricInfo& m : metric_table()) append_hex_float(&line, metric_value(r, m.id));
   line += '\n';
-  std::lock_guard<std::mutex> lock(mu_);
+  std::string batch;
+  {
+    std::lock_guard<std::mutex> lock(mu_);
+    const auto now = std::chrono::steady_clock::now();
+    if (pending_.empty()) {
+      pending_.reserve(kBatchBytes + line.size());
+      pending_since_ = now;
+    }
+    pending_ += line;
+    if (pending_.size() >= kBatchBytes || now - pending_since_ >= kBatchAge) batch.swap(pending_);
+  }
+  if (!batch.empty()) write_batch(batch);
+}
+
+void Journal::flush() {
+  std::string batch;
+  {
+    std::lock_guard<std::mutex> lock(mu_);
+    batch.swap(pending_);
+  }
+  if (!batch.empty()) write_batch(batch);
+}
+
+void Journal::write_batch(const std::string& lines) {
+  std::lock_guard<std::mutex> lock(write_mu_);
   if (failed_) return;
   // Disk full or I/O error: stop journaling, so that a torn line can only be the last one
   // (which load() ignores). The episodes not journaled are rerun by --resume.
-  if (!write_all(fd_, line)) failed_ = true;
+  if (!write_all(fd_, lines)) failed_ = true;
 }
 
-void Journal::sync() { ::fdatasync(fd_); }
+void Journal::sync() {
+  flush();
+  ::fdatasync(fd_);
+}
 
 bool Journal::load(const std::string& path, const std::string& sha256, std::int64_t episodes,
                    std::map<std::int64_t, EpisodeResult>* done, std::string* error) {

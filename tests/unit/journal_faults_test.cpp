@@ -152,11 +152,13 @@ TEST(JournalFaults, AJournalWhoseWriteFailsStops) {
   ASSERT_TRUE(j) << err;
   j->append(0, result(3, 0.1));
   j->append(1, result(4, 0.2));
+  j->sync();  // lines are written in batches: these two now
   // The disk fills 10 bytes into the next line: it is torn, and the write fails.
   const auto whole = fs::file_size(path);
   {
     FileSizeLimit full(static_cast<rlim_t>(whole + 10));
     j->append(2, result(5, 0.3));
+    j->sync();
   }
   EXPECT_EQ(fs::file_size(path), whole + 10);
   // Space again: a journal that went on would write episode 3 after the torn line (and
@@ -223,6 +225,29 @@ TEST(JournalFaults, EveryMetricComesBackBitForBit) {
     EXPECT_TRUE(same(done[i].final_true_error_px, values[i] / 2)) << i;
     EXPECT_TRUE(same(done[i].max_camera_distance_m, -values[i])) << i;
   }
+  fs::remove(path);
+}
+
+// Lines wait in a batch for at most the syncing interval: a crash after the last episode of a
+// slow sweep takes back nothing older (the journal's thread writes the batch without another
+// append).
+TEST(JournalFaults, AWaitingBatchIsWrittenWithoutAnotherAppend) {
+  const std::string path = scratch("batch");
+  std::string err;
+  auto j = Journal::create(path, "abc", 10, &err);
+  ASSERT_TRUE(j) << err;
+  const auto header = fs::file_size(path);
+  j->append(4, result(3, 0.1));
+  bool written = false;
+  for (int k = 0; k < 1000 && !written; ++k) {  // 10 s at most, on a loaded machine
+    ::usleep(10000);
+    written = fs::file_size(path) > header;
+  }
+  EXPECT_TRUE(written);
+  std::map<std::int64_t, EpisodeResult> done;
+  ASSERT_TRUE(Journal::load(path, "abc", 10, &done, &err)) << err;  // while j is still open
+  EXPECT_EQ(done.count(4), 1u);
+  j.reset();
   fs::remove(path);
 }
 
