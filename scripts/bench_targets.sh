@@ -34,9 +34,18 @@ sum_manifests() { cat "$1"/*/manifest.json | awk -v k="\"$2\":" '$1 == k && /^  
 # Instructions of one vsrun under callgrind: prints "sweep tuning iterations", the inclusive
 # instructions of run_sweep (its workers included: callgrind runs threads one at a time and
 # charges a worker to the function that started it) and of gain tuning (resolve_gains).
+# BENCH_BASE_IR_CACHE=DIR: the baseline's counts are kept in DIR and read back from it by later
+# runs (the baseline does not change; the same arguments give the same count), e.g. to count B
+# while others still use the machine and A once its commit is final.
 ir_run() {
   local vsrun=$1 dir=$2
   shift 2
+  local cache=""
+  if [ -n "${BENCH_BASE_IR_CACHE:-}" ] && [ "$vsrun" = "$BASE/cli/vsrun" ]; then
+    mkdir -p "$BENCH_BASE_IR_CACHE"
+    cache=$BENCH_BASE_IR_CACHE/$(printf '%s\n' "$(readlink -f "$vsrun")" "${@//$out/OUT}" | sha256sum | cut -c1-16)
+    [ -s "$cache" ] && { cat "$cache"; return 0; }
+  fi
   mkdir -p "$dir"
   valgrind --tool=callgrind --callgrind-out-file="$dir/cg.out" "$vsrun" "$@" --out "$dir/r" \
     --force --quiet --no-plots --no-telemetry --threads 1 >"$dir/log" 2>&1 || { cat "$dir/log" >&2; return 1; }
@@ -44,7 +53,10 @@ ir_run() {
   local sweep tuning
   sweep=$(awk '/vs::run_sweep\(/ && !n++ {gsub(",", "", $1); print $1}' "$dir/annotated")
   tuning=$(awk '/resolve_gains/ && !n++ {gsub(",", "", $1); print $1}' "$dir/annotated")
-  echo "${sweep:-0} ${tuning:-0} $(sum_manifests "$dir/r" iterations)"
+  local line
+  line="${sweep:-0} ${tuning:-0} $(sum_manifests "$dir/r" iterations)"
+  [ -n "$cache" ] && echo "$line" >"$cache"
+  echo "$line"
 }
 
 echo "== machine: $(nproc) cores, $(grep -m1 'model name' /proc/cpuinfo | cut -d: -f2 | sed 's/^ //'), load $(cut -d' ' -f1-3 /proc/loadavg)"
@@ -134,16 +146,34 @@ if [ "$WALL" = 1 ]; then
 fi
 
 [ -x "$BUILD/bench/vsbench_micro" ] || { echo "(no $BUILD/bench/vsbench_micro: micro-benchmarks skipped)"; exit 0; }
-echo "== micro-benchmarks (CPU and wall, median of $RUNS repetitions, load $(load))"
-"$BUILD/bench/vsbench_micro" --benchmark_filter='ControllerCommand/|ControllerCommandClosedForm/|ArmIbvsIteration' \
-  --benchmark_repetitions="$(( RUNS < 2 ? 2 : RUNS ))" --benchmark_report_aggregates_only=true --benchmark_min_time=0.2 \
-  --benchmark_format=csv 2>/dev/null | awk -F, 'BEGIN {OFS = ","} $1 ~ /_median"?$/ {gsub("\"", "", $1); print}' |
-  while IFS=, read -r name _ real cpu unit _; do
-    # CPU time of the benchmark's thread is what the code costs on a core of its own; the
-    # verdict is on it, with the wall time beside it.
-    case "$name" in
-      *ControllerCommand*) awk -v n="$name" -v r="$real" -v c="$cpu" -v u="$unit" 'BEGIN {f = (u == "ns") ? 1e-3 : 1; printf "target one command() <= 0.8 us: %s %.3f us CPU (%.3f us wall): %s\n", n, c * f, r * f, (c * f <= 0.8 ? "met" : "NOT met")}' ;;
-      *Arm*) awk -v n="$name" -v r="$real" -v c="$cpu" -v u="$unit" 'BEGIN {f = (u == "us") ? 1e-3 : (u == "ns" ? 1e-6 : 1); printf "target arm <= 0.5 ms per iteration, 1 thread: %s %.3f ms CPU (%.3f ms wall): %s\n", n, c * f, r * f, (c * f <= 0.5 ? "met" : "NOT met")}' ;;
-    esac
-  done
-echo "(wall-time verdicts are only as good as the load average says; instruction counts are repeatable)"
+# The medians of one vsbench_micro as "name cpu_us wall_us" lines (times in microseconds).
+micro() {
+  "$1" --benchmark_filter='ControllerCommand/|ControllerCommandClosedForm/|ArmIbvsIteration' \
+    --benchmark_repetitions="$(( RUNS < 2 ? 2 : RUNS ))" --benchmark_report_aggregates_only=true --benchmark_min_time=0.2 \
+    --benchmark_format=csv 2>/dev/null | awk -F, '$1 ~ /_median"?$/ {
+      gsub("\"", "", $1); sub("_median$", "", $1)
+      f = ($5 == "ns") ? 1e-3 : ($5 == "ms" ? 1e3 : ($5 == "s" ? 1e6 : 1))
+      printf "%s %.6g %.6g\n", $1, $4 * f, $3 * f}'
+}
+echo "== micro-benchmarks (CPU and wall, median of $(( RUNS < 2 ? 2 : RUNS )) repetitions; A, then B on the same machine)"
+echo "(load before A: $(load))"
+micro "$BUILD/bench/vsbench_micro" >"$out/micro_A"
+# The absolute targets (one command() <= 0.8 us, the arm <= 0.5 ms) were set on another machine:
+# B's own time on this one says how much slower or faster this machine is.
+: >"$out/micro_B"
+if [ -x "$BASE/bench/vsbench_micro" ]; then
+  echo "(load before B: $(load))"
+  micro "$BASE/bench/vsbench_micro" >"$out/micro_B"
+else
+  echo "(no $BASE/bench/vsbench_micro: no same-machine baseline; build it with --target vsbench_micro)"
+fi
+awk 'FILENAME == ARGV[1] {b_cpu[$1] = $2; next}
+  {
+    name = $1; cpu = $2; wall = $3
+    ratio = (name in b_cpu) ? sprintf(", B %.3f %s CPU, A/B %.2f", b_cpu[name] * (name ~ /Arm/ ? 1e-3 : 1), (name ~ /Arm/ ? "ms" : "us"), cpu / b_cpu[name]) : ", no B"
+    if (name ~ /ControllerCommand/)
+      printf "target one command() <= 0.8 us: %s %.3f us CPU (%.3f us wall)%s: %s\n", name, cpu, wall, ratio, (cpu <= 0.8 ? "met" : "NOT met")
+    else if (name ~ /Arm/)
+      printf "target arm <= 0.5 ms per iteration, 1 thread: %s %.3f ms CPU (%.3f ms wall)%s: %s\n", name, cpu * 1e-3, wall * 1e-3, ratio, (cpu * 1e-3 <= 0.5 ? "met" : "NOT met")
+  }' "$out/micro_B" "$out/micro_A"
+echo "(load after: $(load); wall-time verdicts are only as good as the load average says; instruction counts are repeatable)"
