@@ -121,7 +121,7 @@ int main(int argc, char** argv) {
   if (!r.spec) return 2;
   vs::SweepPlan plan = vs::make_plan(*r.spec);
   vs::ControllerOptions& o = plan.setup.controllers.at("ibvs").options;
-  if (r.spec->gains.automatic && !r.spec->gains.explicit_gains.count("ibvs")) {
+  if (r.spec->servo().gains.automatic && !r.spec->servo().gains.explicit_gains.count("ibvs")) {
     const auto tuned = vs::tune_gains("ibvs", o, plan.setup.episode, vs::GainTuning{});
     for (int k = 0; k < 6; ++k) o.gains(k) = tuned[k].gain;
   }

@@ -34,22 +34,23 @@ std::vector<spec::EpisodeRow> episode_rows(const SweepPlan& plan,
 }
 
 std::vector<std::string> empty_selections(const spec::Spec& s) {
+  if (!s.is_servo()) return {};  // the homography study has no expectations
   auto any_of = [](const auto& axis, const auto& accepts) {
     return std::any_of(axis.begin(), axis.end(), accepts);
   };
   auto listed = [](const auto& list, const auto& v) {
     return list.empty() || std::find(list.begin(), list.end(), v) != list.end();
   };
-  const std::vector<std::string> controllers = s.controller_names();
+  const std::vector<std::string> controllers = s.servo().controller_names();
   const std::vector<std::string> task{task_name(s.task.kind)};
   std::vector<std::string> errors;
-  for (const spec::Expectation& e : s.expect) {
+  for (const spec::Expectation& e : s.servo().expect) {
     const spec::ExpectationWhere& w = e.where;
     const bool selects_some =
         s.noise.trials > 0 &&
         any_of(controllers, [&](const std::string& c) { return listed(w.controller, c); }) &&
         any_of(task, [&](const std::string& t) { return listed(w.task, t); }) &&
-        any_of(s.depth, [&](DepthMode d) { return listed(w.depth, d); }) &&
+        any_of(s.servo().depth, [&](DepthMode d) { return listed(w.depth, d); }) &&
         any_of(s.task.magnitudes.values, [&](double m) { return w.magnitude.matches(m); }) &&
         any_of(s.noise.sigma_px.values, [&](double sigma) { return w.sigma_px.matches(sigma); });
     // The evaluator's own message for an empty selection, from no rows at all.

@@ -76,11 +76,12 @@ const vsbench_plugin* load_plugin(const std::string& path, std::string* why) {
 
 bool load_external_laws(const spec::Spec& s, const std::string& spec_path,
                         std::vector<std::string>* errors) {
+  if (!s.is_servo()) return true;  // the homography study runs no laws
   const std::size_t before = errors->size();
   const fs::path dir = fs::absolute(fs::path(spec_path)).parent_path();
   const SweepSetup setup = make_setup(s);  // the options each entry's controller gets
-  for (std::size_t i = 0; i < s.controllers.size(); ++i) {
-    const spec::ControllerEntry& e = s.controllers[i];
+  for (std::size_t i = 0; i < s.servo().controllers.size(); ++i) {
+    const spec::ControllerEntry& e = s.servo().controllers[i];
     if (e.kind != spec::ControllerEntry::Kind::kPlugin) continue;
     const fs::path written(e.plugin);
     const std::string path = (written.is_absolute() ? written : dir / written).lexically_normal();
@@ -106,7 +107,7 @@ bool load_external_laws(const spec::Spec& s, const std::string& spec_path,
 }
 
 void bind_external_laws(const spec::Spec& s, SweepPlan* plan) {
-  for (const spec::ControllerEntry& e : s.controllers) {
+  for (const spec::ControllerEntry& e : s.servo().controllers) {
     if (e.kind != spec::ControllerEntry::Kind::kPlugin) continue;
     const vsbench_plugin* p = nullptr;
     {
@@ -125,7 +126,7 @@ void bind_external_laws(const spec::Spec& s, SweepPlan* plan) {
 std::vector<LawCode> plugin_law_code(const spec::Spec& s) {
   std::vector<LawCode> code;
   std::lock_guard<std::mutex> lock(g_mutex);
-  for (const spec::ControllerEntry& e : s.controllers)
+  for (const spec::ControllerEntry& e : s.servo().controllers)
     if (e.kind == spec::ControllerEntry::Kind::kPlugin) code.push_back(g_code.at({s.name, e.name}));
   return code;
 }

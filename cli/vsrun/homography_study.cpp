@@ -50,7 +50,7 @@ HomographyStudyConfig study_config(const spec::Spec& s) {
   cfg.sigmas_px = s.noise.sigma_px.values;
   cfg.trials = s.noise.trials;
   cfg.seed = s.seed;
-  cfg.first_normal = s.options.first_normal == "goal_normal" ? FirstNormal::kGoalNormal
+  cfg.first_normal = s.homography().options.first_normal == "goal_normal" ? FirstNormal::kGoalNormal
                                                              : FirstNormal::kGoalAxis;
   const std::string task = task_name(s.task.kind);
   const Task t = task_of(s);

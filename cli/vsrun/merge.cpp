@@ -71,10 +71,10 @@ int run_merge(const MergeArgs& a) {
   }
   // Expectations are judged on the whole grid, as after an unsharded run (run.cpp).
   std::vector<spec::Verdict> verdicts;
-  if (!files.spec.expect.empty()) {
+  if (!files.spec.servo().expect.empty()) {
     const SweepPlan plan = make_plan(files.spec);
-    verdicts = spec::evaluate(files.spec.expect, episode_rows(plan, &files.results));
-    files.contents.emplace_back("expectations.csv", expectations_csv(files.spec.expect, verdicts));
+    verdicts = spec::evaluate(files.spec.servo().expect, episode_rows(plan, &files.results));
+    files.contents.emplace_back("expectations.csv", expectations_csv(files.spec.servo().expect, verdicts));
   }
   if (!write_merged(a.folder, files, a.force, &err)) {
     std::cerr << "vsrun: merge: " << err << '\n';

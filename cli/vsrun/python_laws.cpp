@@ -38,8 +38,9 @@ python::LawSource source_of(const spec::ControllerEntry& e) {
 
 std::vector<std::string> check_python_laws(const spec::Spec& s) {
   std::vector<std::string> errors;
-  for (std::size_t i = 0; i < s.controllers.size(); ++i) {
-    const spec::ControllerEntry& e = s.controllers[i];
+  if (!s.is_servo()) return errors;  // the homography study runs no laws
+  for (std::size_t i = 0; i < s.servo().controllers.size(); ++i) {
+    const spec::ControllerEntry& e = s.servo().controllers[i];
     if (!is_python(e)) continue;
     const std::string why = python::check_law(source_of(e));
     if (!why.empty())
@@ -51,7 +52,7 @@ std::vector<std::string> check_python_laws(const spec::Spec& s) {
 }
 
 void bind_python_laws(const spec::Spec& s, SweepPlan* plan) {
-  for (const spec::ControllerEntry& e : s.controllers) {
+  for (const spec::ControllerEntry& e : s.servo().controllers) {
     if (!is_python(e)) continue;
     ControllerBinding& b = plan->setup.controllers.at(e.name);
     b.make = [src = source_of(e)](const ControllerOptions& o, std::string*) {
@@ -62,7 +63,7 @@ void bind_python_laws(const spec::Spec& s, SweepPlan* plan) {
 
 std::vector<LawCode> python_law_code(const spec::Spec& s) {
   std::vector<LawCode> code;
-  for (const spec::ControllerEntry& e : s.controllers) {
+  for (const spec::ControllerEntry& e : s.servo().controllers) {
     if (!is_python(e)) continue;
     LawCode c{e.name, python::source_file(source_of(e)), ""};
     std::ifstream f(c.file, std::ios::binary);

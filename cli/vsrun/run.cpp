@@ -100,8 +100,8 @@ bool parse_all(const std::vector<std::string>& paths, const RunArgs& args,
 std::optional<std::string> tuning_key(const spec::Spec& s, const std::string& name) {
   nlohmann::json j = spec::to_json(s);
   std::size_t index = 0;
-  while (index < s.controllers.size() && s.controllers[index].name != name) ++index;
-  if (index == s.controllers.size() || s.controllers[index].kind != spec::ControllerEntry::Kind::kLaw)
+  while (index < s.servo().controllers.size() && s.servo().controllers[index].name != name) ++index;
+  if (index == s.servo().controllers.size() || s.servo().controllers[index].kind != spec::ControllerEntry::Kind::kLaw)
     return std::nullopt;
   j["tuned_entry"] = j["controllers"].at(index);
   for (const char* grid_only : {"name", "description", "paper", "seed", "task", "depth", "noise",
@@ -127,8 +127,8 @@ nlohmann::json resolve_gains(const spec::Spec& s, SweepPlan* plan, int threads,
     bool cached = false;
   };
   std::vector<Job> jobs;
-  for (const std::string& c : s.controller_names()) {
-    Job job{c, !(s.gains.explicit_gains.count(c) || !s.gains.automatic), {}, std::nullopt, false};
+  for (const std::string& c : s.servo().controller_names()) {
+    Job job{c, !(s.servo().gains.explicit_gains.count(c) || !s.servo().gains.automatic), {}, std::nullopt, false};
     if (job.tune) job.key = tuning_key(s, c);
     if (job.key) {
       if (auto it = tuned_before.find(*job.key); it != tuned_before.end()) {
@@ -138,7 +138,7 @@ nlohmann::json resolve_gains(const spec::Spec& s, SweepPlan* plan, int threads,
     }
     jobs.push_back(std::move(job));
   }
-  GainTuning t(s.gains);
+  GainTuning t(s.servo().gains);
   t.cancel = stop;
   std::vector<GainTuningJob> to_tune;
   for (const Job& job : jobs)
@@ -303,9 +303,9 @@ bool write_sweep_files(ResultsDir& dir, const spec::Spec& s, const SweepPlan& pl
     ok = ok && dir.write("trajectories/" + trajectory_filename(plan.episodes[id]), t.str());
   }
   // Expectations are judged on the whole grid: sharded runs leave them to `vsrun merge`.
-  if (shard.whole() && !s.expect.empty()) {
-    std::vector<spec::Verdict> v = spec::evaluate(s.expect, episode_rows(plan, &out.results));
-    ok = ok && dir.write("expectations.csv", expectations_csv(s.expect, v));
+  if (shard.whole() && !s.servo().expect.empty()) {
+    std::vector<spec::Verdict> v = spec::evaluate(s.servo().expect, episode_rows(plan, &out.results));
+    ok = ok && dir.write("expectations.csv", expectations_csv(s.servo().expect, v));
     *verdicts = std::move(v);
   }
   return ok;
@@ -376,9 +376,9 @@ struct SweepObservers {
     if (args.progress) fan.add(&bar);
     fan.add(&journal);
 #ifdef VS_HAVE_TELEMETRY
-    if ((s.telemetry.enabled || !lcm_url.empty()) && !args.no_telemetry) {
+    if ((s.servo().telemetry.enabled || !lcm_url.empty()) && !args.no_telemetry) {
       std::string warning;
-      telemetry::TelemetryConfig tc = telemetry::config_from_spec(s.telemetry);
+      telemetry::TelemetryConfig tc = telemetry::config_from_spec(s.servo().telemetry);
       if (!lcm_url.empty()) tc.url = lcm_url;
       lcm = telemetry::make_lcm_telemetry(tc, &warning);
       if (!warning.empty()) std::cerr << "vsrun: warning: " << warning << '\n';
@@ -543,7 +543,7 @@ int run_servo_study(const spec::Spec& s, const RunArgs& args, const StudyPaths& 
 // One study (or one shard of it): its lock, then the homography study or the sweep.
 int run_one(const spec::Spec& s, const RunArgs& args) {
   // The homography study has no episodes to share out or journal: it runs whole, in one go.
-  if (s.study == "homography" && (!args.shard.whole() || args.resume)) {
+  if (s.is_homography() && (!args.shard.whole() || args.resume)) {
     std::cerr << "vsrun: " << s.name << ": --" << (args.resume ? "resume" : "shard")
               << " is for servo studies; a homography study runs whole (run it without "
               << (args.resume ? "--resume, with --force to replace its results" : "--shard")
@@ -562,7 +562,7 @@ int run_one(const spec::Spec& s, const RunArgs& args) {
     std::cerr << "vsrun: " << problem << '\n';
     return 2;
   }
-  if (s.study == "homography") return run_homography_study_spec(s, args);
+  if (s.is_homography()) return run_homography_study_spec(s, args);
   return run_servo_study(s, args, paths);
 }
 
@@ -573,7 +573,7 @@ int validate_specs(const std::vector<std::string>& paths, const RunArgs& args) {
   if (!parse_all(paths, args, &specs)) return 2;
   for (std::size_t i = 0; i < specs.size(); ++i) {
     const spec::Spec& s = specs[i];
-    if (s.study == "homography") {
+    if (s.is_homography()) {
       // Each method estimates every pose x sigma x trial (homography/study.h).
       const std::int64_t cells = static_cast<std::int64_t>(s.task.magnitudes.values.size()) *
                                  static_cast<std::int64_t>(s.noise.sigma_px.values.size()) *

@@ -225,7 +225,7 @@ int run_slurm(const SlurmArgs& a) {
   for (const auto& e : r.errors) std::cerr << e.str() << '\n';
   if (!r.spec || !r.errors.empty()) return 2;
   const spec::Spec& s = *r.spec;
-  if (s.study == "homography") {
+  if (s.is_homography()) {
     std::cerr << "vsrun: slurm: " << s.name << " is a homography study, which runs whole "
               << "(no episodes to shard): run it with vsrun " << a.spec << '\n';
     return 2;

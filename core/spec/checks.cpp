@@ -101,7 +101,7 @@ void check_work_cell_image(Context* ctx, const Spec& s) {
     const auto& pp = c.principal_point_px;
     const double f = c.focal_px(), d = s.target.depth_m;
     const double reach =
-        f * (s.target.half_size_m + s.plant.puma560()->camera.dot_radius_m) / d + 1.0;
+        f * (s.target.half_size_m + s.servo().plant.puma560()->camera.dot_radius_m) / d + 1.0;
     if (pp[0] < 0 || pp[0] > sz[0] - 1 || pp[1] < 0 || pp[1] > sz[1] - 1)
       ctx->error_at("camera.principal_point_px", "the principal point (" +
                     format_number(pp[0]) + ", " + format_number(pp[1]) + ") is outside the image",
@@ -121,7 +121,7 @@ void check_work_cell_image(Context* ctx, const Spec& s) {
 
 // The dots, the physics step against the frame, and the goal pose within the joint limits.
 void check_work_cell_settings(Context* ctx, const Spec& s) {
-  const Puma560PlantSpec& arm = *s.plant.puma560();
+  const Puma560PlantSpec& arm = *s.servo().plant.puma560();
   const Puma560Config& p = arm.arm;
   const double dot_radius_m = arm.camera.dot_radius_m;
   if (dot_radius_m >= s.target.half_size_m)
@@ -168,7 +168,7 @@ void check_work_cell_noise(Context* ctx, const Spec& s) {
 }
 
 // Controllers: options each law can run (its IsValid), gains for entries that exist.
-void validate_controllers(Context* ctx, Spec* s) {
+void validate_controllers(Context* ctx, ServoStudySpec* s) {
   // The spec-wide options hold every law's: each must be valid whichever laws run.
   for (const std::string& law : controller_names()) {
     ControllerOptions o;
@@ -207,7 +207,7 @@ void validate_controllers(Context* ctx, Spec* s) {
 // plant: the work cell's defaults for the camera and target (section 3.5) where the spec
 // leaves them out; combinations the cell cannot run. (Its keys are the reader's.)
 void validate_plant(Context* ctx, Spec* s) {
-  if (!s->plant.is_puma560()) return;
+  if (!s->servo().plant.is_puma560()) return;
   apply_work_cell_defaults(ctx, s);
   check_work_cell_image(ctx, *s);
   check_work_cell_settings(ctx, *s);
@@ -217,9 +217,12 @@ void validate_plant(Context* ctx, Spec* s) {
 // The whole grid is expanded in memory (~250 bytes an episode): a grid that cannot be is a
 // spec error, not an out-of-memory crash of vsrun.
 void check_episode_count(Context* ctx, const Spec& s) {
-  const double n = static_cast<double>(std::max<size_t>(1, s.controllers.size())) *
+  // The homography study's grid: its poses, noise levels and trials.
+  const size_t controllers = s.is_servo() ? s.servo().controllers.size() : 1;
+  const size_t depths = s.is_servo() ? s.servo().depth.size() : 1;
+  const double n = static_cast<double>(std::max<size_t>(1, controllers)) *
                    std::max<size_t>(1, s.task.magnitudes.values.size()) *
-                   std::max<size_t>(1, s.depth.size()) *
+                   std::max<size_t>(1, depths) *
                    std::max<size_t>(1, s.noise.sigma_px.values.size()) * s.noise.trials;
   char count[32];
   std::snprintf(count, sizeof count, n < 1e15 ? "%.0f" : "%.3g", n);
@@ -331,7 +334,7 @@ void check_random_poses(Context* ctx, const Spec& s) {
 // point behind the camera or off a finite image has no image to estimate from.
 void check_listed_starts(Context* ctx, const Spec& s) {
   const TaskSpec& t = s.task;
-  const bool study_poses = s.study == "homography" && t.kind != TaskKind::kRandomPose;
+  const bool study_poses = s.is_homography() && t.kind != TaskKind::kRandomPose;
   if (t.kind != TaskKind::kPose && t.kind != TaskKind::kPoses && !study_poses) return;
   const Lens lens = lens_of(s.camera);
   const Target target = target_of(s.target);
@@ -454,7 +457,7 @@ void check_image_size(Context* ctx, const Spec& s) {
 // would end in feature_lost before it starts. (The work cell checks its dots' rims itself.)
 void check_goal_on_image(Context* ctx, const Spec& s) {
   const auto& sz = s.camera.image_size_px;
-  if (s.plant.is_puma560() || sz[0] <= 0 || sz[1] <= 0) return;
+  if ((s.is_servo() && s.servo().plant.is_puma560()) || sz[0] <= 0 || sz[1] <= 0) return;
   const Lens lens = lens_of(s.camera);
   if (!target_in_view(lens, target_points_in(s), Pose{}))
     ctx->error_at("camera.image_size_px", "at the goal the target's points are not all on the " +
@@ -480,7 +483,7 @@ void check_distortion(Context* ctx, const Spec& s) {
                     "a non-zero camera.distortion, or no camera.undistort");
     return;
   }
-  if (s.study != "servo")
+  if (!s.is_servo())
     return ctx->error_at("camera.distortion", "the homography study measures the pinhole "
                          "projection: camera.distortion is only used with study: servo",
                          "study: servo, or no camera.distortion");
@@ -519,7 +522,7 @@ void check_distortion(Context* ctx, const Spec& s) {
 
 // noise: a kind's own keys only with that kind.
 void check_noise_keys(Context* ctx, const Spec& s) {
-  if (s.study != "servo" && s.noise.kind != "gaussian")
+  if (!s.is_servo() && s.noise.kind != "gaussian")
     ctx->error_at("noise.kind", "the homography study adds Gaussian noise: noise kind " +
                   s.noise.kind + " is only used with study: servo",
                   "noise.kind: gaussian, or study: servo");
@@ -534,7 +537,7 @@ void check_noise_keys(Context* ctx, const Spec& s) {
                     ", or no noise." + key);
 }
 
-void check_gains_given(Context* ctx, const Spec& s) {
+void check_gains_given(Context* ctx, const ServoStudySpec& s) {
   if (s.gains.automatic) return;
   for (const std::string& c : s.controller_names())
     if (!s.gains.explicit_gains.count(c) && !erred(ctx, join("gains", c)))
@@ -593,7 +596,8 @@ void check_task_can_move(Context* ctx, const Spec& s) {
     }
   }
   static const char* kDof[6] = {"Tx", "Ty", "Tz", "wx", "wy", "wz"};
-  for (const auto& [name, g] : s.gains.explicit_gains)
+  static const GainsSpec kNoGains;  // the homography study has none
+  for (const auto& [name, g] : (s.is_servo() ? s.servo().gains : kNoGains).explicit_gains)
     for (int k = 0; k < 6; ++k)
       if (needed[k] && g[k] == 0) {
         const std::string path = index(join("gains", name), k);
@@ -628,7 +632,6 @@ void check_task_can_move(Context* ctx, const Spec& s) {
 // principal point: a goal whose features lie there already would halt every episode as it
 // nears the goal.
 void check_goal_within_excursion(Context* ctx, const Spec& s) {
-  if (s.study != "servo") return;
   const Lens lens = lens_of(s.camera);
   const TargetPoints P = target_points_in(s);
   if (!(P.row(2).array() > 0).all()) return;  // refused at the target
@@ -642,7 +645,8 @@ void check_goal_within_excursion(Context* ctx, const Spec& s) {
   }
   const Eigen::Vector2d pp(s.camera.principal_point_px[0], s.camera.principal_point_px[1]);
   const double radius_px = (px.colwise() - pp).colwise().norm().maxCoeff();
-  if (radius_px < s.halt.excursion_px) return;
+  const HaltRules& halt = s.servo().halt;
+  if (radius_px < halt.excursion_px) return;
   std::string target_key = "target";
   for (const char* k : {"target.points", "target.circle", "target.square", "target.half_size_m"})
     if (ctx->present(k)) {
@@ -653,7 +657,7 @@ void check_goal_within_excursion(Context* ctx, const Spec& s) {
                                     "camera.pixel_size_m", "halt"}),
                 "at the goal the target's features are up to " +
                 format_number(std::round(radius_px * 10) / 10) + " px from the principal point, "
-                "beyond halt.excursion_px (" + format_number(s.halt.excursion_px) + "): every "
+                "beyond halt.excursion_px (" + format_number(halt.excursion_px) + "): every "
                 "episode nearing the goal would halt as an excursion",
                 "halt.excursion_px above " + format_number(std::ceil(radius_px)) + ", or a " +
                 target_key + " and camera whose goal image is nearer the principal point");
@@ -677,7 +681,7 @@ struct SelectionAxes {
 
 void check_controllers_run(Context* ctx, const Spec& s, const SelectionAxes& ok,
                            const std::string& path, const std::vector<std::string>& names) {
-  const std::vector<std::string> entries = s.controller_names();
+  const std::vector<std::string> entries = s.servo().controller_names();
   // No controllers, or some refused (the key missing, empty, or an entry wrong): that error is
   // reported once, where it is; checking selections against them would only repeat it.
   if (entries.empty() || !ok.controllers) return;
@@ -695,9 +699,9 @@ void check_depths_run(Context* ctx, const Spec& s, const SelectionAxes& ok,
                       const std::string& path, const std::vector<DepthMode>& modes) {
   if (!ok.depth) return;  // reported there
   for (size_t k = 0; k < modes.size(); ++k)
-    if (std::find(s.depth.begin(), s.depth.end(), modes[k]) == s.depth.end()) {
+    if (std::find(s.servo().depth.begin(), s.servo().depth.end(), modes[k]) == s.servo().depth.end()) {
       std::vector<std::string> d;
-      for (DepthMode m : s.depth) d.push_back(depth_word(m));
+      for (DepthMode m : s.servo().depth) d.push_back(depth_word(m));
       ctx->error_at(elem_path(ctx, join(path, "depth"), k),
                     "depth '" + depth_word(modes[k]) + "' is not in depth", one_of(d));
     }
@@ -727,8 +731,8 @@ void check_filter_on_axis(Context* ctx, const std::string& path, const std::stri
 
 void check_expectation_selections(Context* ctx, const Spec& s) {
   const SelectionAxes ok(ctx);
-  for (size_t i = 0; i < s.expect.size(); ++i) {
-    const ExpectationWhere& w = s.expect[i].where;
+  for (size_t i = 0; i < s.servo().expect.size(); ++i) {
+    const ExpectationWhere& w = s.servo().expect[i].where;
     const std::string p = join(index("expect", i), "where");
     check_controllers_run(ctx, s, ok, p, w.controller);
     check_depths_run(ctx, s, ok, p, w.depth);
@@ -748,8 +752,8 @@ void check_expectation_selections(Context* ctx, const Spec& s) {
 
 void check_record_selections(Context* ctx, const Spec& s) {
   const SelectionAxes ok(ctx);
-  for (size_t i = 0; i < s.record.size(); ++i) {
-    const EpisodeSelector& r = s.record[i];
+  for (size_t i = 0; i < s.servo().record.size(); ++i) {
+    const EpisodeSelector& r = s.servo().record[i];
     const std::string p = index("record", i);
     check_controllers_run(ctx, s, ok, p, r.controller);
     if (ok.magnitudes)
@@ -779,13 +783,14 @@ void check_recorded_rows(Context* ctx, const Spec& s) {
     return n;
   };
   double rows = 0;
-  for (const EpisodeSelector& r : s.record) {
+  const ServoStudySpec& servo = s.servo();
+  for (const EpisodeSelector& r : servo.record) {
     double trials = 0;
     for (int t : r.trial) trials += t < s.noise.trials;
     if (r.trial.empty()) trials = s.noise.trials;
-    rows += matching(r.controller, s.controller_names()) * matching(r.magnitude, s.task.magnitudes.values) *
-            matching(r.depth, s.depth) * matching(r.sigma_px, s.noise.sigma_px.values) * trials *
-            (static_cast<double>(s.halt.max_iterations) + 1);
+    rows += matching(r.controller, servo.controller_names()) * matching(r.magnitude, s.task.magnitudes.values) *
+            matching(r.depth, servo.depth) * matching(r.sigma_px, s.noise.sigma_px.values) * trials *
+            (static_cast<double>(servo.halt.max_iterations) + 1);
   }
   if (rows > kMaxRecordedRows)
     ctx->error_at("record", "the recorded episodes may keep " + format_number(rows) +
@@ -887,19 +892,19 @@ void validate_target(Context* ctx, Spec* s) {
       return ctx->error_at(at, "the points lie on one line", "points that span a plane or space");
   }
   if (!check_goal_image_spread(ctx, *s, at, target)) return;
-  if (s->plant.is_puma560())
+  if (s->is_servo() && s->servo().plant.is_puma560())
     ctx->error_at(at, "the puma560 work cell renders the paper's square's dots: " + at +
                   " is only used with plant.kind: kinematic", "no " + at + " with plant.kind: "
                   "puma560");
-  if (s->study == "servo" && !target.planar())
-    for (size_t i = 0; i < s->controllers.size(); ++i) {
-      const ControllerEntry& e = s->controllers[i];
+  if (s->is_servo() && !target.planar())
+    for (size_t i = 0; i < s->servo().controllers.size(); ++i) {
+      const ControllerEntry& e = s->servo().controllers[i];
       if (e.kind == ControllerEntry::Kind::kLaw && needs_planar_target(e.law))
         ctx->error_at(at, "controller '" + e.name + "' (law " + e.law +
                       ") estimates the homography of the target's plane: these points are not "
                       "on one plane", "a planar target, or only ibvs, pcsh and plugin laws");
     }
-  if (s->study == "homography" && !target.planar())
+  if (s->is_homography() && !target.planar())
     ctx->error_at(at, "the homography study needs a planar target: these points are not on one "
                   "plane", "points on one plane");
 }
@@ -907,7 +912,6 @@ void validate_target(Context* ctx, Spec* s) {
 // The servo loop runs targets of any N points (4..64); the options that name a point (2.5D's
 // reference point, PC&SH's segment) must name one of this target's, spec-wide and per entry.
 void check_point_options(Context* ctx, const Spec& s) {
-  if (s.study != "servo") return;
   const int n = target_of(s.target).size();
   const std::string at = "target has " + std::to_string(n) + " points";
   auto check_points = [&](const std::string& options, const LawOptions& o) {
@@ -922,9 +926,10 @@ void check_point_options(Context* ctx, const Spec& s) {
         break;
       }
   };
-  check_points("options", s.options);
-  for (size_t i = 0; i < s.controllers.size(); ++i)
-    check_points(join(index("controllers", i), "options"), s.controllers[i].options);
+  const ServoStudySpec& servo = s.servo();
+  check_points("options", servo.options);
+  for (size_t i = 0; i < servo.controllers.size(); ++i)
+    check_points(join(index("controllers", i), "options"), servo.controllers[i].options);
 }
 
 }  // namespace
@@ -958,21 +963,23 @@ void check_spec(Context* ctx, Spec* s) {
   drop_errors_of_unknown_kinds(ctx);
   // What a study may run together is judged once the study is known.
   if (erred(ctx, "study")) return;
-  validate_plant(ctx, s);
+  // The servo study's checks run only on it; the others are every study's.
+  const bool servo = s->is_servo();
+  if (servo) validate_plant(ctx, s);
   validate_target(ctx, s);
-  check_point_options(ctx, *s);
+  if (servo) check_point_options(ctx, *s);
   validate_task(ctx, s);
   check_episode_count(ctx, *s);
   check_image_size(ctx, *s);
-  validate_controllers(ctx, s);
+  if (servo) validate_controllers(ctx, &s->servo());
   check_distortion(ctx, *s);
   check_noise_keys(ctx, *s);
-  check_gains_given(ctx, *s);
+  if (servo) check_gains_given(ctx, s->servo());
   check_task_can_move(ctx, *s);
-  check_goal_within_excursion(ctx, *s);
-  check_expectation_selections(ctx, *s);
-  check_record_selections(ctx, *s);
-  check_recorded_rows(ctx, *s);
+  if (servo) check_goal_within_excursion(ctx, *s);
+  if (servo) check_expectation_selections(ctx, *s);
+  if (servo) check_record_selections(ctx, *s);
+  if (servo) check_recorded_rows(ctx, *s);
   // The checks that simulate the camera, on an otherwise valid spec.
   if (ctx->errors.empty()) check_goal_on_image(ctx, *s);
   if (ctx->errors.empty()) check_random_poses(ctx, *s);

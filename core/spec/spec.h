@@ -220,18 +220,13 @@ struct TelemetrySpec {
   double max_state_rate_hz = 200.0;
 };
 
-struct Spec {
-  std::string name;         // results/<name>/; required, [A-Za-z0-9_.-]+
-  std::string description;
-  std::string paper;        // section back-reference, e.g. "4.1"
-  std::string study = "servo";  // servo | homography
-  std::uint64_t seed = 2003;
-  CameraSpec camera;
-  TargetSpec target;
-  TaskSpec task;
+// study: servo (the default): the servo loop run over the grid of controllers, magnitudes,
+// depth modes, noise levels and trials. Its own keys: the laws and how they run, where they
+// run, what is recorded, streamed and expected of the results.
+struct ServoStudySpec {
+  static constexpr const char* kKind = "servo";
   std::vector<ControllerEntry> controllers;  // required, non-empty, names unique
   std::vector<DepthMode> depth = {DepthMode::kTrue};
-  NoiseSpec noise;
   GainsSpec gains;
   ControllerSpec options;
   HaltRules halt;
@@ -244,6 +239,49 @@ struct Spec {
     std::vector<std::string> n;
     for (const ControllerEntry& c : controllers) n.push_back(c.name);
     return n;
+  }
+};
+
+// The homography study's `options:`: how a first iteration selects among the decomposition's
+// solutions (it runs every homography method, so the laws' other options have no meaning here).
+struct HomographyStudyOptions {
+  std::string first_normal = HomographyOptions().first_normal;  // HomographyOptions::first_normals()
+};
+
+// study: homography (homography/study.h): each homography method's estimate of the camera
+// motion from the target's noisy points, against the truth; no controllers, no servo loop.
+struct HomographyStudySpec {
+  static constexpr const char* kKind = "homography";
+  HomographyStudyOptions options;
+};
+
+// The study, chosen by its YAML key `study:`. A key of the other study is a spec error.
+using StudySpec = std::variant<ServoStudySpec, HomographyStudySpec>;
+
+// What every study has (the run's identity, the camera, the target, the task and the pixel
+// noise), and the study's own keys.
+struct Spec {
+  std::string name;         // results/<name>/; required, [A-Za-z0-9_.-]+
+  std::string description;
+  std::string paper;        // section back-reference, e.g. "4.1"
+  std::uint64_t seed = 2003;
+  CameraSpec camera;
+  TargetSpec target;
+  TaskSpec task;
+  NoiseSpec noise;
+  StudySpec study;  // default: servo
+
+  // The study's own keys. servo() and homography() throw std::bad_variant_access on a spec of
+  // the other study: code that takes either asks is_servo() first.
+  bool is_servo() const { return std::holds_alternative<ServoStudySpec>(study); }
+  bool is_homography() const { return std::holds_alternative<HomographyStudySpec>(study); }
+  ServoStudySpec& servo() { return std::get<ServoStudySpec>(study); }
+  const ServoStudySpec& servo() const { return std::get<ServoStudySpec>(study); }
+  HomographyStudySpec& homography() { return std::get<HomographyStudySpec>(study); }
+  const HomographyStudySpec& homography() const { return std::get<HomographyStudySpec>(study); }
+  // The study's word in a spec: servo | homography.
+  const char* study_kind() const {
+    return std::visit([](const auto& st) { return st.kKind; }, study);
   }
 };
 

@@ -413,10 +413,7 @@ template <class A> void visit(A& a, PoseView& p);
 template <class A> void visit(A& a, NoiseSpec& n);
 template <class A> void visit(A& a, AutoGainsView& g);
 template <class A> void visit(A& a, ControllerSpec& o);
-struct StudyOptionsView {  // options: of a homography study
-  ControllerSpec* o;
-};
-template <class A> void visit(A& a, StudyOptionsView& v);
+template <class A> void visit(A& a, HomographyStudyOptions& o);
 template <class A> void visit(A& a, HaltRules& h);
 template <class A> void visit(A& a, EpisodeSelector& e);
 template <class A> void visit(A& a, PlantSpec& p);
@@ -756,10 +753,39 @@ std::string check_study_name(const std::string& s) {
   return "";
 }
 
+// A study of each kind, with every default, in the variant's order (spec.h StudySpec).
+template <std::size_t... I> std::vector<StudySpec> each_study(std::index_sequence<I...>) {
+  return {StudySpec(std::in_place_index<I>)...};
+}
+const std::vector<StudySpec>& fresh_studies() {
+  static const std::vector<StudySpec> v =
+      each_study(std::make_index_sequence<std::variant_size_v<StudySpec>>{});
+  return v;
+}
+
+// The words of `study:`: each study's kKind.
 const Names<std::string>& study_kinds() {
-  static const Names<std::string> k = words({"servo", "homography"});
+  static const Names<std::string> k = [] {
+    Names<std::string> n;
+    for (const StudySpec& st : fresh_studies()) {
+      const char* word = std::visit([](const auto& x) { return x.kKind; }, st);
+      n.emplace_back(word, word);
+    }
+    return n;
+  }();
   return k;
 }
+
+// Makes `s` a study of kind `word` with that study's defaults (unless it is one already).
+void set_study_kind(Spec* s, const std::string& word) {
+  for (const StudySpec& st : fresh_studies())
+    if (std::visit([](const auto& x) { return x.kKind; }, st) == word &&
+        st.index() != s->study.index())
+      s->study = st;
+}
+
+template <class A> void visit_study(A& a, ServoStudySpec& st, NoiseSpec& noise);
+template <class A> void visit_study(A& a, HomographyStudySpec& st, NoiseSpec& noise);
 
 template <class A> void visit(A& a, Spec& s) {
   a.text("name", s.name, check_study_name,
@@ -768,30 +794,37 @@ template <class A> void visit(A& a, Spec& s) {
          true);
   a.text("description", s.description);
   a.text("paper", s.paper);
-  a.pick("study", s.study, study_kinds());
+  // The study is chosen first: the keys after task are its own.
+  std::string study = s.study_kind();
+  a.pick("study", study, study_kinds());
+  if (!A::kWriting) set_study_kind(&s, study);
   a.number("seed", s.seed);
   a.sub("camera", s.camera);
   a.sub("target", s.target);
   a.sub("task", s.task, true, "a map with kind and magnitudes");
-  // The study's keys are its kind's (the reader has read study: above): the homography study
-  // (homography/study.h) measures the estimates of the camera motion, with no controllers and
-  // no servo loop; its keys are the ones above, noise and options.first_normal (it runs every
-  // homography method).
-  const bool servo = s.study == "servo";
-  if (servo) a.custom("controllers", s.controllers, true, "a list of controller names");
-  if (servo) a.custom("depth", s.depth);
-  a.sub("noise", s.noise);
-  if (servo) a.custom("gains", s.gains);
-  if (!servo) {
-    StudyOptionsView options{&s.options};
-    return a.sub("options", options);
-  }
-  a.sub("options", s.options);
-  a.sub("halt", s.halt);
-  a.custom("record", s.record);
-  a.custom("plant", s.plant);
-  a.sub("telemetry", s.telemetry);
-  a.custom("expect", s.expect);
+  std::visit([&](auto& st) { visit_study(a, st, s.noise); }, s.study);
+}
+
+// The servo study's keys; noise (every study's) is read and written in its place among them.
+template <class A> void visit_study(A& a, ServoStudySpec& st, NoiseSpec& noise) {
+  a.custom("controllers", st.controllers, true, "a list of controller names");
+  a.custom("depth", st.depth);
+  a.sub("noise", noise);
+  a.custom("gains", st.gains);
+  a.sub("options", st.options);
+  a.sub("halt", st.halt);
+  a.custom("record", st.record);
+  a.custom("plant", st.plant);
+  a.sub("telemetry", st.telemetry);
+  a.custom("expect", st.expect);
+}
+
+// The homography study (homography/study.h) measures the estimates of the camera motion, with
+// no controllers and no servo loop; its keys are noise and options.first_normal (it runs every
+// homography method).
+template <class A> void visit_study(A& a, HomographyStudySpec& st, NoiseSpec& noise) {
+  a.sub("noise", noise);
+  a.sub("options", st.options);
 }
 
 template <class A> void visit(A& a, CameraSpec& c) {
@@ -924,8 +957,8 @@ template <class A> void visit(A& a, ControllerSpec& o) {
 }
 
 // The homography study's options: first_normal alone.
-template <class A> void visit(A& a, StudyOptionsView& v) {
-  a.pick("first_normal", v.o->first_normal, words(HomographyOptions::first_normals()));
+template <class A> void visit(A& a, HomographyStudyOptions& o) {
+  a.pick("first_normal", o.first_normal, words(HomographyOptions::first_normals()));
 }
 
 template <class A> void visit(A& a, HaltRules& h) {
@@ -1872,7 +1905,7 @@ Json write_custom(const std::vector<Expectation>& v) {
 
 // Each law entry's own options, read over the spec-wide ones: keys the entry leaves out keep
 // the spec-wide value.
-void resolve_entry_options(Context* ctx, Spec* s) {
+void resolve_entry_options(Context* ctx, ServoStudySpec* s) {
   for (size_t i = 0; i < s->controllers.size(); ++i) {
     ControllerEntry& e = s->controllers[i];
     if (e.kind != ControllerEntry::Kind::kLaw) continue;
@@ -1897,7 +1930,7 @@ void resolve_entry_options(Context* ctx, Spec* s) {
 }
 
 void validate(Context* ctx, Spec* s) {
-  resolve_entry_options(ctx, s);
+  if (s->is_servo()) resolve_entry_options(ctx, &s->servo());
   detail::check_spec(ctx, s);
 }
 
@@ -1969,13 +2002,12 @@ void note_other_study_keys(Context* ctx, const YAML::Node& root) {
   for (auto it = root.begin(); it != root.end(); ++it) {
     std::string word;
     if (it->first.IsScalar() && it->first.Scalar() == "study" && decode(it->second, &word))
-      for (const auto& [name, value] : study_kinds())
-        if (name == word) own.study = value;
+      set_study_kind(&own, word);
   }
   for (const auto& [name, value] : study_kinds()) {
-    if (value == own.study) continue;
+    if (value == own.study_kind()) continue;
     Spec other;
-    other.study = value;
+    set_study_kind(&other, value);
     note_other_kind_keys(ctx, "", own, other, {"study", "study", name});
   }
 }

@@ -188,6 +188,9 @@ Problem read_spec(const ShardFiles& first, spec::Spec* out) {
   if (spec::to_yaml_string(*parsed.spec) != first.resolved)
     return first.label + "/resolved_spec.yaml was written by another vsrun version "
                          "(it does not resolve to itself)";
+  if (!parsed.spec->is_servo())
+    return first.label + "/resolved_spec.yaml is a homography study, which runs whole: no "
+                         "shards of it to merge";
   *out = *parsed.spec;
   return "";
 }

@@ -11,12 +11,12 @@ namespace vs {
 
 namespace {
 
-bool is_arm(const spec::Spec& s) { return s.plant.is_puma560(); }
+bool is_arm(const spec::Spec& s) { return s.servo().plant.is_puma560(); }
 
 // The work cell's settings of a spec (its defaults on another plant).
 const spec::Puma560PlantSpec& arm_of(const spec::Spec& s) {
   static const spec::Puma560PlantSpec defaults;
-  return is_arm(s) ? *s.plant.puma560() : defaults;
+  return is_arm(s) ? *s.servo().plant.puma560() : defaults;
 }
 
 }  // namespace
@@ -28,7 +28,7 @@ Puma560Config puma560_config_of(const spec::Spec& s) {
   Puma560Config c = p.arm;
   for (int i = 0; i < 6; ++i) c.q_goal_rad[i] = rad_from_deg(p.goal_joints_deg[i]);
   c.T_flange_cam = pose_of(p.hand_eye);
-  c.T_flange_cam_believed = c.T_flange_cam * pose_of(s.plant.calibration_error.hand_eye);
+  c.T_flange_cam_believed = c.T_flange_cam * pose_of(s.servo().plant.calibration_error.hand_eye);
   return c;
 }
 
@@ -48,7 +48,7 @@ NoiseModel noise_model_of(const spec::Spec& s, double sigma_px) {
 
 Intrinsics believed_intrinsics_of(const spec::Spec& s) {
   Intrinsics K = spec::intrinsics_of(s.camera);
-  const spec::CalibrationErrorSpec& e = s.plant.calibration_error;
+  const spec::CalibrationErrorSpec& e = s.servo().plant.calibration_error;
   K.focal_px *= e.focal_scale;
   K.u0_px += e.principal_point_px[0];
   K.v0_px += e.principal_point_px[1];

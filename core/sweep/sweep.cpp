@@ -87,12 +87,12 @@ SweepSetup make_setup(const spec::Spec& s) {
   SweepSetup setup;
   const Intrinsics K = spec::intrinsics_of(s.camera);
   setup.episode.target = target_of(s);
-  setup.episode.halt = s.halt;
-  for (const spec::ControllerEntry& c : s.controllers) {
+  setup.episode.halt = s.servo().halt;
+  for (const spec::ControllerEntry& c : s.servo().controllers) {
     ControllerBinding b;
     b.options.intrinsics = K;
-    auto it = s.gains.explicit_gains.find(c.name);
-    if (it != s.gains.explicit_gains.end())
+    auto it = s.servo().gains.explicit_gains.find(c.name);
+    if (it != s.servo().gains.explicit_gains.end())
       for (int i = 0; i < 6; ++i) b.options.gains(i) = it->second[i];
     switch (c.kind) {
       case spec::ControllerEntry::Kind::kLaw:
@@ -116,14 +116,14 @@ SweepSetup make_setup(const spec::Spec& s) {
   configure_plant(s, &setup);  // plant, sensor, believed intrinsics: sweep/plant_factory.h
   // Outliers are drawn at sigma_px 0 too: only the other noise kinds are noise-free there.
   setup.noise_free_trials_identical =
-      !s.plant.is_puma560() && s.noise.kind != "gaussian_with_outliers";
+      !s.servo().plant.is_puma560() && s.noise.kind != "gaussian_with_outliers";
   return setup;
 }
 
 std::int64_t episode_count(const spec::Spec& s) {
-  return static_cast<std::int64_t>(s.controller_names().size()) *
+  return static_cast<std::int64_t>(s.servo().controller_names().size()) *
          static_cast<std::int64_t>(s.task.magnitudes.values.size()) *
-         static_cast<std::int64_t>(s.depth.size()) *
+         static_cast<std::int64_t>(s.servo().depth.size()) *
          static_cast<std::int64_t>(s.noise.sigma_px.values.size()) * s.noise.trials;
 }
 
@@ -143,9 +143,9 @@ SweepPlan make_plan(const spec::Spec& s) {
   const std::string task_word = task_name(s.task.kind);
   plan.episodes.reserve(static_cast<std::size_t>(episode_count(s)));
   std::int64_t id = 0;
-  for (const std::string& c : s.controller_names())
+  for (const std::string& c : s.servo().controller_names())
     for (std::size_t mi = 0; mi < mags.size(); ++mi)
-      for (DepthMode d : s.depth)
+      for (DepthMode d : s.servo().depth)
         for (double sigma : sigmas)
           for (int trial = 0; trial < s.noise.trials; ++trial) {
             const double m = mags[mi];
@@ -159,7 +159,7 @@ SweepPlan make_plan(const spec::Spec& s) {
             ep.trial = trial;
             ep.seed = episode_seed(s.seed, m, d, sigma, trial);
             ep.T_goal_cam_initial = initial[mi];
-            ep.record = std::any_of(s.record.begin(), s.record.end(),
+            ep.record = std::any_of(s.servo().record.begin(), s.servo().record.end(),
                                     [&](const spec::EpisodeSelector& sel) { return selected(sel, ep); });
             plan.episodes.push_back(std::move(ep));
           }

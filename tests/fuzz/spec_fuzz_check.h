@@ -54,8 +54,9 @@ inline std::string errors_text(const spec::ParseResult& r) {
 
 // Episodes the grid of `s` expands to (as a double: the product may be huge).
 inline double grid_size(const spec::Spec& s) {
-  return static_cast<double>(s.controllers.size()) * s.task.magnitudes.values.size() *
-         s.depth.size() * s.noise.sigma_px.values.size() * s.noise.trials;
+  if (!s.is_servo()) return 0;  // the homography study runs no episodes
+  return static_cast<double>(s.servo().controllers.size()) * s.task.magnitudes.values.size() *
+         s.servo().depth.size() * s.noise.sigma_px.values.size() * s.noise.trials;
 }
 
 // "" when `text` is handled as the contract says, else what went wrong.
@@ -75,8 +76,8 @@ inline std::string check_spec_input(const std::string& text) {
     (void)j.dump();
     if (!all_finite(j)) return "a valid spec holds a non-finite number: " + j.dump();
     // The homography study has no controllers and no depth estimates: its grid is the rest.
-    const bool servo = s.study == "servo";
-    if ((servo && (s.controllers.empty() || s.depth.empty())) ||
+    const bool servo = s.is_servo();
+    if ((servo && (s.servo().controllers.empty() || s.servo().depth.empty())) ||
         s.task.magnitudes.values.empty() || s.noise.sigma_px.values.empty() || s.noise.trials < 1)
       return "a valid spec has an empty grid axis";
 
@@ -87,7 +88,7 @@ inline std::string check_spec_input(const std::string& text) {
     if (y1 != y2) return "the resolved spec reads back different:\n" + y1 + "---\n" + y2;
 
     if (grid_size(s) > 1e7) return "a valid spec has a grid of " + std::to_string(grid_size(s));
-    if (grid_size(s) <= 2000) {
+    if (servo && grid_size(s) <= 2000) {
       const SweepPlan plan = make_plan(s);
       if (static_cast<double>(plan.episodes.size()) != grid_size(s))
         return "make_plan expanded " + std::to_string(plan.episodes.size()) + " episodes";

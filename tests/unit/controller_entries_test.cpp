@@ -42,9 +42,9 @@ expect:
 TEST(ControllerEntries, NamedVariantsReadOverTheSpecWideOptions) {
   const ParseResult r = spec::parse_spec_string(kVariants, "v.yaml");
   ASSERT_TRUE(r.spec) << all_errors(r);
-  const auto& c = r.spec->controllers;
+  const auto& c = r.spec->servo().controllers;
   ASSERT_EQ(c.size(), 4u);
-  EXPECT_EQ(r.spec->controller_names(),
+  EXPECT_EQ(r.spec->servo().controller_names(),
             (std::vector<std::string>{"ibvs", "ibvs_desired", "hvs", "hvs_refined"}));
   EXPECT_TRUE(c[0].is_plain());
   EXPECT_EQ(c[1].law, "ibvs");
@@ -72,8 +72,8 @@ TEST(ControllerEntries, TheResolvedSpecReadsBackEqual) {
   const ParseResult back = spec::parse_spec_string(yaml, "resolved.yaml");
   ASSERT_TRUE(back.spec) << all_errors(back) << yaml;
   EXPECT_EQ(spec::to_yaml_string(*back.spec), yaml);
-  EXPECT_EQ(back.spec->controllers[3].options.homography, "refined");
-  EXPECT_EQ(back.spec->controllers[2].options.homography, "linear");
+  EXPECT_EQ(back.spec->servo().controllers[3].options.homography, "refined");
+  EXPECT_EQ(back.spec->servo().controllers[2].options.homography, "linear");
 }
 
 TEST(ControllerEntries, SetSeesTheEntryNames) {
@@ -81,8 +81,8 @@ TEST(ControllerEntries, SetSeesTheEntryNames) {
       kVariants, "v.yaml",
       {"gains.ibvs_desired=0.3", "controllers[3].options.homography=opencv"});
   ASSERT_TRUE(r.spec) << all_errors(r);
-  EXPECT_EQ(r.spec->gains.explicit_gains.at("ibvs_desired")[0], 0.3);
-  EXPECT_EQ(r.spec->controllers[3].options.homography, "opencv");
+  EXPECT_EQ(r.spec->servo().gains.explicit_gains.at("ibvs_desired")[0], 0.3);
+  EXPECT_EQ(r.spec->servo().controllers[3].options.homography, "opencv");
   const ParseResult bad =
       spec::parse_spec_string(kVariants, "v.yaml", {"controllers[1].options.interaction=meen"});
   ASSERT_EQ(bad.errors.size(), 1u) << all_errors(bad);
@@ -238,9 +238,9 @@ TEST(ControllerEntries, PluginEntriesAreBoundByTheCaller) {
   const spec::Spec s = parsed(
       "name: p\ntask: {magnitudes: [30]}\ngains: {auto: false, mine: 0.1}\n"
       "controllers: [{name: mine, plugin: libmine.so, options: {v_max_m: 0.01, k: 3}}]\n");
-  ASSERT_EQ(s.controllers.size(), 1u);
-  EXPECT_EQ(s.controllers[0].kind, ControllerEntry::Kind::kPlugin);
-  EXPECT_EQ(s.controllers[0].params.at("v_max_m"), 0.01);
+  ASSERT_EQ(s.servo().controllers.size(), 1u);
+  EXPECT_EQ(s.servo().controllers[0].kind, ControllerEntry::Kind::kPlugin);
+  EXPECT_EQ(s.servo().controllers[0].params.at("v_max_m"), 0.01);
   const SweepPlan plan = make_plan(s);
   EXPECT_EQ(plan.setup.controllers.at("mine").options.params.at("k"), 3.0);
   EXPECT_FALSE(plan.setup.controllers.at("mine").make);

@@ -307,7 +307,7 @@ TEST(NPointSpec, ServoRunsAnyNAndRefusesAPointTheTargetDoesNotHave) {
   const std::string grid = "name: s\ntask: {magnitudes: 30}\ntarget: {square: {n_per_side: 3}}\n";
   const spec::Spec s = parse_ok(grid + "controllers: [ibvs, hvs, 2.5d, kd, pcsh]\n"
                                 "options: {reference_point: 8, angle_points: [0, 8]}\n");
-  EXPECT_EQ(s.options.reference_point, 8);
+  EXPECT_EQ(s.servo().options.reference_point, 8);
   EXPECT_EQ(one_error(grid + "controllers: [2.5d]\noptions: {reference_point: 9}\n"),
             "t.yaml:5:28: options.reference_point: point 9 is not on the target (the target has "
             "9 points) (expected a point of the target, 0..8)");

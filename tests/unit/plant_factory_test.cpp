@@ -248,7 +248,7 @@ TEST(PlantSpec, ArmKeysNeedKindPuma560) {
   // The kind is read first, wherever it is written in the map.
   EXPECT_TRUE(spec::parse_spec_string("name: a\ntask: {magnitudes: 30}\ncontrollers: ibvs\n"
                                       "plant: {gravity: false, kind: puma560}\n", "t.yaml")
-                  .spec->plant.is_puma560());
+                  .spec->servo().plant.is_puma560());
 }
 
 TEST(PlantSpec, UnknownAndMistypedKeys) {

@@ -29,7 +29,7 @@ gains: {auto: false, ibvs: 0.1, mine: 0.2, other: 0.1}
 TEST(PythonEntry, ReadsTargetOptionsAndPosition) {
   const ParseResult r = spec::parse_spec_string(kSpec, "py.yaml");
   ASSERT_TRUE(r.spec) << all_errors(r);
-  const ControllerEntry& e = r.spec->controllers[1];
+  const ControllerEntry& e = r.spec->servo().controllers[1];
   EXPECT_EQ(e.kind, ControllerEntry::Kind::kPython);
   EXPECT_EQ(e.name, "mine");
   EXPECT_EQ(e.python, "laws/my_law.py:MyLaw");
@@ -40,8 +40,8 @@ TEST(PythonEntry, ReadsTargetOptionsAndPosition) {
   EXPECT_EQ(nlohmann::json::parse(e.python_options),
             nlohmann::json::parse(R"({"beta": 0.5, "n": 3, "on": true, "word": "x", "quoted": "7",
                                       "none": null, "list": [1, "two"], "map": {"a": 1}})"));
-  EXPECT_EQ(r.spec->controllers[2].python_options, "{}");
-  EXPECT_EQ(r.spec->controllers[2].python, "pkg.mod:Law");
+  EXPECT_EQ(r.spec->servo().controllers[2].python_options, "{}");
+  EXPECT_EQ(r.spec->servo().controllers[2].python, "pkg.mod:Law");
   // The sweep leaves the entry for vsrun to bind; the grid has its rows.
   const SweepPlan plan = make_plan(*r.spec);
   EXPECT_FALSE(plan.setup.controllers.at("mine").make);
@@ -56,9 +56,9 @@ TEST(PythonEntry, ResolvedSpecReadsBackTheSame) {
   const ParseResult again = spec::parse_spec_string(text, "resolved.yaml");
   ASSERT_TRUE(again.spec) << all_errors(again) << text;
   EXPECT_EQ(spec::to_yaml_string(*again.spec), text);
-  EXPECT_EQ(again.spec->controllers[1].python, "laws/my_law.py:MyLaw");
-  EXPECT_EQ(nlohmann::json::parse(again.spec->controllers[1].python_options),
-            nlohmann::json::parse(r.spec->controllers[1].python_options));
+  EXPECT_EQ(again.spec->servo().controllers[1].python, "laws/my_law.py:MyLaw");
+  EXPECT_EQ(nlohmann::json::parse(again.spec->servo().controllers[1].python_options),
+            nlohmann::json::parse(r.spec->servo().controllers[1].python_options));
 }
 
 TEST(PythonEntry, BadEntriesNameFileLineAndKey) {

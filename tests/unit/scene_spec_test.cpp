@@ -69,7 +69,7 @@ TEST(CameraSpec, CalibrationErrorOfTheBelievedIntrinsicsOnTheKinematicPlant) {
   EXPECT_EQ(believed.v0_px, -3.0);
   EXPECT_DOUBLE_EQ(plan.setup.make_sensor(0.0)->intrinsics().focal_px, 780.0);  // the truth
   const spec::Spec back = parse_ok(spec::to_yaml_string(s));
-  EXPECT_EQ(back.plant.calibration_error.focal_scale, 1.05);
+  EXPECT_EQ(back.servo().plant.calibration_error.focal_scale, 1.05);
   // The hand-eye error is the work cell's.
   EXPECT_EQ(one_error(kHead + "plant:\n  calibration_error: {hand_eye: {translation_m: [0, 0, 0.01]}}\n"),
             "t.yaml:5:33: plant.calibration_error.hand_eye: plant.calibration_error.hand_eye is "
@@ -224,8 +224,8 @@ TEST(RandomPoses, ReproducibleBySeedAndIndependentOfThreads) {
   spec::Spec small = s;
   small.task.count = 6;
   small.task.magnitudes.values = {0, 1, 2, 3, 4, 5};
-  small.gains.automatic = false;
-  small.gains.explicit_gains["ibvs"] = {0.1, 0.1, 0.1, 0.1, 0.1, 0.1};
+  small.servo().gains.automatic = false;
+  small.servo().gains.explicit_gains["ibvs"] = {0.1, 0.1, 0.1, 0.1, 0.1, 0.1};
   small.noise.sigma_px.values = {0.5};
   const SweepPlan plan = make_plan(small);
   SweepRunOptions one, two;

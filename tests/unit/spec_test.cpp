@@ -79,28 +79,28 @@ TEST(SpecParse, FullSpecReadsEveryValue) {
   // The range's values are the doubles nearest the decimals, not from + i*step's rounding.
   EXPECT_EQ(s.noise.sigma_px.values,
             (std::vector<double>{0, 0.1, 0.2, 0.3, 0.4, 0.5, 0.6, 0.7, 0.8}));
-  EXPECT_EQ(s.depth,
+  EXPECT_EQ(s.servo().depth,
             (std::vector<DepthMode>{DepthMode::kTrue, DepthMode::kGoal, DepthMode::kInitial}));
-  EXPECT_TRUE(s.gains.automatic);
-  EXPECT_EQ(s.gains.auto_iterations, 25);
-  ASSERT_EQ(s.gains.explicit_gains.count("ibvs"), 1u);
-  EXPECT_EQ(s.gains.explicit_gains.at("ibvs")[5], 0.4);
-  EXPECT_EQ(s.options.interaction, "desired");
-  EXPECT_EQ(s.options.angle_points[1], 3);
-  EXPECT_EQ(s.halt.converged_on, HaltRules::ErrorNorm::kMax);
-  EXPECT_EQ(s.halt.steady_rule, HaltRules::SteadyRule::kEndpoints);
-  EXPECT_EQ(s.halt.steady_window, 10);
-  EXPECT_TRUE(s.halt.check_initial);
-  ASSERT_EQ(s.record.size(), 2u);
-  EXPECT_EQ(s.record[0].controller, (std::vector<std::string>{"ibvs"}));
-  EXPECT_EQ(s.record[0].magnitude, (std::vector<double>{30, 90}));
-  EXPECT_EQ(s.record[0].depth, (std::vector<DepthMode>{DepthMode::kTrue}));
-  EXPECT_EQ(s.record[0].trial, (std::vector<int>{0}));  // the default of a record entry
-  EXPECT_TRUE(s.record[1].controller.empty());          // left out: matches every controller
-  EXPECT_EQ(s.record[1].trial, (std::vector<int>{0, 2}));
-  EXPECT_FALSE(s.telemetry.enabled);
-  EXPECT_EQ(s.telemetry.state, "every_n");
-  EXPECT_EQ(s.telemetry.channel_prefix, "T1_");
+  EXPECT_TRUE(s.servo().gains.automatic);
+  EXPECT_EQ(s.servo().gains.auto_iterations, 25);
+  ASSERT_EQ(s.servo().gains.explicit_gains.count("ibvs"), 1u);
+  EXPECT_EQ(s.servo().gains.explicit_gains.at("ibvs")[5], 0.4);
+  EXPECT_EQ(s.servo().options.interaction, "desired");
+  EXPECT_EQ(s.servo().options.angle_points[1], 3);
+  EXPECT_EQ(s.servo().halt.converged_on, HaltRules::ErrorNorm::kMax);
+  EXPECT_EQ(s.servo().halt.steady_rule, HaltRules::SteadyRule::kEndpoints);
+  EXPECT_EQ(s.servo().halt.steady_window, 10);
+  EXPECT_TRUE(s.servo().halt.check_initial);
+  ASSERT_EQ(s.servo().record.size(), 2u);
+  EXPECT_EQ(s.servo().record[0].controller, (std::vector<std::string>{"ibvs"}));
+  EXPECT_EQ(s.servo().record[0].magnitude, (std::vector<double>{30, 90}));
+  EXPECT_EQ(s.servo().record[0].depth, (std::vector<DepthMode>{DepthMode::kTrue}));
+  EXPECT_EQ(s.servo().record[0].trial, (std::vector<int>{0}));  // the default of a record entry
+  EXPECT_TRUE(s.servo().record[1].controller.empty());          // left out: matches every controller
+  EXPECT_EQ(s.servo().record[1].trial, (std::vector<int>{0, 2}));
+  EXPECT_FALSE(s.servo().telemetry.enabled);
+  EXPECT_EQ(s.servo().telemetry.state, "every_n");
+  EXPECT_EQ(s.servo().telemetry.channel_prefix, "T1_");
 }
 
 TEST(SpecParse, RoundTripsThroughYamlAndJson) {
@@ -162,7 +162,7 @@ TEST(SpecParse, HomographyStudyHasOnlyItsKeys) {
   const ParseResult back = parse_spec_string(yaml, "resolved.yaml");
   ASSERT_TRUE(back.spec) << all_errors(back);
   EXPECT_EQ(to_yaml_string(*back.spec), yaml);
-  EXPECT_EQ(back.spec->options.first_normal, "goal_normal");
+  EXPECT_EQ(back.spec->homography().options.first_normal, "goal_normal");
   // With --set too (which looks for the controllers' names: there are none).
   EXPECT_TRUE(parse_spec_string("name: h\nstudy: homography\ntask: {magnitudes: 30}\n",
                                 "h.yaml", {"noise.trials=2"}).spec);
@@ -174,7 +174,7 @@ TEST(SpecParse, DefaultsAreTheStructDefaults) {
   Spec expected;
   expected.name = "minimal";
   expected.task.magnitudes.values = {30};
-  expected.controllers = {"ibvs"};
+  expected.servo().controllers = {"ibvs"};
   EXPECT_EQ(to_json(*r.spec), to_json(expected));
   // And those are the paper's values (section 3.2, 3.4).
   const nlohmann::json j = to_json(*r.spec);
@@ -206,8 +206,8 @@ TEST(SpecParse, ShorthandsAndKinds) {
     EXPECT_EQ(r.spec->task.magnitudes.values, std::vector<double>{1.0});  // pose default
     EXPECT_EQ(r.spec->task.pose_translation_m[2], -0.5);
     EXPECT_EQ(r.spec->task.pose_theta_u_deg[2], 90.0);
-    EXPECT_EQ(r.spec->depth, std::vector<DepthMode>{DepthMode::kGoal});
-    EXPECT_TRUE(r.spec->plant.is_puma560());
+    EXPECT_EQ(r.spec->servo().depth, std::vector<DepthMode>{DepthMode::kGoal});
+    EXPECT_TRUE(r.spec->servo().plant.is_puma560());
     const std::string text = to_yaml_string(*r.spec);
     const ParseResult b = parse_spec_string(text, "b.yaml");
     ASSERT_TRUE(b.spec) << all_errors(b) << text;
@@ -220,7 +220,7 @@ TEST(SpecParse, ShorthandsAndKinds) {
           std::string("name: a\ntask: {magnitudes: 30}\ncontrollers: [ibvs]\ndepth: ") + d + "\n",
           "a.yaml");
       ASSERT_TRUE(r.spec) << d << all_errors(r);
-      EXPECT_EQ(r.spec->depth, std::vector<DepthMode>{DepthMode::kTrue});
+      EXPECT_EQ(r.spec->servo().depth, std::vector<DepthMode>{DepthMode::kTrue});
     }
   }
   {
@@ -229,12 +229,12 @@ TEST(SpecParse, ShorthandsAndKinds) {
         "name: a\ntask: {magnitudes: 30}\ncontrollers: [ibvs]\ngains: {auto: false, ibvs: 0.2}\n",
         "a.yaml");
     ASSERT_TRUE(r.spec) << all_errors(r);
-    EXPECT_FALSE(r.spec->gains.automatic);
-    EXPECT_EQ(r.spec->gains.explicit_gains.at("ibvs"),
+    EXPECT_FALSE(r.spec->servo().gains.automatic);
+    EXPECT_EQ(r.spec->servo().gains.explicit_gains.at("ibvs"),
               (std::array<double, 6>{0.2, 0.2, 0.2, 0.2, 0.2, 0.2}));
     const ParseResult b = parse_spec_string(to_yaml_string(*r.spec), "b.yaml");
     ASSERT_TRUE(b.spec) << all_errors(b);
-    EXPECT_FALSE(b.spec->gains.automatic);
+    EXPECT_FALSE(b.spec->servo().gains.automatic);
   }
 }
 
@@ -490,25 +490,25 @@ TEST(SpecSet, OverridesReplaceOrAddNodesBeforeValidation) {
   ASSERT_TRUE(r.spec) << all_errors(r);
   EXPECT_EQ(r.spec->noise.trials, 5);
   EXPECT_EQ(r.spec->task.magnitudes.values, (std::vector<double>{10, 15, 20}));
-  EXPECT_EQ(r.spec->record[0].magnitude, (std::vector<double>{10, 20}));
-  EXPECT_EQ(r.spec->record[1].magnitude, (std::vector<double>{10}));
+  EXPECT_EQ(r.spec->servo().record[0].magnitude, (std::vector<double>{10, 20}));
+  EXPECT_EQ(r.spec->servo().record[1].magnitude, (std::vector<double>{10}));
   // Record selectors must stay on the grid: overriding only the grid is refused.
   const ParseResult g = parse_spec_string(kFullSpec, "full.yaml", {"task.magnitudes=[10]"});
   ASSERT_EQ(g.errors.size(), 3u) << all_errors(g);
   EXPECT_EQ(g.errors[0].str(), "full.yaml:27:36: record[0].magnitude[0]: magnitude 30 is not on "
                                "task.magnitudes (expected one of: 10)");
-  EXPECT_TRUE(r.spec->telemetry.enabled);
-  EXPECT_EQ(r.spec->halt.steady_window, 7);
+  EXPECT_TRUE(r.spec->servo().telemetry.enabled);
+  EXPECT_EQ(r.spec->servo().halt.steady_window, 7);
   EXPECT_EQ(r.spec->description, "changed");
   // A section the file does not have is created.
   const ParseResult m = parse_spec_string(kMinimalSpec, "min.yaml", {"telemetry.state=none"});
   ASSERT_TRUE(m.spec) << all_errors(m);
-  EXPECT_EQ(m.spec->telemetry.state, "none");
+  EXPECT_EQ(m.spec->servo().telemetry.state, "none");
   // Controller names may hold a dot.
   const ParseResult d = parse_spec_string(kMinimalSpec, "min.yaml",
                                           {"controllers=[ibvs, 2.5d]", "gains.2.5d=0.3"});
   ASSERT_TRUE(d.spec) << all_errors(d);
-  EXPECT_EQ(d.spec->gains.explicit_gains.at("2.5d")[4], 0.3);
+  EXPECT_EQ(d.spec->servo().gains.explicit_gains.at("2.5d")[4], 0.3);
   // The last --set of a key wins.
   const ParseResult l = parse_spec_string(kMinimalSpec, "min.yaml", {"seed=1", "seed=2"});
   ASSERT_TRUE(l.spec) << all_errors(l);
@@ -607,7 +607,7 @@ expect:
 TEST(SpecExpect, ParsesEveryConditionKindAndRoundTrips) {
   const ParseResult r = parse_spec_string(kExpectSpec, "e.yaml");
   ASSERT_TRUE(r.spec) << all_errors(r);
-  const std::vector<Expectation>& x = r.spec->expect;
+  const std::vector<Expectation>& x = r.spec->servo().expect;
   ASSERT_EQ(x.size(), 4u);
   EXPECT_EQ(x[0].id, "true_depth_converges");
   EXPECT_EQ(x[0].paper, "4.1.1");
@@ -711,7 +711,7 @@ Expectation parse_one(const std::string& entry) {
       entry + "\n";
   const ParseResult r = parse_spec_string(text, "x.yaml");
   EXPECT_TRUE(r.spec) << entry << "\n" << all_errors(r);
-  return r.spec ? r.spec->expect.at(0) : Expectation{};
+  return r.spec ? r.spec->servo().expect.at(0) : Expectation{};
 }
 
 Verdict verdict_of(const std::string& entry) {

@@ -16,11 +16,11 @@ spec::Spec small_spec() {
   s.name = "t";
   s.task.kind = TaskKind::kOpticalAxisRotation;
   s.task.magnitudes.values = {30, 90, 150};
-  s.controllers = {"ibvs"};
-  s.depth = {DepthMode::kTrue, DepthMode::kGoal};
+  s.servo().controllers = {"ibvs"};
+  s.servo().depth = {DepthMode::kTrue, DepthMode::kGoal};
   s.noise.sigma_px.values = {0.0, 0.5};
   s.noise.trials = 3;
-  s.gains.explicit_gains["ibvs"] = {0.1, 0.1, 0.1, 0.1, 0.1, 0.1};
+  s.servo().gains.explicit_gains["ibvs"] = {0.1, 0.1, 0.1, 0.1, 0.1, 0.1};
   return s;
 }
 
@@ -54,7 +54,7 @@ TEST(Sweep, GridOrderAndSize) {
 
 TEST(Sweep, SeedsDependOnTheCellNotOnTheController) {
   spec::Spec a = small_spec();
-  a.controllers = {"ibvs", "ibvs2"};  // names only matter for the grid here
+  a.servo().controllers = {"ibvs", "ibvs2"};  // names only matter for the grid here
   const SweepPlan plan = make_plan(a);
   const std::size_t per = plan.episodes.size() / 2;
   for (std::size_t i = 0; i < per; ++i) EXPECT_EQ(plan.episodes[i].seed, plan.episodes[i + per].seed);
@@ -81,11 +81,11 @@ TEST(Sweep, SameResultsOnOneOrManyThreads) {
 TEST(Sweep, ControllerOrderDoesNotChangeAnEpisode) {
   // The same episode gives the same numbers whichever controllers run beside it.
   spec::Spec a = small_spec();
-  a.controllers = {"ibvs"};
+  a.servo().controllers = {"ibvs"};
   const SweepPlan pa = make_plan(a);
   const SweepOutput oa = run_sweep(pa, SweepRunOptions{});
   spec::Spec b = small_spec();
-  b.controllers = {"ibvs", "ibvs"};  // a second copy first in the queue
+  b.servo().controllers = {"ibvs", "ibvs"};  // a second copy first in the queue
   const SweepPlan pb = make_plan(b);
   SweepRunOptions ob;
   ob.threads = 2;
