@@ -1,10 +1,12 @@
 // Cost of one servo iteration on the simulated PUMA 560 (target: < 0.5 ms): the plant
 // alone (twist -> DLS joint rates -> 33 ODE steps at 1 kHz -> read back), the rendered camera
-// alone (render 4 dots into 640x480, segment, centroids), and a whole IBVS iteration on the arm.
+// alone (render 4 dots into 640x480, segment, centroids), a whole IBVS iteration on the arm, and
+// whole episodes on the paper's square and on a 3x3 grid (the cost of N points).
 #include <benchmark/benchmark.h>
 
 #include "camera/rendered_camera.h"
 #include "control/controller.h"
+#include "episode/episode.h"
 #include "plant/puma560_plant.h"
 #include "scene/task.h"
 
@@ -97,3 +99,44 @@ void BM_ArmIbvsIteration(benchmark::State& state) {
 BENCHMARK(BM_ArmIbvsIteration)->Unit(benchmark::kMicrosecond);
 
 }  // namespace
+
+// One whole IBVS episode on the arm through the servo loop (run_episode: reset by IK, then
+// render, detect, match, command, 33 ODE steps per iteration until converged), 30 deg about the
+// optical axis, on the paper's 5.08 cm square (arg 0) or an n x n grid on it (arg n); the
+// counter us_per_iteration is the episode's time over its iterations.
+void BM_ArmEpisodeOnTarget(benchmark::State& state) {
+  vs::EpisodeSetup setup;
+  setup.target = vs::Target{0.0254, 0.60};
+  const int n = static_cast<int>(state.range(0));
+  if (n > 0) setup.target.points_target_m = vs::Target::square_grid(0.0254, n);
+  setup.halt.converged_on = vs::HaltRules::ErrorNorm::kMax;
+  setup.halt.converged_px = 1.0;
+  setup.halt.steady_px = 0.5;
+  setup.halt.steady_window = 10;
+  setup.halt.max_iterations = 500;
+  vs::Puma560Plant arm;
+  vs::RenderedCamera cam(experiment_camera());
+  vs::ControllerOptions opts;
+  opts.intrinsics = experiment_camera();
+  opts.gains = vs::Gains::Constant(0.15);
+  auto ibvs = vs::make_controller("ibvs", opts);
+  vs::Task task;
+  task.kind = vs::TaskKind::kOpticalAxisRotation;
+  vs::Episode ep;
+  ep.controller = "ibvs";
+  ep.seed = 1;
+  ep.T_goal_cam_initial = vs::initial_camera_pose(task, 30, setup.target);
+  long iterations = 0;
+  for (auto _ : state) {
+    const vs::EpisodeResult r = vs::run_episode(ep, setup, *ibvs, arm, cam, nullptr);
+    if (!vs::is_success(r.outcome)) state.SkipWithError("the episode did not converge");
+    iterations += r.iterations;
+  }
+  state.counters["points"] = setup.target.size();
+  state.counters["iterations"] =
+      benchmark::Counter(static_cast<double>(iterations), benchmark::Counter::kAvgIterations);
+  state.counters["us_per_iteration"] = benchmark::Counter(
+      static_cast<double>(iterations) * 1e-6,
+      benchmark::Counter::kIsRate | benchmark::Counter::kInvert);
+}
+BENCHMARK(BM_ArmEpisodeOnTarget)->Arg(0)->Arg(3)->Unit(benchmark::kMillisecond);

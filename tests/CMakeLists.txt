@@ -65,3 +65,9 @@ add_test(NAME spec_hostile_input
 add_test(NAME spec_targets
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/spec_errors/targets.sh
          $<TARGET_FILE:vsrun> ${CMAKE_CURRENT_BINARY_DIR}/targets_scratch)
+
+# Targets of their own points on the puma560 work cell: what its rendered camera cannot image at
+# the goal is refused (exit 2, file:line:column, nothing written) (core/spec/checks.cpp).
+add_test(NAME spec_arm_targets
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/spec_errors/arm_targets.sh
+         $<TARGET_FILE:vsrun> ${CMAKE_CURRENT_BINARY_DIR}/arm_targets_scratch)

@@ -29,15 +29,22 @@ RenderedCamera::RenderedCamera(const Lens& lens, const RenderConfig& cfg)
 void RenderedCamera::reset(std::uint64_t seed) { rng_.seed(seed); }
 
 // Each dot's rim in the image and its bounding box. False when a dot cannot be seen whole: a
-// rim point behind the camera or within border_margin_px of the image edge.
+// rim point behind the camera or within border_margin_px of the image edge (its index in *lost).
 template <int Cols>
-bool RenderedCamera::project_dots(const Points3Of<Cols>& P, Dots* dots) const {
+bool RenderedCamera::project_dots(const Points3Of<Cols>& P, Dots* dots, int* lost) const {
   // In-plane axes of the target plane (camera frame): from the square's corners; for N points
-  // the normal of their least-squares plane and the direction from point 0 to point 1 in it.
+  // (and four points of which 0, 1 and 3 are on one line) the normal of their least-squares
+  // plane and the direction from point 0 to point 1 in it.
   Eigen::Vector3d e1 = (P.col(1) - P.col(0)).normalized();
   Eigen::Vector3d n;
+  bool corners_span_plane = false;
   if constexpr (Cols == kNumPoints) {
-    n = (P.col(1) - P.col(0)).cross(P.col(3) - P.col(0)).normalized();
+    n = (P.col(1) - P.col(0)).cross(P.col(3) - P.col(0));
+    corners_span_plane =
+        n.norm() > 1e-6 * (P.col(1) - P.col(0)).norm() * (P.col(3) - P.col(0)).norm();
+  }
+  if (corners_span_plane) {
+    n.normalize();
   } else {
     const Eigen::Vector3d c = P.rowwise().mean();
     Eigen::Matrix3d S = Eigen::Matrix3d::Zero();
@@ -52,6 +59,10 @@ bool RenderedCamera::project_dots(const Points3Of<Cols>& P, Dots* dots) const {
 
   const int W = K_.width_px, H = K_.height_px, m = cfg_.border_margin_px;
   const int nv = cfg_.rim_vertices;
+  auto lose = [lost](int i) {
+    if (lost) *lost = i;
+    return false;
+  };
   Eigen::Matrix<double, 3, Eigen::Dynamic, 0, 3, kMaxRimVertices> X(3, nv);
   Eigen::Matrix<double, 2, Eigen::Dynamic, 0, 2, kMaxRimVertices> px(2, nv);
   for (int i = 0; i < dots->n; ++i) {
@@ -60,14 +71,15 @@ bool RenderedCamera::project_dots(const Points3Of<Cols>& P, Dots* dots) const {
     for (int k = 0; k < nv; ++k) {
       const double phi = 2.0 * M_PI * k / nv;
       X.col(k) = P.col(i) + cfg_.dot_radius_m * (std::cos(phi) * e1 + std::sin(phi) * e2);
-      if (!(X(2, k) > 1e-9)) return false;          // rim behind the camera
-      if (!lens_.in_field(X.col(k))) return false;  // past the distortion's fold radius
+      const bool seen = X(2, k) > 1e-9 &&          // the rim in front of the camera
+                        lens_.in_field(X.col(k));   // and inside the distortion's fold radius
+      if (!seen) return lose(i);
     }
     lens_.image_px(X, px);  // through the lens' distortion (the pinhole's without)
     for (int k = 0; k < nv; ++k) {
       const double u = px(0, k), v = px(1, k);
       // Lost when any part of the dot is cut by the image edge.
-      if (!(u >= m && u <= W - 1 - m && v >= m && v <= H - 1 - m)) return false;
+      if (!(u >= m && u <= W - 1 - m && v >= m && v <= H - 1 - m)) return lose(i);
       box[0] = std::min(box[0], u);
       box[1] = std::max(box[1], u);
       box[2] = std::min(box[2], v);
@@ -222,6 +234,43 @@ SenseStatus RenderedCamera::measure_points(const Points3Of<Cols>& P, FeaturesOf<
   if (!match_to_points(*found_, centres, measured)) return SenseStatus::kFeatureLost;
   lens_.to_given(measured);
   return SenseStatus::kOk;
+}
+
+GoalDots RenderedCamera::goal_dots(const Points3N& P, double max_error_px) {
+  GoalDots g;
+  const int n = static_cast<int>(P.cols());
+  // Dots of radius r whose centres are 2r or less apart touch on the target itself.
+  for (int i = 0; i < n; ++i)
+    for (int j = 0; j < i; ++j)
+      if (const double d = (P.col(i) - P.col(j)).norm(); !(d > 2 * cfg_.dot_radius_m)) {
+        g.problem = GoalDots::Problem::kOverlap;
+        g.point = j;
+        g.other_point = i;
+        g.spacing_m = d;
+        return g;
+      }
+  if (!K_.finite() || !(P.row(2).array() > 0).all()) {
+    g.problem = GoalDots::Problem::kOffImage;
+    return g;
+  }
+  int lost = -1;
+  if (!project_dots(P, dots_.get(), &lost)) {
+    g.problem = GoalDots::Problem::kOffImage;
+    g.point = lost;
+    return g;
+  }
+  FeaturesN truth, measured;
+  if (measure(P, &truth, &measured) != SenseStatus::kOk) {
+    g.problem = GoalDots::Problem::kNotFound;
+    return g;
+  }
+  for (int i = 0; i < n; ++i)
+    if (!((measured.col(i) - truth.col(i)).norm() <= max_error_px)) {
+      g.problem = GoalDots::Problem::kNotFound;
+      g.point = i;
+      return g;
+    }
+  return g;
 }
 
 SenseStatus RenderedCamera::measure(const Points3& P, Features* truth, Features* measured) {

@@ -47,6 +47,18 @@ struct RenderConfig {
   int border_margin_px = 1;      // see kFeatureLost above
 };
 
+// What keeps the rendered camera from imaging a target's dots at the goal (RenderedCamera::
+// goal_dots): nothing; two dots that overlap on the target (their points closer than a dot's
+// diameter); a dot not seen whole (behind the camera, past the lens' fold radius, or within
+// border_margin_px of the image edge); or dots not found one-to-one where their points project
+// (merged in the image, or too small to segment).
+struct GoalDots {
+  enum class Problem { kNone, kOverlap, kOffImage, kNotFound };
+  Problem problem = Problem::kNone;
+  int point = -1, other_point = -1;  // the point concerned (-1: not one); kOverlap: both
+  double spacing_m = 0;              // kOverlap: the two points' distance
+};
+
 class RenderedCamera final : public FeatureSensor {
  public:
   // lens: the true lens, with a finite image (width_px, height_px > 0). The dots' rims are
@@ -60,6 +72,13 @@ class RenderedCamera final : public FeatureSensor {
   SenseStatus measure(const Points3N& P_cam, FeaturesN* truth, FeaturesN* measured) override;
   const Intrinsics& intrinsics() const override { return K_; }
   const Lens& lens() const override { return lens_; }
+
+  // Whether this camera at the goal images each of the target's points (P_goal: the goal
+  // camera's frame, metres) as a dot of its own, found within max_error_px of the point's
+  // image; the spec checks a target of its own points on the work cell with it. Renders one
+  // frame (with this camera's sensor noise, if any: construct it without for a verdict that
+  // does not depend on the seed).
+  GoalDots goal_dots(const Points3N& P_goal, double max_error_px = 1.0);
 
   const cv::Mat& image() const { return image_; }  // the last rendered frame (CV_8UC1)
   const RenderConfig& config() const { return cfg_; }
@@ -76,7 +95,7 @@ class RenderedCamera final : public FeatureSensor {
   SenseStatus measure_points(const Points3Of<Cols>& P_cam, FeaturesOf<Cols>* truth,
                              FeaturesOf<Cols>* measured);
   template <int Cols>
-  bool project_dots(const Points3Of<Cols>& P_cam, Dots* dots) const;
+  bool project_dots(const Points3Of<Cols>& P_cam, Dots* dots, int* lost = nullptr) const;
   cv::Rect render_dots(const Dots& dots);
   void add_sensor_noise(cv::Mat roi);
   bool detect_dots(const cv::Rect& window, int n, Found* found_px);

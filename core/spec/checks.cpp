@@ -13,6 +13,7 @@
 
 #include "camera/lens.h"
 #include "camera/lens_check.h"
+#include "camera/rendered_camera.h"
 #include "control/controller.h"
 #include "geometry/angles.h"
 #include "plant/puma560_model.h"
@@ -83,6 +84,12 @@ void apply_work_cell_defaults(const Context* ctx, Spec* s) {
   if (!ctx->present("target.depth_m")) s->target.depth_m = 0.60;
 }
 
+// The target has points of its own (target.square, circle or points), not the paper's square.
+bool has_own_points(const Context* ctx) {
+  return ctx->present("target.square") || ctx->present("target.circle") ||
+         ctx->present("target.points");
+}
+
 // The work cell renders a real image: its size, its principal point, and the target seen from
 // the goal must fit in it.
 void check_work_cell_image(Context* ctx, const Spec& s) {
@@ -99,6 +106,8 @@ void check_work_cell_image(Context* ctx, const Spec& s) {
                   "each side at most " + std::to_string(kMaxSide));
   } else if (sz[0] > 0 && sz[1] > 0) {
     const auto& pp = c.principal_point_px;
+    // (A target of its own points: its dots are checked with it, check_work_cell_target.)
+    const bool square = !has_own_points(ctx);
     const double f = c.focal_px(), d = s.target.depth_m;
     const double reach =
         f * (s.target.half_size_m + s.servo().plant.puma560()->camera.dot_radius_m) / d + 1.0;
@@ -110,8 +119,8 @@ void check_work_cell_image(Context* ctx, const Spec& s) {
     // At the goal the dots sit at the principal point +- f h / d; the outermost rims must be
     // inside the image (by the 1 px the rendered camera keeps clear), or every episode would
     // end in feature_lost before it starts.
-    else if (pp[0] - reach < 0 || pp[0] + reach > sz[0] - 1 || pp[1] - reach < 0 ||
-        pp[1] + reach > sz[1] - 1)
+    else if (square && (pp[0] - reach < 0 || pp[0] + reach > sz[0] - 1 || pp[1] - reach < 0 ||
+                        pp[1] + reach > sz[1] - 1))
       ctx->error_at("camera.image_size_px", "at the goal the dots reach " +
                     format_number(std::round(reach)) + " px from the principal point: they do "
                     "not fit in the image", "a larger image, a shorter focal length, or a "
@@ -124,7 +133,7 @@ void check_work_cell_settings(Context* ctx, const Spec& s) {
   const Puma560PlantSpec& arm = *s.servo().plant.puma560();
   const Puma560Config& p = arm.arm;
   const double dot_radius_m = arm.camera.dot_radius_m;
-  if (dot_radius_m >= s.target.half_size_m)
+  if (dot_radius_m >= s.target.half_size_m && !has_own_points(ctx))
     ctx->error_at(ctx->present("plant.dot_radius_m") ? "plant.dot_radius_m" : "target.half_size_m",
                   "dots of radius " + format_number(dot_radius_m) + " m on corners " +
                   format_number(2 * s.target.half_size_m) + " m apart overlap",
@@ -833,9 +842,48 @@ bool check_goal_image_spread(Context* ctx, const Spec& s, const std::string& at,
   return false;
 }
 
+// The work cell draws a target of its own points as dots on the target's plane and must find
+// each at the goal: the points on one plane, their dots apart, each dot whole on the image and
+// found where its point projects (camera/rendered_camera.h GoalDots).
+void check_work_cell_target(Context* ctx, const Spec& s, const std::string& at,
+                            const Target& target) {
+  if (!target.planar())
+    return ctx->error_at(at, "the puma560 work cell renders each point as a dot on the target's "
+                         "plane: these points are not on one plane", "points on one plane with "
+                         "plant.kind: puma560");
+  if (erred(ctx, "camera") || erred(ctx, "plant")) return;  // no camera to render with
+  RenderConfig render = s.servo().plant.puma560()->camera;
+  render.noise_sigma_grey = 0;  // the verdict of the noise-free image, whatever the seed
+  const double r = render.dot_radius_m;
+  const std::string radius_key = ctx->present("plant.dot_radius_m") ? "plant.dot_radius_m" : at;
+  const GoalDots g = RenderedCamera(lens_of(s.camera), render).goal_dots(target.all_points_goal());
+  const std::string point = "point " + std::to_string(g.point);
+  switch (g.problem) {
+    case GoalDots::Problem::kNone: return;
+    case GoalDots::Problem::kOverlap:
+      return ctx->error_at(radius_key, "dots of radius " + format_number(r) + " m on points " +
+                           std::to_string(g.point) + " and " + std::to_string(g.other_point) +
+                           ", " + format_number(std::round(g.spacing_m * 1e9) / 1e9) +
+                           " m apart, overlap", "plant.dot_radius_m below half the distance of "
+                           "the target's closest points");
+    case GoalDots::Problem::kOffImage:
+      return ctx->error_at(at, "at the goal the dot of " + point + " is not whole on the " +
+                           std::to_string(s.camera.image_size_px[0]) + "x" +
+                           std::to_string(s.camera.image_size_px[1]) + " image, 1 px clear of "
+                           "its edge", "a target whose dots the goal camera sees whole: "
+                           "smaller, or farther (target.depth_m)");
+    case GoalDots::Problem::kNotFound:
+      return ctx->error_at(radius_key, "at the goal the rendered camera does not find one dot "
+                           "per point" + (g.point >= 0 ? " (" + point + ")" : std::string()) +
+                           ": dots of radius " + format_number(r) + " m merge in the image or "
+                           "are too small to segment", "dots some pixels wide and apart at the "
+                           "goal (plant.dot_radius_m, the target's size and depth)");
+  }
+}
+
 // target: one shape key; points in front of the goal camera, apart, not on one line; what
-// each study and plant can run (the homography laws: a planar target; the work cell: the
-// paper's square, whose dots it renders).
+// each study and plant can run (the homography laws: a planar target; the work cell: a planar
+// target whose dots it renders apart and whole at the goal).
 void validate_target(Context* ctx, Spec* s) {
   TargetSpec& t = s->target;
   const std::pair<const char*, TargetShape> shapes[] = {{"target.square", TargetShape::kGrid},
@@ -892,10 +940,7 @@ void validate_target(Context* ctx, Spec* s) {
       return ctx->error_at(at, "the points lie on one line", "points that span a plane or space");
   }
   if (!check_goal_image_spread(ctx, *s, at, target)) return;
-  if (s->is_servo() && s->servo().plant.is_puma560())
-    ctx->error_at(at, "the puma560 work cell renders the paper's square's dots: " + at +
-                  " is only used with plant.kind: kinematic", "no " + at + " with plant.kind: "
-                  "puma560");
+  if (s->is_servo() && s->servo().plant.is_puma560()) check_work_cell_target(ctx, *s, at, target);
   if (s->is_servo() && !target.planar())
     for (size_t i = 0; i < s->servo().controllers.size(); ++i) {
       const ControllerEntry& e = s->servo().controllers[i];

@@ -15,6 +15,7 @@
 #include "plant/puma560_plant.h"
 #include "plant/puma560_reference.h"
 #include "scene/task.h"
+#include "test_camera.h"
 
 namespace vs {
 namespace {
@@ -54,16 +55,7 @@ Twist twist_for_joint_rates(const Puma560Plant& arm, const JointVector& qd) {
   return Twist::from(V_cam * arm.physics_steps_per_frame() * arm.config().physics_dt_s);
 }
 
-// The experiment camera (docs/ARM.md): 640x480, f = 1200 px, centred principal point.
-Intrinsics experiment_camera() {
-  Intrinsics K;
-  K.focal_px = 1200.0;
-  K.u0_px = 319.5;
-  K.v0_px = 239.5;
-  K.width_px = 640;
-  K.height_px = 480;
-  return K;
-}
+using test::experiment_camera;  // tests/unit/test_camera.h
 
 // Section 3.5's set-up and halting rules.
 EpisodeSetup experiment_setup() {

@@ -22,6 +22,7 @@
 #include "plant/kinematic_plant.h"
 #include "scene/target.h"
 #include "spec_parse_helpers.h"
+#include "test_camera.h"
 
 namespace vs {
 namespace {
@@ -169,12 +170,7 @@ TEST(NPointSensor, ProjectsEveryPointAndLosesTheOneOffTheImage) {
 // discs project to circles centred on their centres' images, so every centroid lands on the
 // exact projection (within the tenth of a pixel the 4-dot test holds it to).
 TEST(NPointSensor, TheRenderedCameraFindsEveryDotOfAGrid) {
-  Intrinsics K;
-  K.focal_px = 1200;
-  K.u0_px = 319.5;
-  K.v0_px = 239.5;
-  K.width_px = 640;
-  K.height_px = 480;
+  const Intrinsics K = test::experiment_camera();
   RenderedCamera cam(K);  // dots of 4 mm radius: 8 px at 0.6 m; the grid's pitch is 51 px
   cam.reset(1);
   Target t;

@@ -5,20 +5,12 @@
 
 #include "camera/rendered_camera.h"
 #include "scene/target.h"
+#include "test_camera.h"
 
 namespace vs {
 namespace {
 
-// The experiment camera (docs/ARM.md): 640x480, f = 1200 px, principal point at the centre.
-Intrinsics experiment_camera() {
-  Intrinsics K;
-  K.focal_px = 1200.0;
-  K.u0_px = 319.5;
-  K.v0_px = 239.5;
-  K.width_px = 640;
-  K.height_px = 480;
-  return K;
-}
+using test::experiment_camera;  // tests/unit/test_camera.h
 
 // The paper's experiment target (5.08 cm square) seen from camera pose T_goal_cam.
 Points3 target_seen_from(const Pose& T_goal_cam) {
@@ -91,6 +83,77 @@ TEST(RenderedCamera, TiltedDotCentroidMatchesTheProjectedEllipse) {
       EXPECT_LT((measured.col(i) - expected).norm(), 0.1) << deg << " deg, point " << i;
     }
   }
+}
+
+// A target of its own points: one dot per point, each centroid on the area centroid of its
+// own projected disc (computed independently above), so the features come in the target's point
+// order, fronto-parallel at the goal and tilted or rolled away from it.
+TEST(RenderedCamera, NDotsInTheirOrder) {
+  const Intrinsics K = experiment_camera();
+  RenderedCamera cam(K);
+  cam.reset(1);
+  for (const TargetPoints& shape : {Target::square_grid(0.0254, 3), Target::circle(0.0254, 8)}) {
+    Target target;
+    target.depth_m = 0.6;
+    target.points_target_m = shape;
+    const Eigen::Vector3d c(0, 0, 0.6);
+    for (int pose = 0; pose < 3; ++pose) {
+      Pose T;
+      if (pose == 1) {  // tilted 30 deg about the target's centre (the feature_rotation task)
+        const Eigen::Matrix3d Rf = rotation(Eigen::Vector3d::UnitX(), 30 * M_PI / 180);
+        T.R = Rf.transpose();
+        T.t = c - Rf.transpose() * c;
+      } else if (pose == 2) {  // rolled 100 deg about the optical axis and off-centre
+        T.R = rotation(Eigen::Vector3d::UnitZ(), 100 * M_PI / 180);
+        T.t = Eigen::Vector3d(0.013, -0.021, 0.05);
+      }
+      const TargetPoints P = points_in_camera(target.all_points_goal(), T);
+      FeaturesN truth, measured;
+      ASSERT_EQ(cam.measure(P, &truth, &measured), SenseStatus::kOk) << shape.cols() << " " << pose;
+      ASSERT_EQ(measured.cols(), shape.cols());
+      const Eigen::Vector3d n = T.R.transpose().col(2);  // the target plane's normal, camera frame
+      const Eigen::Vector3d e1 = n.unitOrthogonal(), e2 = n.cross(e1);
+      for (int i = 0; i < P.cols(); ++i) {
+        const Eigen::Vector2d expected =
+            projected_disc_centroid(K, P.col(i), e1, e2, cam.config().dot_radius_m);
+        EXPECT_LT((measured.col(i) - expected).norm(), 0.1)
+            << shape.cols() << " points, pose " << pose << ", point " << i;
+      }
+    }
+  }
+}
+
+// The goal image of a target checked before a run: apart, whole, found in order; and each way
+// it fails.
+TEST(RenderedCamera, GoalDotsOfATarget) {
+  RenderedCamera cam(experiment_camera());
+  Target grid;
+  grid.depth_m = 0.6;
+  grid.points_target_m = Target::square_grid(0.0254, 3);
+  EXPECT_EQ(cam.goal_dots(grid.all_points_goal()).problem, GoalDots::Problem::kNone);
+  // Points 8 mm apart carry dots of 4 mm radius that touch: points 0 and 1 are the first pair.
+  Target tight = grid;
+  tight.points_target_m = Target::square_grid(0.008, 3);
+  GoalDots g = cam.goal_dots(tight.all_points_goal());
+  EXPECT_EQ(g.problem, GoalDots::Problem::kOverlap);
+  EXPECT_EQ(g.point, 0);
+  EXPECT_EQ(g.other_point, 1);
+  EXPECT_NEAR(g.spacing_m, 0.008, 1e-15);
+  // A circle of 0.13 m radius at 0.6 m: point 2 (straight down, +y) is 260 px below the centre
+  // of a 480 px high image; points 0 (+x: 260 + 8 px of the 320 px half width) and 1 (184 + 8
+  // px down and right) are whole.
+  Target wide;
+  wide.depth_m = 0.6;
+  wide.points_target_m = Target::circle(0.13, 8);
+  g = cam.goal_dots(wide.all_points_goal());
+  EXPECT_EQ(g.problem, GoalDots::Problem::kOffImage);
+  EXPECT_EQ(g.point, 2);
+  // Dots 8.4 mm apart at 3 m: 0.4 mm of gap is 0.16 px in the image, and the rims merge.
+  Target far = grid;
+  far.depth_m = 3.0;
+  far.points_target_m = Target::square_grid(0.0084, 3);
+  g = cam.goal_dots(far.all_points_goal());
+  EXPECT_EQ(g.problem, GoalDots::Problem::kNotFound);
 }
 
 TEST(RenderedCamera, SensorNoiseIsSeededAndSmall) {

@@ -187,10 +187,13 @@ TEST(TargetSpec, ErrorsNameFileLineColumn) {
             "t.yaml:4:18: target.points: controller 'h2' (law hvs) estimates the homography of "
             "the target's plane: these points are not on one plane (expected a planar target, "
             "or only ibvs, pcsh and plugin laws)");
-  EXPECT_EQ(one_error(kServo + "target: {circle: {n: 4}}\nplant: {kind: puma560}\n"),
-            "t.yaml:4:18: target.circle: the puma560 work cell renders the paper's square's "
-            "dots: target.circle is only used with plant.kind: kinematic (expected no "
-            "target.circle with plant.kind: puma560)");
+  EXPECT_EQ(parse_ok(kServo + "target: {circle: {n: 4}}\nplant: {kind: puma560}\n").target.circle.n,
+            4);
+  EXPECT_EQ(one_error(kServo + "target: {points: [[0, 0, 0], [0.02, 0, 0], [0, 0.02, 0], "
+                               "[0.02, 0.02, 0.01]]}\nplant: {kind: puma560}\n"),
+            "t.yaml:4:18: target.points: the puma560 work cell renders each point as a dot on "
+            "the target's plane: these points are not on one plane (expected points on one "
+            "plane with plant.kind: puma560)");
   EXPECT_EQ(one_error(kStudy + "controllers: [hvs]\n"),
             "t.yaml:4:14: controllers: controllers is only used with study: servo (expected "
             "study: servo, or no controllers)");
