@@ -103,7 +103,7 @@ BENCHMARK(BM_ArmIbvsIteration)->Unit(benchmark::kMicrosecond);
 // One whole IBVS episode on the arm through the servo loop (run_episode: reset by IK, then
 // render, detect, match, command, 33 ODE steps per iteration until converged), 30 deg about the
 // optical axis, on the paper's 5.08 cm square (arg 0) or an n x n grid on it (arg n); the
-// counter us_per_iteration is the episode's time over its iterations.
+// counter per_iteration is the episodes' CPU time over their iterations.
 void BM_ArmEpisodeOnTarget(benchmark::State& state) {
   vs::EpisodeSetup setup;
   setup.target = vs::Target{0.0254, 0.60};
@@ -135,8 +135,7 @@ void BM_ArmEpisodeOnTarget(benchmark::State& state) {
   state.counters["points"] = setup.target.size();
   state.counters["iterations"] =
       benchmark::Counter(static_cast<double>(iterations), benchmark::Counter::kAvgIterations);
-  state.counters["us_per_iteration"] = benchmark::Counter(
-      static_cast<double>(iterations) * 1e-6,
-      benchmark::Counter::kIsRate | benchmark::Counter::kInvert);
+  state.counters["per_iteration"] = benchmark::Counter(
+      static_cast<double>(iterations), benchmark::Counter::kIsRate | benchmark::Counter::kInvert);
 }
 BENCHMARK(BM_ArmEpisodeOnTarget)->Arg(0)->Arg(3)->Unit(benchmark::kMillisecond);
