@@ -15,6 +15,7 @@
 #include "control/law_options.h"
 #include "episode/halt_rules.h"
 #include "plant/puma560_plant.h"
+#include "scene/target.h"
 #include "scene/task.h"
 #include "spec/expectation.h"
 
@@ -56,8 +57,9 @@ struct TargetCircleSpec {
 enum class TargetShape { kPaperSquare, kGrid, kCircle, kPoints };
 
 struct TargetSpec {
-  double half_size_m = 0.1;  // corners at +-half_size_m (docs/SIMULATION.md on the paper's 0.1 m)
-  double depth_m = 1.4;      // distance of the target frame from the goal camera (scene/target.h)
+  // The defaults are the scene's (scene/target.h; docs/SIMULATION.md on the paper's 0.1 m).
+  double half_size_m = Target{}.half_size_m;  // corners at +-half_size_m
+  double depth_m = Target{}.depth_m;          // distance of the target frame from the goal camera
   TargetShape shape = TargetShape::kPaperSquare;
   TargetGridSpec square;
   TargetCircleSpec circle;
