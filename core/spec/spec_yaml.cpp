@@ -96,6 +96,20 @@ constexpr double kMinPixelSizeM = 1e-7, kMaxPixelSizeM = 1e-2;
 constexpr double kMaxPrincipalPointPx = 1e6;
 constexpr double kMinTargetLengthM = 1e-6, kMaxTargetLengthM = 1e3;
 constexpr double kMaxSigmaPx = 1e3;  // noise.sigma_px, as noise.quantization_px
+// The gain tuning's single-DOF displacements (gains.auto): from a micron, the smallest target
+// length, to 1000 m, the farthest any start may be; from a millionth of a degree to a full turn,
+// the largest start rotation. The paper's errors are 0.1-1 m and 10-80 deg (docs/SIMULATION.md);
+// a displacement of 1e300 m made the start pose, and every tuned gain, meaningless.
+constexpr double kMinTuningTranslationM = 1e-6, kMaxTuningTranslationM = 1e3;
+constexpr double kMinTuningRotationDeg = 1e-6, kMaxTuningRotationDeg = 360;
+// The believed focal length over the true one (calibration_error.focal_scale): a thousandth to
+// a thousand times, far past any calibration (the paper's coarse one is off by a few per cent)
+// and, with the camera's own range, a believed focal length of 1e-5..1e11 px, far from overflow.
+constexpr double kMinFocalScale = 1e-3, kMaxFocalScale = 1e3;
+// The hand-eye transform (the arm's true T_flange_cam and the calibration error's): each
+// translation component within 1 m, past the PUMA 560's own reach of about 0.9 m (a wrist camera
+// sits a few cm from the flange), each rotation component within a full turn.
+constexpr double kMaxHandEyeTranslationM = 1, kMaxHandEyeRotationDeg = 360;
 
 // Where errors go, and where each path was in the YAML: spec/yaml_context.h.
 using detail::Context;
@@ -934,8 +948,9 @@ template <class A> void visit(A& a, NoiseSpec& n) {
 
 template <class A> void visit(A& a, AutoGainsView& g) {
   a.number("iterations", g.g->auto_iterations, in(1, kMaxTuningIterations));
-  a.number("translation_m", g.g->auto_translation_m, gt(0));
-  a.number("rotation_deg", g.g->auto_rotation_deg, gt(0));
+  a.number("translation_m", g.g->auto_translation_m,
+           in(kMinTuningTranslationM, kMaxTuningTranslationM));
+  a.number("rotation_deg", g.g->auto_rotation_deg, in(kMinTuningRotationDeg, kMaxTuningRotationDeg));
 }
 
 Names<std::string> words(const std::vector<std::string>& w) {
@@ -988,13 +1003,26 @@ template <class A> void visit(A& a, RigidSpec& r) {
   a.number("theta_u_deg", r.theta_u_deg);
 }
 
+// A hand-eye transform (plant.hand_eye, calibration_error.hand_eye): a RigidSpec within the
+// hand-eye's ranges.
+struct HandEyeView {
+  RigidSpec* r;
+};
+template <class A> void visit(A& a, HandEyeView& h) {
+  a.number("translation_m", h.r->translation_m,
+           in(-kMaxHandEyeTranslationM, kMaxHandEyeTranslationM));
+  a.number("theta_u_deg", h.r->theta_u_deg, in(-kMaxHandEyeRotationDeg, kMaxHandEyeRotationDeg));
+}
+
 // calibration_error's believed intrinsics: on every plant (the kinematic plant's alone).
 struct IntrinsicsErrorView {
   CalibrationErrorSpec* c;
 };
 template <class A> void visit(A& a, IntrinsicsErrorView& v) {
-  a.number("focal_scale", v.c->focal_scale, gt(0));
-  a.number("principal_point_px", v.c->principal_point_px);
+  a.number("focal_scale", v.c->focal_scale, in(kMinFocalScale, kMaxFocalScale));
+  // An offset within the camera's own range of principal points.
+  a.number("principal_point_px", v.c->principal_point_px,
+           in(-kMaxPrincipalPointPx, kMaxPrincipalPointPx));
 }
 
 // The work cell's calibration_error: the hand-eye's too; the writer leaves it out when it is
@@ -1002,7 +1030,8 @@ template <class A> void visit(A& a, IntrinsicsErrorView& v) {
 template <class A> void visit(A& a, CalibrationErrorSpec& c) {
   const bool no_hand_eye = c.hand_eye.translation_m == std::array<double, 3>{0, 0, 0} &&
                            c.hand_eye.theta_u_deg == std::array<double, 3>{0, 0, 0};
-  if (!A::kWriting || !no_hand_eye) a.sub("hand_eye", c.hand_eye);
+  HandEyeView hand_eye{&c.hand_eye};
+  if (!A::kWriting || !no_hand_eye) a.sub("hand_eye", hand_eye);
   IntrinsicsErrorView v{&c};
   visit(a, v);
 }
@@ -1037,7 +1066,8 @@ template <class A> void visit(A& a, PlantSpec& p) {
   a.flag("friction", c.friction);
   a.number("joint_limit_margin_rad", c.joint_limit_margin_rad, in(0, 0.5));
   a.number("goal_joints_deg", arm->goal_joints_deg);
-  a.sub("hand_eye", arm->hand_eye);
+  HandEyeView hand_eye{&arm->hand_eye};
+  a.sub("hand_eye", hand_eye);
   a.sub("calibration_error", p.calibration_error);
   a.number("dot_radius_m", arm->camera.dot_radius_m, gt(0));
   a.number("sensor_noise_grey", arm->camera.noise_sigma_grey, in(0, 255));
