@@ -15,6 +15,26 @@ cv::Matx33d camera_matrix(const Intrinsics& K) {
 }
 cv::Vec<double, 5> coefficients(const Distortion& d) { return {d.k1, d.k2, d.p1, d.p2, d.k3}; }
 
+// OpenCV on Eigen storage: column-major 3xN and 2xN matrices without gaps are N points of 3
+// and 2 contiguous doubles, OpenCV's Nx1 multi-channel layout, so the Mats wrap the Eigen
+// storage (projectPoints only reads the points; undistortPoints reads `in`, writes `out`).
+void project_contiguous(const Intrinsics& K, const Distortion& d, const double* P_cam, double* px,
+                        int n) {
+  cv::Mat obj(n, 1, CV_64FC3, const_cast<double*>(P_cam)), img(n, 1, CV_64FC2, px);
+  cv::projectPoints(obj, cv::Vec3d(0, 0, 0), cv::Vec3d(0, 0, 0), camera_matrix(K),
+                    coefficients(d), img);
+}
+
+void undistort_contiguous(const Intrinsics& intrinsics, const Distortion& d, const double* in,
+                          double* out, int n) {
+  cv::Mat src(n, 1, CV_64FC2, const_cast<double*>(in)), dst(n, 1, CV_64FC2, out);
+  const cv::Matx33d K = camera_matrix(intrinsics);
+  // OpenCV's fixed-point iteration; its EPS test is the reprojection error in normalized
+  // coordinates. 1e-12 there is ~1e-9 px, below anything the metrics print.
+  cv::undistortPoints(src, dst, K, coefficients(d), cv::noArray(), K,
+                      cv::TermCriteria(cv::TermCriteria::COUNT | cv::TermCriteria::EPS, 200, 1e-12));
+}
+
 }  // namespace
 
 double distorted_radius(const Distortion& d, double r) {
@@ -56,27 +76,28 @@ void Lens::image_px(const Eigen::Ref<const Eigen::Matrix3Xd>& P, Eigen::Ref<Eige
     for (int i = 0; i < n; ++i) px.col(i) = K_.project(P.col(i));
     return;
   }
-  // Column-major 3xN and 2xN matrices are N points of 3 and 2 contiguous doubles: OpenCV's
-  // Nx1 multi-channel layout, so the Mats wrap the Eigen storage.
-  Eigen::Matrix3Xd Pc = P;  // contiguous, whatever the Ref's stride
-  Eigen::Matrix2Xd out(2, n);
-  cv::Mat obj(n, 1, CV_64FC3, Pc.data()), img(n, 1, CV_64FC2, out.data());
-  cv::projectPoints(obj, cv::Vec3d(0, 0, 0), cv::Vec3d(0, 0, 0), camera_matrix(K_),
-                    coefficients(d_), img);
-  px = out;
+  if (P.outerStride() == 3 && px.outerStride() == 2) {
+    project_contiguous(K_, d_, P.data(), px.data(), n);
+  } else {  // contiguous copies, whatever the Refs' strides
+    const Eigen::Matrix3Xd Pc = P;
+    Eigen::Matrix2Xd out(2, n);
+    project_contiguous(K_, d_, Pc.data(), out.data(), n);
+    px = out;
+  }
 }
 
 void Lens::undistort_px(Eigen::Ref<Eigen::Matrix2Xd> px) const {
   if (!distorted()) return;
   const int n = static_cast<int>(px.cols());
-  Eigen::Matrix2Xd in = px, out(2, n);
-  cv::Mat src(n, 1, CV_64FC2, in.data()), dst(n, 1, CV_64FC2, out.data());
-  const cv::Matx33d K = camera_matrix(K_);
-  // OpenCV's fixed-point iteration; its EPS test is the reprojection error in normalized
-  // coordinates. 1e-12 there is ~1e-9 px, below anything the metrics print.
-  cv::undistortPoints(src, dst, K, coefficients(d_), cv::noArray(), K,
-                      cv::TermCriteria(cv::TermCriteria::COUNT | cv::TermCriteria::EPS, 200, 1e-12));
-  px = out;
+  if (n <= kMaxTargetPoints && px.outerStride() == 2) {
+    const FeaturesN in = px;  // a target's points fit inside the matrix (camera/features.h)
+    undistort_contiguous(K_, d_, in.data(), px.data(), n);
+  } else {
+    const Eigen::Matrix2Xd in = px;
+    Eigen::Matrix2Xd out(2, n);
+    undistort_contiguous(K_, d_, in.data(), out.data(), n);
+    px = out;
+  }
 }
 
 }  // namespace vs

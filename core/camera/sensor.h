@@ -63,17 +63,34 @@ class IdealCamera final : public FeatureSensor {
   template <int Cols>
   SenseStatus measure_points(const Points3Of<Cols>& P_cam, FeaturesOf<Cols>* truth,
                              FeaturesOf<Cols>* measured) {
+    if (!lens_.distorted()) return measure_pinhole(P_cam, truth, measured);
     FeaturesOf<Cols> image;
     lens_.features(P_cam, truth, &image);
-    if (lens_.intrinsics().finite() || lens_.distorted())
-      for (int i = 0; i < P_cam.cols(); ++i)
-        if (!lens_.in_field(P_cam.col(i)) || !lens_.on_image(image.col(i))) {
-          *measured = *truth;
-          return SenseStatus::kFeatureLost;
-        }
+    for (int i = 0; i < P_cam.cols(); ++i)
+      if (!lens_.in_field(P_cam.col(i)) || !lens_.on_image(image.col(i))) {
+        *measured = *truth;
+        return SenseStatus::kFeatureLost;
+      }
     *measured = image;
     noise_.apply(*measured);
     lens_.to_given(measured);
+    return SenseStatus::kOk;
+  }
+  // Without distortion the image pixels are the features (Lens::image_px is the pinhole's
+  // projection, every point is in the field and to_given changes nothing): the same numbers as
+  // the lens path, projected in place.
+  template <int Cols>
+  SenseStatus measure_pinhole(const Points3Of<Cols>& P_cam, FeaturesOf<Cols>* truth,
+                              FeaturesOf<Cols>* measured) {
+    const Intrinsics& K = lens_.intrinsics();
+    const int n = static_cast<int>(P_cam.cols());
+    truth->resize(2, n);
+    for (int i = 0; i < n; ++i) truth->col(i) = K.project(P_cam.col(i));
+    *measured = *truth;
+    if (K.finite())
+      for (int i = 0; i < n; ++i)
+        if (!lens_.on_image(truth->col(i))) return SenseStatus::kFeatureLost;
+    noise_.apply(*measured);
     return SenseStatus::kOk;
   }
   static NoiseModel gaussian(double sigma_px) {
