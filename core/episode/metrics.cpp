@@ -37,11 +37,16 @@ const MetricInfo* find_metric(std::string_view name) {
   return nullptr;
 }
 
-// The samples of the kFinal, kMax and kSum metrics ("at each iteration", section 3.2; the
-// initial pose counts).
+namespace {
+
+// The value metric `m` samples at this iteration (`previous`: the last sample accumulated, null
+// at the first), or nothing when this iteration has none (no image yet, a lost feature): the
+// samples of the kFinal, kMax and kSum metrics ("at each iteration", section 3.2; the initial
+// pose counts). Always inlined: accumulate_metrics calls it once per metric with the metric a
+// constant, so that each call folds to its own case.
 template <int Cols>
-std::optional<double> metric_sample(Metric m, const MetricSampleOf<Cols>& now,
-                                    const MetricSampleOf<Cols>* previous) {
+[[gnu::always_inline]] inline std::optional<double> metric_sample(
+    Metric m, const MetricSampleOf<Cols>& now, const MetricSampleOf<Cols>* previous) {
   switch (m) {
     case Metric::final_error_px:
       if (!now.imaged) return std::nullopt;
@@ -69,6 +74,8 @@ std::optional<double> metric_sample(Metric m, const MetricSampleOf<Cols>& now,
   return std::nullopt;
 }
 
+}  // namespace
+
 double metric_value(const EpisodeResult& r, Metric m) {
   switch (m) {
 #define VS_METRIC(cxx_type, name, unit, accumulate, summary) \
@@ -88,30 +95,39 @@ void set_metric_value(EpisodeResult* r, Metric m, double v) {
   }
 }
 
-template <int Cols>
-void accumulate_metrics(const MetricSampleOf<Cols>& now, const MetricSampleOf<Cols>* previous,
-                        EpisodeResult* r) {
-  for (const MetricInfo& info : metric_table()) {
-    if (info.accumulate == Accumulate::kCommands || info.accumulate == Accumulate::kWallClock)
-      continue;
-    const std::optional<double> v = metric_sample(info.id, now, previous);
-    if (!v) continue;
-    switch (info.accumulate) {
-      case Accumulate::kFinal: set_metric_value(r, info.id, *v); break;
-      case Accumulate::kMax:
-        set_metric_value(r, info.id, std::max(metric_value(*r, info.id), *v));
-        break;
-      case Accumulate::kSum: set_metric_value(r, info.id, metric_value(*r, info.id) + *v); break;
-      case Accumulate::kCommands:
-      case Accumulate::kWallClock: break;
-    }
+namespace {
+
+// Metric M's share of an iteration, chosen at compile time by its accumulation A: M's case of
+// the sample's switch, and the result's field written directly (the loop sets kCommands and
+// kWallClock itself).
+template <Accumulate A, Metric M, int Cols, typename T>
+[[gnu::always_inline]] inline void fold_metric(const MetricSampleOf<Cols>& now,
+                                               const MetricSampleOf<Cols>* previous, T* field) {
+  if constexpr (A == Accumulate::kFinal || A == Accumulate::kMax || A == Accumulate::kSum) {
+    const std::optional<double> v = metric_sample(M, now, previous);
+    if (!v) return;
+    if constexpr (A == Accumulate::kFinal)
+      *field = static_cast<T>(*v);
+    else if constexpr (A == Accumulate::kMax)
+      *field = static_cast<T>(std::max(static_cast<double>(*field), *v));
+    else
+      *field = static_cast<T>(static_cast<double>(*field) + *v);
   }
 }
 
-template std::optional<double> metric_sample(Metric, const MetricSampleOf<kNumPoints>&,
-                                             const MetricSampleOf<kNumPoints>*);
-template std::optional<double> metric_sample(Metric, const MetricSampleOf<Eigen::Dynamic>&,
-                                             const MetricSampleOf<Eigen::Dynamic>*);
+}  // namespace
+
+// Every metric of the table in table order, each expanded from its VS_METRIC line.
+template <int Cols>
+void accumulate_metrics(const MetricSampleOf<Cols>& now, const MetricSampleOf<Cols>* previous,
+                        EpisodeResult* r) {
+  using namespace metric_words;
+#define VS_METRIC(cxx_type, name, unit, accumulate, summary) \
+  fold_metric<accumulate, Metric::name>(now, previous, &r->name);
+#include "episode/metric_table.inc"
+#undef VS_METRIC
+}
+
 template void accumulate_metrics(const MetricSampleOf<kNumPoints>&,
                                  const MetricSampleOf<kNumPoints>*, EpisodeResult*);
 template void accumulate_metrics(const MetricSampleOf<Eigen::Dynamic>&,
