@@ -25,142 +25,197 @@ double plane_distance(const Target& target, const Pose& T_goal_cam) {
   return target.distance_goal_m() - target.normal_goal().dot(T_goal_cam.t);
 }
 
-// The loop for the point types of Cols (camera/features.h): the paper's 4 points fixed-size,
-// N at run time; the same statements for both.
+// The episode's depth estimates (section 3.3, control/depth_estimate.h): the goal's depths and
+// plane distance, and those seen from the initial camera pose T_initial.
 template <int Cols>
-EpisodeResult run_episode_of(const Episode& ep, const EpisodeSetup& setup, Controller& controller,
-                             Plant& plant, FeatureSensor& sensor, EpisodeObserver* observer) {
-  using MetricSample = MetricSampleOf<Cols>;
-  const auto t0 = std::chrono::steady_clock::now();
-  EpisodeResult res;
-  HaltMonitor monitor(setup.halt);
-  const Points3Of<Cols> P_goal = setup.target.points_goal_of<Cols>();
+DepthEstimate depth_estimate_of(DepthMode mode, const Goal& goal, const Target& target,
+                                const Points3Of<Cols>& P_goal, const Pose& T_initial) {
+  return DepthEstimate(mode, goal.z_m, goal.distance_m,
+                       DepthsN(points_in_camera(P_goal, T_initial).row(2).transpose()),
+                       plane_distance(target, T_initial));
+}
 
-  // The goal image is what the camera sees at the goal; the controller gets it noise-free,
-  // as a stored reference image would be (after averaging).
-  const Goal goal = make_goal<Cols>(setup.target, sensor);
-  const FeaturesOf<Cols> goal_px = goal.px;
-  controller.reset(goal);
-  sensor.reset(ep.seed);
-  if (observer) observer->on_start(ep);
+// The metrics' side of the loop: each iteration's sample is filled in place (the sensor measures
+// into it) and folded into the result once, beside the previous sample. The two samples
+// alternate, so nothing is copied from one iteration to the next; what is the same at every
+// iteration (the goal features, the principal point) is written once.
+template <int Cols>
+class MetricRecorder {
+ public:
+  using Sample = MetricSampleOf<Cols>;
 
-  auto finish = [&](Outcome o) {
-    res.outcome = o;
-    res.wall_us = std::chrono::duration_cast<std::chrono::microseconds>(
-                      std::chrono::steady_clock::now() - t0).count();
-    if (observer) observer->on_end(ep, res);
-    return res;
-  };
+  MetricRecorder(int num_points, const FeaturesOf<Cols>& goal_px,
+                 const Eigen::Vector2d& principal_point_px)
+      : samples_{Sample(num_points), Sample(num_points)} {
+    for (Sample& s : samples_) {
+      s.imaged = true;
+      s.goal_px = goal_px;
+      s.principal_point_px = principal_point_px;
+    }
+  }
 
-  const StepStatus placed = plant.reset(ep.T_goal_cam_initial);
-  if (placed == StepStatus::kUnreachable) return finish(Outcome::kUnreachable);
-  if (placed != StepStatus::kOk) return finish(Outcome::kNumerical);
+  // This iteration's sample of an imaged target: the caller sets its pose, features and
+  // features_found, then records it.
+  Sample& current() { return samples_[current_]; }
+  // Folds current() into the metrics of `r`; it becomes the previous sample.
+  void record(EpisodeResult* r) {
+    fold(samples_[current_], r);
+    current_ = 1 - current_;
+  }
+  // The last sample of an episode whose camera no longer images the target: the pose only.
+  void record_unimaged(const Pose& T_goal_cam, EpisodeResult* r) {
+    Sample unimaged;
+    unimaged.T_goal_cam = T_goal_cam;
+    fold(unimaged, r);
+  }
 
-  const Pose T_initial = plant.camera();
-  const DepthEstimate depth(ep.depth, goal.z_m, goal.distance_m,
-                            DepthsN(points_in_camera(P_goal, T_initial).row(2).transpose()),
-                            plane_distance(setup.target, T_initial));
+ private:
+  void fold(const Sample& now, EpisodeResult* r) {
+    accumulate_metrics(now, has_previous_ ? &samples_[1 - current_] : nullptr, r);
+    has_previous_ = true;
+  }
 
-  const Eigen::Vector2d principal_point(sensor.intrinsics().u0_px, sensor.intrinsics().v0_px);
-  std::optional<MetricSample> previous;  // the last sample accumulated
-  auto record = [&](const MetricSample& sample) {
-    accumulate_metrics(sample, previous ? &*previous : nullptr, &res);
-    previous = sample;
-  };
+  Sample samples_[2];
+  int current_ = 0;
+  bool has_previous_ = false;
+};
 
-  IterationState st;
-  st.episode = &ep;
-  st.goal_px = goal.px;
-  st.num_joints = plant.num_joints();
+// One episode of the loop for the point types of Cols (camera/features.h): the paper's 4 points
+// fixed-size, N at run time; the same statements for both.
+template <int Cols>
+class ServoLoop {
+ public:
+  ServoLoop(const Episode& ep, const EpisodeSetup& setup, Controller& controller, Plant& plant,
+            FeatureSensor& sensor, EpisodeObserver* observer)
+      : ep_(ep), setup_(setup), controller_(controller), plant_(plant), sensor_(sensor),
+        observer_(observer), t0_(std::chrono::steady_clock::now()), monitor_(setup.halt),
+        P_goal_(setup.target.points_goal_of<Cols>()),
+        // The goal image is what the camera sees at the goal; the controller gets it noise-free,
+        // as a stored reference image would be (after averaging).
+        goal_(make_goal<Cols>(setup.target, sensor)), goal_px_(goal_.px),
+        metrics_(static_cast<int>(P_goal_.cols()), goal_px_,
+                 Eigen::Vector2d(sensor.intrinsics().u0_px, sensor.intrinsics().v0_px)) {}
 
-  Observation obs;
-  for (int k = 0;; ++k) {
-    if (setup.cancel && setup.cancel->load(std::memory_order_relaxed)) return finish(Outcome::kNumerical);
-    const Pose T = plant.camera();
-    const Points3Of<Cols> P_cam = points_in_camera(P_goal, T);
+  EpisodeResult run() {
+    controller_.reset(goal_);
+    sensor_.reset(ep_.seed);
+    if (observer_) observer_->on_start(ep_);
+
+    const StepStatus placed = plant_.reset(ep_.T_goal_cam_initial);
+    if (placed == StepStatus::kUnreachable) return finish(Outcome::kUnreachable);
+    if (placed != StepStatus::kOk) return finish(Outcome::kNumerical);
+    const DepthEstimate depth =
+        depth_estimate_of<Cols>(ep_.depth, goal_, setup_.target, P_goal_, plant_.camera());
+
+    st_.episode = &ep_;
+    st_.goal_px = goal_.px;
+    st_.num_joints = plant_.num_joints();
+    for (int k = 0;; ++k)
+      if (const std::optional<Outcome> o = iterate(k, depth)) return finish(*o);
+  }
+
+ private:
+  // Iteration k (0 at the initial pose): measure, record the metrics, check the halting rules,
+  // command, move. The outcome when the episode ends here. Inlined into run()'s loop: as a call
+  // it costs about 30 instructions an iteration (callgrind).
+  [[gnu::always_inline]] std::optional<Outcome> iterate(int k, const DepthEstimate& depth) {
+    if (setup_.cancel && setup_.cancel->load(std::memory_order_relaxed)) return Outcome::kNumerical;
+    const Pose T = plant_.camera();
+    const Points3Of<Cols> P_cam = points_in_camera(P_goal_, T);
     // A point at or behind the camera has no image: end before projecting it. Unlike the other
     // failure rules this one holds at the initial pose too: such a start cannot be servoed.
     if ((P_cam.row(2).array() <= 0.0).any()) {
-      res.iterations = k;
-      MetricSample unimaged;
-      unimaged.T_goal_cam = T;
-      record(unimaged);
-      return finish(Outcome::kDepth);
+      res_.iterations = k;
+      metrics_.record_unimaged(T, &res_);
+      return Outcome::kDepth;
     }
-    FeaturesOf<Cols> truth, measured;
-    const SenseStatus sensed = sensor.measure(P_cam, &truth, &measured);
-
-    if (observer) {
-      st.iteration = k;
-      st.T_goal_cam = T;
-      st.true_px = truth;
-      st.measured_px = measured;
-      st.joints_rad = plant.joints();
-      st.twist = Twist{};
-      st.mean_error_px = mean_error_px(measured, goal_px);
-    }
+    MetricSampleOf<Cols>& sample = metrics_.current();
+    const FeaturesOf<Cols>& truth = sample.true_px;
+    const FeaturesOf<Cols>& measured = sample.measured_px;
+    const SenseStatus sensed = sensor_.measure(P_cam, &sample.true_px, &sample.measured_px);
+    if (observer_) show(k, T, truth, measured);
 
     // Metrics include the initial pose (section 3.2: "at each iteration"); results files never
     // see NaN or infinity.
     const bool finite = T.R.allFinite() && T.t.allFinite() && truth.allFinite() &&
                         (sensed != SenseStatus::kOk || measured.allFinite());
-    res.iterations = k;
-    if (finite) {
-      MetricSample sample;
-      sample.T_goal_cam = T;
-      sample.imaged = true;
-      sample.features_found = sensed == SenseStatus::kOk;
-      sample.measured_px = measured;
-      sample.true_px = truth;
-      sample.goal_px = goal_px;
-      sample.principal_point_px = principal_point;
-      record(sample);
-    }
-
-    auto halt = [&](Outcome o) {
-      if (observer) observer->on_iteration(st);
-      return finish(o);
-    };
+    res_.iterations = k;
     if (!finite) return halt(Outcome::kNumerical);
-    if (sensed == SenseStatus::kFeatureLost) return halt(Outcome::kFeatureLost);
+    sample.T_goal_cam = T;
+    sample.features_found = sensed == SenseStatus::kOk;
+    metrics_.record(&res_);  // `sample` is now the previous one, unchanged until the next measure
 
-    if (auto o = monitor.check<Cols>(k, measured, goal_px, P_cam.row(2).transpose(), T.t.norm(),
-                                     sensor.intrinsics()))
+    if (sensed == SenseStatus::kFeatureLost) return halt(Outcome::kFeatureLost);
+    if (auto o = monitor_.check<Cols>(k, measured, goal_px_, P_cam.row(2).transpose(), T.t.norm(),
+                                      sensor_.intrinsics()))
       return halt(*o);
 
-    obs.px = measured;
-    obs.iteration = k;
-    obs.depth = depth.mode();
-    obs.z_hat_m = depth.z_hat_m(DepthsN(P_cam.row(2).transpose()));  // section 3.3 (control/depth_estimate.h)
-    obs.d_hat_m = depth.d_hat_m();
-
+    obs_.px = measured;
+    obs_.iteration = k;
+    obs_.depth = depth.mode();
+    obs_.z_hat_m = depth.z_hat_m(DepthsN(P_cam.row(2).transpose()));
+    obs_.d_hat_m = depth.d_hat_m();
     Twist tw;
-    if (controller.command(obs, goal, &tw) != CommandStatus::kOk || !tw.finite())
+    if (controller_.command(obs_, goal_, &tw) != CommandStatus::kOk || !tw.finite())
       return halt(Outcome::kNumerical);
-    if (observer) {
-      st.twist = tw;
-      observer->on_iteration(st);
+    if (observer_) {
+      st_.twist = tw;
+      observer_->on_iteration(st_);
     }
 
-    const StepStatus moved = plant.apply(tw);
-    if (moved == StepStatus::kJointLimit) {
-      res.iterations = k + 1;
-      return finish(Outcome::kJointLimit);
-    }
-    if (moved != StepStatus::kOk) {
-      res.iterations = k + 1;
-      return finish(Outcome::kNumerical);
-    }
+    const StepStatus moved = plant_.apply(tw);
+    if (moved == StepStatus::kOk) return std::nullopt;
+    res_.iterations = k + 1;
+    return moved == StepStatus::kJointLimit ? Outcome::kJointLimit : Outcome::kNumerical;
   }
-}
+
+  // What observers see of iteration k before the command (the twist is zero until commanded).
+  void show(int k, const Pose& T, const FeaturesOf<Cols>& truth, const FeaturesOf<Cols>& measured) {
+    st_.iteration = k;
+    st_.T_goal_cam = T;
+    st_.true_px = truth;
+    st_.measured_px = measured;
+    st_.joints_rad = plant_.joints();
+    st_.twist = Twist{};
+    st_.mean_error_px = mean_error_px(measured, goal_px_);
+  }
+  // The episode ends at an iteration observers have seen measured but not commanded.
+  Outcome halt(Outcome o) {
+    if (observer_) observer_->on_iteration(st_);
+    return o;
+  }
+  EpisodeResult finish(Outcome o) {
+    res_.outcome = o;
+    res_.wall_us = std::chrono::duration_cast<std::chrono::microseconds>(
+                       std::chrono::steady_clock::now() - t0_).count();
+    if (observer_) observer_->on_end(ep_, res_);
+    return res_;
+  }
+
+  const Episode& ep_;
+  const EpisodeSetup& setup_;
+  Controller& controller_;
+  Plant& plant_;
+  FeatureSensor& sensor_;
+  EpisodeObserver* observer_;
+  const std::chrono::steady_clock::time_point t0_;
+  EpisodeResult res_;
+  HaltMonitor monitor_;
+  const Points3Of<Cols> P_goal_;
+  const Goal goal_;
+  const FeaturesOf<Cols> goal_px_;
+  MetricRecorder<Cols> metrics_;
+  IterationState st_;
+  Observation obs_;
+};
 
 }  // namespace
 
 EpisodeResult run_episode(const Episode& ep, const EpisodeSetup& setup, Controller& controller,
                           Plant& plant, FeatureSensor& sensor, EpisodeObserver* observer) {
   return setup.target.size() == kNumPoints
-             ? run_episode_of<kNumPoints>(ep, setup, controller, plant, sensor, observer)
-             : run_episode_of<Eigen::Dynamic>(ep, setup, controller, plant, sensor, observer);
+             ? ServoLoop<kNumPoints>(ep, setup, controller, plant, sensor, observer).run()
+             : ServoLoop<Eigen::Dynamic>(ep, setup, controller, plant, sensor, observer).run();
 }
 
 }  // namespace vs
