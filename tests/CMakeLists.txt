@@ -9,6 +9,9 @@ target_compile_definitions(vs_unit_tests PRIVATE
   VS_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 gtest_discover_tests(vs_unit_tests DISCOVERY_TIMEOUT 60)
 
+# Heap allocations per servo iteration (its own executable: it replaces malloc to count).
+add_subdirectory(allocations)
+
 # Spec-driven tests: each tests/specs/*.yaml is run through the real vsrun binary.
 if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/specs/CMakeLists.txt)
   add_subdirectory(specs)
