@@ -37,16 +37,11 @@ const MetricInfo* find_metric(std::string_view name) {
   return nullptr;
 }
 
-namespace {
-
-// The value metric `m` samples at this iteration (`previous`: the last sample accumulated, null
-// at the first), or nothing when this iteration has none (no image yet, a lost feature): the
-// samples of the kFinal, kMax and kSum metrics ("at each iteration", section 3.2; the initial
-// pose counts). Always inlined: accumulate_metrics calls it once per metric with the metric a
-// constant, so that each call folds to its own case.
+// The samples of the kFinal, kMax and kSum metrics ("at each iteration", section 3.2; the
+// initial pose counts).
 template <int Cols>
-[[gnu::always_inline]] inline std::optional<double> metric_sample(
-    Metric m, const MetricSampleOf<Cols>& now, const MetricSampleOf<Cols>* previous) {
+std::optional<double> metric_sample(Metric m, const MetricSampleOf<Cols>& now,
+                                    const MetricSampleOf<Cols>* previous) {
   switch (m) {
     case Metric::final_error_px:
       if (!now.imaged) return std::nullopt;
@@ -74,8 +69,6 @@ template <int Cols>
   return std::nullopt;
 }
 
-}  // namespace
-
 double metric_value(const EpisodeResult& r, Metric m) {
   switch (m) {
 #define VS_METRIC(cxx_type, name, unit, accumulate, summary) \
@@ -101,8 +94,7 @@ namespace {
 // the sample's switch, and the result's field written directly (the loop sets kCommands and
 // kWallClock itself).
 template <Accumulate A, Metric M, int Cols, typename T>
-[[gnu::always_inline]] inline void fold_metric(const MetricSampleOf<Cols>& now,
-                                               const MetricSampleOf<Cols>* previous, T* field) {
+void fold_metric(const MetricSampleOf<Cols>& now, const MetricSampleOf<Cols>* previous, T* field) {
   if constexpr (A == Accumulate::kFinal || A == Accumulate::kMax || A == Accumulate::kSum) {
     const std::optional<double> v = metric_sample(M, now, previous);
     if (!v) return;
@@ -117,10 +109,12 @@ template <Accumulate A, Metric M, int Cols, typename T>
 
 }  // namespace
 
-// Every metric of the table in table order, each expanded from its VS_METRIC line.
+// Every metric of the table in table order, each expanded from its VS_METRIC line. Flattened
+// (every call inside inlined): metric_sample then sees its metric as a constant, and each of
+// its calls folds to that metric's case.
 template <int Cols>
-void accumulate_metrics(const MetricSampleOf<Cols>& now, const MetricSampleOf<Cols>* previous,
-                        EpisodeResult* r) {
+[[gnu::flatten]] void accumulate_metrics(const MetricSampleOf<Cols>& now,
+                                         const MetricSampleOf<Cols>* previous, EpisodeResult* r) {
   using namespace metric_words;
 #define VS_METRIC(cxx_type, name, unit, accumulate, summary) \
   fold_metric<accumulate, Metric::name>(now, previous, &r->name);
@@ -128,6 +122,10 @@ void accumulate_metrics(const MetricSampleOf<Cols>& now, const MetricSampleOf<Co
 #undef VS_METRIC
 }
 
+template std::optional<double> metric_sample(Metric, const MetricSampleOf<kNumPoints>&,
+                                             const MetricSampleOf<kNumPoints>*);
+template std::optional<double> metric_sample(Metric, const MetricSampleOf<Eigen::Dynamic>&,
+                                             const MetricSampleOf<Eigen::Dynamic>*);
 template void accumulate_metrics(const MetricSampleOf<kNumPoints>&,
                                  const MetricSampleOf<kNumPoints>*, EpisodeResult*);
 template void accumulate_metrics(const MetricSampleOf<Eigen::Dynamic>&,

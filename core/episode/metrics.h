@@ -89,14 +89,20 @@ struct MetricSampleOf {
 };
 using MetricSample = MetricSampleOf<kNumPoints>;
 
+// The value metric `m` samples at this iteration (`previous`: the last sample accumulated, null
+// at the first), or nothing when this iteration has none (no image yet, a lost feature). Only
+// for the kFinal, kMax and kSum metrics.
+template <int Cols>
+std::optional<double> metric_sample(Metric m, const MetricSampleOf<Cols>& now,
+                                    const MetricSampleOf<Cols>* previous);
+
 struct EpisodeResult;  // episode/episode.h: outcome and one field per metric
 
 // Metric `m` of `r` as a double (the int types convert exactly), and back.
 double metric_value(const EpisodeResult& r, Metric m);
 void set_metric_value(EpisodeResult* r, Metric m, double v);
 
-// Folds one iteration into the kFinal, kMax and kSum metrics of `r`: each metric's sample
-// (metric_sample() in metrics.cpp) accumulated as its row of the table says.
+// Folds one iteration into the kFinal, kMax and kSum metrics of `r`.
 template <int Cols>
 void accumulate_metrics(const MetricSampleOf<Cols>& now, const MetricSampleOf<Cols>* previous,
                         EpisodeResult* r);
