@@ -131,6 +131,20 @@ range_case point "target: {points: [[0, 0, 0], [1e308, 0, 0], [0, 0.1, 0], [0.1,
   "point.yaml:4:31: target.points[1][0]: 1e+308 is out of range (expected a number in -1000..1000)"
 range_case sigma "noise: {sigma_px: [0, 1e308]}" \
   "sigma.yaml:4:23: noise.sigma_px[1]: 1e+308 is out of range (expected a number in 0..1000)"
+range_case tuning_translation "gains: {auto: {translation_m: 1e308}}" \
+  "tuning_translation.yaml:4:31: gains.auto.translation_m: 1e+308 is out of range (expected a number in 1e-06..1000)"
+range_case tuning_rotation "gains: {auto: {rotation_deg: 1e308}}" \
+  "tuning_rotation.yaml:4:30: gains.auto.rotation_deg: 1e+308 is out of range (expected a number in 1e-06..360)"
+range_case hand_eye "plant: {kind: puma560, hand_eye: {translation_m: [0, 1e300, 0]}}" \
+  "hand_eye.yaml:4:54: plant.hand_eye.translation_m[1]: 1e+300 is out of range (expected a number in -1..1)"
+range_case hand_eye_rotation "plant: {kind: puma560, hand_eye: {theta_u_deg: [0, 0, 1e300]}}" \
+  "hand_eye_rotation.yaml:4:55: plant.hand_eye.theta_u_deg[2]: 1e+300 is out of range (expected a number in -360..360)"
+range_case hand_eye_error "plant: {kind: puma560, calibration_error: {hand_eye: {translation_m: [1e300, 0, 0]}}}" \
+  "hand_eye_error.yaml:4:71: plant.calibration_error.hand_eye.translation_m[0]: 1e+300 is out of range (expected a number in -1..1)"
+range_case focal_scale "plant: {kind: puma560, calibration_error: {focal_scale: 1e300}}" \
+  "focal_scale.yaml:4:57: plant.calibration_error.focal_scale: 1e+300 is out of range (expected a number in 0.001..1000)"
+range_case principal_error "plant: {calibration_error: {principal_point_px: [1e300, 0]}}" \
+  "principal_error.yaml:4:50: plant.calibration_error.principal_point_px[0]: 1e+300 is out of range (expected a number in -1000000..1000000)"
 cat > rotation.yaml <<'Y'
 name: rotation
 task: {kind: pose, magnitudes: [1, 1e308], pose: {theta_u_deg: [0, 0, 10]}}

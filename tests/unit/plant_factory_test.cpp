@@ -265,7 +265,7 @@ TEST(PlantSpec, UnknownAndMistypedKeys) {
             "t.yaml:6:34: plant.rate_limit_rad_s[4]: 0 is out of range (expected a number > 0)");
   EXPECT_EQ(one_error(arm_with("  calibration_error: {focal_scale: 0}\n")),
             "t.yaml:6:36: plant.calibration_error.focal_scale: 0 is out of range (expected a "
-            "number > 0)");
+            "number in 0.001..1000)");
   EXPECT_EQ(one_error(arm_with("  calibration_error: {hand_eye: {theta_deg: [0, 0, 1]}}\n")),
             "t.yaml:6:34: plant.calibration_error.hand_eye.theta_deg: unknown key 'theta_deg', "
             "did you mean 'theta_u_deg'? (expected one of: translation_m, theta_u_deg)");
