@@ -7,7 +7,7 @@
 # usage: scripts/bench.sh [--no-visp] [--quick] [--targets BASE_BUILD [--runs N] [--no-wall]] [BUILD_DIR]
 #   (default BUILD_DIR: build)
 #   --quick: benchmarks only, no paper set.
-#   --targets BASE_BUILD: instead of 1-3, print each target of the speed issue with its measured
+#   --targets BASE_BUILD: instead of 1-3, print each speed target of docs/PERFORMANCE.md with its measured
 #     value, side by side against BASE_BUILD (a Release build of the baseline commit, e.g. from
 #     `git worktree add ../base 7272d39`): wall times as the median of --runs N (default 3) runs
 #     interleaved A, B, A, B, ... with the load average at each, and, because wall time means

@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# The targets of the speed issue, each with its measured value on this machine, side by side
+# The speed targets of docs/PERFORMANCE.md, each with its measured value on this machine, side by side
 # against a baseline build (run through scripts/bench.sh --targets BASE_BUILD).
 #   bench_targets.sh BUILD BASE RUNS WALL
 # Two kinds of numbers:
@@ -86,7 +86,7 @@ if "$BUILD/cli/vsrun" validate "$out/bm_sweep.yaml" --set 'options.homography_so
     printf '%-5s A closed_form: %s instructions per sweep iteration (%d iterations)\n' "$law" "${per_iter[${law}cf]}" "$iters"
   done
 fi
-for law in hvs 2.5d kd; do  # the issue's target names these three (pcsh is below IBVS)
+for law in hvs 2.5d kd; do  # the target names these three (pcsh is below IBVS)
   awk -v l="$law" -v a="${per_iter[${law}A]}" -v i="${per_iter[ibvsA]}" \
     'BEGIN {printf "target %-5s <= 2x IBVS per iteration (BM_Sweep, 1 thread): %.2fx in instructions: %s\n", l, a / i, (a / i <= 2 ? "met" : "NOT met")}'
   [ -n "${per_iter[${law}cf]:-}" ] && awk -v l="$law" -v a="${per_iter[${law}cf]}" -v i="${per_iter[ibvsA]}" \
