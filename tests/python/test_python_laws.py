@@ -140,7 +140,7 @@ def test_law_source_is_part_of_the_spec(tmp_path, vsrun):
 
 def test_resume_after_interrupt(tmp_path, vsrun):
     """SIGINT halfway (exit 130, journal kept), then --resume: the same episodes as one run."""
-    slow = f"{{name: slow, python: \"{os.path.join(LAWS, 'faulty.py')}:Faulty\", options: {{fault: none, after: 1000000, sleep_s: 0.0001}}}}"
+    slow = f"{{name: slow, python: \"{os.path.join(LAWS, 'faulty.py')}:Faulty\", options: {{fault: none, after: 1000000, sleep_s: 0.002}}}}"
     spec = write_spec(tmp_path, "resume", ["ibvs", slow], "gains: {auto: false, ibvs: 0.1, slow: 0.1}\n")
     p = vsrun(spec, "--out", tmp_path / "whole", "--no-plots", "-q", "--threads", 2)
     assert p.returncode == 0, p.stderr
