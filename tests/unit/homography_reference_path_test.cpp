@@ -179,6 +179,12 @@ TEST(HomographyReferencePath, RcondBoundDecidesTheDltSystemsOfThePaperTarget) {
 }
 
 TEST(HomographyReferencePath, LuSolveAsBlockedIsEigensSolveIntoARunTimeSizedBlock) {
+#if defined(__clang__)
+  // The operation order reproduced is that of Eigen's blocked solver as GCC compiles it for the
+  // project's Release build (the results digest's compiler); clang (the sanitizer build) orders
+  // the blocked kernel's arithmetic differently, so bit identity is not defined there.
+  GTEST_SKIP() << "bit identity with Eigen's blocked solve is checked in the GCC build";
+#endif
   // The plain DLT writes lu.solve(b8) into the first 8 entries of h by a comma initializer,
   // i.e. into a block of run-time size, which Eigen solves with its blocked triangular solver
   // (not the unrolled substitution of a fixed-size vector): that is the arithmetic to
