@@ -15,6 +15,7 @@ APT_PACKAGES=(
   libglib2.0-dev libeigen3-dev libopencv-dev libceres-dev libyaml-cpp-dev nlohmann-json3-dev
   libssl-dev liblcm-dev liblcm-bin liblcm-java libode-dev libgtest-dev libbenchmark-dev
   libcli11-dev default-jdk-headless iproute2 python3 python3-venv python3-pip
+  ccache  # compiler cache: a rebuild after a checkout or in a second worktree reuses objects
   slurm-wlm munge slurm-client
   libjchart2d-java  # cli/vs-lcm-spy: the stock LCM spy GUI needs jchart2d
   clang libclang-rt-14-dev  # scripts/sanitize.sh: clang's ASan/UBSan and libFuzzer (tests/fuzz)
@@ -70,6 +71,15 @@ multicast_route() {
   as_root ip route replace 224.0.0.0/4 dev lo 2>/dev/null || log "warning: could not add the multicast route on lo (telemetry will warn)"
 }
 
+# ccache when present: paths below the checkout's parent are hashed relative to the build folder,
+# so a second checkout (a worktree) of the same code compiles from the cache.
+CCACHE_ARGS=()
+if command -v ccache >/dev/null; then
+  CCACHE_ARGS=(-DCMAKE_C_COMPILER_LAUNCHER=ccache -DCMAKE_CXX_COMPILER_LAUNCHER=ccache)
+  export CCACHE_BASEDIR=${CCACHE_BASEDIR:-$(dirname "$ROOT")} CCACHE_NOHASHDIR=${CCACHE_NOHASHDIR:-true}
+  export CCACHE_MAXSIZE=${CCACHE_MAXSIZE:-5G}
+fi
+
 build() {
   # build [TARGET...]: only those targets (`run` needs vsrun alone), or every target.
   log "configuring and building ${*:-every target} in $BUILD"
@@ -79,7 +89,7 @@ build() {
   local stamp="$BUILD/.vs_configured"
   if ! grep -qx 'CMAKE_BUILD_TYPE:STRING=Release' "$BUILD/CMakeCache.txt" 2>/dev/null \
      || [ ! -f "$stamp" ] || [ "$ROOT/.venv/.requirements.sha" -nt "$stamp" ]; then
-    cmake -S "$ROOT" -B "$BUILD" -DCMAKE_BUILD_TYPE=Release >/dev/null
+    cmake -S "$ROOT" -B "$BUILD" -DCMAKE_BUILD_TYPE=Release "${CCACHE_ARGS[@]}" >/dev/null
     touch "$stamp"
   fi
   if [ $# -gt 0 ]; then

@@ -20,9 +20,14 @@ if command -v clang++ >/dev/null; then
   compiler=(-DCMAKE_CXX_COMPILER=clang++)
   debug=-gline-tables-only  # file:line in reports at little build cost
 fi
+launcher=()
+if command -v ccache >/dev/null; then  # as ./vs builds: paths hashed relative to the checkout's parent
+  launcher=(-DCMAKE_CXX_COMPILER_LAUNCHER=ccache -DCMAKE_C_COMPILER_LAUNCHER=ccache)
+  export CCACHE_BASEDIR=${CCACHE_BASEDIR:-$(dirname "$ROOT")} CCACHE_NOHASHDIR=${CCACHE_NOHASHDIR:-true}
+fi
 t0=$(date +%s)
 log "configuring $BUILD (VS_SANITIZE=ON${compiler:+, clang++})"
-cmake -S "$ROOT" -B "$BUILD" -DCMAKE_BUILD_TYPE=Release -DVS_SANITIZE=ON "${compiler[@]}" \
+cmake -S "$ROOT" -B "$BUILD" -DCMAKE_BUILD_TYPE=Release -DVS_SANITIZE=ON "${compiler[@]}" "${launcher[@]}" \
   -DCMAKE_CXX_FLAGS="$debug" -DVS_FUZZ_SECONDS="${VS_FUZZ_SECONDS:-30}" >/dev/null
 targets=(vs_unit_tests vsrun vs_compare_table)
 # (grep reads the whole list: with -q it would close the pipe early and, under pipefail, fail)
