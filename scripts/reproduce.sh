@@ -26,7 +26,7 @@ for spec in specs/paper/*.yaml; do
   if [[ $rc -eq 3 ]]; then failed=1
   elif [[ $rc -ne 0 ]]; then echo "reproduce.sh: $spec failed with exit code $rc (skipped)" >&2; error=$rc; fi
 done
-"$VSRUN" report results -o docs/REPRODUCTION.md
+"$VSRUN" report results -o docs/REPRODUCTION.md --force
 rc=$?
 echo "reproduce.sh: wall time $(( $(date +%s) - start )) s"
 [[ $error -ne 0 ]] && exit $error

@@ -32,7 +32,7 @@ cmake -S "$ROOT" -B "$BUILD" -DCMAKE_BUILD_TYPE=Release -DVS_SANITIZE=ON "${comp
 targets=(vs_unit_tests vsrun vs_compare_table)
 # (grep reads the whole list: with -q it would close the pipe early and, under pipefail, fail)
 if [ "$(cmake --build "$BUILD" --target help | grep -c vs_spec_fuzz)" != 0 ]; then
-  targets+=(vs_spec_fuzz vs_episodes_fuzz vs_journal_fuzz vs_shard_fuzz)
+  targets+=(vs_spec_fuzz vs_episodes_fuzz vs_journal_fuzz vs_shard_fuzz vs_report_fuzz vs_compare_fuzz)
 fi
 log "building ${targets[*]}"
 cmake --build "$BUILD" -j"$JOBS" --target "${targets[@]}"
@@ -43,7 +43,7 @@ t1=$(date +%s)
 # after SIGKILL/SIGINT), and the bounded fuzz runs (the spec and the results readers). Left
 # out: the paper-scale specs (minutes each without sanitizers), shards + merge (2.5 min under ASan; merge.cpp's unit tests stay in),
 # Slurm, LCM over the network, vsplot (Python).
-subset=${VS_SANITIZE_TESTS:-'(\.|^spec_ibvs_task1_findings|^cli_(exit_codes|io_faults|resume)$|^fuzz_(spec|episodes|journal|shard)$)'}
+subset=${VS_SANITIZE_TESTS:-'(\.|^spec_ibvs_task1_findings|^cli_(exit_codes|io_faults|resume)$|^fuzz_(spec|episodes|journal|shard|report|compare)$)'}
 export ASAN_OPTIONS=${ASAN_OPTIONS:-detect_leaks=1:check_initialization_order=1:strict_init_order=1:detect_stack_use_after_return=1}
 export UBSAN_OPTIONS=${UBSAN_OPTIONS:-print_stacktrace=1:halt_on_error=1}
 export LSAN_OPTIONS=${LSAN_OPTIONS:-suppressions=$ROOT/scripts/lsan.supp:print_suppressions=0}

@@ -7,7 +7,17 @@ if(TARGET vs_telemetry)
 endif()
 target_compile_definitions(vs_unit_tests PRIVATE
   VS_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+# The readers of vsrun report and compare and the child processes of vsrun (cli/vsrun/
+# folder_readers.h, child_process.h), tested in process.
+target_sources(vs_unit_tests PRIVATE ${PROJECT_SOURCE_DIR}/cli/vsrun/folder_readers.cpp
+               ${PROJECT_SOURCE_DIR}/cli/vsrun/expect_io.cpp
+               ${PROJECT_SOURCE_DIR}/cli/vsrun/child_process.cpp)
+target_include_directories(vs_unit_tests PRIVATE ${PROJECT_SOURCE_DIR}/cli/vsrun)
 gtest_discover_tests(vs_unit_tests DISCOVERY_TIMEOUT 60)
+
+# No shell anywhere: every child process is started with an argument vector.
+add_test(NAME no_shell COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/no_shell/no_shell.sh
+         ${PROJECT_SOURCE_DIR})
 
 # Heap allocations per servo iteration (its own executable: it replaces malloc to count).
 add_subdirectory(allocations)
@@ -38,6 +48,12 @@ endif()
 if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/python/CMakeLists.txt)
   add_subdirectory(python)
 endif()
+
+# report, compare, merge and slurm on untrusted folders and values: links, FIFOs, devices,
+# quotes in names, `L/..`, interrupts, control characters (exit codes of vsrun itself).
+add_test(NAME vsrun_untrusted_folders COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/report/untrusted_folders.sh
+         $<TARGET_FILE:vsrun> ${CMAKE_CURRENT_BINARY_DIR}/untrusted_scratch)
+set_tests_properties(vsrun_untrusted_folders PROPERTIES TIMEOUT 120)
 
 # vsrun report: where the report goes and what it says.
 add_test(NAME vsrun_report COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/report/report.sh

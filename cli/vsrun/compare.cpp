@@ -1,21 +1,21 @@
 // vsrun compare A B | A --controllers x,y: two control laws episode by episode, paired by grid
 // cell and trial (same seeds, same noise draws), written as compare.csv, a one-page
 // compare.md and a figure (cli/vsplot_lib/compare.py).
-//   exit 0 written; 1 could not write; 2 usage error, missing controller or grids that do not
-//   pair (nothing written).
-#include <sys/wait.h>
-
+//   exit 0 written; 1 could not write; 2 usage error, a table that is not an episodes.csv,
+//   missing controller, grids that do not pair or an output folder there without --force
+//   (nothing written); 130/143 interrupted (nothing written).
+#include <algorithm>
+#include <cmath>
 #include <cstdio>
-#include <cstdlib>
-#include <cerrno>
-#include <cstring>
 #include <filesystem>
-#include <fstream>
 #include <iostream>
 #include <sstream>
 #include <string>
 
+#include "child_process.h"
 #include "compare/paired_comparison.h"
+#include "folder_readers.h"
+#include "results/results_dir.h"
 #include "spec/spec_yaml.h"
 #include "subcommands.h"
 
@@ -30,19 +30,10 @@ struct CompareArgs {
   std::string out;
   bool no_plots = false;
   bool force = false;
+  const std::atomic<bool>* stop = nullptr;  // SIGINT, SIGTERM
 };
 
-bool read_table(const std::string& folder, EpisodeTable* t, std::string* err) {
-  const fs::path p = fs::path(folder) / "episodes.csv";
-  std::ifstream in(p, std::ios::binary);
-  if (!in) {
-    *err = p.string() + ": cannot read (expected a results folder with episodes.csv)";
-    return false;
-  }
-  std::ostringstream text;
-  text << in.rdbuf();
-  return parse_episode_table(text.str(), p.string(), t, err);
-}
+bool stopped(const CompareArgs& a) { return a.stop && a.stop->load(); }
 
 std::string num(double v) { return spec::format_number(v); }
 
@@ -130,13 +121,6 @@ std::string md_of(const std::vector<Comparison>& pairs, const std::string& what)
   return os.str();
 }
 
-bool write_file(const fs::path& p, const std::string& text) {
-  std::ofstream f(p, std::ios::binary);
-  f << text;
-  f.close();
-  return static_cast<bool>(f);
-}
-
 // --controllers x,y: the two names (empty when not given); 0, or the exit code.
 int named_controllers(const CompareArgs& a, std::vector<std::string>* named) {
   if (!a.controllers.empty()) {
@@ -175,20 +159,79 @@ int controller_pairs(const std::vector<std::string>& named, const EpisodeTable& 
   return 0;
 }
 
-// The comparison figure, drawn by vsplot (a warning, not an error, when it cannot be).
-void draw_comparison_figure(const fs::path& out) {
+// The comparison figure, drawn by vsplot_lib.compare into `folder` (the staging folder, so
+// that it is part of the one atomic commit). A warning, not an error, when it cannot be
+// drawn; false only when `stop` ended it.
+bool draw_comparison_figure(const std::string& folder, const std::atomic<bool>* stop) {
   const std::string python = std::string(VS_SOURCE_DIR) + "/.venv/bin/python";
   if (!fs::exists(python)) {
     std::cerr << "vsrun: warning: figure skipped (no Python environment; run ./vs setup, or "
                  "pass --no-plots)\n";
-    return;
+    return true;
   }
-  const std::string cmd = "PYTHONPATH='" + std::string(VS_SOURCE_DIR) + "/cli' '" + python +
-                          "' -m vsplot_lib.compare '" + out.string() + "'";
-  const int rc = std::system(cmd.c_str());
-  if (rc != 0)
-    std::cerr << "vsrun: warning: the comparison figure failed (exit " << WEXITSTATUS(rc)
+  ChildOptions options;
+  options.set_env = {"PYTHONPATH=" + std::string(VS_SOURCE_DIR) + "/cli"};
+  options.stop = stop;
+  const ChildStatus status = run_child({python, "-m", "vsplot_lib.compare", folder}, options);
+  if (status.kind == ChildStatus::Kind::kStopped) return false;
+  if (!status.ok())
+    std::cerr << "vsrun: warning: the comparison figure failed (" << status.text()
               << "); compare.csv and compare.md are complete\n";
+  return true;
+}
+
+// The tables of the folders given (one, or two), read as untrusted input; 0 or the exit code.
+int read_tables(const CompareArgs& a, EpisodeTable* ta, EpisodeTable* tb) {
+  std::string err;
+  if (!read_compare_table(a.folders[0], ta, &err, a.stop) ||
+      (a.folders.size() == 2 && !read_compare_table(a.folders[1], tb, &err, a.stop))) {
+    std::cerr << "vsrun compare: " << err << '\n';
+    return stopped(a) ? 130 : 2;
+  }
+  return 0;
+}
+
+// A folder's name, resolved as the kernel resolves its path (`R/L/..` is L's target's parent).
+bool folder_name(const std::string& folder, fs::path* resolved) {
+  std::string path, err;
+  if (!resolve_parent(folder, &path, &err)) {
+    std::cerr << "vsrun compare: " << err << '\n';
+    return false;
+  }
+  *resolved = path;
+  return true;
+}
+
+// compare.csv, compare.md and the figure, staged and put at `out` in one step (as vsrun SPEC
+// writes its results: never through a link, an existing folder replaced only with --force).
+int write_comparison(const CompareArgs& a, const fs::path& out,
+                     const std::vector<Comparison>& results, const std::string& what) {
+  if (const std::string problem = destination_problem(out.string()); !problem.empty()) {
+    std::cerr << "vsrun compare: " << problem << '\n';
+    return 2;
+  }
+  std::error_code ec;
+  if (fs::exists(fs::symlink_status(out, ec)) && !a.force) {
+    std::cerr << "vsrun compare: " << out.string() << " exists (use --force to replace it)\n";
+    return 2;
+  }
+  ResultsDir dir(out.parent_path().string(), out.filename().string(), a.force);
+  if (!dir.ok() || !dir.write("compare.csv", csv_of(results)) ||
+      !dir.write("compare.md", md_of(results, what))) {
+    std::cerr << "vsrun compare: " << dir.error() << '\n';
+    return 1;
+  }
+  if (stopped(a) || (!a.no_plots && !draw_comparison_figure(dir.staging(), a.stop))) {
+    std::cerr << "vsrun compare: interrupted: nothing written\n";
+    return 130;
+  }
+  if (!dir.commit()) {
+    std::cerr << "vsrun compare: " << dir.error() << '\n';
+    return 1;
+  }
+  std::cout << "compare: " << what << " (" << results.size() << " pair"
+            << (results.size() == 1 ? "" : "s") << ") -> " << out.string() << '\n';
+  return 0;
 }
 
 int run_compare(const CompareArgs& a) {
@@ -198,21 +241,18 @@ int run_compare(const CompareArgs& a) {
   }
   std::vector<std::string> named;
   if (const int rc = named_controllers(a, &named)) return rc;
+  fs::path folder_a, folder_b;
+  if (!folder_name(a.folders[0], &folder_a) || !folder_name(a.folders.back(), &folder_b)) return 2;
   EpisodeTable ta, tb;
-  std::string err;
-  if (!read_table(a.folders[0], &ta, &err) ||
-      (a.folders.size() == 2 && !read_table(a.folders[1], &tb, &err))) {
-    std::cerr << "vsrun compare: " << err << '\n';
-    return 2;
-  }
+  if (const int rc = read_tables(a, &ta, &tb)) return rc;
   const EpisodeTable& second = a.folders.size() == 2 ? tb : ta;
   std::vector<std::pair<std::string, std::string>> pairs;
   if (const int rc = controller_pairs(named, ta, tb, &pairs)) return rc;
   std::vector<Comparison> results;
-  const std::string base_a = fs::path(a.folders[0]).lexically_normal().filename().string();
-  const std::string base_b = fs::path(a.folders.back()).lexically_normal().filename().string();
+  const std::string base_a = folder_a.filename().string(), base_b = folder_b.filename().string();
   for (const auto& [x, y] : pairs) {
     Comparison c;
+    std::string err;
     if (!compare_controllers(ta, x, second, y, &c, &err)) {
       std::cerr << "vsrun compare: " << err << '\n';
       return 2;
@@ -220,38 +260,25 @@ int run_compare(const CompareArgs& a) {
     c.label_a = a.folders.size() == 2 ? base_a + ":" + x : x;
     c.label_b = a.folders.size() == 2 ? base_b + ":" + y : y;
     results.push_back(std::move(c));
+    if (stopped(a)) return 130;
   }
   const std::string what = a.folders.size() == 2 ? base_a + " vs " + base_b
                                                  : base_a + ": " + named[0] + " vs " + named[1];
-  fs::path out = a.out.empty() ? fs::path(a.folders[0]).lexically_normal().parent_path() /
-                                     ("compare_" + (a.folders.size() == 2
-                                                        ? base_a + "_vs_" + base_b
-                                                        : base_a + "_" + named[0] + "_vs_" + named[1]))
-                               : fs::path(a.out);
-  std::error_code ec;
-  if (fs::exists(out, ec) && !a.force) {
-    std::cerr << "vsrun compare: " << out.string() << " exists (use --force to replace it)\n";
+  fs::path out;
+  if (a.out.empty())
+    out = folder_a.parent_path() / ("compare_" + (a.folders.size() == 2
+                                                      ? base_a + "_vs_" + base_b
+                                                      : base_a + "_" + named[0] + "_vs_" + named[1]));
+  else if (!folder_name(a.out, &out))
     return 2;
-  }
-  fs::create_directories(out / "figures", ec);
-  errno = 0;
-  if (ec || !write_file(out / "compare.csv", csv_of(results)) ||
-      !write_file(out / "compare.md", md_of(results, what))) {
-    std::cerr << "vsrun compare: cannot write " << out.string() << ": "
-              << (ec ? ec.message() : errno ? std::strerror(errno) : "unknown error") << '\n';
-    return 1;
-  }
-  std::cout << "compare: " << what << " (" << results.size() << " pair"
-            << (results.size() == 1 ? "" : "s") << ") -> " << out.string() << '\n';
-  if (a.no_plots) return 0;
-  draw_comparison_figure(out);
-  return 0;
+  return write_comparison(a, out, results, what);
 }
 
 }  // namespace
 
-Subcommand add_compare_command(CLI::App& parent) {
+Subcommand add_compare_command(CLI::App& parent, const std::atomic<bool>* stop) {
   auto args = std::make_shared<CompareArgs>();
+  args->stop = stop;
   CLI::App* app = parent.add_subcommand(
       "compare", "two control laws episode by episode: vsrun compare A B, or A --controllers x,y");
   app->add_option("folders", args->folders, "results folders (one or two)")->required();

@@ -85,13 +85,21 @@ std::string expectations_csv(const std::vector<spec::Expectation>& expectations,
   return os.str();
 }
 
-std::vector<std::vector<std::string>> parse_csv(const std::string& text) {
+std::vector<std::vector<std::string>> parse_csv(const std::string& text, std::vector<int>* lines) {
   std::vector<std::vector<std::string>> rows;
   std::vector<std::string> row;
   std::string field;
   bool quoted = false, any = false;
+  int line = 1, row_line = 1;  // the current line, the line the current row started on
+  const auto end_row = [&] {
+    row.push_back(field);
+    rows.push_back(row);
+    if (lines) lines->push_back(row_line);
+  };
   for (std::size_t i = 0; i < text.size(); ++i) {
     const char c = text[i];
+    if (!any && field.empty() && row.empty()) row_line = line;
+    if (c == '\n') ++line;
     if (quoted) {
       if (c == '"' && i + 1 < text.size() && text[i + 1] == '"') {
         field += '"';
@@ -109,11 +117,8 @@ std::vector<std::vector<std::string>> parse_csv(const std::string& text) {
       field.clear();
       any = true;
     } else if (c == '\n' || c == '\r') {
-      if (c == '\r' && i + 1 < text.size() && text[i + 1] == '\n') ++i;
-      if (any || !field.empty()) {
-        row.push_back(field);
-        rows.push_back(row);
-      }
+      if (c == '\r' && i + 1 < text.size() && text[i + 1] == '\n') ++i, ++line;
+      if (any || !field.empty()) end_row();
       row.clear();
       field.clear();
       any = false;
@@ -122,10 +127,7 @@ std::vector<std::vector<std::string>> parse_csv(const std::string& text) {
       any = true;
     }
   }
-  if (any || !field.empty()) {
-    row.push_back(field);
-    rows.push_back(row);
-  }
+  if (any || !field.empty()) end_row();
   return rows;
 }
 

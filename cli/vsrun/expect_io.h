@@ -29,7 +29,9 @@ std::string expectations_csv(const std::vector<spec::Expectation>& expectations,
 // failed expectation (nothing without verdicts). Returns the number that fail the run.
 int report_verdicts(const std::string& study, const std::vector<spec::Verdict>& verdicts);
 
-// RFC 4180 CSV, for reading expectations.csv back.
-std::vector<std::vector<std::string>> parse_csv(const std::string& text);
+// RFC 4180 CSV, for reading expectations.csv back; `lines` (when given) gets the line (from 1)
+// each row starts on.
+std::vector<std::vector<std::string>> parse_csv(const std::string& text,
+                                                std::vector<int>* lines = nullptr);
 
 }  // namespace vs::cli

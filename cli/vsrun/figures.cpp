@@ -1,17 +1,11 @@
 #include "figures.h"
 
-#include <signal.h>
-#include <sys/wait.h>
-#include <unistd.h>
-
-#include <cerrno>
 #include <cstdlib>
-#include <cstring>
 #include <filesystem>
 #include <iostream>
-#include <thread>
 #include <vector>
 
+#include "child_process.h"
 #include "results/results_dir.h"
 
 namespace fs = std::filesystem;
@@ -33,33 +27,13 @@ FiguresDrawn draw_figures(const std::string& folder, bool quiet, const std::atom
     return FiguresDrawn::kSkipped;
   }
   if (quiet) argv.push_back("-q");
-  const pid_t pid = ::fork();
-  if (pid < 0) {
-    std::cerr << "vsrun: warning: figures skipped (cannot start vsplot: " << std::strerror(errno)
-              << ")\n";
+  ChildOptions options;
+  options.stop = stop;
+  const ChildStatus status = run_child(argv, options);
+  const bool interrupted = status.kind == ChildStatus::Kind::kStopped;
+  if (status.kind == ChildStatus::Kind::kNotStarted) {
+    std::cerr << "vsrun: warning: figures skipped (cannot start vsplot: " << status.error << ")\n";
     return FiguresDrawn::kFailed;
-  }
-  if (pid == 0) {
-    // Its own process group: vsrun decides when it stops (a Ctrl-C reaches vsrun, which stops
-    // it), and the group is stopped with it.
-    ::setpgid(0, 0);
-    std::vector<char*> cargv;
-    for (std::string& a : argv) cargv.push_back(a.data());
-    cargv.push_back(nullptr);
-    ::execv(cargv[0], cargv.data());
-    ::_exit(127);
-  }
-  ::setpgid(pid, pid);
-  int status = 0;
-  bool interrupted = false;
-  for (;;) {
-    const pid_t r = ::waitpid(pid, &status, WNOHANG);
-    if (r == pid || (r < 0 && errno != EINTR)) break;
-    if (!interrupted && stop && stop->load()) {
-      interrupted = true;
-      ::kill(-pid, SIGTERM);
-    }
-    std::this_thread::sleep_for(std::chrono::milliseconds(20));
   }
   if (interrupted) {
     std::string err;
@@ -71,10 +45,8 @@ FiguresDrawn draw_figures(const std::string& folder, bool quiet, const std::atom
               << " has the complete results, not every figure (FIGURES_INCOMPLETE.txt)\n";
     return FiguresDrawn::kInterrupted;
   }
-  if (!WIFEXITED(status) || WEXITSTATUS(status) != 0) {
-    std::cerr << "vsrun: warning: vsplot failed ("
-              << (WIFEXITED(status) ? "exit " + std::to_string(WEXITSTATUS(status))
-                                    : "signal " + std::to_string(WTERMSIG(status)))
+  if (!status.ok()) {
+    std::cerr << "vsrun: warning: vsplot failed (" << status.text()
               << "); the results are complete without figures\n";
     return FiguresDrawn::kFailed;
   }

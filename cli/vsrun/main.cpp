@@ -99,8 +99,8 @@ int main(int argc, char** argv) {
 
   const vs::cli::Subcommand merge_cmd = vs::cli::add_merge_command(app, &g_stop);
   const vs::cli::Subcommand slurm_cmd = vs::cli::add_slurm_command(app);
-  const vs::cli::Subcommand report_cmd = vs::cli::add_report_command(app);
-  const vs::cli::Subcommand compare_cmd = vs::cli::add_compare_command(app);
+  const vs::cli::Subcommand report_cmd = vs::cli::add_report_command(app, &g_stop);
+  const vs::cli::Subcommand compare_cmd = vs::cli::add_compare_command(app, &g_stop);
 
   try {
     app.parse(argc, argv);
@@ -118,8 +118,8 @@ int main(int argc, char** argv) {
   args.stop = &g_stop;
   if (merge_cmd.app->parsed()) return interrupted_exit(merge_cmd.run());
   if (slurm_cmd.app->parsed()) return slurm_cmd.run();
-  if (report_cmd.app->parsed()) return report_cmd.run();
-  if (compare_cmd.app->parsed()) return compare_cmd.run();
+  if (report_cmd.app->parsed()) return interrupted_exit(report_cmd.run());
+  if (compare_cmd.app->parsed()) return interrupted_exit(compare_cmd.run());
   if (run_text.specs.empty()) {
     std::cerr << "vsrun: no spec given (try vsrun --help)\n";
     return 2;

@@ -1,6 +1,7 @@
 // vsrun merge results/<name>: the shards of one sweep -> the files an unsharded run writes.
 //   exit 0 merged; 1 could not write; 2 shards missing, duplicated, foreign or inconsistent
-//   (nothing written); 3 merged, but an expectation of the spec failed (as vsrun SPEC).
+//   (nothing written); 3 merged, but an expectation of the spec failed (as vsrun SPEC);
+//   130/143 interrupted (nothing written, or the results and not every figure).
 #include <sys/wait.h>
 
 #include <cstdlib>
@@ -13,7 +14,7 @@
 
 #include "expect_io.h"
 #include "figures.h"
-#include "results/journal.h"
+#include "results/file_io.h"
 #include "results/manifest.h"
 #include "results/results_dir.h"
 #include "subcommands.h"
@@ -33,41 +34,56 @@ struct MergeArgs {
   const std::atomic<bool>* stop = nullptr;
 };
 
-int run_merge(const MergeArgs& a) {
-  // results/<name>: its last part is one study's name, never `.` or `..` (merge replaces the
-  // folder it is given: given the results root or its parent, it would replace those).
-  fs::path dest = fs::path(a.folder).lexically_normal();
-  if (dest.filename().empty()) dest = dest.parent_path();
-  const std::string base = dest.filename().string();
-  if (base.empty() || base == "." || base == ".." || base[0] == '.') {
+bool stopped(const MergeArgs& a) { return a.stop && a.stop->load(); }
+
+// results/<name> as the kernel resolves it (its parent by realpath: `P/L/../name` with L a link
+// is L's target's sibling, the folder whose shards are read), or "" after saying why not.
+std::string merge_destination(const MergeArgs& a) {
+  std::string dest, err;
+  if (!resolve_parent(a.folder, &dest, &err)) {
+    std::cerr << "vsrun: merge " << a.folder << ": " << err << '\n';
+    return "";
+  }
+  // Its last part is one study's name, never hidden (merge replaces the folder it is given).
+  if (fs::path(dest).filename().string()[0] == '.') {
     std::cerr << "vsrun: merge " << a.folder << ": not a study's results folder "
               << "(expected results/<name>)\n";
-    return 2;
+    return "";
   }
+  return dest;
+}
+
+// `--shard 1/1` (e.g. a one-task Slurm array) writes the unsharded files themselves: there is
+// nothing to merge, and that is not an error.
+bool unsharded_run(const std::string& dest) {
+  std::error_code ec;
+  if (fs::exists(fs::symlink_status(fs::path(dest) / "shards", ec))) return false;
+  std::string text, why;
+  Manifest m;
+  const std::string manifest = (fs::path(dest) / "manifest.json").string();
+  return read_regular_file(manifest, &text, &why, kMaxResultsMetadataBytes) &&
+         read_manifest(text, manifest, &m, &why) && !m.shard;
+}
+
+int run_merge(const MergeArgs& a) {
+  const std::string dest = merge_destination(a);
+  if (dest.empty()) return 2;
+  const fs::path d(dest);
   // The study's lock, as vsrun SPEC takes it: no run of the same study while merging.
   StudyLock lock;
-  std::string lock_err;
-  if (!lock.acquire(dest.has_parent_path() ? dest.parent_path().string() : ".", base, &lock_err)) {
-    std::cerr << "vsrun: " << lock_err << '\n';
-    return 2;
-  }
-  // `--shard 1/1` (e.g. a one-task Slurm array) writes the unsharded files themselves: there is
-  // nothing to merge, and that is not an error.
-  std::error_code ec;
-  if (!fs::exists(fs::path(a.folder) / "shards", ec) && fs::exists(fs::path(a.folder) / "manifest.json", ec)) {
-    std::string text, why;
-    Manifest m;
-    if (read_regular_file((fs::path(a.folder) / "manifest.json").string(), &text, &why) &&
-        read_manifest(text, a.folder + "/manifest.json", &m, &why) && !m.shard) {
-      std::cout << a.folder << ": an unsharded run (1 shard), nothing to merge\n";
-      return 0;
-    }
-  }
-  MergedFiles files;
   std::string err;
-  if (!merge_shards(a.folder, &files, &err)) {
+  if (!lock.acquire(d.parent_path().string(), d.filename().string(), &err)) {
     std::cerr << "vsrun: " << err << '\n';
     return 2;
+  }
+  if (unsharded_run(dest)) {
+    std::cout << a.folder << ": an unsharded run (1 shard), nothing to merge\n";
+    return 0;
+  }
+  MergedFiles files;
+  if (!merge_shards(dest, &files, &err, a.stop)) {
+    std::cerr << "vsrun: " << err << '\n';
+    return stopped(a) ? 130 : 2;
   }
   // Expectations are judged on the whole grid, as after an unsharded run (run.cpp).
   std::vector<spec::Verdict> verdicts;
@@ -76,16 +92,20 @@ int run_merge(const MergeArgs& a) {
     verdicts = spec::evaluate(files.spec.servo().expect, episode_rows(plan, &files.results));
     files.contents.emplace_back("expectations.csv", expectations_csv(files.spec.servo().expect, verdicts));
   }
-  if (!write_merged(a.folder, files, a.force, &err)) {
+  if (stopped(a)) {
+    std::cerr << "vsrun: merge " << a.folder << ": interrupted, nothing written\n";
+    return 130;
+  }
+  if (!write_merged(dest, files, a.force, &err)) {
     std::cerr << "vsrun: merge: " << err << '\n';
     // An existing merge without --force is a usage error; anything else failed to write.
     return err.find("--force") != std::string::npos ? 2 : 1;
   }
   std::cout << files.name << ": merged " << files.shards << " shards, " << files.episodes
-            << " episodes -> " << a.folder << "\n";
+            << " episodes -> " << dest << "\n";
   const int failed = report_verdicts(files.name, verdicts);
   std::cout.flush();
-  if (!a.no_plots && draw_figures(a.folder, false, a.stop) == FiguresDrawn::kInterrupted) return 130;
+  if (!a.no_plots && draw_figures(dest, false, a.stop) == FiguresDrawn::kInterrupted) return 130;
   return failed ? 3 : 0;
 }
 

@@ -4,16 +4,13 @@
 // RESULTS_ROOT/REPRODUCTION.md unless -o says otherwise (scripts/reproduce.sh writes the
 // repository's docs/REPRODUCTION.md with -o); the report names the command that made it.
 #include <algorithm>
-#include <cerrno>
-#include <cstring>
 #include <filesystem>
-#include <fstream>
 #include <iostream>
 #include <map>
 #include <sstream>
 
-#include "expect_io.h"
-#include "results/manifest.h"
+#include "folder_readers.h"
+#include "results/results_dir.h"
 #include "subcommands.h"
 
 namespace fs = std::filesystem;
@@ -21,18 +18,6 @@ namespace fs = std::filesystem;
 namespace vs::cli {
 
 namespace {
-
-struct Folder {
-  std::string name, paper, description, version;
-  std::vector<std::vector<std::string>> rows;  // expectations.csv without the header
-};
-
-std::string read_file(const fs::path& p) {
-  std::ifstream f(p, std::ios::binary);
-  std::ostringstream ss;
-  ss << f.rdbuf();
-  return ss.str();
-}
 
 std::string cell(std::string s) {  // markdown table cell
   std::string out;
@@ -42,21 +27,6 @@ std::string cell(std::string s) {  // markdown table cell
     else out += c;
   }
   return out;
-}
-
-// Sort key for section strings like "4.10" vs "4.9": numeric per component.
-std::vector<int> section_key(const std::string& s) {
-  std::vector<int> k;
-  std::stringstream ss(s);
-  std::string part;
-  while (std::getline(ss, part, '.')) {
-    try {
-      k.push_back(std::stoi(part));
-    } catch (...) {
-      k.push_back(1 << 20);
-    }
-  }
-  return k;
 }
 
 // A finding's name in the report: its claim, or its id when the spec gave no claim.
@@ -73,62 +43,17 @@ std::string shell_word(const std::string& s) {
   return q + "'";
 }
 
-// The results folders under `root` that hold an expectations.csv, in the paper's section order;
-// returns 0, or the exit code (a manifest or table that cannot be read).
-int read_folders(const std::string& root, std::vector<Folder>* out) {
-  std::vector<Folder> folders;
-  std::error_code ec;
-  if (!fs::is_directory(root, ec)) {
-    std::cerr << "vsrun report: " << root << " is not a folder\n";
-    return 2;
-  }
-  for (const auto& entry : fs::directory_iterator(root, ec)) {
-    const fs::path csv = entry.path() / "expectations.csv";
-    const fs::path manifest = entry.path() / "manifest.json";
-    if (!fs::exists(csv) || !fs::exists(manifest)) continue;
-    Folder f;
-    Manifest m;
-    std::string why;
-    if (!read_manifest(read_file(manifest), manifest.string(), &m, &why)) {
-      std::cerr << "vsrun report: " << why << '\n';
-      return 2;
-    }
-    f.name = m.name;
-    f.version = m.version;
-    // The resolved spec's paper section and description (empty when it has none).
-    const auto text = [&](const char* key) {
-      const auto it = m.spec.find(key);
-      return it != m.spec.end() && it->is_string() ? it->get<std::string>() : std::string();
-    };
-    f.paper = text("paper");
-    f.description = text("description");
-    auto rows = parse_csv(read_file(csv));
-    if (rows.empty() || rows[0].size() < 7 || rows[0][0] != "id") {
-      std::cerr << "vsrun report: " << csv.string() << " is not an expectations.csv\n";
-      return 2;
-    }
-    f.rows.assign(rows.begin() + 1, rows.end());
-    folders.push_back(std::move(f));
-  }
-  std::sort(folders.begin(), folders.end(), [](const Folder& a, const Folder& b) {
-    const auto ka = section_key(a.paper), kb = section_key(b.paper);
-    return ka != kb ? ka < kb : a.name < b.name;
-  });
-  *out = std::move(folders);
-  return 0;
-}
-
 // The report's findings.
 struct Report {
   std::string markdown;
   int findings = 0, failed = 0;
 };
 
-Report report_of(const std::vector<Folder>& folders, const std::string& command) {
+Report report_of(const std::vector<ReportFolder>& folders, const std::string& command) {
   std::map<std::string, int> totals;
   int all = 0;
   std::ostringstream body, known;
-  for (const Folder& f : folders) {
+  for (const ReportFolder& f : folders) {
     body << "\n## " << (f.paper.empty() ? "" : "Section " + f.paper + ": ") << f.name << "\n\n";
     if (!f.description.empty()) body << f.description << "\n\n";
     body << "| section | claim | vsbench measured | verdict |\n|---|---|---|---|\n";
@@ -164,30 +89,42 @@ Report report_of(const std::vector<Folder>& folders, const std::string& command)
   return {out.str(), all, totals["fail"]};
 }
 
-int run_report(const std::string& root, const std::string& output_opt) {
+struct ReportArgs {
+  std::string root = "results";
+  std::string output;
+  bool force = false;
+  const std::atomic<bool>* stop = nullptr;
+};
+
+// 130 when interrupted (main turns it into 143 after SIGTERM), else `rc`.
+int unless_stopped(const ReportArgs& a, int rc) { return a.stop && a.stop->load() ? 130 : rc; }
+
+int run_report(const ReportArgs& a) {
   // The default output lives with the results it reports on, never in the repository.
   const std::string output =
-      output_opt.empty() ? (fs::path(root) / "REPRODUCTION.md").string() : output_opt;
-  const std::string command = "vsrun report " + shell_word(root) +
-                              (output_opt.empty() ? "" : " -o " + shell_word(output_opt));
-  std::vector<Folder> folders;
-  if (const int rc = read_folders(root, &folders)) return rc;
+      a.output.empty() ? (fs::path(a.root) / "REPRODUCTION.md").string() : a.output;
+  const std::string command = "vsrun report " + shell_word(a.root) +
+                              (a.output.empty() ? "" : " -o " + shell_word(a.output));
+  std::vector<ReportFolder> folders;
+  std::string err;
+  if (!read_report_folders(a.root, &folders, &err, a.stop)) {
+    std::cerr << "vsrun report: " << err << '\n';
+    return unless_stopped(a, 2);
+  }
   if (folders.empty()) {
-    std::cerr << "vsrun report: no results folder with expectations.csv under " << root << '\n';
+    std::cerr << "vsrun report: no results folder with expectations.csv under " << a.root << '\n';
     return 2;
   }
   const Report report = report_of(folders, command);
-  if (output.empty() || output == "-") {
+  if (a.stop && a.stop->load()) return unless_stopped(a, 130);
+  if (output == "-") {
     std::cout << report.markdown;
   } else {
-    errno = 0;
-    std::ofstream f(output, std::ios::binary);
-    f << report.markdown;
-    f.flush();
-    if (!f) {
-      std::cerr << "vsrun report: cannot write " << output << ": "
-                << (errno ? std::strerror(errno) : "unknown error") << '\n';
-      return 1;
+    // Written whole or not at all, never through a link, replacing a report only with --force.
+    bool refused = false;
+    if (!write_file_atomically(output, report.markdown, a.force, &err, &refused)) {
+      std::cerr << "vsrun report: " << err << '\n';
+      return refused ? 2 : 1;
     }
     std::cout << "wrote " << output << " (" << report.findings << " findings from " << folders.size()
               << " results folders): " << command << "\n";
@@ -197,14 +134,15 @@ int run_report(const std::string& root, const std::string& output_opt) {
 
 }  // namespace
 
-Subcommand add_report_command(CLI::App& parent) {
+Subcommand add_report_command(CLI::App& parent, const std::atomic<bool>* stop) {
   auto* app = parent.add_subcommand("report", "write the reproduction report from results folders");
-  auto root = std::make_shared<std::string>("results");
-  auto output = std::make_shared<std::string>();
-  app->add_option("root", *root, "folder holding results/<name>/ folders")->capture_default_str();
-  app->add_option("-o,--output,--out", *output,
+  auto args = std::make_shared<ReportArgs>();
+  args->stop = stop;
+  app->add_option("root", args->root, "folder holding results/<name>/ folders")->capture_default_str();
+  app->add_option("-o,--output,--out", args->output,
                   "markdown file to write ('-' for stdout; default ROOT/REPRODUCTION.md)");
-  return {app, [root, output] { return run_report(*root, *output); }};
+  app->add_flag("--force", args->force, "replace an existing report");
+  return {app, [args] { return run_report(*args); }};
 }
 
 }  // namespace vs::cli

@@ -4,7 +4,6 @@
 // and with --submit submits both jobs.
 //   exit 0 written (and submitted); 1 sbatch failed; 2 usage or spec error (nothing written).
 #include <fcntl.h>
-#include <sys/wait.h>
 #include <unistd.h>
 
 #include <cerrno>
@@ -16,6 +15,8 @@
 #include <string>
 #include <vector>
 
+#include "child_process.h"
+#include "results/file_io.h"
 #include "results/results_dir.h"
 #include "spec/spec_yaml.h"
 #include "subcommands.h"
@@ -57,50 +58,27 @@ bool write_text(const fs::path& p, const std::string& text, bool executable) {
   const int fd = ::open(p.c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_NOFOLLOW | O_CLOEXEC,
                         executable ? 0755 : 0644);
   if (fd < 0) return false;
-  const char* q = text.data();
-  std::size_t left = text.size();
-  while (left > 0) {
-    const ssize_t n = ::write(fd, q, left);
-    if (n < 0 && errno == EINTR) continue;
-    if (n <= 0) {
-      const int e = n < 0 ? errno : ENOSPC;
-      ::close(fd);
-      errno = e;
-      return false;
-    }
-    q += n;
-    left -= static_cast<std::size_t>(n);
+  if (!write_all(fd, text)) {
+    const int e = errno;
+    ::close(fd);
+    errno = e;
+    return false;
   }
   return ::close(fd) == 0;
 }
 
-// Runs argv (no shell), returning its exit status and what it printed on stdout.
+// Runs argv (no shell, argv[0] looked up on PATH), returning its exit status and what it
+// printed on stdout.
 int run_capture(const std::vector<std::string>& argv, std::string* out) {
-  int fds[2];
-  if (::pipe(fds) != 0) return -1;
-  const pid_t pid = ::fork();
-  if (pid < 0) return -1;
-  if (pid == 0) {
-    ::dup2(fds[1], STDOUT_FILENO);
-    ::close(fds[0]);
-    ::close(fds[1]);
-    std::vector<char*> cargv;
-    for (const std::string& a : argv) cargv.push_back(const_cast<char*>(a.c_str()));
-    cargv.push_back(nullptr);
-    ::execvp(cargv[0], cargv.data());
-    std::fprintf(stderr, "vsrun: cannot run %s: %s\n", cargv[0], std::strerror(errno));
-    ::_exit(127);
-  }
-  ::close(fds[1]);
-  char buf[512];
-  ssize_t n;
-  while ((n = ::read(fds[0], buf, sizeof buf)) > 0 || (n < 0 && errno == EINTR))
-    if (n > 0) out->append(buf, static_cast<std::size_t>(n));
-  ::close(fds[0]);
-  int status = 0;
-  while (::waitpid(pid, &status, 0) < 0 && errno == EINTR) {
-  }
-  return WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status);
+  ChildOptions options;
+  options.search_path = true;
+  options.stdout_text = out;
+  const ChildStatus status = run_child(argv, options);
+  if (status.kind == ChildStatus::Kind::kNotStarted)
+    std::cerr << "vsrun: cannot run " << status.error << '\n';
+  return status.kind == ChildStatus::Kind::kExited      ? status.code
+         : status.kind == ChildStatus::Kind::kSignalled ? 128 + status.code
+                                                        : 127;
 }
 
 // `sbatch --parsable` prints "<job id>" or "<job id>;<cluster>".
@@ -111,11 +89,33 @@ bool parse_job_id(const std::string& text, std::string* id) {
   return true;
 }
 
+// A value of an #SBATCH line, in double quotes with '"' and '\\' escaped by a backslash, as
+// sbatch reads its script's options (quotes group, a backslash escapes, an unquoted '#' starts
+// a comment): one argument whatever it holds but a line end (script_value_problem()).
+std::string sbatch_value(const std::string& v) {
+  std::string q = "\"";
+  for (const char c : v) q += c == '"' || c == '\\' ? std::string("\\") + c : std::string(1, c);
+  return q + "\"";
+}
+
 std::string header_lines(const SlurmArgs& a) {
   std::string h;
-  if (!a.partition.empty()) h += "#SBATCH --partition=" + a.partition + "\n";
-  if (!a.time.empty()) h += "#SBATCH --time=" + a.time + "\n";
+  if (!a.partition.empty()) h += "#SBATCH --partition=" + sbatch_value(a.partition) + "\n";
+  if (!a.time.empty()) h += "#SBATCH --time=" + sbatch_value(a.time) + "\n";
   return h;
+}
+
+// Why `value` (of option `what`) cannot be written into a job script, or "": a newline or any
+// other control character would end the line it is on (an #SBATCH line, a comment) and start
+// a command.
+std::string script_value_problem(const std::string& what, const std::string& value) {
+  for (const char c : value) {
+    const unsigned char u = static_cast<unsigned char>(c);
+    if (u < 0x20 || u == 0x7f)
+      return what + " holds a control character (byte " + std::to_string(u) +
+             "), which cannot be written into a job script";
+  }
+  return "";
 }
 
 // Where vsrun slurm writes: the job scripts and logs in results/<name>.slurm/, the results in
@@ -143,7 +143,7 @@ std::string array_script(const SlurmArgs& a, const spec::Spec& s, std::int64_t e
       "#SBATCH --array=1-" + std::to_string(a.tasks) + "\n"
       "#SBATCH --ntasks=1\n"
       "#SBATCH --cpus-per-task=" + threads + "\n" + header_lines(a) +
-      "#SBATCH --output=" + (dir / "logs" / "shard-%a.out").string() + "\n"
+      "#SBATCH --output=" + sbatch_value((dir / "logs" / "shard-%a.out").string()) + "\n"
       "set -euo pipefail\n"
       "# Shard K of " + std::to_string(a.tasks) + " with K = the array index. N is written here rather than\n"
       "# taken from the array (--shard slurm) so that resubmitting some tasks, e.g.\n"
@@ -168,7 +168,7 @@ std::string merge_script(const SlurmArgs& a, const spec::Spec& s, const SlurmPat
       "#SBATCH --job-name=vs-" + s.name + "-merge\n"
       "#SBATCH --ntasks=1\n"
       "#SBATCH --cpus-per-task=1\n" + header_lines(a) +
-      "#SBATCH --output=" + (dir / "logs" / "merge.out").string() + "\n"
+      "#SBATCH --output=" + sbatch_value((dir / "logs" / "merge.out").string()) + "\n"
       "set -euo pipefail\n"
       "exec " + quote(vsrun) + " merge " + quote(results.string()) + " --force" +
       (a.no_plots ? " --no-plots" : "") + "\n";
@@ -234,9 +234,17 @@ int run_slurm(const SlurmArgs& a) {
 
   std::error_code ec;
   SlurmPaths p;
-  p.out = fs::absolute(a.out_root, ec).lexically_normal();
+  // Resolved as the kernel resolves it (links, then `..`), as vsrun merge resolves it.
+  p.out = fs::weakly_canonical(fs::absolute(a.out_root, ec), ec);
   p.dir = p.out / (s.name + ".slurm");
   p.results = p.out / s.name;
+  for (const auto& [what, value] :
+       {std::pair<std::string, std::string>{"--partition", a.partition}, {"--time", a.time},
+        {"--out", p.out.string()}, {"vsrun's own path", self_path()}})
+    if (const std::string problem = script_value_problem(what, value); !problem.empty()) {
+      std::cerr << "vsrun: slurm: " << problem << '\n';
+      return 2;
+    }
   for (const fs::path& f : {p.dir, p.dir / "logs", p.results})
     if (const std::string problem = destination_problem(f.string()); !problem.empty()) {
       std::cerr << "vsrun: " << problem << '\n';

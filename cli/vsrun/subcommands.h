@@ -15,7 +15,9 @@ struct Subcommand {
 
 Subcommand add_merge_command(CLI::App& parent, const std::atomic<bool>* stop);  // SIGINT/SIGTERM
 Subcommand add_slurm_command(CLI::App& parent);
-Subcommand add_report_command(CLI::App& parent);  // cli/vsrun/report.cpp
-Subcommand add_compare_command(CLI::App& parent);  // cli/vsrun/compare.cpp
+// The commands that read results folders stop on SIGINT/SIGTERM (`stop`) within half a second,
+// exit 130, nothing written.
+Subcommand add_report_command(CLI::App& parent, const std::atomic<bool>* stop);   // report.cpp
+Subcommand add_compare_command(CLI::App& parent, const std::atomic<bool>* stop);  // compare.cpp
 
 }  // namespace vs::cli

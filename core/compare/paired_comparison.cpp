@@ -66,7 +66,7 @@ bool success(const std::string& outcome) { return outcome == "converged" || outc
 }  // namespace
 
 bool parse_episode_table(const std::string& text, const std::string& source, EpisodeTable* out,
-                         std::string* error) {
+                         std::string* error, const std::atomic<bool>* stop) {
   std::istringstream in(text);
   std::string line;
   out->source = source;
@@ -86,6 +86,10 @@ bool parse_episode_table(const std::string& text, const std::string& source, Epi
   int n = 1;
   while (std::getline(in, line)) {
     ++n;
+    if (n % 4096 == 0 && stop && stop->load()) {
+      *error = source + ":" + std::to_string(n) + ": interrupted";
+      return false;
+    }
     if (line.empty()) continue;
     std::vector<std::string> row = split(line);
     if (row.size() != out->columns.size()) {

@@ -5,6 +5,7 @@
 // (compare/paired_tests.h). Grids that do not pair one to one are refused.
 #pragma once
 
+#include <atomic>
 #include <string>
 #include <vector>
 
@@ -19,9 +20,10 @@ struct EpisodeTable {
   std::vector<std::vector<std::string>> rows;
 };
 
-// Parses episodes.csv text; false with "source:line: what is wrong" on a malformed table.
+// Parses episodes.csv text; false with "source:line: what is wrong" on a malformed table, or
+// "source:line: interrupted" when `stop` is set (looked at every 4096 lines).
 bool parse_episode_table(const std::string& text, const std::string& source, EpisodeTable* out,
-                         std::string* error);
+                         std::string* error, const std::atomic<bool>* stop = nullptr);
 
 // The controllers of a table, in order of appearance.
 std::vector<std::string> table_controllers(const EpisodeTable& t);

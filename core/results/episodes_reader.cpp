@@ -156,7 +156,7 @@ bool read_result(const Row& row, EpisodeResult* r, std::string* why) {
 
 bool read_episodes_csv(const std::string& text, const std::string& source,
                        const std::vector<Episode>& plan, std::vector<EpisodeRow>* rows,
-                       std::string* error) {
+                       std::string* error, const std::atomic<bool>* stop) {
   rows->clear();
   const GridIndex index(plan);
   std::vector<char> seen(plan.size(), 0);
@@ -172,6 +172,7 @@ bool read_episodes_csv(const std::string& text, const std::string& source,
   while (!all.empty()) {
     const std::size_t nl = all.find('\n');
     ++line_no;
+    if (line_no % 4096 == 0 && stop && stop->load()) return fail("interrupted");
     if (nl == std::string_view::npos) return fail("last line is not terminated (truncated file?)");
     const std::vector<std::string_view> fields = split(all.substr(0, nl));
     all.remove_prefix(nl + 1);

@@ -4,6 +4,7 @@
 // it again gives the same bytes.
 #pragma once
 
+#include <atomic>
 #include <cstdint>
 #include <string>
 #include <vector>
@@ -21,9 +22,10 @@ struct EpisodeRow {
 // follow, docs/ARCHITECTURE.md "Results"). Each row is matched to the episode of `plan` with the same
 // (controller, magnitude, depth, sigma_px, trial); its task and seed must equal the plan's.
 // Rows come back in file order. Returns false with "<source>:<line>: what is wrong" on the first
-// malformed row, unknown episode, mismatched task/seed or repeated episode.
+// malformed row, unknown episode, mismatched task/seed or repeated episode, and with
+// "<source>:<line>: interrupted" when `stop` is set (looked at every 4096 rows).
 bool read_episodes_csv(const std::string& text, const std::string& source,
                        const std::vector<Episode>& plan, std::vector<EpisodeRow>* rows,
-                       std::string* error);
+                       std::string* error, const std::atomic<bool>* stop = nullptr);
 
 }  // namespace vs

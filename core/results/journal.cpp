@@ -1,5 +1,7 @@
 #include "results/journal.h"
 
+#include "results/file_io.h"
+
 #include <fcntl.h>
 #include <sys/stat.h>
 #include <unistd.h>
@@ -19,18 +21,6 @@
 namespace vs {
 
 namespace {
-bool write_all(int fd, const std::string& s) {
-  const char* p = s.data();
-  std::size_t left = s.size();
-  while (left > 0) {
-    const ssize_t n = ::write(fd, p, left);
-    if (n <= 0) return false;
-    p += n;
-    left -= static_cast<std::size_t>(n);
-  }
-  return true;
-}
-
 // The layout of the header and record lines. Which metrics a record holds is not part of it:
 // the header names them (journal_metrics), so a journal written with other metrics is refused
 // by name at load, not read as records that all fail to parse.
@@ -110,36 +100,6 @@ void append_hex_float(std::string* line, double v) {
     p = std::to_chars(p, buf + sizeof buf, v).ptr;  // inf, -inf, nan, -nan
   }
   line->append(buf, p);
-}
-
-bool read_regular_file(const std::string& path, std::string* out, std::string* error) {
-  const int fd = ::open(path.c_str(), O_RDONLY | O_CLOEXEC | O_NOFOLLOW | O_NONBLOCK);
-  if (fd < 0) {
-    *error = "cannot read " + path + ": " +
-             (errno == ELOOP ? std::string("it is a symbolic link") : std::strerror(errno));
-    return false;
-  }
-  struct stat st {};
-  if (::fstat(fd, &st) != 0 || !S_ISREG(st.st_mode)) {
-    ::close(fd);
-    *error = "cannot read " + path + ": not a regular file";
-    return false;
-  }
-  out->clear();
-  char buf[1 << 16];
-  for (;;) {
-    const ssize_t n = ::read(fd, buf, sizeof buf);
-    if (n < 0 && errno == EINTR) continue;
-    if (n < 0) {
-      *error = "cannot read " + path + ": " + std::strerror(errno);
-      ::close(fd);
-      return false;
-    }
-    if (n == 0) break;
-    out->append(buf, static_cast<std::size_t>(n));
-  }
-  ::close(fd);
-  return true;
 }
 
 std::unique_ptr<Journal> Journal::create(const std::string& path, const std::string& sha256,

@@ -25,11 +25,9 @@
 #include <thread>
 
 #include "episode/episode.h"
+#include "results/file_io.h"  // read_regular_file, for the readers of a journal and its folder
 
 namespace vs {
-
-// Reads a whole regular file without following a symbolic link; false with the reason.
-bool read_regular_file(const std::string& path, std::string* out, std::string* error);
 
 class Journal {
  public:

@@ -2,7 +2,6 @@
 
 #include <cmath>
 
-#include "results/journal.h"
 #include "results/results_dir.h"
 
 namespace vs {
@@ -233,13 +232,6 @@ bool read_manifest(const std::string& text, const std::string& label, Manifest* 
   else f.integer("calls", &out->calls);
   read_shard(&f, out);
   if (!f.why.empty()) return fail("malformed: " + f.why);
-  return true;
-}
-
-bool sha256_of_file(const std::string& path, std::string* hex, std::string* error) {
-  std::string bytes;
-  if (!read_regular_file(path, &bytes, error)) return false;
-  *hex = sha256_hex(bytes);
   return true;
 }
 

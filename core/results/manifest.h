@@ -79,7 +79,4 @@ std::string manifest_json(const Manifest& m);
 bool read_manifest(const std::string& text, const std::string& label, Manifest* out,
                    std::string* error);
 
-// Hex sha256 of a file's bytes, read without following a link; false with the reason.
-bool sha256_of_file(const std::string& path, std::string* hex, std::string* error);
-
 }  // namespace vs

@@ -1,7 +1,8 @@
 #include "results/results_dir.h"
 
+#include "results/file_io.h"
+
 #include <fcntl.h>
-#include <openssl/evp.h>
 #include <signal.h>
 #include <stdio.h>  // renameat2, RENAME_EXCHANGE, RENAME_NOREPLACE (glibc >= 2.28)
 #include <sys/file.h>
@@ -19,22 +20,6 @@ namespace fs = std::filesystem;
 namespace vs {
 
 namespace {
-
-bool write_all(int fd, const std::string& s) {
-  const char* p = s.data();
-  std::size_t left = s.size();
-  while (left > 0) {
-    const ssize_t n = ::write(fd, p, left);
-    if (n < 0 && errno == EINTR) continue;
-    if (n <= 0) {
-      if (n == 0) errno = EIO;
-      return false;
-    }
-    p += n;
-    left -= static_cast<std::size_t>(n);
-  }
-  return true;
-}
 
 bool exists_no_follow(const std::string& p) {
   struct stat st {};
@@ -187,6 +172,71 @@ bool commit_folder(const std::string& staging, const std::string& dest, bool rep
   return true;
 }
 
+bool write_file_atomically(const std::string& dest, const std::string& content, bool replace,
+                           std::string* error, bool* refused) {
+  struct stat st {};
+  bool ignored = false;
+  if (!refused) refused = &ignored;
+  *refused = true;
+  if (::lstat(dest.c_str(), &st) == 0) {
+    if (S_ISLNK(st.st_mode)) {
+      *error = dest + " is a symbolic link (vsrun does not write through links; remove it)";
+      return false;
+    }
+    if (!S_ISREG(st.st_mode)) {
+      *error = dest + " exists and is not a regular file";
+      return false;
+    }
+    if (!replace) {
+      *error = dest + " already exists (use --force to replace it)";
+      return false;
+    }
+  }
+  *refused = false;
+  const fs::path d(dest);
+  const std::string staged =
+      (d.parent_path() / ("." + d.filename().string() + ".tmp-" + std::to_string(::getpid()))).string();
+  ::unlink(staged.c_str());  // this process's own leftover, if any (never followed: unlink)
+  if (!write_new_file(staged, content, error)) return false;
+  // rename(2) replaces a link or file at `dest` itself, never what a link points to; without
+  // `replace`, RENAME_NOREPLACE keeps a file that appeared meanwhile.
+  int rc = replace ? ::rename(staged.c_str(), dest.c_str())
+                   : ::renameat2(AT_FDCWD, staged.c_str(), AT_FDCWD, dest.c_str(), RENAME_NOREPLACE);
+  if (rc != 0 && !replace && (errno == EINVAL || errno == ENOSYS || errno == ENOTSUP)) {
+    // File systems without RENAME_NOREPLACE: link(2) fails as well on an existing `dest`.
+    rc = ::link(staged.c_str(), dest.c_str());
+    if (rc == 0) ::unlink(staged.c_str());
+  }
+  if (rc == 0) return true;
+  const int e = errno;
+  ::unlink(staged.c_str());
+  *refused = e == EEXIST;
+  *error = e == EEXIST ? dest + " appeared meanwhile (use --force to replace it)"
+                       : "cannot rename " + staged + " to " + dest + ": " + std::strerror(e);
+  return false;
+}
+
+bool resolve_parent(const std::string& path, std::string* resolved, std::string* error) {
+  fs::path p(path);
+  while (p.has_relative_path() && p.filename().empty()) p = p.parent_path();  // "a/b/" -> "a/b"
+  const std::string base = p.filename().string();
+  if (base.empty() || base == "." || base == "..") {
+    *error = path + ": not a folder name (the last part of the path may not be empty, . or ..)";
+    return false;
+  }
+  const fs::path parent = p.has_parent_path() ? p.parent_path() : fs::path(".");
+  // The part that exists by realpath(3); a part that does not (a folder still to be made)
+  // holds no link, so its `..` mean what they say.
+  std::error_code ec;
+  const fs::path real = fs::weakly_canonical(fs::absolute(parent, ec), ec);
+  if (ec) {
+    *error = "cannot resolve " + parent.string() + ": " + ec.message();
+    return false;
+  }
+  *resolved = (real / base).string();
+  return true;
+}
+
 void remove_stale_staging(const std::string& root, const std::string& prefix,
                           const std::string& dest) {
   std::error_code ec;
@@ -264,19 +314,6 @@ bool StudyLock::acquire(const std::string& root, const std::string& name, std::s
   }
   *error = "cannot take the lock " + path_ + " (it keeps being replaced)";
   return false;
-}
-
-std::string sha256_hex(const std::string& data) {
-  unsigned char md[EVP_MAX_MD_SIZE];
-  unsigned int len = 0;
-  EVP_Digest(data.data(), data.size(), md, &len, EVP_sha256(), nullptr);
-  static const char* hex = "0123456789abcdef";
-  std::string s;
-  for (unsigned int i = 0; i < len; ++i) {
-    s += hex[md[i] >> 4];
-    s += hex[md[i] & 15];
-  }
-  return s;
 }
 
 }  // namespace vs

@@ -6,6 +6,8 @@
 // file that is a link is an error, never a target to write through.
 #pragma once
 
+#include "results/file_io.h"  // sha256_hex, write_all, read_regular_file
+
 #include <map>
 #include <string>
 #include <vector>
@@ -56,6 +58,20 @@ std::string destination_problem(const std::string& dest);
 bool commit_folder(const std::string& staging, const std::string& dest, bool replace,
                    std::string* error);
 
+// Puts `content` at the file `dest` in one atomic step, as commit_folder does a folder: it is
+// written to a hidden file beside `dest` (O_EXCL, O_NOFOLLOW), then renamed into place. An
+// existing `dest` is replaced only if `replace`; a `dest` that is a symbolic link (dangling or
+// not) or a folder is refused, never written through. False with a message, `dest` as it was;
+// `refused` (when given) tells a refused destination from a failed write.
+bool write_file_atomically(const std::string& dest, const std::string& content, bool replace,
+                           std::string* error, bool* refused = nullptr);
+
+// `path` with its parent resolved by the kernel (realpath(3) of the part that exists: links
+// and `..` as open(2) follows them) and its last component kept as given, so that
+// `P/L/../name` (L a link) names the folder open(2) reaches, not P/name as a text
+// normalization would. False with a message when the last component is empty, `.` or `..`.
+bool resolve_parent(const std::string& path, std::string* resolved, std::string* error);
+
 // Removes the folders `<root>/<prefix><pid>` whose process no longer exists: the staging
 // folders of runs killed by SIGKILL or power loss. A `<prefix><pid>.old` folder (an old copy
 // moved aside by commit_folder) is moved back to `dest` when `dest` is missing, never deleted
@@ -79,8 +95,5 @@ class StudyLock {
   int fd_ = -1;
   std::string path_;
 };
-
-// Hex sha256 of a string.
-std::string sha256_hex(const std::string& data);
 
 }  // namespace vs

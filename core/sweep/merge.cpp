@@ -13,7 +13,7 @@
 #include <sstream>
 
 #include "results/episodes_reader.h"
-#include "results/journal.h"
+#include "results/file_io.h"
 #include "results/results_dir.h"
 #include "results/tables.h"
 #include "spec/spec_yaml.h"
@@ -26,10 +26,17 @@ namespace vs {
 
 namespace {
 
-// Shard files are read as regular files only, never through a link.
-bool read_file(const fs::path& p, std::string* out) {
-  std::string ignored;
-  return read_regular_file(p.string(), out, &ignored);
+// The interrupt flag of the merge under way (SIGINT, SIGTERM), looked at between files and
+// every few thousand rows; set by merge_shards for the one merge a process runs at a time.
+thread_local const std::atomic<bool>* t_stop = nullptr;
+bool stopped() { return t_stop && t_stop->load(); }
+
+// Shard files are read as regular files only, never through a link, within the size limits
+// (results/file_io.h); "" or why not.
+std::string read_file(const fs::path& p, std::string* out,
+                      std::uint64_t max_bytes = kMaxResultsTableBytes) {
+  std::string why;
+  return read_regular_file(p.string(), out, &why, max_bytes, t_stop) ? "" : why;
 }
 
 std::string join(const std::vector<std::string>& v, std::size_t max_items = 8) {
@@ -115,7 +122,8 @@ Problem check_shard_files(const ShardFiles& s) {
       continue;
     }
     std::string actual, why;
-    if (!sha256_of_file((s.dir / rel).string(), &actual, &why)) return s.label + ": " + why;
+    if (!sha256_of_regular_file((s.dir / rel).string(), &actual, &why, kMaxResultsTableBytes, t_stop))
+      return s.label + ": " + why;
     if (actual != sha)
       return s.label + "/" + rel + " is not the file that shard wrote (its sha256 " +
              actual.substr(0, 12) + "... differs from the manifest's " + sha.substr(0, 12) +
@@ -139,8 +147,12 @@ Problem read_shard(const fs::path& shards_dir, int k, int n_shards, ShardFiles* 
   s->label = "shards/" + s->shard.folder();
   s->dir = shards_dir / s->shard.folder();
   std::string text, why;
-  if (!read_file(s->dir / "manifest.json", &text))
+  std::error_code ec;
+  if (!fs::exists(fs::symlink_status(s->dir / "manifest.json", ec)))
     return s->label + ": no manifest.json (not a finished shard)";
+  if (const std::string e = read_file(s->dir / "manifest.json", &text, kMaxResultsMetadataBytes);
+      !e.empty())
+    return s->label + ": " + e;
   if (!read_manifest(text, s->label + "/manifest.json", &s->manifest, &why)) return why;
   const std::optional<Manifest::Shard>& sh = s->manifest.shard;
   if (!sh || sh->index != k || sh->count != n_shards)
@@ -148,12 +160,15 @@ Problem read_shard(const fs::path& shards_dir, int k, int n_shards, ShardFiles* 
            (sh ? "shard " + std::to_string(sh->index) + " of " + std::to_string(sh->count)
                : std::string("it is not a shard")) +
            " (a duplicated or misplaced shard folder?)";
-  if (!read_file(s->dir / "resolved_spec.yaml", &s->resolved))
-    return s->label + ": no resolved_spec.yaml";
+  if (const std::string e = read_file(s->dir / "resolved_spec.yaml", &s->resolved,
+                                      kMaxResultsMetadataBytes);
+      !e.empty())
+    return s->label + ": " + e;
   if (spec_hash(s->resolved, s->manifest.law_code) != s->manifest.spec_sha256)
     return s->label + ": resolved_spec.yaml does not match the manifest's spec_sha256";
   if (const Problem p = check_shard_files(*s); !p.empty()) return p;
-  if (!read_file(s->dir / "episodes.csv", &s->episodes)) return s->label + ": no episodes.csv";
+  if (const std::string e = read_file(s->dir / "episodes.csv", &s->episodes); !e.empty())
+    return s->label + ": " + e;
   return "";
 }
 
@@ -214,7 +229,8 @@ Problem collect_episodes(const ShardFiles& s, const SweepPlan& plan,
     return s.label + "/episodes.csv: header differs from this vsrun's columns";
   std::vector<EpisodeRow> rows;
   std::string err;
-  if (!read_episodes_csv(s.episodes, s.label + "/episodes.csv", plan.episodes, &rows, &err)) return err;
+  if (!read_episodes_csv(s.episodes, s.label + "/episodes.csv", plan.episodes, &rows, &err, t_stop))
+    return err;
   for (const EpisodeRow& r : rows) {
     if (!s.shard.owns(r.id))
       return s.label + "/episodes.csv holds episode " + std::to_string(r.id) +
@@ -287,8 +303,10 @@ Problem merge(const fs::path& root, MergedFiles* out) {
   if (const Problem p = find_shard_count(shards_dir, &n_shards); !p.empty()) return p;
 
   std::vector<ShardFiles> shards(n_shards);
-  for (int k = 1; k <= n_shards; ++k)
+  for (int k = 1; k <= n_shards; ++k) {
+    if (stopped()) return "interrupted";
     if (const Problem p = read_shard(shards_dir, k, n_shards, &shards[k - 1]); !p.empty()) return p;
+  }
   if (const Problem p = check_same_sweep(shards); !p.empty()) return p;
 
   spec::Spec spec;
@@ -299,6 +317,7 @@ Problem merge(const fs::path& root, MergedFiles* out) {
   std::vector<EpisodeResult> results(n_all);
   std::vector<char> have(n_all, 0);
   for (const ShardFiles& s : shards) {
+    if (stopped()) return "interrupted";
     if (const Problem p = collect_episodes(s, plan, &results, &have); !p.empty()) return p;
     if (const Problem p = collect_trajectories(s, plan, &out->copies); !p.empty()) return p;
   }
@@ -325,9 +344,12 @@ Problem merge(const fs::path& root, MergedFiles* out) {
 
 }  // namespace
 
-bool merge_shards(const std::string& results_folder, MergedFiles* out, std::string* error) {
+bool merge_shards(const std::string& results_folder, MergedFiles* out, std::string* error,
+                  const std::atomic<bool>* stop) {
   *out = MergedFiles();
+  t_stop = stop;
   const Problem p = merge(fs::path(results_folder), out);
+  t_stop = nullptr;
   if (p.empty()) return true;
   *error = "merge " + results_folder + ": " + p;
   *out = MergedFiles();

@@ -8,6 +8,7 @@
 // shards/ beside them.
 #pragma once
 
+#include <atomic>
 #include <cstdint>
 #include <string>
 #include <vector>
@@ -44,8 +45,11 @@ struct MergedFiles {
 // K and N and listing every file in its folder with the sha256 that file still has, one spec
 // (the same spec_sha256, which is spec_hash of each shard's resolved_spec.yaml and law code),
 // one vsrun version, the same tuned gains, each shard holding exactly the episodes and
-// trajectories its slice owns. Returns false with a message naming the shard and what is wrong.
-bool merge_shards(const std::string& results_folder, MergedFiles* out, std::string* error);
+// trajectories its slice owns. Every file is read as results/file_io.h reads (regular files
+// only, never through a link, bounded). Returns false with a message naming the shard and what
+// is wrong, or saying "interrupted" when `stop` was set (looked at between files and rows).
+bool merge_shards(const std::string& results_folder, MergedFiles* out, std::string* error,
+                  const std::atomic<bool>* stop = nullptr);
 
 // Writes `files` into results_folder atomically: everything is staged in a sibling folder
 // (with shards/ hard-linked, or copied where links are impossible) which then replaces

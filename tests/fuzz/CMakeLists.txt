@@ -28,15 +28,20 @@ target_link_options(vs_spec_fuzz PRIVATE -fsanitize=fuzzer,address,undefined)
 target_link_libraries(vs_spec_fuzz PRIVATE vscore)
 
 # The readers of results files (results_fuzz.cpp): episodes.csv, the journal, merge's shard
-# reader, one target each, with the results and merge sources compiled in for coverage.
-# Those sources are compiled once for the three.
+# reader, vsrun report's and vsrun compare's readers, one target each, with the results, merge,
+# comparison and command readers' sources compiled in for coverage. Those sources are compiled
+# once for all.
 file(GLOB VS_RESULTS_SOURCES CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/core/results/*.cpp)
 add_library(vs_results_fuzz_objects OBJECT ${VS_RESULTS_SOURCES}
-            ${PROJECT_SOURCE_DIR}/core/sweep/merge.cpp)
+            ${PROJECT_SOURCE_DIR}/core/sweep/merge.cpp
+            ${PROJECT_SOURCE_DIR}/core/compare/paired_comparison.cpp
+            ${PROJECT_SOURCE_DIR}/cli/vsrun/folder_readers.cpp
+            ${PROJECT_SOURCE_DIR}/cli/vsrun/expect_io.cpp)
 target_compile_options(vs_results_fuzz_objects PRIVATE -fsanitize=fuzzer-no-link,address,undefined
                        -fno-sanitize-recover=undefined)
+target_include_directories(vs_results_fuzz_objects PRIVATE ${PROJECT_SOURCE_DIR}/cli/vsrun)
 target_link_libraries(vs_results_fuzz_objects PRIVATE vscore)
-set(VS_READER_FUZZERS episodes journal shard)
+set(VS_READER_FUZZERS episodes journal shard report compare)
 foreach(reader IN LISTS VS_READER_FUZZERS)
   list(FIND VS_READER_FUZZERS ${reader} index)
   math(EXPR number "${index} + 1")
@@ -45,6 +50,7 @@ foreach(reader IN LISTS VS_READER_FUZZERS)
   target_compile_options(vs_${reader}_fuzz PRIVATE -fsanitize=fuzzer,address,undefined
                          -fno-sanitize-recover=undefined)
   target_link_options(vs_${reader}_fuzz PRIVATE -fsanitize=fuzzer,address,undefined)
+  target_include_directories(vs_${reader}_fuzz PRIVATE ${PROJECT_SOURCE_DIR}/cli/vsrun)
   target_link_libraries(vs_${reader}_fuzz PRIVATE vscore)
 endforeach()
 

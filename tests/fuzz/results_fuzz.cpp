@@ -4,7 +4,11 @@
 //   2 the sweep journal (results/journal.h, Journal::load), from a file;
 //   3 merge's shard reader (sweep/merge.h, merge_shards), on a shard folder written from the
 //     input: sections "=== <relative path>\n<bytes>" (manifest.json, episodes.csv,
-//     resolved_spec.yaml, trajectories/...).
+//     resolved_spec.yaml, trajectories/...);
+//   4 vsrun report's reader of a results folder (cli/vsrun/folder_readers.h,
+//     parse_report_folder): manifest.json, then "\n=== expectations.csv\n", then that file;
+//   5 vsrun compare's reader (parse_compare_table) of an episodes.csv, then the comparison of
+//     its first controller with its last.
 // The contract: the reader never crashes, throws or hangs, and what it accepts is consistent
 // (episode ids in the grid and unique; a merge holds one result per grid episode). Any
 // violation aborts, so libFuzzer keeps the input.
@@ -17,6 +21,7 @@
 #include <cstdint>
 #include <cstdio>
 #include <cstdlib>
+#include <cstring>
 #include <filesystem>
 #include <fstream>
 #include <map>
@@ -24,6 +29,8 @@
 #include <sstream>
 #include <string>
 
+#include "expect_io.h"
+#include "folder_readers.h"
 #include "results/episodes_reader.h"
 #include "results/journal.h"
 #include "results/manifest.h"
@@ -35,7 +42,7 @@
 #include "sweep/sweep.h"
 
 #ifndef VS_FUZZ_READER
-#error "VS_FUZZ_READER must be 1 (episodes), 2 (journal) or 3 (shard)"
+#error "VS_FUZZ_READER must be 1 (episodes), 2 (journal), 3 (shard), 4 (report) or 5 (compare)"
 #endif
 
 namespace fs = std::filesystem;
@@ -52,6 +59,9 @@ const char* const kSpec =
     "halt: {max_iterations: 20}\n"
     "record: [{magnitude: 90, depth: true, sigma_px: 0}]\n"
     "telemetry: {enabled: false}\n";
+
+// Between manifest.json and expectations.csv in a report reader's input.
+const char* const kReportSeparator = "\n=== expectations.csv\n";
 
 struct Fixture {
   vs::spec::Spec spec;
@@ -102,7 +112,24 @@ void write_seeds(const fs::path& dir) {
   fs::create_directories(dir);
   std::ostringstream eps;
   vs::write_episodes_csv(eps, f.plan.episodes, out.results, nullptr);
-  if (VS_FUZZ_READER == 1) spit(dir / "episodes.csv", eps.str());
+  if (VS_FUZZ_READER == 1 || VS_FUZZ_READER == 5) spit(dir / "episodes.csv", eps.str());
+  if (VS_FUZZ_READER == 4) {
+    vs::Manifest m;
+    m.name = f.spec.name;
+    m.version = VS_VERSION;
+    m.spec = vs::spec::to_json(f.spec);
+    m.spec["paper"] = "4.1";
+    m.spec_sha256 = f.sha;
+    m.target_points_m = vs::manifest_target_points(vs::spec::target_of(f.spec.target));
+    m.gains = {{"ibvs", {{"source", "explicit"}}}};
+    m.episodes = n;
+    spit(dir / "report_folder",
+         vs::manifest_json(m) + kReportSeparator +
+             "id,paper,claim,status,verdict,measured,selected,reason\n"
+             "a,4.1.1,,expected,pass,success 1 of 1,1,\n"
+             "b,4.1.2,\"a claim, quoted\",known_difference,known_difference,converged,8,\"why\nnot\"\n"
+             "c,,c,expected,empty_selection,,0,\n");
+  }
   if (VS_FUZZ_READER == 2) {
     std::string err;
     const fs::path p = dir / "journal";
@@ -218,6 +245,40 @@ void check_shards(const std::string& text) {
   if (m.contents.empty()) violated("a merge with nothing to write");
 }
 
+void check_report(const std::string& text) {
+  const std::size_t sep = text.find(kReportSeparator);
+  if (sep == std::string::npos) return;
+  vs::cli::ReportFolder f;
+  std::string err;
+  if (!vs::cli::parse_report_folder(text.substr(0, sep), "manifest.json",
+                                    text.substr(sep + std::strlen(kReportSeparator)),
+                                    "expectations.csv", &f, &err)) {
+    if (err.empty()) violated("refused without a message");
+    return;
+  }
+  // What vsrun report reads of a row: fields 0-6, and 7 when there.
+  for (const auto& row : f.rows)
+    if (row.size() < 7 || row.size() > 8) violated("a row of the wrong width accepted");
+}
+
+void check_compare(const std::string& text) {
+  vs::EpisodeTable t;
+  std::string err;
+  if (!vs::cli::parse_compare_table(text, "episodes.csv", &t, &err)) {
+    if (err.empty()) violated("refused without a message");
+    return;
+  }
+  const std::vector<std::string> controllers = vs::table_controllers(t);
+  if (controllers.empty()) return;
+  vs::Comparison c;
+  if (!vs::compare_controllers(t, controllers.front(), t, controllers.back(), &c, &err)) {
+    if (err.empty()) violated("a comparison refused without a message");
+    return;
+  }
+  for (const vs::CellComparison& cell : c.cells)
+    if (cell.n <= 0 || !(cell.success_a >= 0 && cell.success_a <= 1)) violated("a cell out of range");
+}
+
 }  // namespace
 
 extern "C" int LLVMFuzzerInitialize(int*, char***) {
@@ -231,6 +292,8 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     if (VS_FUZZ_READER == 1) check_episodes(text);
     if (VS_FUZZ_READER == 2) check_journal(text);
     if (VS_FUZZ_READER == 3) check_shards(text);
+    if (VS_FUZZ_READER == 4) check_report(text);
+    if (VS_FUZZ_READER == 5) check_compare(text);
   } catch (const std::exception& e) {
     violated(std::string("uncaught exception: ") + e.what());
   }

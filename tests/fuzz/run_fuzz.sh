@@ -1,8 +1,8 @@
 #!/usr/bin/env bash
 # A bounded libFuzzer run of one front door: the spec (seeded with every spec in the
-# repository), or a reader of results files (episodes, journal, shard: seeded with real results
-# the fuzzer writes of its own small spec, tests/fuzz/results_fuzz.cpp).
-#   bash run_fuzz.sh FUZZER SOURCE_DIR SCRATCH_DIR [SECONDS] [spec|episodes|journal|shard]
+# repository), or a reader of results files (episodes, journal, shard, report, compare: seeded
+# with real results the fuzzer writes of its own small spec, tests/fuzz/results_fuzz.cpp).
+#   bash run_fuzz.sh FUZZER SOURCE_DIR SCRATCH_DIR [SECONDS] [spec|episodes|journal|shard|report|compare]
 # Exits non-zero when the fuzzer finds a crash (the input is left in SCRATCH_DIR/crash-*:
 # fix the bug, then keep the input under tests/fuzz/regressions/ (spec) or as a test).
 set -euo pipefail

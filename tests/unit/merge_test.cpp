@@ -3,12 +3,15 @@
 // vsrun binary is compared with itself (shards + merge vs unsharded) in
 // tests/specs/cli/shard_merge.sh.
 #include <gtest/gtest.h>
+#include <sys/stat.h>
 #include <unistd.h>
 
+#include <chrono>
 #include <cmath>
 #include <cstring>
 #include <filesystem>
 #include <fstream>
+#include <functional>
 #include <limits>
 #include <nlohmann/json.hpp>
 #include <sstream>
@@ -667,6 +670,50 @@ TEST(ShardArgs, SlurmEnvironment) {
   EXPECT_EQ(s.count, 3);
   ::unsetenv("SLURM_ARRAY_TASK_ID");
   ::unsetenv("SLURM_ARRAY_TASK_COUNT");
+}
+
+}  // namespace
+}  // namespace vs
+
+namespace vs {
+namespace {
+
+// A shard's files are read as regular files only (never through a link, never a FIFO or a
+// device, which would be read forever or waited on), and an interrupt ends the merge.
+TEST_F(MergeTest, LinkedFifoOrDeviceFilesAreRefusedAtOnce) {
+  write_all(2);
+  const fs::path m = folder_ / "shards" / "2-of-2" / "manifest.json";
+  const std::string real = slurp(m);
+  const struct {
+    const char* name;
+    std::function<void()> plant;
+    const char* why;
+  } cases[] = {
+      {"zero", [&] { fs::create_symlink("/dev/zero", m); }, "symbolic link"},
+      {"fifo", [&] { ASSERT_EQ(::mkfifo(m.c_str(), 0644), 0); }, "not a regular file"},
+      {"link", [&] {
+         spit(root_ / "elsewhere.json", real);
+         fs::create_symlink(root_ / "elsewhere.json", m);
+       }, "symbolic link"},
+  };
+  for (const auto& c : cases) {
+    fs::remove(m);
+    c.plant();
+    const auto t0 = std::chrono::steady_clock::now();
+    const std::string err = merge_error();
+    EXPECT_LT(std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count(), 0.5);
+    EXPECT_NE(err.find("shards/2-of-2: cannot read"), std::string::npos) << c.name << ": " << err;
+    EXPECT_NE(err.find(c.why), std::string::npos) << c.name << ": " << err;
+  }
+  fs::remove(m);
+  spit(m, real);
+  MergedFiles merged;
+  std::string err;
+  const std::atomic<bool> stop{true};
+  EXPECT_FALSE(merge_shards(folder_.string(), &merged, &err, &stop));
+  EXPECT_NE(err.find("interrupted"), std::string::npos) << err;
+  EXPECT_TRUE(merged.contents.empty());
+  EXPECT_TRUE(merge_shards(folder_.string(), &merged, &err)) << err;  // and whole again
 }
 
 }  // namespace

@@ -122,12 +122,13 @@ if [ $HAVE_MOUNT = 1 ]; then
   umount "$MNT"
 fi
 
-# --- A report onto a full device says why it could not write (no mount needed: /dev/full).
+# --- A report is a file written beside its destination and renamed into place: onto a device
+# (/dev/full) it is refused, exit 2, saying why.
 printf 'name: rep\ntask: {magnitudes: [30]}\ncontrollers: [ibvs]\ngains: {ibvs: 0.1}\nexpect: [{id: e, claim: c, outcome: converged}]\n' > "$S/rep.yaml"
 V "$S/rep.yaml" --out "$S/rep" >/dev/null 2>&1 || fail "a run for the report"
 "$VSRUN" report "$S/rep" --output /dev/full >/dev/null 2>"$S/rep.err"; rc=$?
-[ $rc = 1 ] || fail "report onto /dev/full: exit $rc, expected 1"
-grep -q "cannot write /dev/full: No space left on device" "$S/rep.err" ||
+[ $rc = 2 ] || fail "report onto /dev/full: exit $rc, expected 2"
+grep -q "/dev/full exists and is not a regular file" "$S/rep.err" ||
   fail "report onto /dev/full does not say why: $(cat "$S/rep.err")"
 
 finish
