@@ -52,6 +52,7 @@ find_program(LCM_GEN lcm-gen)
 vs_require(LCM_GEN liblcm-bin "lcm-gen")
 
 enable_testing()
+include(cmake/source_dir.cmake)
 add_subdirectory(core)
 add_subdirectory(cli)
 add_subdirectory(python)  # python/vsbench/_contract.py, from the C++ results contract

@@ -2,7 +2,7 @@ add_subdirectory(python_bridge)  # Python control laws (python: entries), linked
 file(GLOB VSRUN_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/vsrun/*.cpp)
 add_executable(vsrun ${VSRUN_SOURCES})
 target_link_libraries(vsrun PRIVATE vscore vspython CLI11::CLI11 ${CMAKE_DL_LIBS})
-target_compile_definitions(vsrun PRIVATE VS_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+vs_source_dir_definition(${VSRUN_SOURCES})
 if(TARGET vs_telemetry)
   target_link_libraries(vsrun PRIVATE vs_telemetry)
   target_compile_definitions(vsrun PRIVATE VS_HAVE_TELEMETRY=1)

@@ -5,8 +5,7 @@ target_link_libraries(vs_unit_tests PRIVATE vscore GTest::gtest_main)
 if(TARGET vs_telemetry)
   target_link_libraries(vs_unit_tests PRIVATE vs_telemetry)  # its LCM-free parts (telemetry_test)
 endif()
-target_compile_definitions(vs_unit_tests PRIVATE
-  VS_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+vs_source_dir_definition(${VS_UNIT_SOURCES})
 # The readers of vsrun report and compare and the child processes of vsrun (cli/vsrun/
 # folder_readers.h, child_process.h), tested in process.
 target_sources(vs_unit_tests PRIVATE ${PROJECT_SOURCE_DIR}/cli/vsrun/folder_readers.cpp
@@ -90,3 +89,11 @@ add_test(NAME spec_targets
 add_test(NAME spec_arm_targets
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/spec_errors/arm_targets.sh
          $<TARGET_FILE:vsrun> ${CMAKE_CURRENT_BINARY_DIR}/arm_targets_scratch)
+
+# The README's commands, each run as a reader would after `./vs run` (tests/docs/readme_commands.list).
+# It runs `./vs run` itself (a build with nothing to do) and so runs alone.
+find_package(Python3 COMPONENTS Interpreter)
+add_test(NAME readme_commands
+         COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/docs/readme_commands.py
+                 ${PROJECT_SOURCE_DIR} ${PROJECT_BINARY_DIR} ${CMAKE_CURRENT_BINARY_DIR}/readme_scratch)
+set_tests_properties(readme_commands PROPERTIES LABELS long RUN_SERIAL TRUE TIMEOUT 1200)

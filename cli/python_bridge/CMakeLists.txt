@@ -17,6 +17,6 @@ vs_require(pybind11_FOUND pybind11-dev "pybind11 (Python laws)")
 add_library(vspython STATIC python_law.cpp)
 target_include_directories(vspython PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(vspython PUBLIC vscore PRIVATE pybind11::embed)
-target_compile_definitions(vspython PRIVATE VS_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+vs_source_dir_definition(${CMAKE_CURRENT_SOURCE_DIR}/python_law.cpp)
 # pybind11 hides its symbols; so does this library's code that holds its objects.
 set_target_properties(vspython PROPERTIES CXX_VISIBILITY_PRESET hidden)
