@@ -44,11 +44,17 @@ def _parser():
     p.add_argument("--jobs", type=int, default=0,
                    help="drawing processes (default: 1, plus 1 for each idle CPU, at most 4)")
     p.add_argument("--no-readme", action="store_true", help="do not write RESULTS/README.md")
+    p.add_argument("--controllers",
+                   help="comma-separated controllers to draw, in this panel order (default: "
+                        "every one of the run, the paper's five first); an unknown name is an "
+                        "error listing the run's")
     p.add_argument("--no-trajectories", action="store_true",
-                   help="skip the Fig.-1 figures of recorded episodes")
+                   help="skip the figures of recorded episodes (Fig.-1 kind) and the animation")
     p.add_argument("--no-animation", action="store_true",
-                   help="skip the animation of the first recorded episode")
-    p.add_argument("-q", "--quiet", action="store_true", help="no progress on stdout")
+                   help="skip the animation (of the successful recorded episode whose camera "
+                        "travels farthest from the goal; `vsplot animate` animates any)")
+    p.add_argument("-q", "--quiet", action="store_true",
+                   help="no summary on stdout and no line per figure on stderr")
     return p
 
 
@@ -179,9 +185,17 @@ def _recorded_episode_sections(results, scene, everything, animation):
 
 
 def plan_jobs(results, cells, mean="all", scale="shared", everything=False,
-              trajectories=True, animation=True):
+              trajectories=True, animation=True, controllers=None):
     """The figures of a run, grouped in README sections: [(section, [Job])]. Without
-    `everything`, the chosen default set (docs/FIGURES.md)."""
+    `everything`, the chosen default set (docs/FIGURES.md). controllers: those drawn, in panel
+    order (style.choose_controllers: ValueError for one the run does not have)."""
+    chosen = style.choose_controllers(set(results.episodes["controller"]), controllers)
+    if controllers:
+        cells = cells[cells["controller"].isin(chosen)]
+        results = contract.Results(results.folder, results.manifest, results.episodes[
+            results.episodes["controller"].isin(chosen)], results.summary,
+            [r for r in results.trajectories if r.controller in chosen])
+        style.prefer_order(chosen)
     plans = grids.plan(results.episodes)
     tasks = sorted(set(results.episodes["task"]))
     suffix = (lambda t: f"_{t}") if len(tasks) > 1 else (lambda t: "")
@@ -266,11 +280,14 @@ def default_jobs(cpus=None, idle=None):
     return max(1, min(cpus, 4, 1 + int(idle + 0.25)))
 
 
-def draw_jobs(sections, out, fmt="png", dpi=150, jobs=0, readme_dir=None, log=None):
+def draw_jobs(sections, out, fmt="png", dpi=150, jobs=0, readme_dir=None, log=None,
+              progress=None):
     """Draw every job of sections; returns [(section, [(path rel. to readme_dir, caption)])] and
-    the paths written. With jobs > 1, forked processes draw the figures, longest first."""
+    the paths written. With jobs > 1, forked processes draw the figures, longest first.
+    progress(text): called with a line as each figure is written."""
     global _JOBS, _WRITER
     log = log or (lambda s: None)
+    progress = progress or (lambda s: None)
     os.makedirs(out, exist_ok=True)
     _WRITER = _Writer(out, fmt, dpi, readme_dir or out)
     _JOBS = [j for _, items in sections for j in items]
@@ -281,9 +298,11 @@ def draw_jobs(sections, out, fmt="png", dpi=150, jobs=0, readme_dir=None, log=No
         with mp.get_context("fork").Pool(min(jobs, len(_JOBS))) as pool:
             for k, paths in pool.imap_unordered(_run_job, order):
                 done[k] = paths
+                progress(f"vsplot: [{len(done)}/{len(_JOBS)}] {os.path.basename(paths[0])}")
     else:
         for k in order:
             done[k] = _run_job(k)[1]
+            progress(f"vsplot: [{len(done)}/{len(_JOBS)}] {os.path.basename(done[k][0])}")
     written, out_sections, k = [], [], 0
     for title, items in sections:
         rels = []
@@ -299,14 +318,16 @@ def draw_jobs(sections, out, fmt="png", dpi=150, jobs=0, readme_dir=None, log=No
 
 
 def draw_all(results, out, fmt="png", mean="all", dpi=150, trajectories=True, log=None,
-             everything=True, scale="shared", animation=False, jobs=1):
+             everything=True, scale="shared", animation=False, jobs=1, controllers=None,
+             progress=None):
     """Draw the figures for the run; returns [(section, [(path rel. to results, caption)])] and
     the paths written."""
     cells = grids.aggregate(results.episodes)
     sections = plan_jobs(results, cells, mean=mean, scale=scale, everything=everything,
-                         trajectories=trajectories, animation=animation)
+                         trajectories=trajectories, animation=animation,
+                         controllers=controllers)
     return draw_jobs(sections, out, fmt=fmt, dpi=dpi, jobs=jobs, readme_dir=results.folder,
-                     log=log)
+                     log=log, progress=progress)
 
 
 def main(argv=None):
@@ -317,6 +338,10 @@ def main(argv=None):
     args = _parser().parse_args(argv)
     t0 = time.time()
     log = (lambda s: None) if args.quiet else (lambda s: print(s, flush=True))
+    progress = (lambda s: None) if args.quiet else (
+        lambda s: print(s, file=sys.stderr, flush=True))
+    controllers = [c.strip() for c in args.controllers.split(",") if c.strip()] \
+        if args.controllers else None
     try:
         results = contract.load_results(args.results)
         out = args.out or os.path.join(args.results, "figures")
@@ -327,11 +352,11 @@ def main(argv=None):
             results, out, fmt=args.format, mean=args.mean, dpi=args.dpi,
             trajectories=not args.no_trajectories, log=log, everything=args.all,
             scale=args.scale, animation=not (args.no_animation or args.no_trajectories),
-            jobs=args.jobs)
+            jobs=args.jobs, controllers=controllers, progress=progress)
         if not args.no_readme:
             summary.write_readme(results, sections, os.path.join(args.results, "README.md"),
                                  mean=args.mean)
-    except contract.ContractError as e:
+    except (contract.ContractError, ValueError) as e:
         print(f"vsplot: error: {e}", file=sys.stderr)
         return 2
     except OSError as e:

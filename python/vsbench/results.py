@@ -69,9 +69,54 @@ class Results:
                              "not a list of [x, y, z] points (metres), as vsrun writes them")
         return P
 
-    def trajectory(self, filename):
-        """A recorded trajectory (trajectories/<filename>) as a DataFrame."""
-        return pd.read_csv(os.path.join(self.folder, "trajectories", filename))
+    def _contract(self):
+        """The folder as vsplot reads it (vsbench.plotting.contract: every file checked against
+        the results contract, the trajectories read), once."""
+        if getattr(self, "_checked", None) is None:
+            from .plotting import contract
+            try:
+                self._checked = contract.load_results(self.folder)
+            except contract.ContractError as e:
+                raise ValueError(str(e)) from None
+        return self._checked
+
+    @property
+    def recorded(self):
+        """The recorded episodes' names (trajectories/*.csv without .csv, as vsplot prints
+        them: <controller>_<task>_<magnitude>_<depth>_<sigma>_<trial>)."""
+        return [r.stem for r in self._contract().trajectories]
+
+    def trajectory(self, episode=None, **selectors):
+        """A recorded episode's trajectory (one row per iteration) as a DataFrame: by its name
+        (one of ``recorded``, with or without .csv) or by selectors (controller=, task=,
+        magnitude=, depth=, sigma_px=, trial=). ValueError listing the recorded episodes when
+        none or several match."""
+        from .plotting.select import recorded_episode
+        return recorded_episode(self._contract(), episode, **selectors).data.copy()
+
+    @property
+    def plot(self):
+        """The figures of vsplot, each a matplotlib Figure: ``plot.success()``,
+        ``plot.heatmap(metric, depth=)``, ``plot.depth_lines(metric, sigma=)``,
+        ``plot.episode(name or selectors)``; each takes ``controllers=`` (which, in which
+        order). Needs matplotlib."""
+        return self._figures_api().Plot(self._figures())
+
+    def animate(self, episode=None, **kwargs):
+        """A recorded episode animated: in a notebook an inline JavaScript animation, from a
+        script a GIF written to <folder>/figures/animation_<name>.gif (or path=), its path
+        returned. episode: one of ``recorded`` (may be left out when one was recorded), or
+        selectors; frames=, fps=, dpi= as vsplot animate's."""
+        return self._figures_api().animate(self._figures(), episode, **kwargs)
+
+    def _figures_api(self):
+        from .plotting import api
+        return api
+
+    def _figures(self):
+        if getattr(self, "_figs", None) is None:
+            self._figs = self._figures_api().Figures(self._contract())
+        return self._figs
 
     def __repr__(self):
         return (f"<vsbench.Results {self.name!r}: {len(self.episodes)} episodes, "

@@ -40,7 +40,8 @@ def test_rotation_matrix_against_first_principles():
 def test_camera_path_panel(syn):
     res, _ = syn
     ref = _ibvs(res)
-    traj = ref.data
+    traj = ref.data.copy()   # a retreat of 1.2 m: the target 1.4 m away fits (drawn to scale)
+    traj["tz"] = traj["tz"] - 1.2 * np.sin(np.linspace(0, np.pi, len(traj)))
     scene = contract.scene(res)
     fig = figures.trajectory_figure(traj, ref, None, scene)
     (ax,) = [a for a in figures.panel_axes(fig) if a.get_label() == "panel:path"]
@@ -57,12 +58,64 @@ def test_camera_path_panel(syn):
     corners = [l for l in ax.get_lines() if l.get_marker() == "o" and
                l.get_color() in figures.POINT_COLORS]
     assert sorted(round(float(l.get_data_3d()[1][0]), 9) for l in corners) == [1.4] * 4
-    # Equal axes: one cube holding the path (IBVS retreats) and the target.
+    # Equal axes: one cube holding the path (IBVS retreats) and, when it fits, the target.
     spans = [np.diff(lim)[0] for lim in (ax.get_xlim3d(), ax.get_ylim3d(), ax.get_zlim3d())]
     assert spans[0] == pytest.approx(spans[1]) == pytest.approx(spans[2])
     lo, hi = ax.get_ylim3d()
     assert lo <= min(traj["tz"].min(), 0) and hi >= 1.4
     fig.clf()
+
+
+def _panel_span(ax, traj):
+    """The fraction of the cube's side the path and the goal span (along its longest extent)."""
+    P = np.vstack([traj[["tx", "tz"]].to_numpy(float), [[0.0, 0.0]]])
+    side = np.diff(ax.get_xlim3d())[0]
+    return float((P.max(axis=0) - P.min(axis=0)).max()) / side
+
+
+def test_a_short_path_fills_the_panel_and_a_far_target_is_a_direction(syn):
+    """IBVS's 0.23 m retreat at 60 deg beside a target 1.4 m away: the cube frames the path (it
+    spans most of the panel, not a few pixels), the target is an arrow labelled with its
+    distance; a path as long as the target is far keeps the target drawn to scale."""
+    res, _ = syn
+    ref = _ibvs(res)
+    scene = contract.scene(res)
+    short = ref.data.copy()
+    short[["tx", "ty"]] = 0.0
+    short["tz"] = -0.23 * np.sin(np.linspace(0, np.pi, len(short)))
+    fig = figures.trajectory_figure(short, ref, None, scene)
+    (ax,) = [a for a in figures.panel_axes(fig) if a.get_label() == "panel:path"]
+    lo, hi = ax.get_ylim3d()
+    assert lo <= short["tz"].min() and hi >= 0.0            # the limits hold the path and goal
+    assert _panel_span(ax, short) >= 0.6                     # and it fills most of the cube
+    assert [l for l in ax.get_lines() if l.get_label() == "target direction"]
+    assert any(t.get_text() == "target 1.4 m" for t in ax.texts)
+    assert not [l for l in ax.get_lines() if l.get_marker() == "o"
+                and l.get_color() in figures.POINT_COLORS]  # no target points out of scale
+    fig.clf()
+    far = short.copy()
+    far["tz"] = -1.2 * np.sin(np.linspace(0, np.pi, len(far)))
+    view = figures.camera_path_extent(far, scene)
+    assert view.target_inside and view.half * 2 >= 1.4 + 1.2
+
+
+def test_comparison_panels_share_one_cube(syn):
+    res, _ = syn
+    refs = [r for r in res.trajectories if r.magnitude == 60]
+    items = [(r, r.data, None) for r in refs]
+    fig = figures.comparison_figure(items, contract.scene(res))
+    cubes = {tuple(np.round(np.concatenate([a.get_xlim3d(), a.get_ylim3d(), a.get_zlim3d()]), 9))
+             for a in figures.panel_axes(fig) if a.name == "3d"}
+    assert len(cubes) == 1
+    fig.clf()
+
+
+def test_titles_break_between_phrases():
+    t = "Contrasting performance: optical axis rotation 60\u00b0, true depth, \u03c3 = 0 px, trial 0"
+    lines = figures.wrap_phrases(t, 80)
+    assert lines == ["Contrasting performance: optical axis rotation 60\u00b0,",
+                     "true depth, \u03c3 = 0 px, trial 0"]
+    assert figures.wrap_phrases("short", 80) == ["short"]
 
 
 def test_arm_image_plane_draws_the_image_border(tmp_path):

@@ -287,15 +287,84 @@ def test_success_figures_and_overview(syn):
     close(fig)
     fig = figures.success_overview(cells, "optical_axis_rotation")
     panels = figures.panel_axes(fig)
-    assert [a.get_label() for a in panels] == ["panel:true_depth", "panel:goal_depth"]
-    # Controller colours are the fixed ones.
-    cols = sorted(l.get_color() for l in panels[0].get_lines())
-    assert cols == sorted([style.controller_color("ibvs"), style.controller_color("2.5d")])
+    # Small multiples: a panel per controller, titled in its colour, a line per depth mode.
+    assert [a.get_label() for a in panels] == ["panel:ibvs", "panel:2.5d"]
+    assert [a.title.get_color() for a in panels] == [style.controller_color("ibvs"),
+                                                    style.controller_color("2.5d")]
+    ib = [l for l in panels[0].get_lines()
+          if l.get_color() == style.depth_style("true_depth")["color"]][0]
     # Pooled over sigma: at 150 deg 3 of 15 ibvs episodes failed.
-    ib = [l for l in panels[0].get_lines() if l.get_color() == style.controller_color("ibvs")][0]
     y = dict(zip(ib.get_xdata(), ib.get_ydata()))
     assert y[150] == pytest.approx(12 / 15) and y[180] == 0.0 and y[30] == 1.0
+    # Both panels share one y axis.
+    assert len({a.get_ylim() for a in panels}) == 1
     close(fig)
+
+
+def _steady_bands(ax):
+    from matplotlib.collections import PolyCollection
+    return [c for c in ax.collections if isinstance(c, PolyCollection)
+            and c.get_hatch() == style.STEADY_HATCH]
+
+
+def test_steady_is_drawn_apart_from_converged(syn):
+    """synthetic.py: successes at sigma >= 0.5 are steady, below converged. The overview and
+    the success lines hatch the steady share (its own legend entry); the success map dots its
+    cells; a run without steady episodes has neither."""
+    _, cells = syn
+    fig = figures.success_overview(cells, "optical_axis_rotation")
+    (band, *_) = _steady_bands(figures.panel_axes(fig)[1])   # 2.5D
+    # 2 of the 5 noise levels (0.6, 0.8) are steady: the band spans 0.6 .. 1.0 at 30 deg.
+    ys = band.get_paths()[0].vertices[:, 1]
+    assert min(ys) == pytest.approx(0.6) and max(ys) == pytest.approx(1.0)
+    assert any("steady" in t.get_text() for t in fig.legends[0].get_texts())
+    close(fig)
+    fig = figures.success_map(cells, "optical_axis_rotation", "true_depth")
+    dotted = [c for c in figures.panel_axes(fig)[1].collections
+              if getattr(c, "get_hatch", lambda: None)() == style.STEADY_HATCH]
+    assert len(dotted) == 1 and len(dotted[0].get_paths()) == 7 * 2   # 7 magnitudes x 0.6, 0.8
+    close(fig)
+    calm = cells[cells["sigma_px"] < 0.5]
+    fig = figures.success_overview(calm, "optical_axis_rotation")
+    assert not any(_steady_bands(a) for a in figures.panel_axes(fig))
+    assert not any("steady" in t.get_text() for t in fig.legends[0].get_texts())
+    close(fig)
+
+
+def test_depth_line_panels_share_their_y_axis(syn):
+    """The remaining error spans decades for IBVS (failures at 80 px) and not for 2.5D: every
+    panel gets the same scale and range, not one chosen per panel."""
+    _, cells = syn
+    for metric in ("final_error_px", "iterations", "success_rate"):
+        fig = figures.depth_lines(cells, "optical_axis_rotation", metric, 0.0)
+        panels = figures.panel_axes(fig)
+        assert len({a.get_yscale() for a in panels}) == 1, metric
+        assert len({tuple(np.round(a.get_ylim(), 12)) for a in panels}) == 1, metric
+        close(fig)
+
+
+def test_controllers_choose_and_order_panels(syn):
+    _, cells = syn
+    fig = figures.depth_lines(cells, "optical_axis_rotation", "final_error_px", 0.0,
+                              controllers=["2.5d", "ibvs"])
+    assert [a.get_label() for a in figures.panel_axes(fig)] == ["panel:2.5d", "panel:ibvs"]
+    close(fig)
+    with pytest.raises(ValueError, match=r"no controller 'kd'.*there are: ibvs, 2\.5d"):
+        figures.success_overview(cells, "optical_axis_rotation", controllers=["kd"])
+
+
+def test_thirteen_laws_get_thirteen_colours_and_the_five_keep_theirs():
+    laws = ["ibvs", "hvs", "2.5d", "kd", "pcsh", "2.5d_refined", "kd_refined", "corke_ibvs",
+            "lm_ibvs", "ibvs_desired", "ibvs_mean", "hvs_refined", "my_law"]
+    run = style.RunStyle(laws)
+    assert len({run.color(c) for c in laws}) == 13
+    assert [run.color(c) for c in laws[:5]] == [style.CONTROLLER_COLOR[c] for c in laws[:5]]
+    assert len(style.PALETTE) >= 13 and len(set(style.PALETTE)) == len(style.PALETTE)
+    # A spec's own names and colours win; variant names are shown as given.
+    run = style.RunStyle(laws, display_names={"my_law": "Mine"}, colors={"kd_refined": "#123456"})
+    assert run.name("my_law") == "Mine" and run.name("2.5d_refined") == "2.5d_refined"
+    assert run.color("kd_refined") == "#123456"
+    assert len({run.color(c) for c in laws}) == 13
 
 
 def test_panel_count_scales_with_controllers(tmp_path):
@@ -396,8 +465,9 @@ def test_depth_modes_and_controllers_have_fixed_distinct_styles():
     assert len(set(cols)) == 5
     ds = [style.depth_style(d) for d in ("true_depth", "goal_depth", "initial_depth")]
     assert len({d["color"] for d in ds}) == 3 and len({d["marker"] for d in ds}) == 3
-    # Unknown names: stable, independent of what else a run contains.
-    assert style.controller_color("my_ctrl") == style.controller_color("my_ctrl")
+    # Unknown names: the colour the name hashes to when no other law of the run holds it.
+    assert style.RunStyle(["my_ctrl"]).color("my_ctrl") == style.RunStyle(
+        ["my_ctrl", "ibvs"]).color("my_ctrl")
     assert style.order_controllers({"pcsh", "zz", "ibvs", "aa"}) == ["ibvs", "pcsh", "aa", "zz"]
 
 
