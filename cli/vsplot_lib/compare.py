@@ -1,5 +1,7 @@
-"""The figure of `vsrun compare`: per grid cell, B - A in success rate and in mean iterations,
-against the task magnitude, one line per depth mode and noise level (figures/compare.png).
+"""The figure of `vsrun compare` (figures/compare.png; drawn by vsbench.plotting.compare): per
+grid cell, B - A in success rate (with its paired 95 % interval) and in mean iterations against
+the task magnitude, one line per depth mode and noise level, filled markers where the paired
+test says p < 0.05.
 
     python -m vsplot_lib.compare COMPARE_FOLDER
 
@@ -12,31 +14,9 @@ from pathlib import Path
 import matplotlib
 
 matplotlib.use("Agg")
-import matplotlib.pyplot as plt  # noqa: E402
 import pandas as pd  # noqa: E402
-
-
-def figure(table: pd.DataFrame):
-    pairs = list(dict.fromkeys(zip(table["a"], table["b"])))
-    fig, axes = plt.subplots(2, len(pairs), figsize=(5.5 * len(pairs), 6.5), squeeze=False,
-                             sharex="col")
-    for col, (a, b) in enumerate(pairs):
-        t = table[(table["a"] == a) & (table["b"] == b)]
-        for (depth, sigma), cell in t.groupby(["depth", "sigma_px"], sort=True):
-            cell = cell.sort_values("magnitude")
-            label = f"depth {depth}, sigma {sigma:g} px"
-            axes[0][col].plot(cell["magnitude"], cell["d_success_rate"], marker="o", label=label)
-            axes[1][col].plot(cell["magnitude"], cell["d_mean_iterations"], marker="o", label=label)
-        axes[0][col].set_title(f"B = {b}  minus  A = {a}")
-        axes[0][col].set_ylabel("success rate, B - A")
-        axes[1][col].set_ylabel("mean iterations, B - A")
-        axes[1][col].set_xlabel(f"magnitude ({t['task'].iloc[0]})")
-        for ax in axes[:, col]:
-            ax.axhline(0, color="0.5", lw=0.8)
-            ax.grid(True, alpha=0.3)
-        axes[0][col].legend(fontsize=7)
-    fig.tight_layout()
-    return fig
+from vsbench.plotting import style  # noqa: E402
+from vsbench.plotting.compare import figure  # noqa: E402
 
 
 def main(argv=None):
@@ -50,7 +30,9 @@ def main(argv=None):
         print(f"{folder}/compare.csv: no cells", file=sys.stderr)
         return 2
     (folder / "figures").mkdir(exist_ok=True)
-    figure(table).savefig(folder / "figures" / "compare.png", dpi=110)
+    style.apply_rcparams(matplotlib)
+    style.run_style_of({}, set(table["a"]) | set(table["b"]))
+    figure(table).savefig(folder / "figures" / "compare.png", dpi=130)
     return 0
 
 

@@ -184,6 +184,28 @@ def _recorded_episode_sections(results, scene, everything, animation):
     return sections
 
 
+# Tasks whose magnitude is a pose's index (poses.csv gives each pose's rotation and translation).
+POSE_TASKS = ("random_pose", "poses")
+
+
+def _pose_section(results, cells, task, suffix, mean, everything):
+    """Per noise level, the success rate (and the default set's metrics, every one with --all)
+    of each pose at its initial rotation angle and translation distance."""
+    title = "Initial poses: rotation angle and translation distance (poses.csv)"
+    metrics = ["success_rate"] + (style.METRIC_NAMES if everything else style.DEFAULT_METRICS)
+    items = []
+    for sigma in sorted(set(cells[cells["task"] == task]["sigma_px"])):
+        for m in metrics:
+            name = "success" if m == "success_rate" else m
+            text = "success rate" if m == "success_rate" else style.METRIC_TEXT[m]
+            items.append(Job(title, f"{name}_poses_sigma{grids.fmt_num(sigma)}{suffix(task)}",
+                             f"{text.capitalize()} per initial pose (rotation angle, translation "
+                             f"distance), \u03c3 = {grids.fmt_num(sigma)} px",
+                             figures.pose_map, (cells, results.poses, task, sigma),
+                             dict(metric=m, mean=mean), cost=0.8))
+    return title, items
+
+
 def plan_jobs(results, cells, mean="all", scale="shared", everything=False,
               trajectories=True, animation=True, controllers=None):
     """The figures of a run, grouped in README sections: [(section, [Job])]. Without
@@ -194,17 +216,21 @@ def plan_jobs(results, cells, mean="all", scale="shared", everything=False,
         cells = cells[cells["controller"].isin(chosen)]
         results = contract.Results(results.folder, results.manifest, results.episodes[
             results.episodes["controller"].isin(chosen)], results.summary,
-            [r for r in results.trajectories if r.controller in chosen])
+            [r for r in results.trajectories if r.controller in chosen], results.poses)
         style.prefer_order(chosen)
-    plans = grids.plan(results.episodes)
     tasks = sorted(set(results.episodes["task"]))
+    pose_tasks = [t for t in tasks if t in POSE_TASKS and results.poses is not None]
+    plans = [p for p in grids.plan(results.episodes) if p.task not in pose_tasks]
     suffix = (lambda t: f"_{t}") if len(tasks) > 1 else (lambda t: "")
     scene = contract.scene(results)
     over = [Job("Success rate", f"success_overview{suffix(t)}",
                 f"Success rate per controller, {style.task_title(t)}",
-                figures.success_overview, (cells, t), cost=0.6) for t in tasks]
+                figures.success_overview, (cells, t), cost=0.6)
+            for t in tasks if t not in pose_tasks]   # a pose's index is no axis: _pose_section
     sections = [("Success rate", over)]
     sections += _grid_sections(plans, cells, suffix, mean, scale, everything)
+    for t in pose_tasks:
+        sections.append(_pose_section(results, cells, t, suffix, mean, everything))
     if trajectories and results.trajectories:
         sections += _recorded_episode_sections(results, scene, everything, animation)
     return sections

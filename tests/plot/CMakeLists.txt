@@ -18,3 +18,12 @@ if(TARGET vsrun)
   list(APPEND _vsplot_env "VSRUN=$<TARGET_FILE:vsrun>")
 endif()
 set_tests_properties(vsplot_tests PROPERTIES ENVIRONMENT "${_vsplot_env}" TIMEOUT 900 LABELS python)
+
+# The notebook of examples/notebooks, executed as a reader runs it (its own kernel, this build's
+# vsrun): it must run and leave a figure and an animation in its outputs.
+add_test(NAME notebook_benchmark_your_law
+         COMMAND ${VS_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/run_notebook.py
+                 ${PROJECT_SOURCE_DIR}/examples/notebooks/benchmark_your_law.ipynb
+                 ${CMAKE_CURRENT_BINARY_DIR}/notebook_scratch)
+set_tests_properties(notebook_benchmark_your_law PROPERTIES ENVIRONMENT "${_vsplot_env}"
+                     TIMEOUT 900 LABELS "python;long")

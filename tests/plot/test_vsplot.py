@@ -643,3 +643,43 @@ def test_idle_cpu_window_starts_before_the_heavy_imports():
              "heavy = [m for m in ('matplotlib', 'pandas', 'numpy') if m in sys.modules]; "
              "sys.exit(1 if heavy or vsplot_lib.cpu._AT_START is None else 0)")
     assert subprocess.run([sys.executable, "-c", probe, cli]).returncode == 0
+
+
+def test_random_poses_are_drawn_against_rotation_and_translation(tmp_path):
+    """A random-pose run (task random_pose, magnitude = the pose's index) with poses.csv: its
+    figures place each pose at its initial rotation angle and translation distance, not at its
+    index, and the noise-grid and depth-line kinds over the index are not drawn."""
+    folder = synthetic.write_results(str(tmp_path / "rp"), controllers=("ibvs",),
+                                     task="random_pose", magnitudes=(0, 1, 2), sigmas=(0.0, 0.5),
+                                     depths=("true_depth",), trials=1, record=())
+    with open(os.path.join(folder, "poses.csv"), "w") as f:
+        f.write("magnitude,tx_m,ty_m,tz_m,theta_ux_deg,theta_uy_deg,theta_uz_deg,redraws\n"
+                "0,0.3,0,0.4,0,0,10,0\n1,0,0.1,0,30,40,0,1\n2,0,0,0.2,0,0,-20,0\n")
+    res = contract.load_results(folder)
+    cells = grids.aggregate(res.episodes)
+    fig = figures.pose_map(cells, res.poses, "random_pose", 0.0)
+    (ax,) = figures.panel_axes(fig)
+    xy = sorted(map(tuple, np.round(ax.collections[0].get_offsets(), 9)))
+    assert xy == [(10.0, 0.5), (20.0, 0.2), (50.0, 0.1)]
+    assert ax.get_xlabel() == "Initial rotation angle (deg)"
+    close(fig)
+    from vsplot_lib.main import plan_jobs
+    stems = [j.stem for _, items in plan_jobs(res, cells) for j in items]
+    assert "success_poses_sigma0" in stems and "final_error_px_poses_sigma0.5" in stems
+    assert not [s for s in stems if "_noise_" in s or "_depth_sigma" in s or "overview" in s]
+
+
+def test_controllers_option_and_progress_lines(fresh_synthetic):
+    r = run_vsplot(fresh_synthetic, "--controllers", "ibvs,kd", "--no-readme")
+    assert r.returncode == 2 and "no controller 'kd'" in r.stderr and "ibvs, 2.5d" in r.stderr
+    assert "Traceback" not in r.stderr
+    r = run_vsplot(fresh_synthetic, "--controllers", "2.5d", "--no-readme", "--no-trajectories")
+    assert r.returncode == 0, r.stderr
+    lines = r.stderr.strip().splitlines()
+    assert lines and all(l.startswith("vsplot: [") for l in lines)
+    n = int(lines[0].split("/")[1].split("]")[0])
+    assert len(lines) == n and lines[-1].startswith(f"vsplot: [{n}/{n}] ")
+    fig = os.path.join(fresh_synthetic, "figures", "success_overview.png")
+    assert os.path.isfile(fig)
+    r = run_vsplot(fresh_synthetic, "--no-readme", "--no-trajectories", "--quiet")
+    assert r.returncode == 0 and r.stderr == "" and r.stdout == ""

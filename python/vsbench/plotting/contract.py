@@ -76,6 +76,9 @@ class Results:
     episodes: pd.DataFrame
     summary: pd.DataFrame = None
     trajectories: list = field(default_factory=list)
+    # poses.csv (tasks random_pose and poses): per magnitude (the pose's index) the initial
+    # rotation angle (deg, the axis-angle's norm) and translation distance (m) of the camera.
+    poses: pd.DataFrame = None
 
     @property
     def name(self):
@@ -203,6 +206,25 @@ def load_trajectory(ref):
     return df
 
 
+POSE_COLUMNS = ["magnitude", "tx_m", "ty_m", "tz_m", "theta_ux_deg", "theta_uy_deg",
+                "theta_uz_deg"]
+
+
+def load_poses(folder):
+    """poses.csv when present: magnitude, rotation_deg and translation_m per pose."""
+    path = os.path.join(folder, "poses.csv")
+    if not os.path.isfile(path):
+        return None
+    df = _read_csv(path, "pose")
+    _require_columns(df, POSE_COLUMNS, path)
+    _require_numeric(df, POSE_COLUMNS, path)
+    return pd.DataFrame({
+        "magnitude": df["magnitude"].astype(float).round(KEY_DECIMALS),
+        "rotation_deg": np.sqrt((df[["theta_ux_deg", "theta_uy_deg", "theta_uz_deg"]] ** 2)
+                                .sum(axis=1)),
+        "translation_m": np.sqrt((df[["tx_m", "ty_m", "tz_m"]] ** 2).sum(axis=1))})
+
+
 def load_results(folder):
     if not os.path.isdir(folder):
         raise ContractError(f"{folder}: no such folder")
@@ -228,7 +250,7 @@ def load_results(folder):
     # The names and colours of this run's laws, for every figure drawn from it (style.RunStyle).
     style.run_style_of(manifest, set(episodes["controller"]))
     return Results(folder=folder, manifest=manifest, episodes=episodes, summary=summary,
-                   trajectories=trajs)
+                   trajectories=trajs, poses=load_poses(folder))
 
 
 def scene(results):

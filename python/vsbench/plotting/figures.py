@@ -452,6 +452,51 @@ def success_overview(cells, task, controllers=None):
     return fig
 
 
+def pose_map(cells, poses, task, sigma, metric="success_rate", mean="all", controllers=None):
+    """Random or listed poses: each pose at its initial rotation angle (x, deg) and translation
+    distance (y, m) from poses.csv, coloured by the success rate (or a metric's mean) over its
+    episodes at this noise level (depth modes and trials pooled), a panel per controller; a
+    pose where every episode failed is a red cross. The pose's index means nothing."""
+    c = cells[(cells["task"] == task) & np.isclose(cells["sigma_px"], sigma)]
+    controllers = style.choose_controllers(set(c["controller"]), controllers)
+    fig, axes = _panel_grid(len(controllers), extra_h=0.5)
+    value = "success_rate" if metric == "success_rate" else f"mean_{mean}_{metric}"
+    c = c.assign(_v=c[value] * c["n"], _s=c["success_rate"] * c["n"])
+    per = c.groupby(["controller", "magnitude"])[["_v", "_s", "n"]].sum().reset_index()
+    per = per.merge(poses, on="magnitude", how="inner")
+    per["value"], per["sr"] = per["_v"] / per["n"], per["_s"] / per["n"]
+    if metric == "success_rate":
+        norm, cmap, label = Normalize(0, 1), style.SUCCESS_CMAP, style.SUCCESS_LABEL
+    else:
+        norm, cmap, label = _norm(per["value"].to_numpy(float)), style.METRIC_CMAP, \
+            style.METRIC_LABEL[metric]
+    sc = None
+    for ax, ctrl in zip(axes, controllers):
+        t = per[per["controller"] == ctrl]
+        ok = t[t["sr"] > 0]
+        sc = ax.scatter(ok["rotation_deg"], ok["translation_m"], c=ok["value"], cmap=cmap,
+                        norm=norm, s=22, edgecolors="#404040", linewidths=0.4)
+        bad = t[t["sr"] <= 0]
+        ax.plot(bad["rotation_deg"], bad["translation_m"], linestyle="none", marker="X",
+                markerfacecolor=style.FAILED_MARKER_COLOR, markeredgecolor="white",
+                markeredgewidth=0.5, markersize=7)
+        ax.set_xlabel("Initial rotation angle (deg)")
+        ax.set_ylabel("Initial translation (m)")
+        ax.grid(True)
+        _title(ax, ctrl)
+    if sc is not None:
+        fig.colorbar(sc, ax=axes, pad=0.02, fraction=0.04).set_label(label)
+    fig.legend(handles=[Line2D([], [], linestyle="none", marker="X",
+                               markerfacecolor=style.FAILED_MARKER_COLOR,
+                               markeredgecolor="white", markersize=7,
+                               label="every episode of the pose failed")],
+               loc="outside lower center", frameon=False)
+    what = "Success rate" if metric == "success_rate" else style.METRIC_TEXT[metric].capitalize()
+    _suptitle(fig, f"{what} per initial pose: rotation angle and translation distance, "
+                   f"\u03c3 = {grids.fmt_num(sigma)} px")
+    return fig
+
+
 # --- Fig. 1: one recorded episode -------------------------------------------------------
 
 POINT_COLORS = ["#1b9e77", "#d95f02", "#7570b3", "#e7298a"]
@@ -622,7 +667,7 @@ def _set_cube(ax, view):
     ax.set_xlim(cx - view.half, cx + view.half)
     ax.set_ylim(cy - view.half, cy + view.half)
     ax.set_zlim(cz - view.half, cz + view.half)
-    ax.set_box_aspect((1, 1, 1), zoom=1.2)   # the cube fills the panel: readable in print
+    ax.set_box_aspect((1, 1, 1), zoom=1.1)   # the cube fills the panel: readable in print
 
 
 def _camera_path(ax, traj, scene, n_frames=6, upto=None, view=None):
