@@ -33,6 +33,8 @@ constexpr double kMaxRecordedRows = 2000000;
 constexpr double kMaxUndistortionErrorPx = 1e-3;
 // How far, px, the farthest goal image point must be from the others' line (docs/SPEC.md).
 constexpr double kMinGoalImageSpreadPx = 1.0;
+// The work cell's physics steps per frame (docs/SPEC.md, Limits): what one frame may cost.
+constexpr double kMaxPhysicsStepsPerFrame = 1e5;
 
 bool on_grid(const std::vector<double>& sorted_grid, double v) {
   return on_sorted_grid(sorted_grid, v);
@@ -138,13 +140,23 @@ void check_work_cell_settings(Context* ctx, const Spec& s) {
                   "dots of radius " + format_number(dot_radius_m) + " m on corners " +
                   format_number(2 * s.target.half_size_m) + " m apart overlap",
                   "plant.dot_radius_m < target.half_size_m");
+  // Refused at the key the spec writes (the physics step when it writes both): a frame period
+  // of 1e308 s is that key's fault, not the default physics step's.
+  const std::string step_key = ctx->present("plant.frame_period_s") &&
+                               !ctx->present("plant.physics_dt_s") ? "plant.frame_period_s"
+                                                                   : "plant.physics_dt_s";
+  // The steps the plant takes per frame: round(frame / step) (plant/puma560_plant.cpp).
+  const double steps = std::round(p.frame_period_s / p.physics_dt_s);
   if (p.physics_dt_s > p.frame_period_s)
-    ctx->error_at("plant.physics_dt_s", "the physics step " + format_number(p.physics_dt_s) +
+    ctx->error_at(step_key, "the physics step " + format_number(p.physics_dt_s) +
                   " s is longer than a frame (" + format_number(p.frame_period_s) + " s)",
                   "physics_dt_s <= frame_period_s");
-  else if (p.frame_period_s / p.physics_dt_s > 1e5)
-    ctx->error_at("plant.physics_dt_s", format_number(std::round(p.frame_period_s / p.physics_dt_s)) +
-                  " physics steps per frame", "at most 100000");
+  else if (steps > kMaxPhysicsStepsPerFrame)
+    ctx->error_at(step_key, "a frame of " + format_number(p.frame_period_s) + " s is " +
+                  (steps < 1e15 ? format_number(steps) : std::string("more than 10^15")) +
+                  " physics steps of " + format_number(p.physics_dt_s) + " s",
+                  "at most " + format_number(kMaxPhysicsStepsPerFrame) + " physics steps per "
+                  "frame (round(frame_period_s / physics_dt_s))");
   const JointVector lo = puma560::joint_lower_rad(), hi = puma560::joint_upper_rad();
   for (int i = 0; i < 6; ++i) {
     const double q = rad_from_deg(arm.goal_joints_deg[i]);  // as the plant converts it
@@ -900,7 +912,16 @@ void validate_target(Context* ctx, Spec* s) {
     given = key;
     t.shape = shape;
   }
-  if (given.empty()) return;
+  if (given.empty()) {
+    // The paper's square on the work cell: its dots found at the goal, as a target's own
+    // points are (a radius of 1e-9 m would end every episode in feature_lost). Its overlap and
+    // its fit in the image are checked with the plant (check_work_cell_image and _settings).
+    if (s->is_servo() && s->servo().plant.is_puma560() && !erred(ctx, "target") &&
+        !erred(ctx, "camera") && !erred(ctx, "plant"))
+      check_work_cell_target(ctx, *s, first_present(ctx, {"target.half_size_m", "target.depth_m",
+                                                          "target"}), target_of(t));
+    return;
+  }
   if (ctx->present("target.half_size_m"))
     ctx->error_at("target.half_size_m", "target.half_size_m is the paper's square; with " +
                   given + " it is not used", "no target.half_size_m (target.square has its own "

@@ -20,9 +20,11 @@
 #include <cstdlib>
 #include <fstream>
 #include <functional>
+#include <future>
 #include <initializer_list>
 #include <limits>
 #include <map>
+#include <optional>
 #include <set>
 #include <sstream>
 
@@ -605,8 +607,12 @@ class Reader {
   // A key read elsewhere: not an unknown key.
   void known(const char* key) { find(key, false, ""); }
 
-  // Unknown keys: every key the visitor did not ask for.
+  // Unknown keys: every key the visitor did not ask for. A map's keys are in file order, so
+  // past its first kMaxErrors unknown keys in the file none is among the errors reported: those
+  // are only counted (a 4 MiB spec of unknown keys spent seconds on messages nobody saw). A
+  // key a --set wrote is always reported: its errors sort after the file's.
   void finish() {
+    std::size_t unknown_in_file = 0;
     for (const Entry& e : entries_) {
       if (e.used) continue;
       const std::string path = join(path_, e.key);
@@ -615,6 +621,12 @@ class Reader {
         ctx_->error(path, e.value.IsNull() ? e.key_node.Mark() : e.value.Mark(),
                     path + " is only used with " + o.chooser + ": " + o.kind,
                     o.chooser_path + ": " + o.kind + ", or no " + path);
+        continue;
+      }
+      SpecError at;
+      ctx_->locate(path, e.key_node.Mark(), &at);
+      if (at.file != "--set" && ++unknown_in_file > kMaxErrors) {
+        ++ctx_->unreported_errors;
         continue;
       }
       std::string m = "unknown key '" + e.key + "'";
@@ -1221,7 +1233,18 @@ bool read_grid_range(Context* ctx, const YAML::Node& n, const std::string& path,
     return false;
   }
   std::vector<double> values;
-  for (int i = 0; i <= static_cast<int>(steps); ++i) values.push_back(round12(from + i * step));
+  for (int i = 0; i <= static_cast<int>(steps); ++i) {
+    values.push_back(round12(from + i * step));
+    // A step below the 12 digits kept gives a value twice (the values are monotonic, so a
+    // repeat is the one before): it would run and count those episodes twice, as a list would.
+    if (i > 0 && values[i] == values[i - 1]) {
+      ctx->error_at(step_path, "step " + format_number(step) + " gives the value " +
+                    format_number(values[i]) + " twice (values " + std::to_string(i - 1) +
+                    " and " + std::to_string(i) + ", rounded to 12 significant digits)",
+                    "a step that keeps every value distinct at 12 significant digits");
+      return false;
+    }
+  }
   // A bound holds on the whole range if it holds at both ends (values are monotonic).
   for (const char* end : {"from", "to"}) {
     const double v = std::string(end) == "from" ? values.front() : values.back();
@@ -2051,11 +2074,13 @@ void sort_errors(std::vector<SpecError>* errors) {
   });
 }
 
-// The first kMaxErrors errors, then one saying how many more there were.
-void limit_errors(std::vector<SpecError>* errors, const std::string& filename) {
-  if (errors->size() <= kMaxErrors) return;
-  const std::size_t more = errors->size() - kMaxErrors;
-  errors->resize(kMaxErrors);
+// The first kMaxErrors errors, then one saying how many more there were (`unreported`: those
+// only counted, Context::unreported_errors).
+void limit_errors(std::vector<SpecError>* errors, const std::string& filename,
+                  std::size_t unreported) {
+  if (errors->size() + unreported <= kMaxErrors) return;
+  const std::size_t more = errors->size() + unreported - kMaxErrors;
+  errors->resize(std::min(errors->size(), kMaxErrors));
   SpecError e;
   e.file = filename;
   e.message = "... and " + std::to_string(more) + " more errors";
@@ -2151,17 +2176,32 @@ class DocumentCounter : public YAML::EventHandler {
 // counted with at most two reads, not YAML::LoadAll: on some malformed inputs (a line that
 // starts with ',') yaml-cpp's reader returns empty documents without consuming any input, and
 // LoadAll collects them until memory runs out (tests/fuzz/regressions/leading_comma.yaml).
+// The count and the load each read the whole text, most of what a large spec costs to validate:
+// they run side by side (a 4 MiB spec in half the time), the count deciding as if it ran first.
 bool load_one_document(Context* ctx, const std::string& text, YAML::Node* root) {
+  std::future<std::optional<YAML::Mark>> second =
+      std::async(std::launch::async | std::launch::deferred, [&text]() {
+        std::istringstream in(text);
+        YAML::Parser parser(in);
+        DocumentCounter counter;
+        const bool two = parser.HandleNextDocument(counter) && parser.HandleNextDocument(counter);
+        return two ? std::optional<YAML::Mark>(counter.second) : std::nullopt;
+      });
+  YAML::Node loaded;
+  std::optional<YAML::ParserException> load_error;
   try {
-    std::istringstream in(text);
-    YAML::Parser parser(in);
-    DocumentCounter counter;
-    if (parser.HandleNextDocument(counter) && parser.HandleNextDocument(counter)) {
-      ctx->error("", counter.second, "a second YAML document, or text the YAML reader cannot place",
+    loaded = YAML::Load(text);
+  } catch (const YAML::ParserException& ex) {
+    load_error = ex;
+  }
+  try {
+    if (const std::optional<YAML::Mark> at = second.get()) {
+      ctx->error("", *at, "a second YAML document, or text the YAML reader cannot place",
                  "one document (no '---' after the spec)");
       return false;
     }
-    *root = YAML::Load(text);
+    if (load_error) throw *load_error;
+    *root = loaded;
     return true;
   } catch (const YAML::ParserException& ex) {
     ctx->error("", ex.mark, "YAML syntax error: " + ex.msg);
@@ -2242,7 +2282,7 @@ ParseResult parse_spec_string(const std::string& yaml_text, const std::string& f
     for (const std::string& o : overrides) apply_override(&ctx, &root, o);
     if (!check_expansion(&ctx, root)) {
       sort_errors(&ctx.errors);
-      limit_errors(&ctx.errors, filename);
+      limit_errors(&ctx.errors, filename, ctx.unreported_errors);
       result.errors = ctx.errors;
       return result;
     }
@@ -2259,7 +2299,7 @@ ParseResult parse_spec_string(const std::string& yaml_text, const std::string& f
       validate(&ctx, &spec);
     }
     sort_errors(&ctx.errors);
-    limit_errors(&ctx.errors, filename);
+    limit_errors(&ctx.errors, filename, ctx.unreported_errors);
     result.errors = ctx.errors;
     if (result.errors.empty()) result.spec = spec;
   } catch (const std::exception& ex) {

@@ -49,6 +49,8 @@ class Context {
   std::vector<SpecError> errors;
   std::vector<Override> overrides;
   std::map<std::string, YAML::Mark> marks;  // path -> mark of the node the path names
+  // Errors counted but not kept: they sort after kMaxErrors others (Reader::finish).
+  std::size_t unreported_errors = 0;
   // controllers[i].options of each law entry, read over the spec-wide options once those are
   // read (resolve_entry_options).
   std::map<size_t, YAML::Node> entry_options;
