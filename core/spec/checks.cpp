@@ -573,21 +573,18 @@ std::string first_present(const Context* ctx, const std::vector<std::string>& pa
   return paths.back();
 }
 
-// A camera that never moves is "steady" at once and counts as a success: gains of zero for a
-// degree of freedom the task displaces, and intrinsics that put every feature within a pixel
-// of the principal point, would make every episode a "success" of a camera that did nothing.
-void check_task_can_move(Context* ctx, const Spec& s) {
+// spec_yaml.h's dofs_the_task_displaces.
+std::array<bool, 6> task_dofs(const Spec& s) {
+  std::array<bool, 6> needed{};  // (Tx, Ty, Tz, wx, wy, wz)
   bool any_motion = indexes_poses(s.task.kind);  // magnitudes are pose indices there
   for (double m : s.task.magnitudes.values) any_motion = any_motion || m != 0;
-  if (!any_motion) return;
-  std::array<bool, 6> needed{};  // (Tx, Ty, Tz, wx, wy, wz)
+  if (!any_motion) return needed;
   switch (s.task.kind) {
     case TaskKind::kOpticalAxisRotation: needed[5] = true; break;
     case TaskKind::kOpticalAxisTranslation: needed[2] = true; break;
     case TaskKind::kCameraYRotation: needed[4] = true; break;
     case TaskKind::kFeatureRotation:
-      if (!erred(ctx, "task.feature_axis"))  // else which axis is not known
-        needed[s.task.feature_axis == 'x' ? 3 : 4] = true;
+      needed[s.task.feature_axis == 'x' ? 3 : 4] = true;
       break;
     case TaskKind::kPose:
       for (int i = 0; i < 3; ++i) {
@@ -616,6 +613,21 @@ void check_task_can_move(Context* ctx, const Spec& s) {
       break;
     }
   }
+  return needed;
+}
+
+// A camera that never moves is "steady" at once and counts as a success: gains of zero for a
+// degree of freedom the task displaces, and intrinsics that put every feature within a pixel
+// of the principal point, would make every episode a "success" of a camera that did nothing.
+void check_task_can_move(Context* ctx, const Spec& s) {
+  bool any_motion = indexes_poses(s.task.kind);  // magnitudes are pose indices there
+  for (double m : s.task.magnitudes.values) any_motion = any_motion || m != 0;
+  if (!any_motion) return;
+  // A feature axis refused already is not known: its rotation DOF is not checked then.
+  const std::array<bool, 6> needed = erred(ctx, "task.feature_axis") &&
+                                             s.task.kind == TaskKind::kFeatureRotation
+                                         ? std::array<bool, 6>{}
+                                         : task_dofs(s);
   static const char* kDof[6] = {"Tx", "Ty", "Tz", "wx", "wy", "wz"};
   static const GainsSpec kNoGains;  // the homography study has none
   for (const auto& [name, g] : (s.is_servo() ? s.servo().gains : kNoGains).explicit_gains)
@@ -1128,3 +1140,9 @@ int spec_pose_draws() {
 }
 
 }  // namespace vs::spec::detail
+
+namespace vs::spec {
+
+std::array<bool, 6> dofs_the_task_displaces(const Spec& s) { return detail::task_dofs(s); }
+
+}  // namespace vs::spec

@@ -10,6 +10,7 @@
 #pragma once
 
 #include <optional>
+#include <array>
 #include <string>
 #include <vector>
 
@@ -66,6 +67,11 @@ RandomPoses random_poses_of(const Spec& spec);
 
 // The target of a validated spec's target: (scene/target.h): the paper's square, or its points.
 Target target_of(const TargetSpec& t);
+
+// The degrees of freedom [Tx, Ty, Tz, wx, wy, wz] the spec's task displaces the camera in (none
+// when every magnitude is 0): a gain of 0 there, written or left by `gains: auto`, would leave
+// the camera still and count its stall as 'steady', a success.
+std::array<bool, 6> dofs_the_task_displaces(const Spec& s);
 
 // Formats a double with the fewest significant digits that read back to the same value
 // ("0.1", not "0.10000000000000001"). Used for YAML output and in error messages.
