@@ -155,21 +155,48 @@ def _gains_section(gains):
 def _per_controller_section(e, ctrls):
     """Success rate and mean metrics of each controller, over all and over successful episodes."""
     lines = ["## Results per controller", "",
-             "Success = converged or steady (section 3.4). Means over all episodes (failures "
-             "included, as the paper averages its trials), and in the second row of each "
-             "controller over its successful episodes only.", ""]
-    head = ["controller", "episodes", "success rate", "mean over"] + [
-        style.METRIC_LABEL[k] for k in style.METRIC_NAMES]
+             "Success = converged or steady (section 3.4), and split: converged (the error fell "
+             "below the success threshold), steady (the error stopped changing above it: a "
+             "stall the paper counts as success), failed (any other outcome). Means over all "
+             "episodes (failures included, as the paper averages its trials), and in the second "
+             "row of each controller over its successful episodes only.", ""]
+    head = ["controller", "episodes", "success rate", "converged", "steady", "failed",
+            "mean over"] + [style.METRIC_LABEL[k] for k in style.METRIC_NAMES]
     lines += ["| " + " | ".join(head) + " |", "|" + "---|" * len(head)]
     for c in ctrls:
         t = e[e["controller"] == c]
         ok = t[t["success"]]
-        row = [style.controller_name(c), str(len(t)), f"{t['success'].mean():.1%}", "all"]
+        converged = int((t["outcome"] == "converged").sum())
+        steady = int((t["outcome"] == "steady").sum())
+        row = [style.controller_name(c), str(len(t)), f"{t['success'].mean():.1%}",
+               str(converged), str(steady), str(len(t) - converged - steady), "all"]
         row += [_fmt(float(t[k].mean())) for k in style.METRIC_NAMES]
         lines.append("| " + " | ".join(row) + " |")
-        row = ["", "", "", f"{len(ok)} successful"]
+        row = ["", "", "", "", "", "", f"{len(ok)} successful"]
         row += [_fmt(float(ok[k].mean())) if len(ok) else "\u2014" for k in style.METRIC_NAMES]
         lines.append("| " + " | ".join(row) + " |")
+    lines.append("")
+    return lines
+
+
+def _steady_section(e, ctrls):
+    """Where episodes ended steady, with the error they stalled at: halting tests convergence
+    first, so a steady episode's final error is at or above the success threshold."""
+    steady = e[e["outcome"] == "steady"]
+    if not len(steady):
+        return []
+    lines = ["Steady episodes (counted as successes, but the error was not zeroed): the mean "
+             "point error they stalled at, px.", "",
+             "| controller | task | depth | steady | final error px: median | min | max | "
+             "magnitudes |", "|---|---|---|---|---|---|---|---|"]
+    for c in ctrls:
+        for (task, depth), g in steady[steady["controller"] == c].groupby(["task", "depth"]):
+            err = g["final_error_px"].astype(float)
+            mags = sorted(set(g["magnitude"]))
+            lines.append(f"| {style.controller_name(c)} | {style.task_title(task)} | "
+                         f"{style.depth_name(depth)} | {len(g)} | {_fmt(float(err.median()))} | "
+                         f"{_fmt(float(err.min()))} | {_fmt(float(err.max()))} | "
+                         f"{_axis_text(mags, _unit(task))} |")
     lines.append("")
     return lines
 
@@ -233,6 +260,7 @@ def write_readme(results, figures, path, mean="all"):
     lines += _what_was_run_section(m, e, spec, ctrls)
     lines += _gains_section(m.get("gains"))
     lines += _per_controller_section(e, ctrls)
+    lines += _steady_section(e, ctrls)
     lines += _success_by_depth_section(e, ctrls)
     lines += _outcome_counts_section(e, ctrls)
     lines += _expectations_section(results.folder)

@@ -117,7 +117,7 @@ void write_summary_csv(std::ostream& os, const std::vector<Episode>& episodes,
   std::vector<Metric> metrics;  // the summarised ones, in table order
   for (const MetricInfo& m : metric_table())
     if (m.summary == Summary::kMeanStd) metrics.push_back(m.id);
-  os << "controller,task,magnitude,depth,sigma_px,n,success_rate";
+  os << "controller,task,magnitude,depth,sigma_px,n,success_rate,zeroed_rate";
   for (Metric m : metrics) os << ",mean_" << metric_info(m).name << ",std_" << metric_info(m).name;
   for (int o = 0; o < kNumOutcomes; ++o) os << ",n_" << outcome_name(static_cast<Outcome>(o));
   os << '\n';
@@ -142,9 +142,12 @@ void write_summary_csv(std::ostream& os, const std::vector<Episode>& episodes,
         ++counts[static_cast<int>(results[k].outcome)];
         successes += is_success(results[k].outcome);
       }
+      // Zeroed: the error fell below halt.converged_px. The paper's success also counts a
+      // steady stall, which halting tests after convergence, so at or above converged_px.
+      const int zeroed = counts[static_cast<int>(Outcome::kConverged)];
       os << first.controller << ',' << first.task << ',' << fmt(first.magnitude) << ','
          << depth_name(first.depth) << ',' << fmt(first.sigma_px) << ',' << cell.size() << ','
-         << fmt(successes / n);
+         << fmt(successes / n) << ',' << fmt(zeroed / n);
       for (Metric m : metrics) {
         double sum = 0;
         for (std::size_t k : cell) sum += metric_value(results[k], m);

@@ -36,8 +36,9 @@ void write_episodes_csv(std::ostream& os, const std::vector<Episode>& episodes,
                         const std::vector<EpisodeResult>& results,
                         const std::function<bool(std::int64_t)>& include);
 
-// One row per (controller, task, magnitude, depth, sigma_px) cell: n, success_rate, mean_ and
-// std_ of each metric, n_<outcome> for each outcome word.
+// One row per (controller, task, magnitude, depth, sigma_px) cell: n, success_rate (converged
+// or steady, the paper's success), zeroed_rate (converged only), mean_ and std_ of each metric,
+// n_<outcome> for each outcome word.
 void write_summary_csv(std::ostream& os, const std::vector<Episode>& episodes,
                        const std::vector<EpisodeResult>& results,
                        const std::function<bool(std::int64_t)>& include);

@@ -134,6 +134,25 @@ def test_readme_numbers_match_episodes(drawn_synthetic):
     assert counts, "outcome-count row with 60 retreats"
 
 
+def test_readme_splits_converged_steady_failed(drawn_synthetic):
+    """The per-controller row counts converged, steady and failed apart, and the steady episodes
+    (the synthetic ones at sigma 0.8) are listed with the error they stalled at."""
+    readme = open(os.path.join(drawn_synthetic, "README.md"), encoding="utf-8").read()
+    e = pd.read_csv(os.path.join(drawn_synthetic, "episodes.csv"))
+    for c, name in (("ibvs", "IBVS"), ("2.5d", "2\u00bdD")):
+        t = e[e["controller"] == c]
+        conv, steady = int((t.outcome == "converged").sum()), int((t.outcome == "steady").sum())
+        assert steady > 0 and conv > 0
+        cells = f"| {name} | {len(t)} | {(conv + steady) / len(t):.1%} | {conv} | {steady} | " \
+                f"{len(t) - conv - steady} | all |"
+        assert cells in readme, cells
+    steady = e[(e.outcome == "steady") & (e.controller == "ibvs") & (e.depth == "true_depth")]
+    med = steady["final_error_px"].median()
+    rows = [l for l in readme.splitlines()
+            if l.startswith("| IBVS | ") and f"| {len(steady)} | {med:.3g} |" in l]
+    assert len(rows) == 1, readme
+
+
 @pytest.mark.parametrize("fmt", ["svg", "pdf"])
 def test_other_formats(tmp_path, fmt):
     folder = synthetic.write_results(str(tmp_path / "small"), magnitudes=(30, 60),
