@@ -152,6 +152,16 @@ nlohmann::json resolve_gains(const spec::Spec& s, SweepPlan* plan, int threads,
     if (job.tune && !job.cached) job.tuned = tuned[next++];
   for (const Job& job : jobs)
     if (job.key && !job.cached) tuned_before[*job.key] = job.tuned;
+  // A DOF no gain could tune: an error where the task displaces it, else a warning (gain 0).
+  std::string errors;
+  for (const Job& job : jobs) {
+    if (!job.tune || (stop && stop->load())) continue;
+    const TuningCheck c = check_tuned_gains(job.name, job.tuned, spec::dofs_the_task_displaces(s),
+                                            t, s.servo().halt.converged_px);
+    for (const std::string& w : c.warnings) std::cerr << "vsrun: " << s.name << ": warning: " << w << '\n';
+    for (const std::string& e : c.errors) errors += (errors.empty() ? "" : "\n") + s.name + ": " + e;
+  }
+  if (!errors.empty()) throw GainTuningError(errors);
 
   nlohmann::json j = nlohmann::json::object();
   for (const Job& job : jobs) {
@@ -165,8 +175,11 @@ nlohmann::json resolve_gains(const spec::Spec& s, SweepPlan* plan, int threads,
         o.gains(k) = job.tuned[k].gain;
         iters.push_back(job.tuned[k].iterations);
       }
+      std::vector<std::string> found;
+      for (int k = 0; k < 6; ++k) found.push_back(gain_found_name(job.tuned[k].found));
       g["source"] = "auto";
       g["tuning_iterations"] = iters;
+      g["found"] = found;
     }
     g["gains"] = std::vector<double>(o.gains.data(), o.gains.data() + 6);
     j[job.name] = g;
@@ -568,6 +581,11 @@ int run_one(const spec::Spec& s, const RunArgs& args) {
 
 }  // namespace
 
+bool check_specs(const std::vector<std::string>& paths, const RunArgs& args) {
+  std::vector<spec::Spec> specs;
+  return parse_all(paths, args, &specs);
+}
+
 int validate_specs(const std::vector<std::string>& paths, const RunArgs& args) {
   std::vector<spec::Spec> specs;
   if (!parse_all(paths, args, &specs)) return 2;
@@ -613,6 +631,10 @@ int run_specs(const std::vector<std::string>& paths, const RunArgs& args) {
     int rc = 0;
     try {
       rc = run_one(s, args);
+    } catch (const GainTuningError& e) {
+      std::cerr << "vsrun: " << e.what() << "\nvsrun: " << s.name
+                << ": stopped before the sweep; no results written\n";
+      return 2;
     } catch (const std::bad_alloc&) {
       // Staging is removed as run_one unwinds; the journal stays for --resume.
       std::cerr << "vsrun: " << s.name << ": out of memory; no results written\n";

@@ -15,14 +15,32 @@
 
 namespace vs {
 
+const char* const kGainDofNames[6] = {"Tx", "Ty", "Tz", "wx", "wy", "wz"};
+
+const char* gain_found_name(GainFound f) {
+  switch (f) {
+    case GainFound::kTuned: return "tuned";
+    case GainFound::kClosest: return "closest";
+    case GainFound::kUntunable: return "untunable";
+  }
+  return "untunable";
+}
+
 namespace {
 
-// Iterations to converge with gain `g` on DOF `j` alone, or -1 if the episode has not converged
-// after `limit` iterations. The episode runs the same iterations whatever the limit, so an
-// episode cut at `limit` converges exactly when an uncut one converges by iteration `limit`.
-int iterations_for(const ControllerMaker& make, const ControllerOptions& base,
-                   const EpisodeSetup& setup, int j, double g, const Pose& start, int limit,
-                   const std::atomic<bool>* cancel) {
+// One single-DOF episode of the tuning: iterations to converge (-1 if it has not converged
+// after `limit` iterations), how it ended and its final mean error. The episode runs the same
+// iterations whatever the limit, so an episode cut at `limit` converges exactly when an uncut
+// one converges by iteration `limit`.
+struct TuningEpisode {
+  int iterations = -1;
+  Outcome outcome = Outcome::kTimeout;
+  double final_error_px = 0;
+};
+
+TuningEpisode run_tuning_episode(const ControllerMaker& make, const ControllerOptions& base,
+                                 const EpisodeSetup& setup, int j, double g, const Pose& start,
+                                 int limit, const std::atomic<bool>* cancel) {
   ControllerOptions o = base;
   o.gains.setZero();
   o.gains(j) = g;  // the other gains zero too, so no DOF is driven by its own error
@@ -31,11 +49,10 @@ int iterations_for(const ControllerMaker& make, const ControllerOptions& base,
   // A law that refuses the tuning's gains cannot be tuned: an error, not "did not converge"
   // (which would leave it an arbitrary gain, 0 when it refuses every one).
   if (!inner) {
-    static const char* kDof[6] = {"vx", "vy", "vz", "wx", "wy", "wz"};
     char gain[32];
     std::snprintf(gain, sizeof gain, "%g", g);
     throw std::runtime_error("gain tuning: the controller refuses the options of the tuning of " +
-                             std::string(kDof[j]) + " (its gain " + gain +
+                             std::string(kGainDofNames[j]) + " (its gain " + gain +
                              ", the other five 0): " + (why.empty() ? "no reason given" : why));
   }
   SingleDof ctrl(std::move(inner), j);
@@ -54,11 +71,51 @@ int iterations_for(const ControllerMaker& make, const ControllerOptions& base,
   ep.T_goal_cam_initial = start;
   ep.depth = DepthMode::kTrue;
   const EpisodeResult r = run_episode(ep, s, ctrl, plant, camera, nullptr);
-  return r.outcome == Outcome::kConverged ? r.iterations : -1;
+  return {r.outcome == Outcome::kConverged ? r.iterations : -1, r.outcome, r.final_error_px};
+}
+
+int iterations_for(const ControllerMaker& make, const ControllerOptions& base,
+                   const EpisodeSetup& setup, int j, double g, const Pose& start, int limit,
+                   const std::atomic<bool>* cancel) {
+  return run_tuning_episode(make, base, setup, j, g, start, limit, cancel).iterations;
 }
 
 bool cancelled(const GainTuning& tuning) {
   return tuning.cancel && tuning.cancel->load(std::memory_order_relaxed);
+}
+
+// No gain converges within the target: the scan again, each episode up to 20 x the target,
+// for the gain whose iteration count comes closest to it; with none converging at all, gain 0
+// and what the scan saw (TuningTrace).
+TunedDof closest_gain(const ControllerMaker& make, const ControllerOptions& base,
+                      const EpisodeSetup& setup, const GainTuning& tuning, int j,
+                      const Pose& start) {
+  const int target = tuning.iterations, limit = 20 * target;
+  TunedDof best{0, -1, GainFound::kUntunable, {}};
+  TuningTrace& trace = best.trace;
+  trace.limit_iterations = limit;
+  // The error at the start: an episode that may not command once.
+  trace.initial_error_px =
+      run_tuning_episode(make, base, setup, j, 1e-3, start, 0, tuning.cancel).final_error_px;
+  trace.least_error_px = trace.initial_error_px;
+  for (double g = 1e-3; g <= 2.0 && !cancelled(tuning); g *= 1.25) {
+    const TuningEpisode e = run_tuning_episode(make, base, setup, j, g, start, limit, tuning.cancel);
+    if (trace.gains_tried++ == 0) trace.gain_min = g;
+    trace.gain_max = g;
+    ++trace.outcomes[static_cast<int>(e.outcome)];
+    if (e.final_error_px < trace.least_error_px) {  // NaN (a numerical end) never is
+      trace.least_error_px = e.final_error_px;
+      trace.least_error_gain = g;
+    }
+    const int it = e.iterations;
+    if (it >= 0 && (best.iterations < 0 || std::abs(it - target) < std::abs(best.iterations - target))) {
+      best.gain = g;
+      best.iterations = it;
+      best.found = GainFound::kClosest;
+    }
+  }
+  if (best.found == GainFound::kClosest) best.trace = TuningTrace{};
+  return best;
 }
 
 // DOF j's search. Gains are scanned geometrically for the first that converges within `target`
@@ -71,7 +128,6 @@ bool cancelled(const GainTuning& tuning) {
 TunedDof tune_dof(const ControllerMaker& make, const ControllerOptions& base,
                   const EpisodeSetup& setup, const GainTuning& tuning, int j) {
   const int target = tuning.iterations;
-  const int limit = 20 * target;
   Eigen::Vector3d v = Eigen::Vector3d::Zero(), w = Eigen::Vector3d::Zero();
   if (j < 3) v(j) = tuning.translation_m;
   else w(j - 3) = rad_from_deg(tuning.rotation_deg);
@@ -91,15 +147,7 @@ TunedDof tune_dof(const ControllerMaker& make, const ControllerOptions& base,
     }
     lo = g;
   }
-  if (hi_iters < 0) {  // never fast enough: keep the gain closest to the target
-    TunedDof best{0, -1};
-    for (double g = 1e-3; g <= 2.0 && !cancelled(tuning); g *= 1.25) {
-      const int it = iterations_within(g, limit);
-      if (it >= 0 && (best.iterations < 0 || std::abs(it - target) < std::abs(best.iterations - target)))
-        best = {g, it};
-    }
-    return best;
-  }
+  if (hi_iters < 0) return closest_gain(make, base, setup, tuning, j, start);
   for (int b = 0; b < 30 && hi - lo > 1e-6 * hi && !cancelled(tuning); ++b) {
     const double mid = 0.5 * (lo + hi);
     const int it = iterations_within(mid, target);
@@ -110,7 +158,7 @@ TunedDof tune_dof(const ControllerMaker& make, const ControllerOptions& base,
       lo = mid;
     }
   }
-  return {hi, hi_iters};
+  return {hi, hi_iters, GainFound::kTuned, {}};
 }
 
 }  // namespace
@@ -155,6 +203,75 @@ std::array<TunedDof, 6> tune_gains(const std::string& law, const ControllerOptio
     return make_controller(law, o, why);
   };
   return tune_gains(make, base, setup, tuning);
+}
+
+}  // namespace vs
+
+namespace vs {
+
+namespace {
+
+std::string num(double v) {
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%.3g", v);
+  return buf;
+}
+
+// "30 timeout, 2 numerical": how the scan's episodes ended.
+std::string outcome_counts(const TuningTrace& t) {
+  std::string out;
+  for (int o = 0; o < kNumOutcomes; ++o)
+    if (t.outcomes[o])
+      out += (out.empty() ? "" : ", ") + std::to_string(t.outcomes[o]) + " " +
+             outcome_name(static_cast<Outcome>(o));
+  return out.empty() ? "none ran" : out;
+}
+
+// What DOF j's search tried and saw, in one sentence.
+std::string tried_and_saw(int j, const TuningTrace& t, const GainTuning& tuning, double converged_px) {
+  const std::string start = j < 3 ? num(tuning.translation_m) + " m along " + "xyz"[j] + std::string(" alone")
+                                  : num(tuning.rotation_deg) + " deg about " + "xyz"[j - 3] + std::string(" alone");
+  std::string s = "from a start " + start + " (mean error " + num(t.initial_error_px) + " px), " +
+                  std::to_string(t.gains_tried) + " gains " + num(t.gain_min) + ".." +
+                  num(t.gain_max) + " each ran up to " + std::to_string(t.limit_iterations) +
+                  " iterations and none brought the error below halt.converged_px (" +
+                  num(converged_px) + " px): " + outcome_counts(t) + "; the least final error " +
+                  num(t.least_error_px) + " px";
+  if (t.least_error_gain > 0) s += " (gain " + num(t.least_error_gain) + ")";
+  if (!(t.least_error_px < 0.999 * t.initial_error_px))
+    s += ", no better than at the start: the law may return no " + std::string(kGainDofNames[j]) +
+         " at all";
+  return s;
+}
+
+}  // namespace
+
+TuningCheck check_tuned_gains(const std::string& entry, const std::array<TunedDof, 6>& tuned,
+                              const std::array<bool, 6>& displaced, const GainTuning& tuning,
+                              double converged_px) {
+  TuningCheck c;
+  for (int j = 0; j < 6; ++j) {
+    if (tuned[j].found != GainFound::kUntunable) continue;
+    const std::string dof = kGainDofNames[j];
+    const std::string saw = tried_and_saw(j, tuned[j].trace, tuning, converged_px);
+    if (!displaced[j]) {
+      c.warnings.push_back("gains: auto cannot tune " + dof + " of controller '" + entry + "' (" +
+                           saw + "); the task does not displace " + dof + ", so it keeps gain 0");
+      continue;
+    }
+    std::string example;
+    for (int k = 0; k < 6; ++k)
+      example += (k ? ", " : "") + (k == j || tuned[k].found == GainFound::kUntunable
+                                         ? std::string(kGainDofNames[k]) + "_gain"
+                                         : num(tuned[k].gain));
+    c.errors.push_back(
+        "gains: auto cannot tune " + dof + " of controller '" + entry + "', and the task displaces " +
+        dof + ": " + saw + ". With gain 0 the camera would not move in " + dof +
+        " and a stall would count as 'steady', a success. Give '" + entry +
+        "' explicit gains [Tx, Ty, Tz, wx, wy, wz] that work for it (docs/SPEC.md, `gains`), e.g. "
+        "gains: {" + entry + ": [" + example + "]} with the tuned values of the others");
+  }
+  return c;
 }
 
 }  // namespace vs

@@ -17,11 +17,13 @@
 
 #include <array>
 #include <atomic>
+#include <stdexcept>
 #include <string>
 #include <vector>
 
 #include "control/controller.h"
 #include "episode/episode.h"
+#include "episode/outcome.h"
 #include "spec/spec.h"
 
 namespace vs {
@@ -62,14 +64,34 @@ struct GainTuning {
   const std::atomic<bool>* cancel = nullptr;
 };
 
+// How a DOF's gain was found: the smallest gain that converges within the target (`tuned`),
+// the gain whose iteration count came closest to it when none converges that fast (`closest`),
+// or none at all (`untunable`: no gain tried converged within 20 x the target; gain 0).
+enum class GainFound { kTuned, kClosest, kUntunable };
+const char* gain_found_name(GainFound f);  // "tuned", "closest", "untunable"
+
+// What an untunable DOF's search saw, for the message that stops the run: the gains of the
+// scan to 20 x the target, how their episodes ended, and the least error any reached.
+struct TuningTrace {
+  int gains_tried = 0;
+  double gain_min = 0, gain_max = 0;
+  int limit_iterations = 0;                 // each episode of the scan ran up to this many
+  double initial_error_px = 0;              // mean point error at the single-DOF start
+  double least_error_px = 0, least_error_gain = 0;  // the smallest final mean error, its gain
+  std::array<int, kNumOutcomes> outcomes{};  // episodes of the scan per outcome
+};
+
 struct TunedDof {
   double gain = 0;
   int iterations = -1;  // iterations to converge at that gain, -1 if it never converged
+  GainFound found = GainFound::kUntunable;
+  TuningTrace trace;    // filled in for an untunable DOF
 };
 
 // Tunes all six DOFs of the controller `make` builds (base options: intrinsics, homography,
 // ...). Returns per-DOF results; a DOF that converges within `iterations` for no gain gets the
-// gain tried whose iteration count came closest to it.
+// gain tried whose iteration count came closest to it, and one that converges for none gain 0
+// (GainFound::kUntunable, with what its search saw).
 std::array<TunedDof, 6> tune_gains(const ControllerMaker& make, const ControllerOptions& base,
                                    const EpisodeSetup& setup, const GainTuning& tuning);
 // The same for a registered law.
@@ -89,5 +111,23 @@ struct GainTuningJob {
 std::vector<std::array<TunedDof, 6>> tune_gains(const std::vector<GainTuningJob>& jobs,
                                                 const EpisodeSetup& setup,
                                                 const GainTuning& tuning, int threads);
+
+// The DOF names of the gain vector's order [Tx, Ty, Tz, wx, wy, wz] (docs/SPEC.md, `gains`).
+extern const char* const kGainDofNames[6];
+
+// What the tuning of controller entry `entry` means for a run whose task displaces the DOFs
+// `displaced` (spec::dofs_the_task_displaces): an untunable DOF the task displaces is an error
+// (the camera would not move in it, and a stall would count as 'steady', a success: the rule
+// for a written gain of 0), one it does not displace a warning (it keeps gain 0).
+// Thrown (by the command line) when check_tuned_gains finds errors: a spec error, exit 2.
+struct GainTuningError : std::runtime_error {
+  using std::runtime_error::runtime_error;
+};
+struct TuningCheck {
+  std::vector<std::string> errors, warnings;  // one line each, without "vsrun: "
+};
+TuningCheck check_tuned_gains(const std::string& entry, const std::array<TunedDof, 6>& tuned,
+                              const std::array<bool, 6>& displaced, const GainTuning& tuning,
+                              double converged_px);
 
 }  // namespace vs

@@ -59,7 +59,8 @@ TunedDof plain_search(const std::string& law, int j, const GainTuning& t) {
     }
     lo = g;
   }
-  if (hi_iters < 0) return {best_any, best_any_iters};
+  if (hi_iters < 0)
+    return {best_any, best_any_iters, best_any_iters < 0 ? GainFound::kUntunable : GainFound::kClosest, {}};
   for (int b = 0; b < 30 && hi - lo > 1e-6 * hi; ++b) {
     const double mid = 0.5 * (lo + hi);
     const int it = uncut_iterations(law, j, mid, t);
@@ -70,7 +71,7 @@ TunedDof plain_search(const std::string& law, int j, const GainTuning& t) {
       lo = mid;
     }
   }
-  return {hi, hi_iters};
+  return {hi, hi_iters, GainFound::kTuned, {}};
 }
 
 void expect_same(const std::array<TunedDof, 6>& a, const std::array<TunedDof, 6>& b,
@@ -78,6 +79,7 @@ void expect_same(const std::array<TunedDof, 6>& a, const std::array<TunedDof, 6>
   for (int j = 0; j < 6; ++j) {
     EXPECT_EQ(a[j].gain, b[j].gain) << what << " dof " << j;  // bit for bit
     EXPECT_EQ(a[j].iterations, b[j].iterations) << what << " dof " << j;
+    EXPECT_EQ(a[j].found, b[j].found) << what << " dof " << j;
   }
 }
 
@@ -171,6 +173,68 @@ TEST(GainTuning, ALawThatRefusesTheTuningsGainsStopsItWithItsReason) {
       }
     }
   }
+}
+
+// IBVS that never rotates: the law returns no rotation (as a law of one's own with a bug, or one
+// that leaves the rotation to something else, might).
+class NoRotation final : public Controller {
+ public:
+  explicit NoRotation(std::unique_ptr<Controller> inner) : inner_(std::move(inner)) {}
+  void reset(const Goal& g) override { inner_->reset(g); }
+  CommandStatus command(const Observation& obs, const Goal& g, Twist* out) override {
+    const CommandStatus st = inner_->command(obs, g, out);
+    out->w.setZero();
+    return st;
+  }
+
+ private:
+  std::unique_ptr<Controller> inner_;
+};
+
+TEST(GainTuning, ALawWithoutRotationLeavesItsRotationUntunableAndSaysWhatItSaw) {
+  const ControllerMaker no_rotation = [](const ControllerOptions& o, std::string* why)
+      -> std::unique_ptr<Controller> {
+    auto inner = make_controller("ibvs", o, why);
+    return inner ? std::make_unique<NoRotation>(std::move(inner)) : nullptr;
+  };
+  const GainTuning t;
+  const std::array<TunedDof, 6> tuned = tune_gains(no_rotation, ControllerOptions{}, EpisodeSetup{}, t);
+  const std::array<TunedDof, 6> ibvs = tune_gains("ibvs", ControllerOptions{}, EpisodeSetup{}, t);
+  for (int j = 0; j < 3; ++j) {  // the translation is IBVS's
+    EXPECT_EQ(tuned[j].found, GainFound::kTuned) << j;
+    EXPECT_EQ(tuned[j].gain, ibvs[j].gain) << j;
+  }
+  for (int j = 3; j < 6; ++j) {
+    SCOPED_TRACE(j);
+    EXPECT_EQ(tuned[j].found, GainFound::kUntunable);
+    EXPECT_EQ(tuned[j].gain, 0);
+    EXPECT_EQ(tuned[j].iterations, -1);
+    const TuningTrace& tr = tuned[j].trace;
+    // 1e-3 * 1.25^k <= 2: k = 0..34.
+    EXPECT_EQ(tr.gains_tried, 35);
+    EXPECT_EQ(tr.gain_min, 1e-3);
+    EXPECT_EQ(tr.limit_iterations, 20 * t.iterations);
+    EXPECT_EQ(tr.outcomes[static_cast<int>(Outcome::kTimeout)], 35);  // the camera never moves
+    EXPECT_GT(tr.initial_error_px, 10);
+    EXPECT_EQ(tr.least_error_px, tr.initial_error_px);
+  }
+  // The task displaces wz (task 1): an error naming the entry, the DOF, what was tried and seen,
+  // and the way out; the other two rotations, which it does not displace, only warn.
+  const TuningCheck c = check_tuned_gains("mine", tuned, {false, false, false, false, false, true}, t, 1.0);
+  ASSERT_EQ(c.errors.size(), 1u);
+  const std::string& e = c.errors[0];
+  for (const char* part : {"cannot tune wz of controller 'mine'", "the task displaces wz",
+                           "45 deg about z alone", "35 gains 0.001..", "35 timeout",
+                           "the law may return no wz", "explicit gains", "gains: {mine: ["})
+    EXPECT_NE(e.find(part), std::string::npos) << part << "\n" << e;
+  EXPECT_NE(e.find(std::to_string(tuned[0].gain).substr(0, 4)), std::string::npos) << e;
+  ASSERT_EQ(c.warnings.size(), 2u);
+  EXPECT_NE(c.warnings[0].find("cannot tune wx"), std::string::npos) << c.warnings[0];
+  EXPECT_NE(c.warnings[0].find("keeps gain 0"), std::string::npos) << c.warnings[0];
+  // A law every DOF of which tunes: nothing to say.
+  const TuningCheck fine = check_tuned_gains("ibvs", ibvs, {true, true, true, true, true, true}, t, 1.0);
+  EXPECT_TRUE(fine.errors.empty() && fine.warnings.empty());
+  for (const TunedDof& d : ibvs) EXPECT_EQ(d.found, GainFound::kTuned);
 }
 
 }  // namespace
