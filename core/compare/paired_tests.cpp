@@ -90,4 +90,90 @@ SignedRank wilcoxon_signed_rank(const std::vector<double>& a, const std::vector<
   return r;
 }
 
+Interval wilson_interval(int successes, int n, double z) {
+  if (n < 0 || successes < 0 || successes > n)
+    throw std::invalid_argument("wilson_interval: counts out of range");
+  Interval r;
+  if (n == 0) return r;
+  const double p = static_cast<double>(successes) / n, z2 = z * z;
+  const double centre = (p + z2 / (2.0 * n)) / (1 + z2 / n);
+  const double half = z / (1 + z2 / n) * std::sqrt(p * (1 - p) / n + z2 / (4.0 * n * n));
+  // At 0 and n successes one bound is the proportion itself (the rounding of centre -/+ half).
+  r.lo = successes == 0 ? 0.0 : std::max(0.0, centre - half);
+  r.hi = successes == n ? 1.0 : std::min(1.0, centre + half);
+  r.defined = true;
+  return r;
+}
+
+ProportionDifference paired_proportion_difference(const PairedCounts& c, double z) {
+  ProportionDifference r;
+  const int n = c.n();
+  if (n == 0) return r;
+  const int a_succ = c.both + c.a_only, b_succ = c.both + c.b_only;
+  const double pa = static_cast<double>(a_succ) / n, pb = static_cast<double>(b_succ) / n;
+  r.difference = pa - pb;
+  const Interval ia = wilson_interval(a_succ, n, z), ib = wilson_interval(b_succ, n, z);
+  // phi: the correlation of the two successes over the pairs (0 when a margin is constant).
+  const double margins = static_cast<double>(a_succ) * (n - a_succ) * b_succ * (n - b_succ);
+  const double phi =
+      margins > 0 ? (static_cast<double>(c.both) * c.neither -
+                     static_cast<double>(c.a_only) * c.b_only) / std::sqrt(margins)
+                  : 0.0;
+  const double la = pa - ia.lo, ua = ia.hi - pa, lb = pb - ib.lo, ub = ib.hi - pb;
+  const double below = std::sqrt(std::max(0.0, la * la - 2 * phi * la * ub + ub * ub));
+  const double above = std::sqrt(std::max(0.0, ua * ua - 2 * phi * ua * lb + lb * lb));
+  r.ci95 = {std::max(-1.0, r.difference - below), std::min(1.0, r.difference + above), true};
+  return r;
+}
+
+MedianDifference median_difference(std::vector<double> d) {
+  MedianDifference r;
+  r.n = static_cast<int>(d.size());
+  if (d.empty()) return r;
+  std::sort(d.begin(), d.end());
+  const std::size_t n = d.size();
+  r.median = n % 2 ? d[n / 2] : 0.5 * (d[n / 2 - 1] + d[n / 2]);
+  // The largest j with P(X <= j) <= 0.025, X ~ Binomial(n, 1/2), by the pmf's recurrence.
+  double cdf = 0;
+  int j = -1;
+  if (n <= 1000) {
+    double pmf = std::ldexp(1.0, -static_cast<int>(n));
+    for (std::size_t i = 0; i < n; ++i) {
+      cdf += pmf;
+      if (cdf > 0.025) break;
+      j = static_cast<int>(i);
+      pmf = pmf * static_cast<double>(n - i) / static_cast<double>(i + 1);
+    }
+  } else {  // 2^-n underflows: the pmf in log space
+    const double nn = static_cast<double>(n);
+    for (std::size_t i = 0; i < n; ++i) {
+      const double ii = static_cast<double>(i);
+      cdf += std::exp(std::lgamma(nn + 1) - std::lgamma(ii + 1) - std::lgamma(nn - ii + 1) -
+                      nn * std::log(2.0));
+      if (cdf > 0.025) break;
+      j = static_cast<int>(i);
+    }
+  }
+  if (j < 0) return r;  // fewer than 6 pairs: no interval at 95 %
+  const std::size_t k = static_cast<std::size_t>(j) + 1;  // 1-based rank of the lower bound
+  r.ci95 = {d[k - 1], d[n - k], true};
+  return r;
+}
+
+double smallest_paired_p(int n) { return n <= 0 ? 1.0 : std::min(1.0, std::ldexp(1.0, 1 - n)); }
+
+std::vector<double> holm_adjust(const std::vector<double>& p) {
+  const std::size_t m = p.size();
+  std::vector<std::size_t> order(m);
+  std::iota(order.begin(), order.end(), 0);
+  std::stable_sort(order.begin(), order.end(), [&](std::size_t i, std::size_t j) { return p[i] < p[j]; });
+  std::vector<double> adjusted(m);
+  double running = 0;
+  for (std::size_t i = 0; i < m; ++i) {
+    running = std::max(running, std::min(1.0, static_cast<double>(m - i) * p[order[i]]));
+    adjusted[order[i]] = running;
+  }
+  return adjusted;
+}
+
 }  // namespace vs
