@@ -32,6 +32,8 @@ add_subdirectory(layering)
 # Plugins: loader errors and the out-of-tree example (tests/plugins/CMakeLists.txt).
 add_subdirectory(plugins)
 add_subdirectory(compare)
+# vsrun suite, the benchmark cards, and gain tuning that refuses a law it cannot tune.
+add_subdirectory(suite)
 
 # libFuzzer target over spec parsing (clang only; see tests/fuzz/CMakeLists.txt).
 if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/fuzz/CMakeLists.txt)

@@ -361,6 +361,9 @@ def main(argv=None):
     if argv and argv[0] == "animate":
         from . import animate
         return animate.main(argv[1:])
+    if argv and argv[0] == "card":
+        from . import card
+        return card.main(argv[1:])
     args = _parser().parse_args(argv)
     t0 = time.time()
     log = (lambda s: None) if args.quiet else (lambda s: print(s, flush=True))

@@ -5,6 +5,7 @@
 //   vsrun slurm SPEC --tasks N [--submit] (a Slurm job array + a merge job)
 //   vsrun report RESULTS_ROOT [-o FILE]   (ROOT/REPRODUCTION.md from expectations.csv files)
 //   vsrun compare A B | A --controllers x,y (two laws, episode by episode)
+//   vsrun suite NAME --law ENTRY...       (a named suite for your laws, a card per law)
 // Exit codes: 0 done; 1 the run failed; 2 usage or spec error (nothing written);
 // 3 done, but an expectation failed; 130 interrupted by SIGINT, 143 by SIGTERM (nothing
 // written, or the results written and the figures not: FIGURES_INCOMPLETE.txt).
@@ -101,6 +102,7 @@ int main(int argc, char** argv) {
   const vs::cli::Subcommand slurm_cmd = vs::cli::add_slurm_command(app);
   const vs::cli::Subcommand report_cmd = vs::cli::add_report_command(app, &g_stop);
   const vs::cli::Subcommand compare_cmd = vs::cli::add_compare_command(app, &g_stop);
+  const vs::cli::Subcommand suite_cmd = vs::cli::add_suite_command(app, &g_stop);
 
   try {
     app.parse(argc, argv);
@@ -120,6 +122,7 @@ int main(int argc, char** argv) {
   if (slurm_cmd.app->parsed()) return slurm_cmd.run();
   if (report_cmd.app->parsed()) return interrupted_exit(report_cmd.run());
   if (compare_cmd.app->parsed()) return interrupted_exit(compare_cmd.run());
+  if (suite_cmd.app->parsed()) return interrupted_exit(suite_cmd.run());
   if (run_text.specs.empty()) {
     std::cerr << "vsrun: no spec given (try vsrun --help)\n";
     return 2;

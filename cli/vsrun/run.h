@@ -25,6 +25,8 @@ struct RunArgs {
 };
 
 int validate_specs(const std::vector<std::string>& paths, const RunArgs& args);
+// validate_specs without its "ok" lines: every error on stderr; true when all specs are good.
+bool check_specs(const std::vector<std::string>& paths, const RunArgs& args);
 int run_specs(const std::vector<std::string>& paths, const RunArgs& args);
 
 }  // namespace vs::cli

@@ -19,5 +19,6 @@ Subcommand add_slurm_command(CLI::App& parent);
 // exit 130, nothing written.
 Subcommand add_report_command(CLI::App& parent, const std::atomic<bool>* stop);   // report.cpp
 Subcommand add_compare_command(CLI::App& parent, const std::atomic<bool>* stop);  // compare.cpp
+Subcommand add_suite_command(CLI::App& parent, const std::atomic<bool>* stop);  // suite.cpp
 
 }  // namespace vs::cli
