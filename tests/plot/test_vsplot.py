@@ -149,7 +149,7 @@ def test_readme_splits_converged_steady_failed(drawn_synthetic):
     steady = e[(e.outcome == "steady") & (e.controller == "ibvs") & (e.depth == "true_depth")]
     med = steady["final_error_px"].median()
     rows = [l for l in readme.splitlines()
-            if l.startswith("| IBVS | ") and f"| {len(steady)} | {med:.3g} |" in l]
+            if l.startswith("| IBVS | ") and f"| {style.depth_name('true_depth')} | {len(steady)} | {med:.3g} |" in l]
     assert len(rows) == 1, readme
 
 
