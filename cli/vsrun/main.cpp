@@ -20,6 +20,7 @@
 #include <vector>
 
 #include "run.h"
+#include "terminal_text.h"
 #include "spec/spec.h"
 #include "subcommands.h"
 
@@ -45,7 +46,8 @@ void add_run_options(CLI::App& app, vs::cli::RunArgs* args, RunOptionsText* text
   app.add_option("specs", text->specs, "spec files (YAML) to run")->check(CLI::ExistingFile);
   app.add_option("--out", args->out_root, "results root folder (results/<name>/ is written)")
       ->capture_default_str();
-  app.add_option("--threads,-j", args->threads, "worker threads (default: all cores)")
+  app.add_option("--threads,-j", args->threads,
+                 "worker threads (default: all cores; at most 4 a core, and 1024)")
       ->check(CLI::PositiveNumber);
   app.add_flag("--force", args->force, "replace an existing results folder");
   app.add_flag("--quiet,-q", args->quiet, "no progress bar");
@@ -63,13 +65,30 @@ void add_run_options(CLI::App& app, vs::cli::RunArgs* args, RunOptionsText* text
                  "run slice K of N of the grid (K/N, or 'slurm' for the job array's task)");
 }
 
-// --lcm-url as the --set it stands for, and --shard read; false (with the message) on a bad shard.
+// At most 4 threads a core, and 1024 in all: beyond that a thread only adds its stack and
+// switches, and a typo (--threads 40000) would end in a failed thread start.
+int max_threads() {
+  const int cores = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
+  return std::min(1024, 4 * cores);
+}
+
+// --lcm-url, --threads and --shard checked; false (with the message) on a bad one. --lcm-url
+// is the command line's own: unlike a spec's telemetry.url it may choose a TTL other than 0
+// (warned about when the run starts), and it is not part of the resolved spec.
 bool apply_run_options(const RunOptionsText& text, vs::cli::RunArgs* args) {
   if (!text.lcm_url.empty()) {
-    std::string quoted = "\"";
-    for (char c : text.lcm_url)
-      quoted += (c == '"' || c == '\\') ? std::string("\\") + c : std::string(1, c);
-    args->overrides.push_back("telemetry.url=" + quoted + "\"");
+    if (text.lcm_url.rfind("udpm://", 0) != 0 && text.lcm_url.rfind("memq://", 0) != 0) {
+      std::cerr << "vsrun: --lcm-url " << text.lcm_url << ": only udpm:// or memq:// (an LCM "
+                << "log file is --lcm-log PATH)\n";
+      return false;
+    }
+    args->lcm_url = text.lcm_url;
+  }
+  if (args->threads > max_threads()) {
+    std::cerr << "vsrun: --threads " << args->threads << ": at most " << max_threads()
+              << " (4 a core on this machine's " << std::thread::hardware_concurrency()
+              << ", at most 1024)\n";
+    return false;
   }
   std::string err;
   if (!text.shard.empty() && !vs::parse_shard(text.shard, &args->shard, &err)) {
@@ -82,6 +101,8 @@ bool apply_run_options(const RunOptionsText& text, vs::cli::RunArgs* args) {
 }  // namespace
 
 int main(int argc, char** argv) {
+  // Every message is escaped on its way out (terminal_text.h); restored before returning.
+  vs::cli::EscapedOutput escaped_out(std::cout), escaped_err(std::cerr);
   CLI::App app{"vsbench: performance tests for visual servo control systems "
                "(Gans, Hutchinson & Corke, IJRR 2003)",
                "vsrun"};

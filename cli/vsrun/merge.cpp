@@ -19,6 +19,7 @@
 #include "results/results_dir.h"
 #include "subcommands.h"
 #include "sweep/merge.h"
+#include "sweep/shard_lock.h"
 #include "sweep/sweep.h"
 
 namespace fs = std::filesystem;
@@ -69,12 +70,14 @@ int run_merge(const MergeArgs& a) {
   const std::string dest = merge_destination(a);
   if (dest.empty()) return 2;
   const fs::path d(dest);
-  // The study's lock, as vsrun SPEC takes it: no run of the same study while merging.
-  StudyLock lock;
+  // The study's lock, as a whole run takes it: no run of the study or of a shard while merging.
+  SweepLock lock;
   std::string err;
-  if (!lock.acquire(d.parent_path().string(), d.filename().string(), &err)) {
+  if (const SweepLock::Result r =
+          lock.acquire(d.parent_path().string(), d.filename().string(), Shard{}, &err);
+      r != SweepLock::Result::kHeld) {
     std::cerr << "vsrun: " << err << '\n';
-    return 2;
+    return r == SweepLock::Result::kFailed ? 1 : 2;
   }
   if (unsharded_run(dest)) {
     std::cout << a.folder << ": an unsharded run (1 shard), nothing to merge\n";

@@ -31,6 +31,7 @@
 #include "results/tables.h"
 #include "spec/spec_yaml.h"
 #include "sweep/gain_tuning.h"
+#include "sweep/shard_lock.h"
 #include "sweep/sweep.h"
 #ifdef VS_HAVE_TELEMETRY
 #include "telemetry/lcm_telemetry.h"
@@ -190,13 +191,12 @@ nlohmann::json resolve_gains(const spec::Spec& s, SweepPlan* plan, int threads,
 bool interrupted(const RunArgs& args) { return args.stop && args.stop->load(); }
 
 // Where a study's files go: results/<name>/ (or, sharded, results/<name>/shards/K-of-N/), and
-// beside it in the results root its journal and lock.
+// beside it in the results root its journal (sweep/shard_lock.h names it and the locks).
 struct StudyPaths {
-  std::string root;       // the folder the results folder is committed into
-  std::string folder;     // the results folder's name in `root`
-  std::string study;      // results/<name> (the user-visible study folder)
-  std::string journal;    // results/.<name>[.K-of-N].journal
-  std::string lock_name;  // <name>[.K-of-N]: shards of one study run side by side
+  std::string root;     // the folder the results folder is committed into
+  std::string folder;   // the results folder's name in `root`
+  std::string study;    // results/<name> (the user-visible study folder)
+  std::string journal;  // results/.<name>.journal, a shard's results/.<name>@K-of-N.journal
 };
 
 StudyPaths study_paths(const spec::Spec& s, const RunArgs& args) {
@@ -205,8 +205,7 @@ StudyPaths study_paths(const spec::Spec& s, const RunArgs& args) {
   p.study = (fs::path(args.out_root) / s.name).string();
   p.root = shard.whole() ? args.out_root : (fs::path(p.study) / "shards").string();
   p.folder = shard.whole() ? s.name : shard.folder();
-  p.lock_name = s.name + (shard.whole() ? "" : "." + shard.folder());
-  p.journal = (fs::path(args.out_root) / ("." + p.lock_name + ".journal")).string();
+  p.journal = journal_path(args.out_root, s.name, shard);
   return p;
 }
 
@@ -235,7 +234,14 @@ int open_journal(const spec::Spec& s, const RunArgs& args, const StudyPaths& pat
               << "vsrun does not write through links: remove it\n";
     return 2;
   }
-  if (!args.resume) return 0;
+  if (!args.resume) {
+    // An interrupted run's episodes are not thrown away unasked.
+    if (!have_journal || args.force) return 0;
+    std::cerr << "vsrun: " << paths.journal << " is the journal of an interrupted run of "
+              << s.name << " (its episodes are kept there): finish it with --resume, or start "
+              << "over with --force (which discards it)\n";
+    return 2;
+  }
   if (!have_journal) {
     if (args.force) return 0;  // --resume --force: start over when there is nothing to resume
     std::cerr << "vsrun: --resume: no journal of " << s.name << " at " << paths.journal
@@ -281,47 +287,60 @@ bool open_lcm_log(const std::string& path, bool force, std::string* url, std::st
     *error = "--lcm-log " + path + ": the path may not contain '?' or '&'";
     return false;
   }
+  // O_NONBLOCK: a FIFO without a reader fails at once (ENXIO) instead of blocking open(); O_TRUNC
+  // only once the file is known to be a regular one.
   const int fd = ::open(path.c_str(),
-                        O_WRONLY | O_CREAT | O_NOFOLLOW | O_CLOEXEC | (force ? O_TRUNC : O_EXCL),
+                        O_WRONLY | O_CREAT | O_NOFOLLOW | O_CLOEXEC | O_NONBLOCK | (force ? 0 : O_EXCL),
                         0644);
   if (fd < 0) {
     *error = "--lcm-log " + path + ": " +
              (errno == EEXIST ? std::string("exists (use --force to replace it)")
-                              : errno == ELOOP ? std::string("is a symbolic link")
-                                               : std::strerror(errno));
+              : errno == ELOOP ? std::string("is a symbolic link")
+              : errno == ENXIO ? std::string("is not a regular file (a FIFO?)")
+                               : std::strerror(errno));
     return false;
   }
+  struct stat st {};
+  const bool regular = ::fstat(fd, &st) == 0 && S_ISREG(st.st_mode);
+  const bool emptied = regular && ::ftruncate(fd, 0) == 0;
+  const int truncate_errno = errno;
   ::close(fd);
+  if (!regular) {
+    *error = "--lcm-log " + path + ": is not a regular file (an LCM log is written to a file)";
+    return false;
+  }
+  if (!emptied) {
+    *error = "--lcm-log " + path + ": " + std::strerror(truncate_errno);
+    return false;
+  }
   std::error_code ec;
   *url = "file://" + fs::absolute(path, ec).string() + "?mode=w";
   return true;
 }
 
-// The files of a finished sweep, into the staging folder.
+// The files of a finished sweep, into the staging folder (its trajectories are there already:
+// the sweep streamed them). Between files and between rows it stops once `stop` is set, and
+// returns false: what it wrote is removed with the staging folder.
 bool write_sweep_files(ResultsDir& dir, const spec::Spec& s, const SweepPlan& plan,
                        const SweepOutput& out, const Shard& shard, int threads,
-                       std::vector<spec::Verdict>* verdicts) {
+                       const std::atomic<bool>* stop, std::vector<spec::Verdict>* verdicts) {
+  const auto go_on = [stop] { return !(stop && stop->load()); };
   auto owned = [&](std::int64_t i) { return shard.owns(i); };
-  bool ok = dir.write("episodes.csv", episodes_csv(plan.episodes, out.results, owned, threads));
-  if (const std::string poses = initial_poses_csv(s); !poses.empty())
-    ok = ok && dir.write("poses.csv", poses);
-  if (shard.whole()) {
+  bool ok = dir.write("episodes.csv", episodes_csv(plan.episodes, out.results, owned, threads, stop));
+  if (const std::string poses = initial_poses_csv(s); ok && go_on() && !poses.empty())
+    ok = dir.write("poses.csv", poses);
+  if (ok && go_on() && shard.whole()) {
     std::ostringstream sum;
-    write_summary_csv(sum, plan.episodes, out.results, nullptr);
-    ok = ok && dir.write("summary.csv", sum.str());
-  }
-  for (const auto& [id, traj] : out.trajectories) {
-    std::ostringstream t;
-    write_trajectory_csv(t, traj);
-    ok = ok && dir.write("trajectories/" + trajectory_filename(plan.episodes[id]), t.str());
+    write_summary_csv(sum, plan.episodes, out.results, nullptr, stop);
+    ok = go_on() && dir.write("summary.csv", sum.str());
   }
   // Expectations are judged on the whole grid: sharded runs leave them to `vsrun merge`.
-  if (shard.whole() && !s.servo().expect.empty()) {
+  if (ok && go_on() && shard.whole() && !s.servo().expect.empty()) {
     std::vector<spec::Verdict> v = spec::evaluate(s.servo().expect, episode_rows(plan, &out.results));
-    ok = ok && dir.write("expectations.csv", expectations_csv(s.servo().expect, v));
+    ok = go_on() && dir.write("expectations.csv", expectations_csv(s.servo().expect, v));
     *verdicts = std::move(v);
   }
-  return ok;
+  return ok && go_on();
 }
 
 // What the terminal says after a run; the exit code (3 if an expectation failed).
@@ -392,7 +411,11 @@ struct SweepObservers {
     if ((s.servo().telemetry.enabled || !lcm_url.empty()) && !args.no_telemetry) {
       std::string warning;
       telemetry::TelemetryConfig tc = telemetry::config_from_spec(s.servo().telemetry);
+      if (!args.lcm_url.empty()) tc.url = args.lcm_url;
       if (!lcm_url.empty()) tc.url = lcm_url;
+      if (const std::string ttl = telemetry::url_ttl(tc.url); !ttl.empty() && ttl != "0")
+        std::cerr << "vsrun: warning: --lcm-url " << tc.url << ": ttl=" << ttl
+                  << " sends telemetry off this machine (ttl=0 keeps it here)\n";
       lcm = telemetry::make_lcm_telemetry(tc, &warning);
       if (!warning.empty()) std::cerr << "vsrun: warning: " << warning << '\n';
       fan.add(lcm.get());
@@ -406,12 +429,14 @@ struct SweepObservers {
   SweepObservers& operator=(const SweepObservers&) = delete;
 };
 
-// The sweep over the episodes this run owns and has not journaled, watched by the observers;
-// returns once the telemetry is flushed.
+// The sweep over the episodes this run owns and has not journaled, watched by the observers,
+// its recorded trajectories streamed into `trajectory_folder`; returns once the telemetry is
+// flushed.
 SweepOutput run_owned_episodes(const spec::Spec& s, const RunArgs& args, const SweepPlan& plan,
                                const SpecIdentity& id,
                                const std::map<std::int64_t, EpisodeResult>& journaled,
-                               Journal* journal, const std::string& lcm_url) {
+                               Journal* journal, const std::string& lcm_url,
+                               const std::string& trajectory_folder) {
   SweepObservers observers(s, args, journal, lcm_url);
   SweepRunOptions ro;
   ro.threads = args.threads;
@@ -420,6 +445,7 @@ SweepOutput run_owned_episodes(const spec::Spec& s, const RunArgs& args, const S
   ro.name = s.name;
   ro.sha256 = id.sha;
   ro.select = [&](std::int64_t i) { return args.shard.owns(i) && !journaled.count(i); };
+  ro.trajectory_folder = trajectory_folder;  // streamed into the staging folder
   return run_sweep(plan, ro);
 }
 
@@ -461,11 +487,12 @@ Manifest sweep_manifest(const spec::Spec& s, const RunArgs& args, const SpecIden
 int commit_sweep(ResultsDir& dir, const spec::Spec& s, const SweepPlan& plan,
                  const SweepOutput& out, const RunArgs& args, const SpecIdentity& id,
                  Manifest m, std::vector<spec::Verdict>* verdicts) {
-  bool ok = write_sweep_files(dir, s, plan, out, args.shard, args.threads, verdicts);
+  bool ok = write_sweep_files(dir, s, plan, out, args.shard, args.threads, args.stop, verdicts);
   ok = ok && dir.write("resolved_spec.yaml", id.resolved);
-  m.files = dir.written();  // every file but the manifest itself
-  ok = ok && dir.write("manifest.json", manifest_json(m));
-  if (ok && interrupted(args)) {
+  m.files = dir.written();  // every file but the manifest itself, and the streamed trajectories
+  for (const auto& [file, sha] : out.trajectory_files) m.files["trajectories/" + file] = sha;
+  ok = ok && !interrupted(args) && dir.write("manifest.json", manifest_json(m));
+  if (interrupted(args)) {
     std::cerr << "vsrun: interrupted while writing the results; none written. Finish with: "
               << "vsrun --resume (same spec and options)\n";
     return 130;
@@ -475,6 +502,30 @@ int commit_sweep(ResultsDir& dir, const spec::Spec& s, const SweepPlan& plan,
     return 1;
   }
   return 0;
+}
+
+// 0 if the sweep ran every episode it owns; else, said why, the exit code: 1 if a trajectory
+// file could not be written, 130 if it was interrupted (the journal stays for --resume).
+int unfinished_sweep(const SweepOutput& out, const RunShare& share) {
+  if (!out.trajectory_error.empty()) {
+    std::cerr << "vsrun: " << out.trajectory_error << "; no results written (the journal "
+              << "stays: vsrun --resume finishes the run)\n";
+    return 1;
+  }
+  if (!out.interrupted) return 0;
+  std::cerr << "vsrun: interrupted after " << out.done + share.resumed << " of " << share.n_owned
+            << " episodes; no results written. Finish with: vsrun --resume (same spec and "
+            << "options)\n";
+  return 130;
+}
+
+// Why a results folder could not be started, as an exit code: 2 for what the user decides (a
+// folder there without --force, a link or file in its place), 1 for what the system refused
+// (permissions, a read-only or full file system): the run failed, the spec is fine.
+int results_dir_exit_code(const std::string& error) {
+  for (const char* usage : {"already exists", "symbolic link", "is not a folder"})
+    if (error.find(usage) != std::string::npos) return 2;
+  return 1;
 }
 
 // A sweep of episodes (or one shard of it), its lock held: journal, gains, sweep, files,
@@ -500,7 +551,7 @@ int run_servo_study(const spec::Spec& s, const RunArgs& args, const StudyPaths& 
   ResultsDir dir(paths.root, paths.folder, args.force || journal != nullptr);
   if (!dir.ok()) {
     std::cerr << "vsrun: " << dir.error() << '\n';
-    return 2;
+    return results_dir_exit_code(dir.error());
   }
   std::string lcm_url, err;
   if (!args.lcm_log.empty() && !open_lcm_log(args.lcm_log, args.force, &lcm_url, &err)) {
@@ -529,14 +580,10 @@ int run_servo_study(const spec::Spec& s, const RunArgs& args, const StudyPaths& 
   }
 
   SweepOutput out = unless_a_law_throws(discard_journal, [&] {
-    return run_owned_episodes(s, args, plan, id, journaled, journal.get(), lcm_url);
+    return run_owned_episodes(s, args, plan, id, journaled, journal.get(), lcm_url,
+                              (fs::path(dir.staging()) / "trajectories").string());
   });
-  if (out.interrupted) {
-    std::cerr << "vsrun: interrupted after " << out.done + share.resumed << " of "
-              << share.n_owned << " episodes; no results written. Finish with: vsrun "
-              << "--resume (same spec and options)\n";
-    return 130;
-  }
+  if (const int rc = unfinished_sweep(out, share)) return rc;
   // The results are written next, and the journal removed once they are in place.
   journal->stop_syncing();
   for (const auto& [id_, r] : journaled) out.results[id_] = r;
@@ -564,12 +611,14 @@ int run_one(const spec::Spec& s, const RunArgs& args) {
     return 2;
   }
   const StudyPaths paths = study_paths(s, args);
-  // One vsrun per study (or shard) at a time, from the first check to the commit.
-  StudyLock lock;
+  // From the first check to the commit: a whole run excludes every other run of the study and
+  // its merge, a shard every run of the whole study and of the same shard.
+  SweepLock lock;
   std::string err;
-  if (!lock.acquire(args.out_root, paths.lock_name, &err)) {
+  if (const SweepLock::Result r = lock.acquire(args.out_root, s.name, args.shard, &err);
+      r != SweepLock::Result::kHeld) {
     std::cerr << "vsrun: " << err << '\n';
-    return 2;
+    return r == SweepLock::Result::kFailed ? 1 : 2;
   }
   if (const std::string problem = destination_problem(paths.study); !problem.empty()) {
     std::cerr << "vsrun: " << problem << '\n';

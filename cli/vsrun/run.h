@@ -19,6 +19,7 @@ struct RunArgs {
   bool no_telemetry = false;
   bool resume = false;
   std::string lcm_log;  // --lcm-log: telemetry into this LCM log file instead of the network
+  std::string lcm_url;  // --lcm-url: in place of the spec's telemetry.url (any TTL, warned)
   Shard shard;  // 1/1 = the whole grid
   std::vector<std::string> overrides;
   const std::atomic<bool>* stop = nullptr;

@@ -105,7 +105,7 @@ cv::Rect RenderedCamera::render_dots(const Dots& dots) {
   const int S = cfg_.supersample;
   const cv::Scalar dot(cfg_.dot_grey);
   double u_lo = W, u_hi = -1, v_lo = H, v_hi = -1;
-  for (int i = 0; i < dots.n; ++i) {
+  for (int i = 0; i < dots.n && !cancelled(); ++i) {
     const Eigen::Vector4d& box = dots.box[i];
     u_lo = std::min(u_lo, box[0]);
     u_hi = std::max(u_hi, box[1]);
@@ -134,6 +134,10 @@ cv::Rect RenderedCamera::render_dots(const Dots& dots) {
     cv::max(dst, patch_, dst);  // dots never overlap unless they merge (then: lost, in detect)
   }
 
+  if (cancelled()) {  // some dots drawn: the next frame clears the whole image
+    dirty_ = cv::Rect(0, 0, W, H);
+    return dirty_;
+  }
   const int x0 = std::max(0, static_cast<int>(std::floor(u_lo)) - 3);
   const int y0 = std::max(0, static_cast<int>(std::floor(v_lo)) - 3);
   const int x1 = std::min(W - 1, static_cast<int>(std::ceil(u_hi)) + 3);
@@ -148,6 +152,7 @@ cv::Rect RenderedCamera::render_dots(const Dots& dots) {
 void RenderedCamera::add_sensor_noise(cv::Mat roi) {
   const double s = cfg_.noise_sigma_grey;
   for (int r = 0; r < roi.rows; ++r) {
+    if (r % 64 == 0 && cancelled()) return;  // 64 rows of 8192 pixels: about 5 ms
     std::uint8_t* row = roi.ptr<std::uint8_t>(r);
     for (int c = 0; c < roi.cols; c += 2) {
       const double u1 = (static_cast<double>(rng_() >> 11) + 0.5) * 0x1.0p-53;
@@ -229,7 +234,9 @@ SenseStatus RenderedCamera::measure_points(const Points3Of<Cols>& P, FeaturesOf<
   if (!(P.row(2).array() > 0).all() || !P.allFinite()) return SenseStatus::kFeatureLost;
   if (!project_dots(P, dots_.get())) return SenseStatus::kFeatureLost;
   const cv::Rect win = render_dots(*dots_);
+  if (cancelled()) return SenseStatus::kFeatureLost;  // the frame was cut short
   if (cfg_.noise_sigma_grey > 0) add_sensor_noise(image_(win));
+  if (cancelled()) return SenseStatus::kFeatureLost;
   if (!detect_dots(win, static_cast<int>(P.cols()), found_.get())) return SenseStatus::kFeatureLost;
   if (!match_to_points(*found_, centres, measured)) return SenseStatus::kFeatureLost;
   lens_.to_given(measured);

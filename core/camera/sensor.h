@@ -3,6 +3,7 @@
 // centroids.
 #pragma once
 
+#include <atomic>
 #include <cstdint>
 
 #include "camera/features.h"
@@ -29,6 +30,10 @@ class FeatureSensor {
   virtual SenseStatus measure(const Points3N& P_cam, FeaturesN* truth, FeaturesN* measured) = 0;
   virtual const Intrinsics& intrinsics() const = 0;  // the true intrinsics
   virtual const Lens& lens() const = 0;              // the true lens
+  // An interrupt flag (null: none) a sensor that computes for long checks inside measure():
+  // once it is set, measure() returns kFeatureLost at once (the episode is discarded). The
+  // rendered camera's frame may hold 8192 x 8192 pixels.
+  void set_cancel(const std::atomic<bool>* cancel) { cancel_ = cancel; }
   // The noise-free features of points P_cam as the controller would get them (the goal image).
   template <int Cols>
   FeaturesOf<Cols> noise_free(const Points3Of<Cols>& P_cam) const {
@@ -36,6 +41,12 @@ class FeatureSensor {
     lens().features(P_cam, &f);
     return f;
   }
+
+ protected:
+  bool cancelled() const { return cancel_ && cancel_->load(std::memory_order_relaxed); }
+
+ private:
+  const std::atomic<bool>* cancel_ = nullptr;
 };
 
 // The paper's simulated camera (an exact projection plus noise) through a lens. A point whose

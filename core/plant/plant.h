@@ -2,6 +2,7 @@
 #pragma once
 
 #include <Eigen/Core>
+#include <atomic>
 
 #include "geometry/pose.h"
 #include "geometry/twist.h"
@@ -30,6 +31,17 @@ class Plant {
   // Joint angles, for arms; 0 joints for the kinematic camera.
   virtual int num_joints() const { return 0; }
   virtual JointVector joints() const { return JointVector::Zero(); }
+
+  // An interrupt flag (null: none) that apply() checks between physics steps: once it is set,
+  // apply() returns at once, the frame cut short and the state meaningless (the episode is
+  // discarded). A frame of the arm may hold 100,000 steps, seconds of computing.
+  void set_cancel(const std::atomic<bool>* cancel) { cancel_ = cancel; }
+
+ protected:
+  bool cancelled() const { return cancel_ && cancel_->load(std::memory_order_relaxed); }
+
+ private:
+  const std::atomic<bool>* cancel_ = nullptr;
 };
 
 }  // namespace vs

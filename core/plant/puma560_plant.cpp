@@ -227,6 +227,7 @@ StepStatus Puma560Plant::apply(const Twist& twist) {
 
   const double m = cfg_.joint_limit_margin_rad;
   for (int n = 0; n < steps_per_frame_; ++n) {
+    if (n % 64 == 0 && cancelled()) return StepStatus::kOk;  // 64 steps: well under 1 ms
     if (cfg_.friction) {
       for (int i = 0; i < 6; ++i) {
         // Motor-side friction tau_m = -(B w_m + Tc(sign w_m)) at w_m = G q_dot, referred to

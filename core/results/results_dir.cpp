@@ -5,7 +5,6 @@
 #include <fcntl.h>
 #include <signal.h>
 #include <stdio.h>  // renameat2, RENAME_EXCHANGE, RENAME_NOREPLACE (glibc >= 2.28)
-#include <sys/file.h>
 #include <sys/stat.h>
 #include <unistd.h>
 
@@ -257,63 +256,6 @@ void remove_stale_staging(const std::string& root, const std::string& prefix,
     }
     fs::remove_all(entry.path(), e2);
   }
-}
-
-StudyLock::~StudyLock() {
-  if (fd_ >= 0) {
-    ::unlink(path_.c_str());  // while still holding it: see acquire()
-    ::close(fd_);
-  }
-}
-
-bool StudyLock::acquire(const std::string& root, const std::string& name, std::string* error) {
-  std::error_code ec;
-  fs::create_directories(root, ec);
-  if (ec) {
-    *error = "cannot create " + root + ": " + ec.message();
-    return false;
-  }
-  path_ = (fs::path(root) / ("." + name + ".lock")).string();
-  // A holder unlinks the file before releasing it, so a lock taken on an unlinked file is
-  // retried on the file now at the path.
-  for (int attempt = 0; attempt < 100; ++attempt) {
-    const int fd = ::open(path_.c_str(), O_RDWR | O_CREAT | O_NOFOLLOW | O_CLOEXEC, 0644);
-    if (fd < 0) {
-      *error = "cannot open the lock " + path_ + ": " +
-               (errno == ELOOP ? std::string("it is a symbolic link (remove it)")
-                               : std::strerror(errno));
-      return false;
-    }
-    struct stat st {};
-    if (::fstat(fd, &st) != 0 || !S_ISREG(st.st_mode)) {
-      ::close(fd);
-      *error = "the lock " + path_ + " is not a regular file (remove it)";
-      return false;
-    }
-    if (::flock(fd, LOCK_EX | LOCK_NB) != 0) {
-      char buf[32] = {0};
-      const ssize_t n = ::pread(fd, buf, sizeof buf - 1, 0);
-      const long pid = n > 0 ? std::atol(buf) : 0;
-      ::close(fd);
-      *error = (fs::path(root) / name).string() + " is in use by another vsrun" +
-               (pid > 0 ? " (PID " + std::to_string(pid) + ")" : std::string()) +
-               ": wait for it to finish, or stop it (lock " + path_ + ")";
-      return false;
-    }
-    struct stat now {};
-    if (::stat(path_.c_str(), &now) != 0 || now.st_ino != st.st_ino || now.st_dev != st.st_dev) {
-      ::close(fd);
-      continue;
-    }
-    const std::string pid = std::to_string(::getpid()) + "\n";
-    if (::ftruncate(fd, 0) != 0 || ::pwrite(fd, pid.data(), pid.size(), 0) < 0) {
-      // The lock holds without the PID in it; only the message of a second run is poorer.
-    }
-    fd_ = fd;
-    return true;
-  }
-  *error = "cannot take the lock " + path_ + " (it keeps being replaced)";
-  return false;
 }
 
 }  // namespace vs

@@ -79,21 +79,4 @@ bool resolve_parent(const std::string& path, std::string* resolved, std::string*
 void remove_stale_staging(const std::string& root, const std::string& prefix,
                           const std::string& dest);
 
-// An exclusive lock on one study (`<root>/.<name>.lock`, flock(2)), held from the first check
-// to the commit, so that a second vsrun on the same study fails at once instead of mixing its
-// journal or results with this one's. The lock file holds the PID of its holder.
-class StudyLock {
- public:
-  StudyLock() = default;
-  ~StudyLock();
-  StudyLock(const StudyLock&) = delete;
-  StudyLock& operator=(const StudyLock&) = delete;
-  // False with a message naming the holder's PID if another process holds it.
-  bool acquire(const std::string& root, const std::string& name, std::string* error);
-
- private:
-  int fd_ = -1;
-  std::string path_;
-};
-
 }  // namespace vs

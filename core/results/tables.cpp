@@ -58,6 +58,10 @@ void append_episode_row(std::string* out, const Episode& e, const EpisodeResult&
   out->push_back('\n');
 }
 
+bool stopped(const std::atomic<bool>* stop) {
+  return stop && stop->load(std::memory_order_relaxed);
+}
+
 }  // namespace
 
 const std::string& episodes_header() {
@@ -76,7 +80,8 @@ std::string fmt(double v) {
 
 std::string episodes_csv(const std::vector<Episode>& episodes,
                          const std::vector<EpisodeResult>& results,
-                         const std::function<bool(std::int64_t)>& include, int threads) {
+                         const std::function<bool(std::int64_t)>& include, int threads,
+                         const std::atomic<bool>* stop) {
   // Each thread formats one contiguous slice of the grid; the slices are joined in order, so
   // the bytes are those of one thread.
   const std::size_t n = episodes.size();
@@ -87,9 +92,11 @@ std::string episodes_csv(const std::vector<Episode>& episodes,
     const std::size_t begin = n * k / parts, end = n * (k + 1) / parts;
     std::string& out = slices[k];
     out.reserve(160 * (end - begin));
-    for (std::size_t i = begin; i < end; ++i)
+    for (std::size_t i = begin; i < end; ++i) {
+      if (i % 4096 == 0 && stopped(stop)) return;
       if (!include || include(static_cast<std::int64_t>(i)))
         append_episode_row(&out, episodes[i], results[i]);
+    }
   };
   std::vector<std::thread> pool;
   for (std::size_t k = 1; k < parts; ++k) pool.emplace_back(format, k);
@@ -113,7 +120,8 @@ void write_episodes_csv(std::ostream& os, const std::vector<Episode>& episodes,
 
 void write_summary_csv(std::ostream& os, const std::vector<Episode>& episodes,
                        const std::vector<EpisodeResult>& results,
-                       const std::function<bool(std::int64_t)>& include) {
+                       const std::function<bool(std::int64_t)>& include,
+                       const std::atomic<bool>* stop) {
   std::vector<Metric> metrics;  // the summarised ones, in table order
   for (const MetricInfo& m : metric_table())
     if (m.summary == Summary::kMeanStd) metrics.push_back(m.id);
@@ -124,7 +132,7 @@ void write_summary_csv(std::ostream& os, const std::vector<Episode>& episodes,
 
   // Cells are contiguous runs of the grid order (trials are innermost).
   std::size_t i = 0;
-  while (i < episodes.size()) {
+  while (i < episodes.size() && !stopped(stop)) {
     const Episode& first = episodes[i];
     std::size_t j = i;
     std::vector<std::size_t> cell;
@@ -176,28 +184,49 @@ std::string trajectory_filename(const Episode& ep) {
          "_" + fmt(ep.sigma_px) + "_" + std::to_string(ep.trial) + ".csv";
 }
 
+std::string trajectory_header(int np, int nj) {
+  std::string h = "iteration,mean_error_px";
+  for (int i = 0; i < np; ++i) h += ",u" + std::to_string(i) + ",v" + std::to_string(i);
+  for (int i = 0; i < np; ++i) h += ",gu" + std::to_string(i) + ",gv" + std::to_string(i);
+  h += ",vx,vy,vz,wx,wy,wz,tx,ty,tz,rx,ry,rz";
+  for (int j = 0; j < nj; ++j) h += ",q" + std::to_string(j + 1);
+  return h + '\n';
+}
+
+void append_trajectory_row(std::string* out, const TrajectoryRow& r) {
+  char buf[32];
+  const auto number = [&](double v) {
+    out->push_back(',');
+    out->append(buf, put_fmt(buf, v));
+  };
+  out->append(buf, std::to_chars(buf, buf + sizeof buf, r.iteration).ptr);
+  number(r.mean_error_px);
+  const int np = static_cast<int>(r.goal_px.cols());
+  for (int i = 0; i < np; ++i) {
+    number(r.measured_px(0, i));
+    number(r.measured_px(1, i));
+  }
+  for (int i = 0; i < np; ++i) {
+    number(r.goal_px(0, i));
+    number(r.goal_px(1, i));
+  }
+  for (int k = 0; k < 3; ++k) number(r.twist.v(k));
+  for (int k = 0; k < 3; ++k) number(r.twist.w(k));
+  for (int k = 0; k < 3; ++k) number(r.position_m(k));
+  for (int k = 0; k < 3; ++k) number(r.theta_u_rad(k));
+  for (int j = 0; j < r.num_joints; ++j) number(r.joints_rad(j));
+  out->push_back('\n');
+}
+
 void write_trajectory_csv(std::ostream& os, const Trajectory& t) {
-  const int nj = t.empty() ? 0 : t.front().num_joints;
   // One u, v and gu, gv pair per point of the target (the paper's square: 4).
-  const int np = t.empty() ? kNumPoints : static_cast<int>(t.front().goal_px.cols());
-  os << "iteration,mean_error_px";
-  for (int i = 0; i < np; ++i) os << ",u" << i << ",v" << i;
-  for (int i = 0; i < np; ++i) os << ",gu" << i << ",gv" << i;
-  os << ",vx,vy,vz,wx,wy,wz,tx,ty,tz,rx,ry,rz";
-  for (int j = 0; j < nj; ++j) os << ",q" << (j + 1);
-  os << '\n';
+  os << trajectory_header(t.empty() ? kNumPoints : static_cast<int>(t.front().goal_px.cols()),
+                          t.empty() ? 0 : t.front().num_joints);
+  std::string row;
   for (const TrajectoryRow& r : t) {
-    os << r.iteration << ',' << fmt(r.mean_error_px);
-    for (int i = 0; i < np; ++i)
-      os << ',' << fmt(r.measured_px(0, i)) << ',' << fmt(r.measured_px(1, i));
-    for (int i = 0; i < np; ++i)
-      os << ',' << fmt(r.goal_px(0, i)) << ',' << fmt(r.goal_px(1, i));
-    for (int k = 0; k < 3; ++k) os << ',' << fmt(r.twist.v(k));
-    for (int k = 0; k < 3; ++k) os << ',' << fmt(r.twist.w(k));
-    for (int k = 0; k < 3; ++k) os << ',' << fmt(r.position_m(k));
-    for (int k = 0; k < 3; ++k) os << ',' << fmt(r.theta_u_rad(k));
-    for (int j = 0; j < nj; ++j) os << ',' << fmt(r.joints_rad(j));
-    os << '\n';
+    row.clear();
+    append_trajectory_row(&row, r);
+    os << row;
   }
 }
 

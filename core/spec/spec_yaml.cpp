@@ -1096,7 +1096,14 @@ std::string check_prefix(const std::string& s) {
 // it overwrite any file the user can write. A log file is `vsrun --lcm-log PATH`.
 std::string check_url(const std::string& s) {
   if (s.find("://") == std::string::npos) return "'" + s + "' is not an LCM URL";
-  if (s.rfind("udpm://", 0) == 0 || s.rfind("memq://", 0) == 0) return "";
+  if (s.rfind("udpm://", 0) == 0 || s.rfind("memq://", 0) == 0) {
+    // ttl=0 (or none) keeps telemetry on the machine; any other TTL is the command line's.
+    for (std::size_t p = s.find("ttl="); p != std::string::npos; p = s.find("ttl=", p + 1))
+      if ((s[p - 1] == '?' || s[p - 1] == '&') && s.substr(p + 4, s.find('&', p) - p - 4) != "0")
+        return "'" + s + "' sends telemetry off the machine (a spec keeps ttl=0; another TTL "
+               "is vsrun --lcm-url URL)";
+    return "";
+  }
   return "'" + s.substr(0, s.find("://") + 3) + "' is not allowed in a spec" +
          (s.rfind("file://", 0) == 0 ? " (an LCM log file is vsrun --lcm-log PATH)" : "");
 }

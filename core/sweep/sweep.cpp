@@ -1,12 +1,17 @@
 #include "sweep/sweep.h"
 
+#include <sys/stat.h>
+
 #include <algorithm>
+#include <cerrno>
+#include <cstring>
 #include <chrono>
 #include <cstdio>
 #include <cmath>
 #include <exception>
 #include <mutex>
 #include <stdexcept>
+#include <system_error>
 #include <thread>
 
 #include "geometry/angles.h"
@@ -14,7 +19,9 @@
 #include "sweep/plant_factory.h"
 #include "geometry/grid_value.h"
 #include "spec/spec_yaml.h"
+#include "results/tables.h"
 #include "sweep/seeding.h"
+#include "sweep/trajectory_stream.h"
 
 namespace vs {
 
@@ -171,7 +178,8 @@ namespace {
 // Keeps the trajectory of a recorded episode and forwards to a telemetry observer.
 class ThreadObserver final : public EpisodeObserver {
  public:
-  Trajectory* sink = nullptr;
+  Trajectory* sink = nullptr;          // kept in memory, or
+  TrajectoryStream* stream = nullptr;  // written to its file
   EpisodeObserver* forward = nullptr;
   std::int64_t iterations = 0;
 
@@ -180,7 +188,7 @@ class ThreadObserver final : public EpisodeObserver {
   }
   void on_iteration(const IterationState& st) override {
     ++iterations;
-    if (sink) {
+    if (sink || stream) {
       TrajectoryRow r;
       r.iteration = st.iteration;
       r.mean_error_px = st.mean_error_px;
@@ -191,7 +199,10 @@ class ThreadObserver final : public EpisodeObserver {
       r.theta_u_rad = theta_u(st.T_goal_cam.R);
       r.num_joints = st.num_joints;
       r.joints_rad = st.joints_rad;
-      sink->push_back(r);
+      if (stream)
+        stream->add(r);
+      else
+        sink->push_back(std::move(r));
     }
     if (forward) forward->on_iteration(st);
   }
@@ -269,7 +280,13 @@ std::vector<std::int64_t> selected_episodes(const SweepPlan& plan, const SweepRu
 // and a controller per entry and a sensor per sigma_px, each built at its first episode.
 class ThreadPieces {
  public:
-  explicit ThreadPieces(const SweepSetup& setup) : setup_(setup), plant_(setup.make_plant()) {}
+  // `cancel`: the run's interrupt flag, which the plant checks between physics steps and the
+  // sensor while it renders (an episode checks it once an iteration, and an iteration of the arm
+  // may take seconds).
+  ThreadPieces(const SweepSetup& setup, const std::atomic<bool>* cancel)
+      : setup_(setup), plant_(setup.make_plant()), cancel_(cancel) {
+    plant_->set_cancel(cancel);
+  }
 
   Controller& controller(const std::string& entry) {
     std::unique_ptr<Controller>& c = controllers_[entry];
@@ -278,7 +295,10 @@ class ThreadPieces {
   }
   FeatureSensor& sensor(double sigma_px) {
     std::unique_ptr<FeatureSensor>& s = sensors_[sigma_px];
-    if (!s) s = setup_.make_sensor(sigma_px);
+    if (!s) {
+      s = setup_.make_sensor(sigma_px);
+      s->set_cancel(cancel_);
+    }
     return *s;
   }
   Plant& plant() { return *plant_; }
@@ -286,6 +306,7 @@ class ThreadPieces {
  private:
   const SweepSetup& setup_;
   std::unique_ptr<Plant> plant_;
+  const std::atomic<bool>* cancel_;
   std::map<std::string, std::unique_ptr<Controller>> controllers_;
   std::map<double, std::unique_ptr<FeatureSensor>> sensors_;
 };
@@ -310,7 +331,13 @@ class EpisodePool {
       work_or_fail();
     } else {
       std::vector<std::thread> pool;
-      for (int t = 0; t < threads; ++t) pool.emplace_back([this] { work_or_fail(); });
+      try {
+        for (int t = 0; t < threads; ++t) pool.emplace_back([this] { work_or_fail(); });
+      } catch (const std::system_error&) {
+        // The system starts fewer threads than asked: those started share the queue (the
+        // results do not depend on how many), or this one runs it.
+        if (pool.empty()) work_or_fail();
+      }
       for (std::thread& th : pool) th.join();
     }
     if (failure_) std::rethrow_exception(failure_);
@@ -347,7 +374,7 @@ class EpisodePool {
 
   // One thread: episodes from the queue until it is empty, the run is stopped or a thread failed.
   void work() {
-    ThreadPieces pieces(plan_.setup);
+    ThreadPieces pieces(plan_.setup, opts_.stop);
     ThreadObserver tobs;
     for (;;) {
       if (stopped() || failed_.load()) return;
@@ -355,21 +382,52 @@ class EpisodePool {
       if (k >= static_cast<std::int64_t>(queue_.size())) return;
       const Episode& ep = plan_.episodes[queue_[k]];
       Trajectory traj;
-      tobs.sink = ep.record ? &traj : nullptr;
+      TrajectoryStream stream;
+      const bool streamed = ep.record && !opts_.trajectory_folder.empty();
+      if (streamed && !open_stream(ep, &stream)) return;
+      tobs.sink = ep.record && !streamed ? &traj : nullptr;
+      tobs.stream = streamed ? &stream : nullptr;
       tobs.forward = opts_.observer ? opts_.observer->episode_observer(ep) : nullptr;
       tobs.iterations = 0;
       const EpisodeResult r = run_episode(ep, setup_, pieces.controller(ep.controller),
                                           pieces.plant(), pieces.sensor(ep.sigma_px), &tobs);
       if (stopped()) return;
+      if (streamed && !close_stream(ep, &stream)) return;
       ran_[ep.id] = 1;
       simulated_[ep.id] = tobs.iterations;
       iterations_.fetch_add(tobs.iterations, std::memory_order_relaxed);
-      if (ep.record) {
+      if (ep.record && !streamed) {
         std::lock_guard<std::mutex> lock(trajectory_mutex_);
         out_->trajectories[ep.id] = std::move(traj);
       }
       report(ep, r);
     }
+  }
+
+  // A recorded episode's trajectory file: opened before it runs, its sha256 kept once it has
+  // run. A file that cannot be written stops the sweep (as a failed worker does, without an
+  // exception: the run reports SweepOutput::trajectory_error).
+  bool open_stream(const Episode& ep, TrajectoryStream* stream) {
+    std::string error;
+    if (::mkdir(opts_.trajectory_folder.c_str(), 0755) != 0 && errno != EEXIST)
+      error = "cannot create " + opts_.trajectory_folder + ": " + std::strerror(errno);
+    if (error.empty() &&
+        stream->open(opts_.trajectory_folder + "/" + trajectory_filename(ep), &error))
+      return true;
+    return stream_failed(error);
+  }
+  bool close_stream(const Episode& ep, TrajectoryStream* stream) {
+    std::string sha, error;
+    if (!stream->close(&sha, &error)) return stream_failed(error);
+    std::lock_guard<std::mutex> lock(trajectory_mutex_);
+    out_->trajectory_files[trajectory_filename(ep)] = sha;
+    return true;
+  }
+  bool stream_failed(const std::string& error) {
+    std::lock_guard<std::mutex> lock(trajectory_mutex_);
+    if (out_->trajectory_error.empty()) out_->trajectory_error = error;
+    failed_.store(true);
+    return false;
   }
 
   // Keeps the result of an episode that ran (or was copied) and tells the observer.

@@ -72,7 +72,12 @@ std::string initial_poses_csv(const spec::Spec& s);
 
 struct SweepOutput {
   std::vector<EpisodeResult> results;        // indexed like plan.episodes
-  std::map<std::int64_t, Trajectory> trajectories;  // recorded episodes, by episode id
+  // Recorded episodes, by episode id; empty when they were streamed to their files
+  // (SweepRunOptions::trajectory_folder), which are in trajectory_files by file name, with
+  // their sha256. A file that could not be written stops the sweep: trajectory_error says why.
+  std::map<std::int64_t, Trajectory> trajectories;
+  std::map<std::string, std::string> trajectory_files;
+  std::string trajectory_error;
   std::int64_t done = 0;
   bool interrupted = false;
   double wall_s = 0;
@@ -89,6 +94,10 @@ struct SweepRunOptions {
   std::string sha256;
   // Only run the episodes for which this returns true (shards, resume); null = all.
   std::function<bool(std::int64_t index)> select;
+  // Empty: recorded episodes' trajectories are kept in SweepOutput::trajectories. A folder
+  // (created if missing): each is streamed to <folder>/<trajectory_filename> as its rows come,
+  // no row kept in memory (sweep/trajectory_stream.h).
+  std::string trajectory_folder;
 };
 
 // Throws the first exception a worker threw (a controller's, std::bad_alloc) after every thread

@@ -57,6 +57,20 @@ inline TelemetryConfig config_from_spec(const spec::TelemetrySpec& s) {
   return c;
 }
 
+// The ttl= of an LCM URL's options ("" without one, which LCM takes as 0; of several, one that
+// is not "0" if any is): whether telemetry may leave the machine.
+inline std::string url_ttl(const std::string& url) {
+  std::string ttl;
+  const std::size_t q = url.find('?');
+  for (std::size_t begin = q; begin != std::string::npos && begin < url.size();) {
+    const std::size_t end = url.find('&', begin + 1);
+    const std::string option = url.substr(begin + 1, end == std::string::npos ? end : end - begin - 1);
+    if (option.rfind("ttl=", 0) == 0 && (ttl.empty() || ttl == "0")) ttl = option.substr(4);
+    begin = end;
+  }
+  return ttl;
+}
+
 // Channel names for a prefix.
 struct TelemetryChannels {
   std::string state, episode, progress, sweep;

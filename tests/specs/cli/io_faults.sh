@@ -86,13 +86,14 @@ ln -s /dev/full "$S/devfull/.io.journal"
 expect 2 "does not write through links" "journal planted as a link" -- "$S/io.yaml" --out "$S/devfull"
 only "$S/devfull" "journal planted as a link" .io.journal
 
-# --- Not writable: a read-only mount (or a mode-555 folder when not root).
+# --- Not writable: a read-only mount (or a mode-555 folder when not root): the run failed
+# (exit 1), the spec is fine (exit 2 is a spec or usage error).
 mkdir -p "$MNT"
 if mount -t tmpfs -o size=64k tmpfs "$MNT" 2>/dev/null; then
   HAVE_MOUNT=1
   mount -o remount,ro "$MNT"
-  expect 2 "Read-only file system" "read-only output folder" -- "$S/io.yaml" --out "$MNT"
-  expect 2 "Read-only file system" "read-only output folder (a subfolder)" -- "$S/io.yaml" --out "$MNT/sub"
+  expect 1 "Read-only file system" "read-only output folder" -- "$S/io.yaml" --out "$MNT"
+  expect 1 "Read-only file system" "read-only output folder (a subfolder)" -- "$S/io.yaml" --out "$MNT/sub"
   mount -o remount,rw "$MNT"
   only "$MNT" "read-only output folder"
 else
@@ -100,7 +101,7 @@ else
   echo "io_faults: SKIP the tmpfs checks (cannot mount here)"
   if [ "$(id -u)" != 0 ]; then
     mkdir -p "$S/ro" && chmod 555 "$S/ro"
-    expect 2 "cannot create" "mode-555 output folder" -- "$S/io.yaml" --out "$S/ro"
+    expect 1 "Permission denied" "mode-555 output folder" -- "$S/io.yaml" --out "$S/ro"
     only "$S/ro" "mode-555 output folder"
   fi
 fi
