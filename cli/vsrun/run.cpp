@@ -217,7 +217,9 @@ std::optional<std::string> finished_spec_sha(const std::string& folder, std::str
   if (::lstat(path.c_str(), &st) != 0) return std::string();
   std::string text;
   Manifest m;
-  if (!read_regular_file(path, &text, why) || !read_manifest(text, path, &m, why)) return std::nullopt;
+  if (!read_regular_file(path, &text, why, kMaxResultsMetadataBytes) ||
+      !read_manifest(text, path, &m, why))
+    return std::nullopt;
   return m.spec_sha256;
 }
 
