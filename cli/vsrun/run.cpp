@@ -223,6 +223,18 @@ std::optional<std::string> finished_spec_sha(const std::string& folder, std::str
   return m.spec_sha256;
 }
 
+// Whether the journal at `path` has a line after its header (a record of a finished episode).
+bool journal_holds_episodes(const std::string& path) {
+  const int fd = ::open(path.c_str(), O_RDONLY | O_CLOEXEC | O_NOFOLLOW | O_NONBLOCK);
+  if (fd < 0) return true;  // unreadable: kept, and refused as it is
+  char head[4096];
+  const ssize_t n = ::pread(fd, head, sizeof head, 0);
+  ::close(fd);
+  if (n <= 0) return false;
+  const void* eol = std::memchr(head, '\n', static_cast<std::size_t>(n));
+  return !eol || static_cast<const char*>(eol) + 1 < head + n;
+}
+
 // Resume: episodes already in the journal are not run again. Recorded episodes are always
 // rerun (their trajectories are not journaled; they are deterministic). Every check is made
 // before anything is written; returns 0, or the exit code.
@@ -237,8 +249,9 @@ int open_journal(const spec::Spec& s, const RunArgs& args, const StudyPaths& pat
     return 2;
   }
   if (!args.resume) {
-    // An interrupted run's episodes are not thrown away unasked.
-    if (!have_journal || args.force) return 0;
+    // An interrupted run's episodes are not thrown away unasked (a journal of its header alone,
+    // from a run stopped before its first episode, holds nothing to keep).
+    if (!have_journal || args.force || !journal_holds_episodes(paths.journal)) return 0;
     std::cerr << "vsrun: " << paths.journal << " is the journal of an interrupted run of "
               << s.name << " (its episodes are kept there): finish it with --resume, or start "
               << "over with --force (which discards it)\n";

@@ -22,12 +22,13 @@ printf '%s\nhalt: {max_iterations: 100000, converged_px: 1e-300, steady_px: 0}\n
 grep -q "rows.yaml:8:.*record: the recorded episodes may keep 4000040 trajectory rows" err.txt; rc=$?; check "... says how many ($(cat err.txt))" 0 $rc
 printf '%s\ngains: {auto: {iterations: 2000000000}}\n' "$(echo "$HEAD" | grep -v gains)" > tune_big.yaml
 "$VSRUN" validate tune_big.yaml 2>/dev/null >/dev/null; check "gains.auto.iterations 2e9 refused" 2 $?
-# Within the limits but more than the memory allowed: exit 1, no staging folder, no results.
-printf '%s\nhalt: {max_iterations: 100000, converged_px: 1e-300, steady_px: 0}\nnoise: {trials: 9}\nrecord: [{trial: [0, 1, 2, 3, 4, 5, 6, 7, 8]}]\n' "$HEAD" > oom.yaml
+# Recorded rows stream to their files: 600,000 of them (once 1.3 GB of rows in memory, an
+# orderly out-of-memory exit 1 within 400 MB) run within 400 MB of address space.
+printf '%s\nhalt: {max_iterations: 100000, converged_px: 1e-300, steady_px: 0}\nnoise: {trials: 3}\nrecord: [{trial: [0, 1, 2]}]\n' "$HEAD" > oom.yaml
 (ulimit -v 400000; exec "$VSRUN" oom.yaml --out out --threads 1 --no-plots -q 2>err.txt >/dev/null); rc=$?
-check "out of memory: exit 1 ($(tail -1 err.txt))" 1 $rc
-grep -q "out of memory" err.txt; check "... says so" 0 $?
-test ! -e out/lim && [ -z "$(ls -A out | grep tmp)" ]; check "... nothing half-written" 0 $?
+check "600,000 recorded rows within 400 MB: exit 0 ($(tail -1 err.txt))" 0 $rc
+check "... every trajectory written" 6 "$(ls out/lim/trajectories 2>/dev/null | wc -l)"
+rm -rf out
 
 # 9. Interrupts are honoured within a moment anywhere. Times are wall-clock on a loaded machine:
 # the bound checked is 3 s (the target is 0.5 s).

@@ -50,10 +50,10 @@ spec a.3-of-8 > a38.yaml
 V a38.yaml --out J 2>err.txt >/dev/null; rc=$?; check "study a.3-of-8 runs ($(cat err.txt))" 0 $rc
 cmp -s "J/$journal" journal.before; check "... and shard 3/8 of a keeps its journal" 0 $?
 spec kept > kept.yaml
-mkdir -p K; printf 'an interrupted run\n' > K/.kept.journal
+mkdir -p K; printf 'vsbench-journal 3 (header)\n12 0 (an episode)\n' > K/.kept.journal
 V kept.yaml --out K 2>err.txt; check "a run over an interrupted run's journal: refused" 2 $?
 grep -q "journal of an interrupted run.*--resume.*--force" err.txt; rc=$?; check "... saying what to do ($(cat err.txt))" 0 $rc
-test "$(cat K/.kept.journal)" = "an interrupted run" && test ! -e K/kept; check "... journal kept, nothing written" 0 $?
+test "$(tail -1 K/.kept.journal)" = "12 0 (an episode)" && test ! -e K/kept; check "... journal kept, nothing written" 0 $?
 V kept.yaml --out K --force 2>/dev/null >/dev/null; check "--force starts over" 0 $?
 test ! -e K/.kept.journal; check "... and discards the journal" 0 $?
 
