@@ -141,7 +141,8 @@ TEST(Tables, WritingStopsOnAnInterrupt) {
   }
   std::ostringstream sum;
   write_summary_csv(sum, eps, results, nullptr, &stop);
-  EXPECT_EQ(std::count(sum.str().begin(), sum.str().end(), '\n'), 1);  // the header alone
+  const std::string summary = sum.str();
+  EXPECT_EQ(std::count(summary.begin(), summary.end(), '\n'), 1);  // the header alone
   const std::atomic<bool> go_on{false};
   const std::string all = episodes_csv(eps, results, nullptr, 2, &go_on);
   EXPECT_EQ(std::count(all.begin(), all.end(), '\n'), 500001);
