@@ -11,21 +11,26 @@
 
 namespace vs::cli {
 
-// Loads the law of every entry of `s` that is not a registered law (a relative path is
-// relative to the folder of `spec_path`) and builds one controller with the entry's options,
-// so that a library that is not a plugin, a plugin built for another ABI, or options the law
-// refuses are errors before anything runs. Each error is one line,
-// "file:line:column: controllers[i].key: message", in `errors`. The loaded laws are kept for
-// bind_external_laws until the process exits.
-bool load_external_laws(const spec::Spec& s, const std::string& spec_path,
-                        std::vector<std::string>* errors);
+// Every check of a spec's laws from outside the core (`python:` and `plugin:` entries) that
+// can be made before the sweep, in this order:
+//  1. names the code each entry will run, on stderr, before any of it is loaded or imported:
+//     the resolved path of its file (a plugin's library, the module file of a Python class;
+//     relative paths are the spec file's folder's, also when the entry is given with --set)
+//     and that file's sha256, which the manifest's law_code records too;
+//  2. with `no_external`, refuses each such entry instead (nothing is loaded);
+//  3. loads the plugins (from the descriptor whose bytes were hashed) and builds one
+//     controller of each with its options; imports the Python classes and builds and resets
+//     one instance of each with its options (check_python_laws).
+// Each error is one line, "file:line:column: controllers[i].key: message", in `errors`.
+bool check_external_laws(const spec::Spec& s, const std::string& spec_path, bool no_external,
+                         std::vector<std::string>* errors);
 
-// Gives each such entry of `plan` (made from `s`) its ControllerMaker; load_external_laws(s)
+// Gives each `plugin:` entry of `plan` (made from `s`) its ControllerMaker; check_external_laws(s)
 // must have succeeded.
 void bind_external_laws(const spec::Spec& s, SweepPlan* plan);
 
 // The code of each `plugin:` entry of `s` (the bytes of its shared library, as loaded), for the
-// spec's hash; load_external_laws(s) must have succeeded.
+// spec's hash; check_external_laws(s) must have succeeded.
 std::vector<LawCode> plugin_law_code(const spec::Spec& s);
 
 }  // namespace vs::cli

@@ -19,6 +19,7 @@
 #include <thread>
 #include <vector>
 
+#include "python_laws.h"
 #include "run.h"
 #include "terminal_text.h"
 #include "spec/spec.h"
@@ -59,6 +60,8 @@ void add_run_options(CLI::App& app, vs::cli::RunArgs* args, RunOptionsText* text
                      vs::spec::kDefaultTelemetryUrl + ")");
   app.add_option("--lcm-log", args->lcm_log,
                  "write telemetry to this LCM log file (created; an existing one only with --force)");
+  app.add_flag("--no-external", args->no_external,
+               "refuse specs that name plugin: or python: code (for specs from others)");
   app.add_flag("--resume", args->resume,
                "finish an interrupted run of the same spec (episodes already journaled are kept)");
   app.add_option("--shard", text->shard,
@@ -118,6 +121,8 @@ int main(int argc, char** argv) {
   std::vector<std::string> validate_specs;
   validate->add_option("specs", validate_specs, "spec files")->required()->check(CLI::ExistingFile);
   validate->add_option("--set", args.overrides, "override a spec field: key.path=value");
+  validate->add_flag("--no-external", args.no_external,
+                     "refuse specs that name plugin: or python: code (for specs from others)");
 
   const vs::cli::Subcommand merge_cmd = vs::cli::add_merge_command(app, &g_stop);
   const vs::cli::Subcommand slurm_cmd = vs::cli::add_slurm_command(app);
@@ -132,13 +137,15 @@ int main(int argc, char** argv) {
     return rc == 0 ? 0 : 2;
   }
   if (!apply_run_options(run_text, &args)) return 2;
-  // validate writes nothing: SIGINT/SIGTERM end it at once (the shell reports 130/143).
-  if (validate->parsed()) return vs::cli::validate_specs(validate_specs, args);
   // Interrupts are honoured anywhere (tuning, an episode, writing, figures): the flag is
-  // checked by the sweep, every episode iteration and the gain tuning.
+  // checked by the sweep, every episode iteration and the gain tuning; a Python law that does
+  // not return in time ends vsrun (python_laws.h). Installed before validate too, where a law
+  // is imported and tried: the interpreter would otherwise take SIGINT for itself.
   std::signal(SIGINT, on_signal);
   std::signal(SIGTERM, on_signal);
   args.stop = &g_stop;
+  vs::cli::watch_python_interrupts(&g_stop, &g_signal);
+  if (validate->parsed()) return interrupted_exit(vs::cli::validate_specs(validate_specs, args));
   if (merge_cmd.app->parsed()) return interrupted_exit(merge_cmd.run());
   if (slurm_cmd.app->parsed()) return slurm_cmd.run();
   if (report_cmd.app->parsed()) return interrupted_exit(report_cmd.run());

@@ -2,9 +2,10 @@
 
 #include <filesystem>
 #include <fstream>
+#include <map>
+#include <mutex>
 #include <sstream>
 
-#include "python_law.h"
 #include "results/results_dir.h"
 
 namespace fs = std::filesystem;
@@ -20,33 +21,60 @@ std::string position(const spec::ControllerEntry& e) {
   return e.source_file + ":" + std::to_string(e.source_line) + ":" + std::to_string(e.source_column);
 }
 
-python::LawSource source_of(const spec::ControllerEntry& e) {
+std::mutex g_mutex;
+// (spec name, entry name) -> what the entry runs, as check_python_laws found it.
+std::map<std::pair<std::string, std::string>, python::LawSource> g_sources;
+
+python::LawSource checked_source(const spec::Spec& s, const spec::ControllerEntry& e) {
+  std::lock_guard<std::mutex> lock(g_mutex);
+  const auto it = g_sources.find({s.name, e.name});
+  if (it == g_sources.end())
+    throw std::logic_error("python law of controller '" + e.name + "' not checked");
+  return it->second;
+}
+
+}  // namespace
+
+void watch_python_interrupts(const std::atomic<bool>* stop, const std::atomic<int>* signal) {
+  python::watch_interrupts({stop, signal, &remove_uncommitted_staging});
+}
+
+python::LawSource python_source(const spec::ControllerEntry& e, const std::string& spec_path) {
   python::LawSource src;
   src.entry = e.name;
   src.target = e.python;
-  // Relative paths are the spec file's; an entry given by --set is the current folder's.
   std::error_code ec;
-  const bool from_file = !e.source_file.empty() && e.source_file != "--set" && fs::exists(e.source_file, ec);
-  src.base_dir = from_file ? fs::absolute(e.source_file, ec).parent_path().string()
-                           : fs::current_path(ec).string();
+  src.base_dir = fs::absolute(spec_path, ec).parent_path().string();
   src.where = position(e);
   src.params_json = e.python_options.empty() ? "{}" : e.python_options;
   return src;
 }
 
-}  // namespace
-
-std::vector<std::string> check_python_laws(const spec::Spec& s) {
+std::vector<std::string> check_python_laws(const spec::Spec& s, const std::string& spec_path,
+                                           const SweepSetup& setup, const Goal& goal) {
   std::vector<std::string> errors;
   if (!s.is_servo()) return errors;  // the homography study runs no laws
   for (std::size_t i = 0; i < s.servo().controllers.size(); ++i) {
     const spec::ControllerEntry& e = s.servo().controllers[i];
     if (!is_python(e)) continue;
-    const std::string why = python::check_law(source_of(e));
-    if (!why.empty())
-      errors.push_back(position(e) + ": controllers[" + std::to_string(i) + "].python: " + why +
+    const python::LawSource src = python_source(e, spec_path);
+    const std::string at = position(e) + ": controllers[" + std::to_string(i) + "].";
+    if (const std::string why = python::check_law(src); !why.empty()) {
+      errors.push_back(at + "python: " + why +
                        " (expected \"path/to/file.py:Class\" or \"package.module:Class\" naming a "
                        "class with command(self, obs, goal))");
+      continue;
+    }
+    // One instance with the entry's options, reset on the grid's goal: a class that refuses
+    // them is a spec error now, not a failed run later.
+    const std::string why = python::try_law(src, setup.controllers.at(e.name).options, goal);
+    if (!why.empty()) {
+      errors.push_back(at + "options: the class refuses its options (built with them and reset "
+                       "on the goal, as the sweep will): " + why);
+      continue;
+    }
+    std::lock_guard<std::mutex> lock(g_mutex);
+    g_sources[{s.name, e.name}] = src;
   }
   return errors;
 }
@@ -55,7 +83,7 @@ void bind_python_laws(const spec::Spec& s, SweepPlan* plan) {
   for (const spec::ControllerEntry& e : s.servo().controllers) {
     if (!is_python(e)) continue;
     ControllerBinding& b = plan->setup.controllers.at(e.name);
-    b.make = [src = source_of(e)](const ControllerOptions& o, std::string*) {
+    b.make = [src = checked_source(s, e)](const ControllerOptions& o, std::string*) {
       return python::make_law(src, o);  // a law that fails throws python::LawError
     };
   }
@@ -65,7 +93,7 @@ std::vector<LawCode> python_law_code(const spec::Spec& s) {
   std::vector<LawCode> code;
   for (const spec::ControllerEntry& e : s.servo().controllers) {
     if (!is_python(e)) continue;
-    LawCode c{e.name, python::source_file(source_of(e)), ""};
+    LawCode c{e.name, python::source_file(checked_source(s, e)), ""};
     std::ifstream f(c.file, std::ios::binary);
     std::ostringstream bytes;
     if (!c.file.empty() && f) bytes << f.rdbuf();

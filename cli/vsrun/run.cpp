@@ -65,13 +65,6 @@ bool parse_all(const std::vector<std::string>& paths, const RunArgs& args,
       ok = false;
       continue;
     }
-    // Laws from outside the core load, and accept their options, before anything runs.
-    std::vector<std::string> load_errors;
-    if (!load_external_laws(*r.spec, p, &load_errors)) {
-      for (const auto& e : load_errors) std::cerr << e << '\n';
-      ok = false;
-      continue;
-    }
     // A selection that matches no episode of the grid is a spec error, found before running.
     const std::vector<std::string> empty = empty_selections(*r.spec);
     for (const auto& e : empty) std::cerr << e << '\n';
@@ -79,10 +72,11 @@ bool parse_all(const std::vector<std::string>& paths, const RunArgs& args,
       ok = false;
       continue;
     }
-    // A Python law whose class cannot be imported is a spec error, found before running.
-    const std::vector<std::string> laws = check_python_laws(*r.spec);
-    for (const auto& e : laws) std::cerr << e << '\n';
-    if (!laws.empty()) {
+    // Laws from outside the core are named, then loaded and tried with their options (a
+    // plugin, a Python class), before anything runs.
+    std::vector<std::string> law_errors;
+    if (!check_external_laws(*r.spec, p, args.no_external, &law_errors)) {
+      for (const auto& e : law_errors) std::cerr << e << '\n';
       ok = false;
       continue;
     }
@@ -652,7 +646,12 @@ bool check_specs(const std::vector<std::string>& paths, const RunArgs& args) {
 
 int validate_specs(const std::vector<std::string>& paths, const RunArgs& args) {
   std::vector<spec::Spec> specs;
-  if (!parse_all(paths, args, &specs)) return 2;
+  const bool ok = parse_all(paths, args, &specs);
+  if (interrupted(args)) {
+    std::cerr << "vsrun: interrupted while checking the specs\n";
+    return 130;
+  }
+  if (!ok) return 2;
   for (std::size_t i = 0; i < specs.size(); ++i) {
     const spec::Spec& s = specs[i];
     if (s.is_homography()) {

@@ -18,6 +18,7 @@ struct RunArgs {
   bool no_plots = false;
   bool no_telemetry = false;
   bool resume = false;
+  bool no_external = false;  // --no-external: refuse specs with plugin: or python: entries
   std::string lcm_log;  // --lcm-log: telemetry into this LCM log file instead of the network
   std::string lcm_url;  // --lcm-url: in place of the spec's telemetry.url (any TTL, warned)
   Shard shard;  // 1/1 = the whole grid

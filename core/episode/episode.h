@@ -29,6 +29,9 @@ struct Episode {
   std::uint64_t seed = 0;     // noise seed (independent of the controller)
   Pose T_goal_cam_initial;    // initial camera pose in the goal frame
   bool record = false;        // observers may keep this episode's trajectory
+  // >= 0: not a grid episode but one of the gain tuning's, of this DOF alone (0..5: Tx, Ty, Tz,
+  // wx, wy, wz; sweep/gain_tuning.h); the identification fields above are then unset.
+  int tuning_dof = -1;
 };
 
 // The scene and rules an episode runs in, shared by the episodes of a sweep.
@@ -78,5 +81,13 @@ class EpisodeObserver {
 // Never throws for numerical trouble: that is the outcome kNumerical.
 EpisodeResult run_episode(const Episode& ep, const EpisodeSetup& setup, Controller& controller,
                           Plant& plant, FeatureSensor& sensor, EpisodeObserver* observer);
+
+// The episode run_episode is running on the calling thread, nullptr outside one: what a law
+// from outside the core names when it fails (cli/python_bridge/).
+const Episode* episode_on_this_thread();
+
+// The goal every episode of `setup` gives its controller: the target seen noise-free by
+// `sensor`'s camera at the goal pose.
+Goal episode_goal(const EpisodeSetup& setup, FeatureSensor& sensor);
 
 }  // namespace vs

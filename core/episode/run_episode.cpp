@@ -209,13 +209,27 @@ class ServoLoop {
   Observation obs_;
 };
 
+thread_local const Episode* t_episode = nullptr;
+
 }  // namespace
 
 EpisodeResult run_episode(const Episode& ep, const EpisodeSetup& setup, Controller& controller,
                           Plant& plant, FeatureSensor& sensor, EpisodeObserver* observer) {
+  struct Running {  // restored however the loop ends (a law may throw)
+    const Episode* outer = t_episode;
+    explicit Running(const Episode* e) { t_episode = e; }
+    ~Running() { t_episode = outer; }
+  } running(&ep);
   return setup.target.size() == kNumPoints
              ? ServoLoop<kNumPoints>(ep, setup, controller, plant, sensor, observer).run()
              : ServoLoop<Eigen::Dynamic>(ep, setup, controller, plant, sensor, observer).run();
+}
+
+const Episode* episode_on_this_thread() { return t_episode; }
+
+Goal episode_goal(const EpisodeSetup& setup, FeatureSensor& sensor) {
+  return setup.target.size() == kNumPoints ? make_goal<kNumPoints>(setup.target, sensor)
+                                            : make_goal<Eigen::Dynamic>(setup.target, sensor);
 }
 
 }  // namespace vs

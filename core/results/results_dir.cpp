@@ -12,6 +12,8 @@
 #include <cstdlib>
 #include <cstring>
 #include <filesystem>
+#include <mutex>
+#include <set>
 #include <system_error>
 
 namespace fs = std::filesystem;
@@ -19,6 +21,15 @@ namespace fs = std::filesystem;
 namespace vs {
 
 namespace {
+
+// The staging folders of this process's ResultsDirs that are neither committed nor destroyed.
+std::mutex g_staging_mutex;
+std::set<std::string> g_staging;
+
+void forget_staging(const std::string& staging) {
+  std::lock_guard<std::mutex> lock(g_staging_mutex);
+  g_staging.erase(staging);
+}
 
 bool exists_no_follow(const std::string& p) {
   struct stat st {};
@@ -78,11 +89,15 @@ ResultsDir::ResultsDir(const std::string& root, const std::string& name, bool fo
   if (::mkdir(staging_.c_str(), 0755) != 0) {
     error_ = "cannot create " + staging_ + ": " + std::strerror(errno);
     staging_.clear();  // not ours: never removed
+    return;
   }
+  std::lock_guard<std::mutex> lock(g_staging_mutex);
+  g_staging.insert(staging_);
 }
 
 ResultsDir::~ResultsDir() {
   if (!committed_ && !staging_.empty()) {
+    forget_staging(staging_);
     std::error_code ec;
     fs::remove_all(staging_, ec);
   }
@@ -110,7 +125,17 @@ bool ResultsDir::commit() {
   }
   if (!commit_folder(staging_, dest_, force_, &error_)) return false;
   committed_ = true;
+  forget_staging(staging_);
   return true;
+}
+
+void remove_uncommitted_staging() {
+  std::lock_guard<std::mutex> lock(g_staging_mutex);
+  for (const std::string& staging : g_staging) {
+    std::error_code ec;
+    fs::remove_all(staging, ec);
+  }
+  g_staging.clear();
 }
 
 bool commit_folder(const std::string& staging, const std::string& dest, bool replace,

@@ -42,6 +42,11 @@ class ResultsDir {
   bool force_ = false, committed_ = false;
 };
 
+// Removes the staging folder of every ResultsDir of this process that is neither committed
+// nor destroyed, for an exit that cannot unwind the stack: vsrun ending a Python law that does
+// not return after an interrupt (cli/python_bridge/). Not async-signal-safe.
+void remove_uncommitted_staging();
+
 // Creates `path` exclusively (O_EXCL, never through a link) and writes `content`; false with
 // the reason (strerror) otherwise.
 bool write_new_file(const std::string& path, const std::string& content, std::string* error);

@@ -70,6 +70,7 @@ TuningEpisode run_tuning_episode(const ControllerMaker& make, const ControllerOp
   Episode ep;
   ep.T_goal_cam_initial = start;
   ep.depth = DepthMode::kTrue;
+  ep.tuning_dof = j;  // a law from outside the core says so when it fails here
   const EpisodeResult r = run_episode(ep, s, ctrl, plant, camera, nullptr);
   return {r.outcome == Outcome::kConverged ? r.iterations : -1, r.outcome, r.final_error_px};
 }

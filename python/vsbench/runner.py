@@ -3,11 +3,15 @@
 Both run vsrun as a child process, so a spec runs exactly as on the command line (same files,
 same bytes, the same errors word for word) and a law that crashes cannot take a Jupyter
 kernel with it. Python laws named in the spec run in vsrun's embedded interpreter, from their
-files (`python: "file.py:Class"`), not from the calling interpreter's memory.
+files (`python: "file.py:Class"`); a class given as ``laws={"name": SomeClass}`` (defined in a
+notebook cell, say) is written to such a file first, pickled by value (``_law_file``).
 """
 
+import hashlib
 import json
 import os
+import pickle
+import signal
 import subprocess
 import sys
 import tempfile
@@ -72,6 +76,73 @@ def _child_env():
     return env
 
 
+LAW_FOLDER = ".vsbench_laws"
+
+
+def _law_file(cls, folder):
+    """The `python:` target of a module file in `folder` that defines `cls`: "path:Class".
+
+    A class of a notebook cell lives in the kernel's memory, and vsrun's interpreter is another
+    process. The class is pickled by value (cloudpickle: its methods' code and what they use
+    of the notebook's globals; modules such as numpy by name, imported again in vsrun), and the
+    file holds the pickle: a module like any other, whose bytes vsrun names and hashes. The
+    file's name is the pickle's sha256, so the same class gives the same file and the same spec
+    hash (for --resume and shards); an edited class, another file. The files stay in `folder`
+    (`.vsbench_laws/` of the current folder): the resolved spec names them, and a rerun needs
+    them."""
+    if not isinstance(cls, type) or not callable(getattr(cls, "command", None)):
+        raise TypeError(f"laws=: {cls!r} is not a class with command(self, obs, goal)")
+    module = sys.modules.get(cls.__module__)
+    source = getattr(module, "__file__", None)
+    if cls.__module__ != "__main__" and source and getattr(module, cls.__name__, None) is cls:
+        return f"{os.path.realpath(source)}:{cls.__name__}"  # a module's class: its own file
+    try:
+        import cloudpickle
+    except ImportError as e:
+        raise ImportError("vsbench.run(laws=...) pickles the classes with cloudpickle: "
+                          "pip install cloudpickle (./vs setup installs it)") from e
+    data = cloudpickle.dumps(cls, protocol=pickle.HIGHEST_PROTOCOL)
+    digest = hashlib.sha256(data).hexdigest()[:16]
+    os.makedirs(folder, exist_ok=True)
+    path = os.path.join(os.path.abspath(folder), f"{cls.__name__}_{digest}.py")
+    if not os.path.exists(path):
+        text = (f"# Written by vsbench.run: the class {cls.__qualname__} of {cls.__module__},\n"
+                "# pickled by value with cloudpickle (python/vsbench/runner.py, _law_file).\n"
+                "import pickle\n\n"
+                f"{cls.__name__} = pickle.loads(bytes.fromhex(\n    \"{data.hex()}\"))\n")
+        fd, temp = tempfile.mkstemp(dir=folder, suffix=".tmp")
+        with os.fdopen(fd, "w") as f:
+            f.write(text)
+        os.replace(temp, path)  # whole or not at all
+    return f"{path}:{cls.__name__}"
+
+
+def _law_entries(laws):
+    """The controllers entries of laws={"name": Class or (Class, options)}."""
+    entries = []
+    for name, law in (laws or {}).items():
+        cls, options = law if isinstance(law, tuple) else (law, None)
+        entry = {"name": name, "python": _law_file(cls, LAW_FOLDER)}
+        if options:
+            entry["options"] = dict(options)
+        entries.append(entry)
+    return entries
+
+
+def _with_laws(spec, laws):
+    """`spec` with the entries of `laws` after its controllers: a dict spec gets them in its
+    own list, a spec file as --set 'controllers+=[...]'. Returns (spec, extra --set args)."""
+    entries = _law_entries(laws)
+    if not entries:
+        return spec, []
+    if isinstance(spec, dict):
+        spec = dict(spec)
+        controllers = spec.get("controllers", [])
+        spec["controllers"] = ([controllers] if isinstance(controllers, str) else list(controllers)) + entries
+        return spec, []
+    return spec, ["--set", "controllers+=" + json.dumps(entries)]
+
+
 def _overrides(values):
     args = []
     for key, value in (values or {}).items():
@@ -84,16 +155,24 @@ def _fail(proc, spec_file):
     message = spec_file.tidy((proc.stderr or "").strip())
     if proc.returncode == 2:
         raise SpecError(message)
-    if proc.returncode == 130:
+    if proc.returncode in (130, 143):
         raise KeyboardInterrupt(message)
+    if proc.returncode < 0:
+        # Killed by a signal: a law that crashed (vsrun's last line names it and the episode).
+        try:
+            name = signal.Signals(-proc.returncode).name
+        except ValueError:
+            name = f"signal {-proc.returncode}"
+        raise RunError(f"vsrun died of {name}:\n{message}")
     raise RunError(f"vsrun failed (exit {proc.returncode}):\n{message}")
 
 
-def validate(spec, set=None):
+def validate(spec, set=None, laws=None):
     """Checks a spec (path or dict) as `vsrun validate` does; raises SpecError with vsrun's
-    messages if it is wrong. Returns the number of episodes its grid has."""
+    messages if it is wrong. Returns the number of episodes its grid has. laws: as run()'s."""
+    spec, law_args = _with_laws(spec, laws)
     with _SpecFile(spec) as sf:
-        proc = subprocess.run([vsrun_path(), "validate", sf.path, *_overrides(set)],
+        proc = subprocess.run([vsrun_path(), "validate", sf.path, *law_args, *_overrides(set)],
                               capture_output=True, text=True, env=_child_env())
         if proc.returncode != 0:
             _fail(proc, sf)
@@ -102,15 +181,19 @@ def validate(spec, set=None):
 
 
 def run(spec, out="results", set=None, threads=None, force=False, plots=False,
-        telemetry=False, resume=False, shard=None):
+        telemetry=False, resume=False, shard=None, laws=None):
     """Runs a spec (a path, or a dict with the same keys) and returns its Results (load()).
 
     out: the results root (results/<name>/ is written); set: {"key.path": value} overrides,
     as vsrun --set; threads: worker threads (default: all cores); force: replace an existing
     results folder; plots: draw the figures with vsplot; shard: "K/N" (the shard's folder is
-    returned). Raises SpecError (exit 2), RunError (exit 1) or KeyboardInterrupt (130). A run
-    whose expectations fail (exit 3) still returns its Results; see results.expectations.
+    returned); laws: {"name": SomeClass} or {"name": (SomeClass, {options})}, classes of this
+    interpreter (a notebook cell's too) run as controllers entries of that name after the
+    spec's (written to .vsbench_laws/ first: _law_file). Raises SpecError (exit 2), RunError
+    (exit 1, or vsrun killed by a signal: a law that crashed) or KeyboardInterrupt (130, 143).
+    A run whose expectations fail (exit 3) still returns its Results; see results.expectations.
     """
+    spec, law_args = _with_laws(spec, laws)
     args = [vsrun_path(), "--out", os.fspath(out), "--quiet"]
     if threads is not None:
         args += ["--threads", str(int(threads))]
@@ -125,8 +208,8 @@ def run(spec, out="results", set=None, threads=None, force=False, plots=False,
     if shard is not None:
         args += ["--shard", str(shard)]
     with _SpecFile(spec) as sf:
-        proc = subprocess.run(args + [sf.path] + _overrides(set), capture_output=True, text=True,
-                              env=_child_env())
+        proc = subprocess.run(args + [sf.path] + law_args + _overrides(set), capture_output=True,
+                              text=True, env=_child_env())
         if proc.returncode not in (0, 3):
             _fail(proc, sf)
     # vsrun's last word on a run: "<name>: N episodes, S successful, in T s -> <folder>"

@@ -1,6 +1,9 @@
 """Python laws (`python:` entries) run by vsrun: outcomes, errors, threads, shards, resume."""
 
+import hashlib
+import json
 import os
+import re
 import shutil
 import signal
 import subprocess
@@ -11,6 +14,7 @@ import pandas as pd
 import pytest
 
 import vsbench
+import vsbench.runner
 from conftest import REPO
 
 LAWS = os.path.join(os.path.dirname(os.path.abspath(__file__)), "laws")
@@ -174,8 +178,6 @@ def test_none_or_numerical_is_outcome_numerical(tmp_path, vsrun, fault):
 @pytest.mark.parametrize("fault,words", [
     ("raise", ["command(obs, goal) raised", "Traceback", "faulty.py\", line", "in helper",
                "ValueError: a bug at iteration 2"]),
-    ("init", ["__init__(options) raised", "RuntimeError: broken constructor"]),
-    ("reset", ["reset(goal) raised", "KeyError: 'missing key'"]),
     ("shape", ["returned ndarray of shape (5,)", "expected 6 numbers"]),
     ("text", ["returned str", "expected 6 numbers"]),
     ("nan", ["non-finite twist", "at iteration 2"]),
@@ -285,3 +287,256 @@ def test_python_law_on_a_nine_point_grid(tmp_path, vsrun):
     (traj,) = (tmp_path / "out" / "grid" / "trajectories").glob("numpy_*.csv")
     cols = pd.read_csv(traj, nrows=1).columns
     assert "u8" in cols and "gv8" in cols and "u9" not in cols
+
+
+# --- Failing early and saying where (a law's errors name the entry, the episode, the iteration).
+
+@pytest.mark.parametrize("fault,more,words", [
+    ("none", {"beta": -1}, ["__init__(options) raised", "ValueError: beta must be >= 0, got -1"]),
+    ("init", {}, ["__init__(options) raised", "RuntimeError: broken constructor"]),
+    ("reset", {}, ["reset(goal) raised", "KeyError: 'missing key'"]),
+])
+def test_option_refused_in_init_or_reset_is_a_spec_error_at_validate(tmp_path, vsrun, fault, more, words):
+    """One instance is built with the entry's options and reset on the goal before anything
+    runs: an exception there is a spec error at the entry's options, in validate and a run."""
+    spec = write_spec(tmp_path, "opt", ["ibvs", faulty(fault, **more)])
+    for args in (["validate", spec], [spec, "--out", tmp_path / "out", "--no-plots", "-q"]):
+        p = vsrun(*args)
+        assert p.returncode == 2, p.stderr
+        assert f"{spec}:5:5: controllers[1].options: the class refuses its options" in p.stderr, p.stderr
+        for w in words:
+            assert w in p.stderr, p.stderr
+    assert nothing_written(tmp_path / "out")
+
+
+@pytest.mark.parametrize("gains,where", [
+    ("gains: {auto: false, ibvs: 0.1, law: 0.1}\n",
+     r"in episode \(task optical_axis_rotation, magnitude (30|90|150|190), depth true_depth, "
+     r"sigma_px (0|0\.5), trial [0-2], seed \d+\) at iteration 7 "),
+    ("", r"while tuning DOF (Tx|Ty|Tz|wx|wy|wz) \(gains: auto\) at iteration 7 "),
+])
+def test_exception_in_command_names_episode_and_iteration(tmp_path, vsrun, gains, where):
+    """An exception at iteration 7, in the sweep and in the gain tuning."""
+    spec = write_spec(tmp_path, "where", ["ibvs", faulty("raise", after=7)], gains)
+    p = vsrun(spec, "--out", tmp_path / "out", "--no-plots", "-q", "--threads", 1)
+    assert p.returncode == 1, p.stderr
+    assert re.search(r"controller 'law' \(python: [^)]*\): command\(obs, goal\) raised an "
+                     r"exception " + where, p.stderr), p.stderr
+    assert "ValueError: a bug at iteration 7" in p.stderr
+    assert nothing_written(tmp_path / "out")
+
+
+@pytest.mark.parametrize("fault,ok", [("column", True), ("row", True), ("matrix", False)])
+def test_a_row_or_column_of_six_is_a_twist(tmp_path, vsrun, fault, ok):
+    spec = write_spec(tmp_path, "shape", [faulty(fault)], "gains: {auto: false, law: 0.1}\n")
+    p = vsrun(spec, "--out", tmp_path / "out", "--no-plots", "-q")
+    assert p.returncode == (0 if ok else 1), p.stderr
+    if not ok:
+        assert "returned ndarray of shape (2, 3)" in p.stderr, p.stderr
+
+
+def test_segfault_in_a_law_prints_one_line_and_vsbench_run_passes_it_on(tmp_path):
+    spec = {"name": "segv", "task": {"kind": "optical_axis_rotation", "magnitudes": [30]},
+            "controllers": [{"name": "law", "python": os.path.join(LAWS, "faulty.py") + ":Faulty",
+                             "options": {"fault": "segv"}}],
+            "depth": [True], "noise": {"sigma_px": [0.5], "trials": 1},
+            "gains": {"auto": False, "law": 0.1}, "telemetry": {"enabled": False}}
+    with pytest.raises(vsbench.RunError) as e:
+        vsbench.run(spec, out=tmp_path / "out", threads=1)
+    text = str(e.value)
+    assert "vsrun died of SIGSEGV" in text, text
+    assert ("controller 'law' (python: " in text and " in command(obs, goal) in episode (task "
+            "optical_axis_rotation, magnitude 30, depth true_depth, sigma_px 0.5, trial 0, seed "
+            in text and "at iteration 2: the law crashed (SIGSEGV)" in text), text
+    # No results; the staging folder of the dead run is removed by the next run's start.
+    assert not (tmp_path / "out" / "segv").exists()
+
+
+def test_missing_class_gets_a_did_you_mean(tmp_path, vsrun):
+    spec = write_spec(tmp_path, "dym", ["{name: law, python: \"" + os.path.join(LAWS, "faulty.py") + ":Faulti\"}"])
+    p = vsrun("validate", spec)
+    assert p.returncode == 2, p.stderr
+    assert "has no class 'Faulti', did you mean 'Faulty'? (it has: Faulty, Params)" in p.stderr, p.stderr
+
+
+def test_import_error_names_the_interpreter_and_how_to_choose_another(tmp_path, vsrun):
+    spec = write_spec(tmp_path, "imp", ["{name: law, python: \"no_such_package.mod:Law\"}"])
+    p = vsrun("validate", spec)
+    assert p.returncode == 2, p.stderr
+    assert "ModuleNotFoundError" in p.stderr and "(imported by python 3." in p.stderr, p.stderr
+    assert "$VSBENCH_PYTHON" in p.stderr and "set VSBENCH_PYTHON to its python" in p.stderr
+
+
+@pytest.mark.parametrize("fault,words", [
+    ("exit", "os._exit() is refused in a law run by vsrun"),
+    ("fork", "os.fork() is refused in a law run by vsrun"),
+])
+def test_exit_and_fork_raise_naming_the_law(tmp_path, vsrun, fault, words):
+    spec = write_spec(tmp_path, "proc", ["ibvs", faulty(fault)], "gains: {auto: false, ibvs: 0.1, law: 0.1}\n")
+    p = vsrun(spec, "--out", tmp_path / "out", "--no-plots", "-q", "--threads", 2)
+    assert p.returncode == 1, p.stderr
+    assert words in p.stderr and "RuntimeError: " in p.stderr, p.stderr
+    assert f"{spec}:5:5: controller 'law' (python: " in p.stderr
+    assert nothing_written(tmp_path / "out")
+
+
+# --- Code in a spec is named before it runs.
+
+def test_validate_names_the_code_before_importing_it(tmp_path, vsrun):
+    law = os.path.join(LAWS, "marks_import.py")
+    spec = write_spec(tmp_path, "named", ["ibvs", f"{{name: m, python: \"{law}:Marks\"}}"])
+    p = vsrun("validate", spec)
+    assert p.returncode == 0, p.stderr
+    sha = hashlib.sha256(open(law, "rb").read()).hexdigest()
+    line = f"  controllers[1] 'm': python {law}:Marks -> {os.path.realpath(law)} sha256 {sha}"
+    assert line in p.stderr, p.stderr
+    assert p.stderr.index(line) < p.stderr.index("marks_import: imported"), p.stderr
+
+
+def test_no_external_refuses_and_runs_nothing(tmp_path):
+    law = os.path.join(LAWS, "marks_import.py")
+    spec = write_spec(tmp_path, "refused", ["ibvs", f"{{name: m, python: \"{law}:Marks\"}}"])
+    mark = tmp_path / "imported"
+    env = dict(os.environ, VSBENCH_TEST_MARK=str(mark))
+    for args in (["validate", spec, "--no-external"],
+                 [spec, "--no-external", "--out", tmp_path / "out", "--no-plots", "-q"]):
+        p = subprocess.run([vsbench.vsrun_path(), *map(str, args)], capture_output=True, text=True, env=env)
+        assert p.returncode == 2, p.stderr
+        assert (f"{spec}:5:5: controllers[1].python: '{law}:Marks' is code from outside vsbench, "
+                "refused by --no-external") in p.stderr, p.stderr
+    assert not mark.exists() and nothing_written(tmp_path / "out")
+    p = subprocess.run([vsbench.vsrun_path(), "validate", str(spec)], capture_output=True, text=True, env=env)
+    assert p.returncode == 0 and mark.exists(), p.stderr  # without the flag it is imported
+
+
+def test_law_file_that_is_a_fifo_is_refused_without_blocking(tmp_path, vsrun):
+    os.mkfifo(tmp_path / "fifo.py")
+    spec = write_spec(tmp_path, "fifo", ["{name: f, python: \"fifo.py:F\"}"])
+    p = subprocess.run([vsbench.vsrun_path(), "validate", str(spec)], capture_output=True, text=True, timeout=30)
+    assert p.returncode == 2, p.stderr
+    assert "controllers[0].python: cannot import '" in p.stderr and "not a regular file" in p.stderr, p.stderr
+
+
+def test_set_appends_a_law_whose_path_is_the_spec_folders(tmp_path, vsrun):
+    shutil.copytree(LAWS, tmp_path / "laws")
+    spec = write_spec(tmp_path, "appended", ["ibvs"], "gains: {auto: false, ibvs: 0.1, p: 0.1}\n")
+    p = vsrun(spec, "--out", tmp_path / "out", "--no-plots", "-q", "--set",
+              'controllers+=[{name: p, python: "laws/faulty.py:Params", options: {beta: 0.5, name: x, list: [1, 2]}}]',
+              cwd="/")
+    assert p.returncode == 0, p.stderr
+    assert set(vsbench.load(tmp_path / "out" / "appended").episodes["controller"]) == {"ibvs", "p"}
+
+
+# --- Interrupts reach Python laws; a law that does not let them through ends in 0.3 s.
+
+def interrupt(args, sig, ready, tmp_path):
+    """Starts vsrun with `args`, waits until `ready(stderr so far)`, sends `sig`; returns
+    (exit code, stderr, seconds from the signal to the exit)."""
+    log = tmp_path / "stderr.txt"
+    with open(log, "w") as f:
+        proc = subprocess.Popen([vsbench.vsrun_path(), *map(str, args)], stdout=subprocess.DEVNULL,
+                                stderr=f)
+    deadline = time.time() + 60
+    while time.time() < deadline and proc.poll() is None and not ready(log.read_text()):
+        time.sleep(0.02)
+    time.sleep(0.1)  # inside the law's call by now
+    t0 = time.time()
+    proc.send_signal(sig)
+    proc.wait(timeout=30)
+    return proc.returncode, log.read_text(), time.time() - t0
+
+
+def staging_left(out):
+    return [f for f in os.listdir(out) if ".tmp-" in f] if os.path.exists(out) else []
+
+
+@pytest.mark.parametrize("where", ["import", "init", "command"])
+@pytest.mark.parametrize("sig,code", [(signal.SIGINT, 130), (signal.SIGTERM, 143)])
+def test_a_law_that_ignores_the_interrupt_ends_within_the_grace_period(tmp_path, where, sig, code):
+    """A law that sleeps (which an asynchronous KeyboardInterrupt does not break) in its
+    module's import, in __init__ (of the instance vsrun tries before the run) or in command."""
+    entry = {"import": "{name: law, python: \"" + os.path.join(LAWS, "slow_import.py") + ":Slow\"}",
+             "init": faulty("init_sleep"), "command": faulty("sleep", after=3)}[where]
+    spec = write_spec(tmp_path, "stuck", ["ibvs", entry], "gains: {auto: false, ibvs: 0.1, law: 0.1}\n")
+    out = tmp_path / "out"
+    rc, err, elapsed = interrupt([spec, "--out", out, "--no-plots", "-q", "--threads", 2], sig,
+                                 lambda e: "slow_import: importing" in e or "faulty: sleeping" in e,
+                                 tmp_path)
+    print(f"{where}: exit {rc} {elapsed:.2f} s after the signal")
+    assert rc == code, err
+    assert "inside a Python law that did not return within 0.3 s" in err, err
+    assert "controller 'law'" in err and {"import": "while importing it",
+                                          "init": "in __init__(options)",
+                                          "command": "in command(obs, goal) in episode"}[where] in err, err
+    assert elapsed < 5, elapsed  # 0.3 s of grace, on a loaded machine
+    assert staging_left(out) == [], os.listdir(out)
+    assert not os.path.exists(out / "stuck")
+
+
+def test_validate_exits_130_when_an_import_is_interrupted(tmp_path):
+    entry = "{name: law, python: \"" + os.path.join(LAWS, "slow_import.py") + ":Slow\"}"
+    spec = write_spec(tmp_path, "vstuck", [entry])
+    rc, err, _ = interrupt(["validate", spec], signal.SIGINT, lambda e: "slow_import: importing" in e,
+                           tmp_path)
+    assert rc == 130, err
+    assert "while importing it" in err
+
+
+def test_a_busy_law_is_interrupted_and_the_run_resumes(tmp_path, vsrun):
+    """KeyboardInterrupt reaches a law that loops in Python: the run ends as any interrupted
+    run does (exit 130, the journal kept), and --resume finishes it."""
+    spec = write_spec(tmp_path, "spin", ["ibvs", faulty("spin", after=3)],
+                      "gains: {auto: false, ibvs: 0.1, law: 0.1}\n")
+    out = tmp_path / "out"
+    rc, err, elapsed = interrupt([spec, "--out", out, "--no-plots", "-q", "--threads", 2],
+                                 signal.SIGINT, lambda e: "faulty: spinning" in e, tmp_path)
+    assert rc == 130, err
+    assert "interrupted after" in err and "did not return" not in err, err
+    assert elapsed < 5, elapsed
+    assert staging_left(out) == [] and (out / ".spin.journal").exists()
+
+
+CELL = '''
+import numpy as np
+
+SCALE_PX = 780.0
+
+
+def image_error(obs, goal):
+    return (obs.px - goal.px).mean(axis=0) / SCALE_PX
+
+
+class CellLaw:
+    def __init__(self, options):
+        self.k = options.params.get("k", 1.0)
+
+    def command(self, obs, goal):
+        e = image_error(obs, goal)
+        return np.array([-self.k * e[0], -self.k * e[1], 0.0, 0.0, 0.0, 0.0])
+'''
+
+
+def test_run_takes_a_class_defined_in_a_notebook_cell(tmp_path, monkeypatch):
+    """A class of __main__ (as a notebook cell defines it) that uses a function and a constant
+    of the cell: vsbench.run(laws=...) writes it to a module file, pickled by value, and vsrun
+    runs it beside the spec's laws; the same class twice is the same file."""
+    pytest.importorskip("cloudpickle")
+    monkeypatch.chdir(tmp_path)
+    cell = {"__name__": "__main__"}
+    exec(compile(CELL, "<cell 3>", "exec"), cell)
+    law = cell["CellLaw"]
+    assert law.__module__ == "__main__"
+    spec = {"name": "cell", "task": {"kind": "optical_axis_rotation", "magnitudes": [30, 90]},
+            "controllers": ["ibvs"], "depth": [True], "noise": {"sigma_px": [0, 0.5], "trials": 2},
+            "gains": {"auto": False, "ibvs": 0.1, "mine": 0.1}, "telemetry": {"enabled": False}}
+    res = vsbench.run(spec, out=tmp_path / "out", laws={"mine": (law, {"k": 0.5})}, threads=2)
+    assert set(res.episodes["controller"]) == {"ibvs", "mine"}
+    files = os.listdir(tmp_path / vsbench.runner.LAW_FOLDER)
+    assert len(files) == 1 and files[0].startswith("CellLaw_") and files[0].endswith(".py"), files
+    path = str(tmp_path / vsbench.runner.LAW_FOLDER / files[0])
+    assert path in (tmp_path / "out" / "cell" / "resolved_spec.yaml").read_text()
+    assert path in json.dumps(res.manifest["law_code"])
+    # A spec file takes the class too (as --set 'controllers+=[...]'), the same file again.
+    (tmp_path / "cell.json").write_text(json.dumps(spec))
+    assert vsbench.validate(str(tmp_path / "cell.json"), laws={"mine": law}) == 2 * 2 * 2 * 2
+    assert os.listdir(tmp_path / vsbench.runner.LAW_FOLDER) == files

@@ -1,5 +1,8 @@
 """Laws with faults, each chosen by options.params["fault"] (tests/python/test_python_laws.py)."""
 
+import ctypes
+import os
+import sys
 import time
 
 import numpy as np
@@ -15,6 +18,11 @@ class Faulty:
         self.gains = options.gains
         if self.fault == "init":
             raise RuntimeError("broken constructor")
+        if options.params.get("beta", 0) < 0:
+            raise ValueError(f"beta must be >= 0, got {options.params['beta']}")
+        if self.fault == "init_sleep":
+            print("faulty: sleeping in __init__", file=sys.stderr, flush=True)
+            time.sleep(600)  # an __init__ that an interrupt does not break
 
     def reset(self, goal):
         if self.fault == "reset":
@@ -23,6 +31,13 @@ class Faulty:
     def command(self, obs, goal):
         if self.sleep_s:
             time.sleep(self.sleep_s)  # a slow law: the resume test interrupts it halfway
+        if self.fault == "spin" and obs.iteration >= self.after:
+            print("faulty: spinning", file=sys.stderr, flush=True)
+            while True:  # pure Python: the interrupt's KeyboardInterrupt reaches it
+                pass
+        if self.fault == "sleep" and obs.iteration >= self.after:
+            print("faulty: sleeping in command", file=sys.stderr, flush=True)
+            time.sleep(600)  # time.sleep: the interrupt's KeyboardInterrupt waits for its end
         if obs.iteration < self.after:
             # A plain proportional law on the image error, so that the episode moves.
             e = (obs.px - goal.px).mean(axis=0) / 780.0
@@ -39,6 +54,18 @@ class Faulty:
             return [0.0, float("nan"), 0.0, 0.0, 0.0, 0.0]
         if self.fault == "text":
             return "fast"
+        if self.fault == "column":
+            return np.zeros((6, 1))
+        if self.fault == "row":
+            return np.zeros((1, 6))
+        if self.fault == "matrix":
+            return np.zeros((2, 3))
+        if self.fault == "exit":
+            os._exit(0)
+        if self.fault == "fork":
+            os.fork()
+        if self.fault == "segv":
+            ctypes.string_at(0)  # reads address 0: SIGSEGV
         return np.zeros(6)
 
     def helper(self, obs):
