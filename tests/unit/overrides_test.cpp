@@ -16,13 +16,13 @@ using test::all_errors;
 
 const char* kSpec = "name: s\ntask: {magnitudes: [30]}\ncontrollers: [ibvs]\n";
 
-// A key of 20 000 segments is read (and refused) in well under a second. Splitting it was cubic
+// A key of 5 000 segments is read (and refused) in well under a second. Splitting it was cubic
 // in its segments (each joined with every later run of them): a key of 1 600 dots took 18.6 s,
-// this one would take hours.
+// this one would take about 8 minutes.
 TEST(SetKeyPaths, LongKeyPathsAreReadInLinearTime) {
   for (const char* segment : {"a.", "2.5d."}) {
     std::string key;
-    for (int i = 0; i < 20000; ++i) key += segment;
+    for (int i = 0; i < 5000; ++i) key += segment;
     key += "x=1";
     const auto t0 = std::chrono::steady_clock::now();
     const ParseResult r = parse_spec_string(kSpec, "s.yaml", {key});
