@@ -210,10 +210,12 @@ def test_python_laws_on_threads_that_compete_for_the_cpu_do_not_deadlock(tmp_pat
     the import for the GIL. The stall needs a thread switch during that import, so the CPU is
     kept busy by other processes; with the deadlock about half of such runs never ended (5 of
     10 with three busy processes on two cores), so 8 runs that all end within 60 s would
-    otherwise be about 1 in 250."""
-    spec = write_spec(tmp_path, "busy", [faulty("none"), "{name: law2, python: \"" +
-                                         os.path.join(LAWS, "faulty.py") + ":Faulty\", "
-                                         "options: {fault: none}}"])
+    otherwise be about 1 in 250. The two laws are the example mean-interaction IBVS, which
+    `gains: auto` can tune on every DOF (a law that returns no rotation is refused before
+    the sweep), so that both tuning threads call into Python at once."""
+    mean_ibvs = os.path.join(os.path.dirname(LAWS), "..", "..", "examples", "python", "mean_ibvs.py")
+    spec = write_spec(tmp_path, "busy", ["{name: law, python: \"" + mean_ibvs + ":MeanIbvs\"}",
+                                         "{name: law2, python: \"" + mean_ibvs + ":MeanIbvs\"}"])
     burners = [subprocess.Popen(["/bin/sh", "-c", "while :; do :; done"]) for _ in range(3)]
     try:
         for k in range(8):
