@@ -12,9 +12,10 @@ V() { "$VSRUN" "$@" --no-plots -q; }
 spec() { # name [extra yaml]
   printf 'name: %s\ntask: {kind: optical_axis_rotation, magnitudes: [30, 60]}\ncontrollers: [ibvs]\ngains: {ibvs: [0.1, 0.1, 0.1, 0.1, 0.1, 0.1]}\ntelemetry: {enabled: false}\n%s\n' "$1" "${2:-}"
 }
-# Episodes that run to 100,000 iterations each: a run that lasts until it is stopped.
+# Episodes that run to 100,000 iterations each (0.1-0.2 s on an idle machine), 160 of them (20 in
+# a shard of 8): a run that lasts until it is stopped.
 LONG='halt: {max_iterations: 100000, converged_px: 1e-300, steady_px: 0}
-noise: {sigma_px: [0.5], trials: 8}'
+noise: {sigma_px: [0.5], trials: 80}'
 wait_for() { for _ in $(seq 200); do [ -e "$1" ] && return 0; sleep 0.05; done; return 1; }
 stop() { kill -INT "$1" 2>/dev/null; wait "$1" 2>/dev/null; }
 
