@@ -103,7 +103,8 @@ def quiet_second_run(script, cwd, env):
     """A second `./vs run` with nothing to build says nothing of the build."""
     out = subprocess.run(["bash", "-c", script], cwd=cwd, env=env, stdout=subprocess.PIPE,
                          stderr=subprocess.STDOUT, timeout=TIMEOUT_S).stdout.decode(errors="replace")
-    noisy = [x for x in out.splitlines() if re.search(r"Built target|Building|Linking|\[\d+/\d+\]", x)]
+    noisy = [x for x in out.splitlines()
+             if re.search(r"Built target|Building (CXX|C) object|Linking|Scanning dependencies", x)]
     return f"the second ./vs run printed build lines: {noisy[:3]}" if noisy else None
 
 
